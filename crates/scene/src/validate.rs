@@ -1,0 +1,764 @@
+//! Loading a scene file and checking it. Parsing (syntax, types, unknown keys) stops at the first
+//! error, as TOML parsers do; validation is a separate pass that reports **every** semantic
+//! problem at once. Each problem names the file, the line and column of the offending value, its
+//! key path (`fluids[1].rest_density`), the value and the reason.
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+use glam::Vec3;
+
+use crate::config::{BodyShape, Light, Scene};
+use crate::shape::{Aabb, Shape};
+
+/// One problem found in a scene file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Diagnostic {
+    /// The scene file.
+    pub file: PathBuf,
+    /// 1-based line of the value (or of the nearest enclosing table when the key is absent).
+    pub line: usize,
+    /// 1-based column.
+    pub column: usize,
+    /// Key path, e.g. `fluids[1].rest_density`.
+    pub path: String,
+    /// The offending value as written (or a summary of it).
+    pub value: String,
+    /// Why it is wrong.
+    pub reason: String,
+}
+
+impl fmt::Display for Diagnostic {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{}:{}:{}: {} = {}: {}",
+            self.file.display(),
+            self.line,
+            self.column,
+            self.path,
+            self.value,
+            self.reason
+        )
+    }
+}
+
+/// Why a scene could not be loaded.
+#[derive(Debug, thiserror::Error)]
+pub enum SceneError {
+    /// The file could not be read.
+    #[error("cannot read scene file {}: {source}", file.display())]
+    Read {
+        /// The scene file.
+        file: PathBuf,
+        /// The OS error.
+        source: std::io::Error,
+    },
+    /// The TOML is malformed, has a wrong type or an unknown key.
+    #[error("{}:{line}:{column}: {message}", file.display())]
+    Parse {
+        /// The scene file.
+        file: PathBuf,
+        /// 1-based line.
+        line: usize,
+        /// 1-based column.
+        column: usize,
+        /// The parser's message, with the key where it knows it.
+        message: String,
+    },
+    /// The scene parsed but has semantic problems (all of them listed).
+    #[error("{} has {} problem(s):\n{}", file.display(), problems.len(), list(problems))]
+    Invalid {
+        /// The scene file.
+        file: PathBuf,
+        /// Every problem found.
+        problems: Vec<Diagnostic>,
+    },
+}
+
+fn list(problems: &[Diagnostic]) -> String {
+    problems
+        .iter()
+        .map(|p| format!("  {p}"))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// Reads, parses and validates the scene file at `path`.
+pub fn load_scene(path: &Path) -> Result<Scene, SceneError> {
+    let text = std::fs::read_to_string(path).map_err(|source| SceneError::Read {
+        file: path.to_path_buf(),
+        source,
+    })?;
+    parse_scene(&text, path)
+}
+
+/// Parses and validates scene text; `file` names it in messages and supplies the default name.
+pub fn parse_scene(text: &str, file: &Path) -> Result<Scene, SceneError> {
+    let mut scene: Scene = toml::from_str(text).map_err(|e| {
+        let (line, column) = e.span().map(|s| line_col(text, s.start)).unwrap_or((1, 1));
+        SceneError::Parse {
+            file: file.to_path_buf(),
+            line,
+            column,
+            message: e.message().trim().to_string(),
+        }
+    })?;
+    if scene.name.is_empty() {
+        scene.name = file
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "scene".into());
+    }
+    let problems = check(&scene);
+    if problems.is_empty() {
+        return Ok(scene);
+    }
+    let spans = SpanIndex::new(text);
+    let problems = problems
+        .into_iter()
+        .map(|p| {
+            let (line, column) = spans.locate(&p.path, text);
+            Diagnostic {
+                file: file.to_path_buf(),
+                line,
+                column,
+                path: p.path,
+                value: p.value,
+                reason: p.reason,
+            }
+        })
+        .collect();
+    Err(SceneError::Invalid {
+        file: file.to_path_buf(),
+        problems,
+    })
+}
+
+/// A problem before it is located in the file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Problem {
+    /// Key path.
+    pub path: String,
+    /// Offending value.
+    pub value: String,
+    /// Reason.
+    pub reason: String,
+}
+
+struct Checker {
+    problems: Vec<Problem>,
+}
+
+impl Checker {
+    fn fail(
+        &mut self,
+        path: impl Into<String>,
+        value: impl fmt::Display,
+        reason: impl Into<String>,
+    ) {
+        self.problems.push(Problem {
+            path: path.into(),
+            value: value.to_string(),
+            reason: reason.into(),
+        });
+    }
+
+    fn finite(&mut self, path: &str, v: f64) -> bool {
+        if v.is_finite() {
+            true
+        } else {
+            self.fail(path, v, "must be a finite number");
+            false
+        }
+    }
+
+    fn positive(&mut self, path: &str, v: f64) {
+        if self.finite(path, v) && v <= 0.0 {
+            self.fail(path, v, "must be positive");
+        }
+    }
+
+    fn non_negative(&mut self, path: &str, v: f64) {
+        if self.finite(path, v) && v < 0.0 {
+            self.fail(path, v, "must not be negative");
+        }
+    }
+
+    fn unit(&mut self, path: &str, v: f64) {
+        if self.finite(path, v) && !(0.0..=1.0).contains(&v) {
+            self.fail(path, v, "must lie in [0, 1]");
+        }
+    }
+
+    fn vec(&mut self, path: &str, v: Vec3) -> bool {
+        if v.is_finite() {
+            true
+        } else {
+            self.fail(path, fmt_vec(v), "every component must be a finite number");
+            false
+        }
+    }
+
+    fn nonzero_vec(&mut self, path: &str, v: Vec3) {
+        if self.vec(path, v) && v.length_squared() == 0.0 {
+            self.fail(path, fmt_vec(v), "must not be the zero vector");
+        }
+    }
+
+    fn colour(&mut self, path: &str, v: Vec3) {
+        if self.vec(path, v) && v.min_element() < 0.0 {
+            self.fail(path, fmt_vec(v), "colour channels must not be negative");
+        }
+    }
+
+    fn aabb(&mut self, path: &str, b: &Aabb) -> bool {
+        let ok = self.vec(&format!("{path}.min"), b.min) & self.vec(&format!("{path}.max"), b.max);
+        if ok && !b.max.cmpgt(b.min).all() {
+            self.fail(
+                format!("{path}.max"),
+                fmt_vec(b.max),
+                format!("must exceed min = {} on every axis", fmt_vec(b.min)),
+            );
+            return false;
+        }
+        ok
+    }
+}
+
+/// Formats a vector as TOML would write it.
+pub fn fmt_vec(v: Vec3) -> String {
+    format!("[{}, {}, {}]", v.x, v.y, v.z)
+}
+
+/// Every semantic problem of a parsed scene (empty when it is valid).
+pub fn check(scene: &Scene) -> Vec<Problem> {
+    let mut c = Checker {
+        problems: Vec::new(),
+    };
+    let sim = &scene.simulation;
+    c.positive("simulation.duration", sim.duration);
+    c.positive("simulation.fps", sim.fps);
+    if let Some(f) = sim.frames
+        && f == 0
+    {
+        c.fail("simulation.frames", f, "must be at least 1");
+    }
+    if let Some(dt) = sim.time_step {
+        c.positive("simulation.time_step", dt);
+        if dt.is_finite() && sim.fps.is_finite() && sim.fps > 0.0 && dt > 1.0 / sim.fps {
+            c.fail(
+                "simulation.time_step",
+                dt,
+                format!(
+                    "is longer than one frame interval (1/fps = {} s)",
+                    1.0 / sim.fps
+                ),
+            );
+        }
+    }
+    if let Some(n) = sim.substeps {
+        if n == 0 {
+            c.fail("simulation.substeps", n, "must be at least 1");
+        }
+        if sim.time_step.is_some() {
+            c.fail(
+                "simulation.substeps",
+                n,
+                "give either time_step or substeps, not both",
+            );
+        }
+    }
+    c.positive("simulation.cfl", sim.cfl);
+    c.positive("simulation.min_time_step", sim.min_time_step);
+    c.vec("simulation.gravity", sim.gravity);
+    let domain_ok = c.aabb("simulation.domain", &sim.domain);
+    c.unit("simulation.wall_friction", sim.wall_friction as f64);
+    if let Some(s) = sim.boundary_spacing {
+        c.positive("simulation.boundary_spacing", s as f64);
+    }
+    if sim.checkpoint_every == 0 {
+        c.fail("simulation.checkpoint_every", 0, "must be at least 1");
+    }
+
+    if scene.fluids.is_empty() {
+        c.fail(
+            "fluids",
+            "[]",
+            "a scene needs at least one fluid ([[fluids]])",
+        );
+    }
+    if scene.fluids.len() > u16::MAX as usize {
+        c.fail(
+            "fluids",
+            scene.fluids.len(),
+            "too many fluids (at most 65535)",
+        );
+    }
+    for (i, f) in scene.fluids.iter().enumerate() {
+        let p = |k: &str| format!("fluids[{i}].{k}");
+        if f.name.trim().is_empty() {
+            c.fail(p("name"), "\"\"", "must not be empty");
+        }
+        if let Some(j) = scene.fluids[..i].iter().position(|g| g.name == f.name) {
+            c.fail(
+                p("name"),
+                format!("{:?}", f.name),
+                format!("fluid name already used by fluids[{j}]"),
+            );
+        }
+        c.positive(&p("spacing"), f.spacing as f64);
+        if let Some(h) = f.interaction_radius {
+            c.positive(&p("interaction_radius"), h as f64);
+            if h.is_finite() && f.spacing.is_finite() && h > 0.0 && h <= f.spacing {
+                c.fail(
+                    p("interaction_radius"),
+                    h,
+                    format!(
+                        "h must exceed the particle spacing ({}) or particles have no neighbours",
+                        f.spacing
+                    ),
+                );
+            }
+        }
+        c.positive(&p("mass"), f.mass as f64);
+        c.positive(&p("diffusibility"), f.diffusibility as f64);
+        c.finite(&p("repulsion"), f.repulsion as f64);
+        if let Some(r) = f.rest_density {
+            c.positive(&p("rest_density"), r as f64);
+        }
+        if let Some(v) = f.speed_of_sound {
+            c.positive(&p("speed_of_sound"), v as f64);
+        }
+        if let Some(k) = f.stiffness {
+            c.non_negative(&p("stiffness"), k as f64);
+        }
+        c.non_negative(&p("near_stiffness"), f.near_stiffness as f64);
+        c.non_negative(&p("spring_stiffness"), f.spring_stiffness as f64);
+        c.non_negative(&p("plasticity"), f.plasticity as f64);
+        c.non_negative(&p("yield_ratio"), f.yield_ratio as f64);
+        c.non_negative(&p("linear_viscosity"), f.linear_viscosity as f64);
+        c.non_negative(&p("quadratic_viscosity"), f.quadratic_viscosity as f64);
+        c.unit(&p("friction"), f.friction as f64);
+        if c.finite(&p("refractive_index"), f.refractive_index as f64) && f.refractive_index < 1.0 {
+            c.fail(
+                p("refractive_index"),
+                f.refractive_index,
+                "must be at least 1",
+            );
+        }
+        c.colour(&p("molar_absorptivity"), f.molar_absorptivity);
+        c.non_negative(&p("concentration"), f.concentration as f64);
+        c.colour(&p("tint"), f.tint);
+        c.non_negative(&p("blur"), f.blur as f64);
+    }
+
+    let fluid_ok = |c: &mut Checker, path: String, name: &str| {
+        if scene.fluid_index(name).is_none() {
+            let known: Vec<&str> = scene.fluids.iter().map(|f| f.name.as_str()).collect();
+            c.fail(
+                path,
+                format!("{name:?}"),
+                format!("no fluid of that name (known: {})", known.join(", ")),
+            );
+        }
+    };
+    for (i, b) in scene.bodies.iter().enumerate() {
+        let p = |k: &str| format!("bodies[{i}].{k}");
+        fluid_ok(&mut c, p("fluid"), &b.fluid);
+        match b.shape {
+            BodyShape::Box { min, max } => {
+                if c.aabb(&p("shape"), &Aabb { min, max }) && domain_ok {
+                    let inside = Aabb { min, max };
+                    if !(sim.domain.contains(inside.min) && sim.domain.contains(inside.max)) {
+                        c.fail(
+                            p("shape"),
+                            format!("box {} .. {}", fmt_vec(min), fmt_vec(max)),
+                            "body reaches outside the simulation domain",
+                        );
+                    }
+                }
+            }
+            BodyShape::Sphere { center, radius } => {
+                let ok = c.vec(&p("shape.center"), center);
+                c.positive(&p("shape.radius"), radius as f64);
+                if ok
+                    && domain_ok
+                    && radius.is_finite()
+                    && (!sim.domain.contains(center - Vec3::splat(radius))
+                        || !sim.domain.contains(center + Vec3::splat(radius)))
+                {
+                    c.fail(
+                        p("shape"),
+                        format!("sphere at {} radius {radius}", fmt_vec(center)),
+                        "body reaches outside the simulation domain",
+                    );
+                }
+            }
+        }
+        c.unit(&p("jitter"), b.jitter as f64);
+        c.vec(&p("velocity"), b.velocity);
+        c.non_negative(&p("insert_at"), b.insert_at);
+    }
+
+    for (i, e) in scene.emitters.iter().enumerate() {
+        let p = |k: &str| format!("emitters[{i}].{k}");
+        fluid_ok(&mut c, p("fluid"), &e.fluid);
+        if c.vec(&p("position"), e.position) && domain_ok && !sim.domain.contains(e.position) {
+            c.fail(
+                p("position"),
+                fmt_vec(e.position),
+                format!(
+                    "emitter outside the simulation domain {} .. {}",
+                    fmt_vec(sim.domain.min),
+                    fmt_vec(sim.domain.max)
+                ),
+            );
+        }
+        c.nonzero_vec(&p("direction"), e.direction);
+        c.non_negative(&p("speed"), e.speed as f64);
+        if e.particles_per_step == 0 {
+            c.fail(p("particles_per_step"), 0, "must be at least 1");
+        }
+        if let Some(r) = e.radius {
+            c.positive(&p("radius"), r as f64);
+        }
+        c.non_negative(&p("start"), e.start);
+        if let Some(stop) = e.stop
+            && c.finite(&p("stop"), stop)
+            && stop <= e.start
+        {
+            c.fail(
+                p("stop"),
+                stop,
+                format!("must be later than start = {}", e.start),
+            );
+        }
+        if let Some(s) = &e.sweep {
+            c.vec(&p("sweep.offset"), s.offset);
+            c.positive(&p("sweep.period"), s.period);
+            if domain_ok
+                && s.offset.is_finite()
+                && (!sim.domain.contains(e.position + s.offset)
+                    || !sim.domain.contains(e.position - s.offset))
+            {
+                c.fail(
+                    p("sweep.offset"),
+                    fmt_vec(s.offset),
+                    "the sweep carries the emitter outside the simulation domain",
+                );
+            }
+        }
+    }
+
+    let material_ok = |c: &mut Checker, path: String, name: &str| {
+        if scene.material(name).is_none() {
+            c.fail(
+                path,
+                format!("{name:?}"),
+                "no material of that name in [[materials]]",
+            );
+        }
+    };
+    for (i, m) in scene.materials.iter().enumerate() {
+        let p = |k: &str| format!("materials[{i}].{k}");
+        if let Some(j) = scene.materials[..i].iter().position(|n| n.name == m.name) {
+            c.fail(
+                p("name"),
+                format!("{:?}", m.name),
+                format!("material name already used by materials[{j}]"),
+            );
+        }
+        c.colour(&p("ambient"), m.ambient);
+        c.colour(&p("diffuse"), m.diffuse);
+        c.colour(&p("specular"), m.specular);
+        c.non_negative(&p("shininess"), m.shininess as f64);
+        c.unit(&p("reflectivity"), m.reflectivity as f64);
+        if c.finite(&p("refractive_index"), m.refractive_index as f64) && m.refractive_index < 1.0 {
+            c.fail(
+                p("refractive_index"),
+                m.refractive_index,
+                "must be at least 1",
+            );
+        }
+        c.colour(&p("molar_absorptivity"), m.molar_absorptivity);
+        c.non_negative(&p("concentration"), m.concentration as f64);
+        c.colour(&p("tint"), m.tint);
+        c.non_negative(&p("blur"), m.blur as f64);
+        if let Some(ch) = &m.checker {
+            c.colour(&p("checker.color"), ch.color);
+            c.positive(&p("checker.size"), ch.size as f64);
+        }
+    }
+
+    for (i, s) in scene.solids.iter().enumerate() {
+        let p = |k: &str| format!("solids[{i}].{k}");
+        check_shape(&mut c, &p("shape"), &s.shape);
+        c.unit(&p("friction"), s.friction as f64);
+        if let Some(m) = &s.material {
+            material_ok(&mut c, p("material"), m);
+        }
+    }
+
+    let cam = &scene.camera;
+    let pos_ok = c.vec("camera.position", cam.position);
+    let tgt_ok = c.vec("camera.target", cam.target);
+    c.nonzero_vec("camera.up", cam.up);
+    if pos_ok && tgt_ok {
+        let dir = cam.target - cam.position;
+        if dir.length_squared() == 0.0 {
+            c.fail(
+                "camera.target",
+                fmt_vec(cam.target),
+                "the camera looks at its own position",
+            );
+        } else if cam.up.is_finite()
+            && dir.normalize().cross(cam.up.normalize_or_zero()).length() < 1e-6
+        {
+            c.fail(
+                "camera.up",
+                fmt_vec(cam.up),
+                "is parallel to the viewing direction",
+            );
+        }
+    }
+    if c.finite("camera.fov_y", cam.fov_y as f64) && !(cam.fov_y > 0.0 && cam.fov_y < 180.0) {
+        c.fail(
+            "camera.fov_y",
+            cam.fov_y,
+            "must lie strictly between 0 and 180 degrees",
+        );
+    }
+    if let Some([w, h]) = cam.view_plane {
+        c.positive("camera.view_plane", w.min(h) as f64);
+    }
+
+    for (i, l) in scene.lights.iter().enumerate() {
+        let p = |k: &str| format!("lights[{i}].{k}");
+        let at = match *l {
+            Light::Point {
+                position,
+                intensity,
+            } => {
+                c.colour(&p("intensity"), intensity);
+                c.vec(&p("position"), position)
+                    .then_some((position, "position"))
+            }
+            Light::Area {
+                center,
+                u,
+                v,
+                radiance,
+                sample_density,
+            } => {
+                c.nonzero_vec(&p("u"), u);
+                c.nonzero_vec(&p("v"), v);
+                if u.is_finite() && v.is_finite() && u.cross(v).length_squared() == 0.0 {
+                    c.fail(
+                        p("v"),
+                        fmt_vec(v),
+                        "is parallel to u: the light has no area",
+                    );
+                }
+                c.colour(&p("radiance"), radiance);
+                c.positive(&p("sample_density"), sample_density as f64);
+                c.vec(&p("center"), center).then_some((center, "center"))
+            }
+        };
+        if let Some((pt, key)) = at {
+            for (j, s) in scene.solids.iter().enumerate() {
+                if s.visible && s.shape.contains(pt) {
+                    c.fail(
+                        p(key),
+                        fmt_vec(pt),
+                        format!(
+                            "the light is inside solids[{j}] ({}) and cannot shine",
+                            s.shape.kind()
+                        ),
+                    );
+                }
+            }
+        }
+    }
+
+    let r = &scene.render;
+    if r.resolution[0] == 0 || r.resolution[1] == 0 {
+        c.fail(
+            "render.resolution",
+            format!("[{}, {}]", r.resolution[0], r.resolution[1]),
+            "width and height must be at least 1",
+        );
+    }
+    if r.supersamples == 0 {
+        c.fail("render.supersamples", 0, "must be at least 1");
+    }
+    if r.max_depth == 0 {
+        c.fail("render.max_depth", 0, "must be at least 1");
+    }
+    c.unit("render.min_energy", r.min_energy as f64);
+    c.colour("render.background", r.background);
+    c.colour("render.ambient_light", r.ambient_light);
+    if r.tile_size == 0 {
+        c.fail("render.tile_size", 0, "must be at least 1");
+    }
+    if let Some(ps) = &r.preview_sphere {
+        c.vec("render.preview_sphere.center", ps.center);
+        c.positive("render.preview_sphere.radius", ps.radius as f64);
+    }
+
+    let m = &scene.mesh;
+    if let Some(cs) = m.cell_size {
+        c.positive("mesh.cell_size", cs as f64);
+    }
+    if let Some(kr) = m.kernel_radius {
+        c.positive("mesh.kernel_radius", kr as f64);
+        if let Some(cs) = scene.mesh_cell_size()
+            && kr.is_finite()
+            && kr > 0.0
+            && kr < cs
+        {
+            c.fail(
+                "mesh.kernel_radius",
+                kr,
+                format!("must be at least the cell size ({cs})"),
+            );
+        }
+    }
+    if c.finite("mesh.iso_level", m.iso_level as f64) && !(m.iso_level > 0.0 && m.iso_level < 1.0) {
+        c.fail(
+            "mesh.iso_level",
+            m.iso_level,
+            "must lie strictly between 0 and 1",
+        );
+    }
+    c.problems
+}
+
+fn check_shape(c: &mut Checker, path: &str, s: &Shape) {
+    let k = |key: &str| format!("{path}.{key}");
+    match *s {
+        Shape::HalfSpace { point, normal } => {
+            c.vec(&k("point"), point);
+            c.nonzero_vec(&k("normal"), normal);
+        }
+        Shape::Box { min, max } => {
+            c.aabb(path, &Aabb { min, max });
+        }
+        Shape::Sphere { center, radius } => {
+            c.vec(&k("center"), center);
+            c.positive(&k("radius"), radius as f64);
+        }
+        Shape::Capsule { a, b, radius } => {
+            c.vec(&k("a"), a);
+            c.vec(&k("b"), b);
+            c.positive(&k("radius"), radius as f64);
+        }
+        Shape::Plate {
+            center,
+            u,
+            v,
+            thickness,
+        } => {
+            c.vec(&k("center"), center);
+            c.nonzero_vec(&k("u"), u);
+            c.nonzero_vec(&k("v"), v);
+            if u.is_finite() && v.is_finite() && u.cross(v).length_squared() == 0.0 {
+                c.fail(
+                    k("v"),
+                    fmt_vec(v),
+                    "is parallel to u: the plate has no area",
+                );
+            }
+            c.positive(&k("thickness"), thickness as f64);
+        }
+    }
+}
+
+/// 1-based line and column of byte offset `at` in `text`.
+fn line_col(text: &str, at: usize) -> (usize, usize) {
+    let at = at.min(text.len());
+    let before = &text[..at];
+    let line = before.matches('\n').count() + 1;
+    let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+    (line, col)
+}
+
+/// Finds the source position of a key path such as `fluids[1].rest_density`.
+struct SpanIndex {
+    doc: Option<toml_edit::Document<String>>,
+}
+
+impl SpanIndex {
+    fn new(text: &str) -> Self {
+        SpanIndex {
+            doc: toml_edit::Document::parse(text.to_string()).ok(),
+        }
+    }
+
+    /// Line and column of the value at `path`, or of its nearest present ancestor.
+    fn locate(&self, path: &str, text: &str) -> (usize, usize) {
+        let Some(doc) = &self.doc else {
+            return (1, 1);
+        };
+        let mut best: Option<std::ops::Range<usize>> = None;
+        let mut item: Option<&toml_edit::Item> = Some(doc.as_item());
+        for seg in split_path(path) {
+            let next = match (item, seg) {
+                (Some(it), Seg::Key(k)) => it.get(k),
+                (Some(it), Seg::Index(i)) => it.get(i),
+                (None, _) => None,
+            };
+            match next {
+                Some(n) => {
+                    if let Some(span) = item_span(n) {
+                        best = Some(span);
+                    }
+                    item = Some(n);
+                }
+                None => break,
+            }
+        }
+        best.map_or((1, 1), |s| line_col(text, s.start))
+    }
+}
+
+fn item_span(item: &toml_edit::Item) -> Option<std::ops::Range<usize>> {
+    match item {
+        toml_edit::Item::Value(v) => v.span(),
+        toml_edit::Item::Table(t) => t.span(),
+        toml_edit::Item::ArrayOfTables(a) => a.span(),
+        toml_edit::Item::None => None,
+    }
+}
+
+enum Seg<'a> {
+    Key(&'a str),
+    Index(usize),
+}
+
+fn split_path(path: &str) -> Vec<Seg<'_>> {
+    let mut out = Vec::new();
+    for part in path.split('.') {
+        let (key, rest) = part.split_once('[').unwrap_or((part, ""));
+        if !key.is_empty() {
+            out.push(Seg::Key(key));
+        }
+        for idx in rest.split('[') {
+            if let Ok(i) = idx.trim_end_matches(']').parse() {
+                out.push(Seg::Index(i));
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn line_col_counts_from_one() {
+        assert_eq!(line_col("ab\ncd", 0), (1, 1));
+        assert_eq!(line_col("ab\ncd", 4), (2, 2));
+    }
+}

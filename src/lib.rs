@@ -1,0 +1,1 @@
+//! End-to-end tests and benches of the LiquidSim workspace live in `tests/` and `benches/`.
