@@ -1,0 +1,7 @@
+//! Benches of the raytrace crate (names `raytrace/...`, stable across changes: the performance record).
+use criterion::{Criterion, criterion_group, criterion_main};
+
+fn placeholder(_c: &mut Criterion) {}
+
+criterion_group!(benches, placeholder);
+criterion_main!(benches);
