@@ -1,1 +1,131 @@
-//! The `liquidsim` command. A thin library so tests can run the same pipeline in-process.
+//! The `liquidsim` command: `check`, `convert`, `simulate`, `mesh`, `render` and `run`.
+//!
+//! A thin library around the stage crates so that tests run the very pipeline the binary runs,
+//! in-process. Each subcommand lives in its own module with its clap `Args` and a `run` function;
+//! this file only wires them together and maps failures to exit codes:
+//! 0 success, 1 runtime failure, 2 invalid input (a bad scene, a bad option, an unreadable file).
+
+use std::fmt;
+
+use clap::{Parser, Subcommand};
+
+pub mod check;
+pub mod progress;
+pub mod rundir;
+
+/// LiquidSim: simulate liquids with particles and render them photorealistically.
+#[derive(Debug, Parser)]
+#[command(name = "liquidsim", version, about, long_about = None, propagate_version = true)]
+pub struct Cli {
+    /// Worker threads for every parallel stage (default: all cores). Results do not depend on it.
+    #[arg(long, global = true, value_name = "N")]
+    pub threads: Option<usize>,
+
+    /// Print no progress bars (errors and summaries are still printed).
+    #[arg(long, short, global = true)]
+    pub quiet: bool,
+
+    /// The subcommand.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Validate a scene file and print a summary of what it will simulate and render.
+    Check(check::CheckArgs),
+}
+
+/// A failure with the exit code it maps to.
+#[derive(Debug)]
+pub struct CliError {
+    /// 1 for a runtime failure, 2 for invalid input.
+    pub code: u8,
+    /// What went wrong, with context.
+    pub error: anyhow::Error,
+}
+
+impl CliError {
+    /// Invalid input (exit code 2): a bad scene, option or input file.
+    pub fn invalid(error: impl Into<anyhow::Error>) -> Self {
+        CliError {
+            code: 2,
+            error: error.into(),
+        }
+    }
+
+    /// A runtime failure (exit code 1).
+    pub fn runtime(error: impl Into<anyhow::Error>) -> Self {
+        CliError {
+            code: 1,
+            error: error.into(),
+        }
+    }
+}
+
+impl fmt::Display for CliError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{:#}", self.error)
+    }
+}
+
+impl From<anyhow::Error> for CliError {
+    fn from(error: anyhow::Error) -> Self {
+        CliError::runtime(error)
+    }
+}
+
+/// Global options every subcommand sees.
+#[derive(Debug, Clone, Copy)]
+pub struct Globals {
+    /// Suppress progress bars.
+    pub quiet: bool,
+}
+
+/// Runs a parsed command line.
+pub fn run(cli: Cli) -> Result<(), CliError> {
+    let globals = Globals { quiet: cli.quiet };
+    let command = cli.command;
+    let go = move || match command {
+        Command::Check(args) => check::run(&args, globals),
+    };
+    match cli.threads {
+        Some(n) => {
+            if n == 0 {
+                return Err(CliError::invalid(anyhow::anyhow!(
+                    "--threads must be at least 1 (got 0)"
+                )));
+            }
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| CliError::runtime(anyhow::anyhow!("cannot start {n} threads: {e}")))?;
+            pool.install(go)
+        }
+        None => go(),
+    }
+}
+
+/// Parses `args` (including the program name) and runs them; returns the process exit code.
+/// Used by the binary and by tests.
+pub fn main_with_args<I, T>(args: I) -> u8
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() { 2 } else { 0 };
+        }
+    };
+    match run(cli) {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("error: {e}");
+            e.code
+        }
+    }
+}

@@ -11,7 +11,7 @@ use crate::rng::Rng;
 /// Positions of the particles of `body` for a fluid of spacing `spacing` (metres). `key` selects an
 /// independent random stream for jitter (use the body's index).
 pub fn body_positions(body: &Body, spacing: f32, seed: u64, key: u64) -> Vec<Vec3> {
-    if !(spacing > 0.0) || !spacing.is_finite() {
+    if !spacing.is_finite() || spacing <= 0.0 {
         return Vec::new();
     }
     let (lo, hi) = match body.shape {
@@ -71,7 +71,7 @@ fn body_positions_count_box(body: &Body, spacing: f32) -> usize {
     let BodyShape::Box { min, max } = body.shape else {
         return 0;
     };
-    if !(spacing > 0.0) {
+    if !spacing.is_finite() || spacing <= 0.0 {
         return 0;
     }
     let c = ((max - min) / spacing).floor().max(Vec3::ZERO);

@@ -96,12 +96,19 @@ pub fn load_scene(path: &Path) -> Result<Scene, SceneError> {
 /// Parses and validates scene text; `file` names it in messages and supplies the default name.
 pub fn parse_scene(text: &str, file: &Path) -> Result<Scene, SceneError> {
     let mut scene: Scene = toml::from_str(text).map_err(|e| {
-        let (line, column) = e.span().map(|s| line_col(text, s.start)).unwrap_or((1, 1));
+        let at = e.span().map_or(0, |s| s.start);
+        let (line, column) = line_col(text, at);
+        let path = SpanIndex::new(text).path_at(at);
+        let message = e.message().trim().to_string();
         SceneError::Parse {
             file: file.to_path_buf(),
             line,
             column,
-            message: e.message().trim().to_string(),
+            message: if path.is_empty() {
+                message
+            } else {
+                format!("{path}: {message}")
+            },
         }
     })?;
     if scene.name.is_empty() {
@@ -164,8 +171,8 @@ impl Checker {
         });
     }
 
-    fn finite(&mut self, path: &str, v: f64) -> bool {
-        if v.is_finite() {
+    fn finite<T: Copy + Into<f64> + fmt::Display>(&mut self, path: &str, v: T) -> bool {
+        if v.into().is_finite() {
             true
         } else {
             self.fail(path, v, "must be a finite number");
@@ -173,20 +180,20 @@ impl Checker {
         }
     }
 
-    fn positive(&mut self, path: &str, v: f64) {
-        if self.finite(path, v) && v <= 0.0 {
+    fn positive<T: Copy + Into<f64> + fmt::Display>(&mut self, path: &str, v: T) {
+        if self.finite(path, v) && v.into() <= 0.0 {
             self.fail(path, v, "must be positive");
         }
     }
 
-    fn non_negative(&mut self, path: &str, v: f64) {
-        if self.finite(path, v) && v < 0.0 {
+    fn non_negative<T: Copy + Into<f64> + fmt::Display>(&mut self, path: &str, v: T) {
+        if self.finite(path, v) && v.into() < 0.0 {
             self.fail(path, v, "must not be negative");
         }
     }
 
-    fn unit(&mut self, path: &str, v: f64) {
-        if self.finite(path, v) && !(0.0..=1.0).contains(&v) {
+    fn unit<T: Copy + Into<f64> + fmt::Display>(&mut self, path: &str, v: T) {
+        if self.finite(path, v) && !(0.0..=1.0).contains(&v.into()) {
             self.fail(path, v, "must lie in [0, 1]");
         }
     }
@@ -273,9 +280,9 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
     c.positive("simulation.min_time_step", sim.min_time_step);
     c.vec("simulation.gravity", sim.gravity);
     let domain_ok = c.aabb("simulation.domain", &sim.domain);
-    c.unit("simulation.wall_friction", sim.wall_friction as f64);
+    c.unit("simulation.wall_friction", sim.wall_friction);
     if let Some(s) = sim.boundary_spacing {
-        c.positive("simulation.boundary_spacing", s as f64);
+        c.positive("simulation.boundary_spacing", s);
     }
     if sim.checkpoint_every == 0 {
         c.fail("simulation.checkpoint_every", 0, "must be at least 1");
@@ -307,9 +314,9 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
                 format!("fluid name already used by fluids[{j}]"),
             );
         }
-        c.positive(&p("spacing"), f.spacing as f64);
+        c.positive(&p("spacing"), f.spacing);
         if let Some(h) = f.interaction_radius {
-            c.positive(&p("interaction_radius"), h as f64);
+            c.positive(&p("interaction_radius"), h);
             if h.is_finite() && f.spacing.is_finite() && h > 0.0 && h <= f.spacing {
                 c.fail(
                     p("interaction_radius"),
@@ -321,26 +328,26 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
                 );
             }
         }
-        c.positive(&p("mass"), f.mass as f64);
-        c.positive(&p("diffusibility"), f.diffusibility as f64);
-        c.finite(&p("repulsion"), f.repulsion as f64);
+        c.positive(&p("mass"), f.mass);
+        c.positive(&p("diffusibility"), f.diffusibility);
+        c.finite(&p("repulsion"), f.repulsion);
         if let Some(r) = f.rest_density {
-            c.positive(&p("rest_density"), r as f64);
+            c.positive(&p("rest_density"), r);
         }
         if let Some(v) = f.speed_of_sound {
-            c.positive(&p("speed_of_sound"), v as f64);
+            c.positive(&p("speed_of_sound"), v);
         }
         if let Some(k) = f.stiffness {
-            c.non_negative(&p("stiffness"), k as f64);
+            c.non_negative(&p("stiffness"), k);
         }
-        c.non_negative(&p("near_stiffness"), f.near_stiffness as f64);
-        c.non_negative(&p("spring_stiffness"), f.spring_stiffness as f64);
-        c.non_negative(&p("plasticity"), f.plasticity as f64);
-        c.non_negative(&p("yield_ratio"), f.yield_ratio as f64);
-        c.non_negative(&p("linear_viscosity"), f.linear_viscosity as f64);
-        c.non_negative(&p("quadratic_viscosity"), f.quadratic_viscosity as f64);
-        c.unit(&p("friction"), f.friction as f64);
-        if c.finite(&p("refractive_index"), f.refractive_index as f64) && f.refractive_index < 1.0 {
+        c.non_negative(&p("near_stiffness"), f.near_stiffness);
+        c.non_negative(&p("spring_stiffness"), f.spring_stiffness);
+        c.non_negative(&p("plasticity"), f.plasticity);
+        c.non_negative(&p("yield_ratio"), f.yield_ratio);
+        c.non_negative(&p("linear_viscosity"), f.linear_viscosity);
+        c.non_negative(&p("quadratic_viscosity"), f.quadratic_viscosity);
+        c.unit(&p("friction"), f.friction);
+        if c.finite(&p("refractive_index"), f.refractive_index) && f.refractive_index < 1.0 {
             c.fail(
                 p("refractive_index"),
                 f.refractive_index,
@@ -348,9 +355,9 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
             );
         }
         c.colour(&p("molar_absorptivity"), f.molar_absorptivity);
-        c.non_negative(&p("concentration"), f.concentration as f64);
+        c.non_negative(&p("concentration"), f.concentration);
         c.colour(&p("tint"), f.tint);
-        c.non_negative(&p("blur"), f.blur as f64);
+        c.non_negative(&p("blur"), f.blur);
     }
 
     let fluid_ok = |c: &mut Checker, path: String, name: &str| {
@@ -381,7 +388,7 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
             }
             BodyShape::Sphere { center, radius } => {
                 let ok = c.vec(&p("shape.center"), center);
-                c.positive(&p("shape.radius"), radius as f64);
+                c.positive(&p("shape.radius"), radius);
                 if ok
                     && domain_ok
                     && radius.is_finite()
@@ -396,7 +403,7 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
                 }
             }
         }
-        c.unit(&p("jitter"), b.jitter as f64);
+        c.unit(&p("jitter"), b.jitter);
         c.vec(&p("velocity"), b.velocity);
         c.non_negative(&p("insert_at"), b.insert_at);
     }
@@ -416,12 +423,12 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
             );
         }
         c.nonzero_vec(&p("direction"), e.direction);
-        c.non_negative(&p("speed"), e.speed as f64);
+        c.non_negative(&p("speed"), e.speed);
         if e.particles_per_step == 0 {
             c.fail(p("particles_per_step"), 0, "must be at least 1");
         }
         if let Some(r) = e.radius {
-            c.positive(&p("radius"), r as f64);
+            c.positive(&p("radius"), r);
         }
         c.non_negative(&p("start"), e.start);
         if let Some(stop) = e.stop
@@ -472,9 +479,9 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
         c.colour(&p("ambient"), m.ambient);
         c.colour(&p("diffuse"), m.diffuse);
         c.colour(&p("specular"), m.specular);
-        c.non_negative(&p("shininess"), m.shininess as f64);
-        c.unit(&p("reflectivity"), m.reflectivity as f64);
-        if c.finite(&p("refractive_index"), m.refractive_index as f64) && m.refractive_index < 1.0 {
+        c.non_negative(&p("shininess"), m.shininess);
+        c.unit(&p("reflectivity"), m.reflectivity);
+        if c.finite(&p("refractive_index"), m.refractive_index) && m.refractive_index < 1.0 {
             c.fail(
                 p("refractive_index"),
                 m.refractive_index,
@@ -482,19 +489,19 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
             );
         }
         c.colour(&p("molar_absorptivity"), m.molar_absorptivity);
-        c.non_negative(&p("concentration"), m.concentration as f64);
+        c.non_negative(&p("concentration"), m.concentration);
         c.colour(&p("tint"), m.tint);
-        c.non_negative(&p("blur"), m.blur as f64);
+        c.non_negative(&p("blur"), m.blur);
         if let Some(ch) = &m.checker {
             c.colour(&p("checker.color"), ch.color);
-            c.positive(&p("checker.size"), ch.size as f64);
+            c.positive(&p("checker.size"), ch.size);
         }
     }
 
     for (i, s) in scene.solids.iter().enumerate() {
         let p = |k: &str| format!("solids[{i}].{k}");
         check_shape(&mut c, &p("shape"), &s.shape);
-        c.unit(&p("friction"), s.friction as f64);
+        c.unit(&p("friction"), s.friction);
         if let Some(m) = &s.material {
             material_ok(&mut c, p("material"), m);
         }
@@ -522,7 +529,7 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
             );
         }
     }
-    if c.finite("camera.fov_y", cam.fov_y as f64) && !(cam.fov_y > 0.0 && cam.fov_y < 180.0) {
+    if c.finite("camera.fov_y", cam.fov_y) && !(cam.fov_y > 0.0 && cam.fov_y < 180.0) {
         c.fail(
             "camera.fov_y",
             cam.fov_y,
@@ -530,7 +537,7 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
         );
     }
     if let Some([w, h]) = cam.view_plane {
-        c.positive("camera.view_plane", w.min(h) as f64);
+        c.positive("camera.view_plane", w.min(h));
     }
 
     for (i, l) in scene.lights.iter().enumerate() {
@@ -561,7 +568,7 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
                     );
                 }
                 c.colour(&p("radiance"), radiance);
-                c.positive(&p("sample_density"), sample_density as f64);
+                c.positive(&p("sample_density"), sample_density);
                 c.vec(&p("center"), center).then_some((center, "center"))
             }
         };
@@ -595,7 +602,7 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
     if r.max_depth == 0 {
         c.fail("render.max_depth", 0, "must be at least 1");
     }
-    c.unit("render.min_energy", r.min_energy as f64);
+    c.unit("render.min_energy", r.min_energy);
     c.colour("render.background", r.background);
     c.colour("render.ambient_light", r.ambient_light);
     if r.tile_size == 0 {
@@ -603,15 +610,15 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
     }
     if let Some(ps) = &r.preview_sphere {
         c.vec("render.preview_sphere.center", ps.center);
-        c.positive("render.preview_sphere.radius", ps.radius as f64);
+        c.positive("render.preview_sphere.radius", ps.radius);
     }
 
     let m = &scene.mesh;
     if let Some(cs) = m.cell_size {
-        c.positive("mesh.cell_size", cs as f64);
+        c.positive("mesh.cell_size", cs);
     }
     if let Some(kr) = m.kernel_radius {
-        c.positive("mesh.kernel_radius", kr as f64);
+        c.positive("mesh.kernel_radius", kr);
         if let Some(cs) = scene.mesh_cell_size()
             && kr.is_finite()
             && kr > 0.0
@@ -624,7 +631,7 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
             );
         }
     }
-    if c.finite("mesh.iso_level", m.iso_level as f64) && !(m.iso_level > 0.0 && m.iso_level < 1.0) {
+    if c.finite("mesh.iso_level", m.iso_level) && !(m.iso_level > 0.0 && m.iso_level < 1.0) {
         c.fail(
             "mesh.iso_level",
             m.iso_level,
@@ -646,12 +653,12 @@ fn check_shape(c: &mut Checker, path: &str, s: &Shape) {
         }
         Shape::Sphere { center, radius } => {
             c.vec(&k("center"), center);
-            c.positive(&k("radius"), radius as f64);
+            c.positive(&k("radius"), radius);
         }
         Shape::Capsule { a, b, radius } => {
             c.vec(&k("a"), a);
             c.vec(&k("b"), b);
-            c.positive(&k("radius"), radius as f64);
+            c.positive(&k("radius"), radius);
         }
         Shape::Plate {
             center,
@@ -669,7 +676,7 @@ fn check_shape(c: &mut Checker, path: &str, s: &Shape) {
                     "is parallel to u: the plate has no area",
                 );
             }
-            c.positive(&k("thickness"), thickness as f64);
+            c.positive(&k("thickness"), thickness);
         }
     }
 }
@@ -760,5 +767,100 @@ mod tests {
     fn line_col_counts_from_one() {
         assert_eq!(line_col("ab\ncd", 0), (1, 1));
         assert_eq!(line_col("ab\ncd", 4), (2, 2));
+    }
+}
+
+impl SpanIndex {
+    /// Key path of the innermost key or value whose source span contains byte `at`
+    /// (empty when none does, e.g. for a syntax error).
+    fn path_at(&self, at: usize) -> String {
+        let Some(doc) = &self.doc else {
+            return String::new();
+        };
+        let mut path = String::new();
+        walk_table(doc.as_table(), at, &mut path);
+        path
+    }
+}
+
+fn contains(span: Option<std::ops::Range<usize>>, at: usize) -> bool {
+    span.is_some_and(|s| s.start <= at && at < s.end.max(s.start + 1))
+}
+
+fn push_key(path: &mut String, key: &str) {
+    if !path.is_empty() {
+        path.push('.');
+    }
+    path.push_str(key);
+}
+
+/// Whether `at` falls on a key or value anywhere below `item`.
+fn item_contains(item: &toml_edit::Item, at: usize) -> bool {
+    if contains(item_span(item), at) {
+        return true;
+    }
+    match item {
+        toml_edit::Item::Table(t) => table_contains(t, at),
+        toml_edit::Item::ArrayOfTables(a) => a.iter().any(|t| table_contains(t, at)),
+        _ => false,
+    }
+}
+
+fn table_contains(t: &toml_edit::Table, at: usize) -> bool {
+    contains(t.span(), at)
+        || t.iter()
+            .any(|(k, i)| t.key(k).is_some_and(|k| contains(k.span(), at)) || item_contains(i, at))
+}
+
+fn walk_table(table: &toml_edit::Table, at: usize, path: &mut String) {
+    for (key, item) in table.iter() {
+        let key_hit = table.key(key).is_some_and(|k| contains(k.span(), at));
+        if key_hit || item_contains(item, at) {
+            push_key(path, key);
+            walk_item(item, at, path);
+            return;
+        }
+    }
+}
+
+fn walk_item(item: &toml_edit::Item, at: usize, path: &mut String) {
+    match item {
+        toml_edit::Item::Table(t) => walk_table(t, at, path),
+        toml_edit::Item::ArrayOfTables(a) => {
+            for (i, t) in a.iter().enumerate() {
+                if table_contains(t, at) {
+                    path.push_str(&format!("[{i}]"));
+                    walk_table(t, at, path);
+                    return;
+                }
+            }
+        }
+        toml_edit::Item::Value(v) => walk_value(v, at, path),
+        toml_edit::Item::None => {}
+    }
+}
+
+fn walk_value(value: &toml_edit::Value, at: usize, path: &mut String) {
+    match value {
+        toml_edit::Value::InlineTable(t) => {
+            for (key, v) in t.iter() {
+                let key_hit = t.key(key).is_some_and(|k| contains(k.span(), at));
+                if key_hit || contains(v.span(), at) {
+                    push_key(path, key);
+                    walk_value(v, at, path);
+                    return;
+                }
+            }
+        }
+        toml_edit::Value::Array(a) => {
+            for (i, v) in a.iter().enumerate() {
+                if contains(v.span(), at) {
+                    path.push_str(&format!("[{i}]"));
+                    walk_value(v, at, path);
+                    return;
+                }
+            }
+        }
+        _ => {}
     }
 }

@@ -1,0 +1,217 @@
+//! `liquidsim check`: validate a scene and summarise what it will simulate and render.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use clap::Args;
+use liquidsim_scene::config::Light;
+use liquidsim_scene::populate::body_particle_count;
+use liquidsim_scene::{Scene, Shape};
+
+use crate::{CliError, Globals};
+
+/// Arguments of `liquidsim check`.
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    /// The scene file (TOML). Every problem is reported at once, each with file:line:column,
+    /// the key path, the value and the reason; the exit code is then 2.
+    pub scene: PathBuf,
+}
+
+/// Runs `liquidsim check`.
+pub fn run(args: &CheckArgs, _globals: Globals) -> Result<(), CliError> {
+    let scene = liquidsim_scene::load_scene(&args.scene).map_err(|e| match e {
+        liquidsim_scene::SceneError::Read { .. } => CliError::invalid(e),
+        other => CliError::invalid(anyhow::anyhow!("{other}")),
+    })?;
+    print!("{}", summary(&scene, &args.scene));
+    Ok(())
+}
+
+/// Boundary particles the solver will place, estimated from the lined surface areas.
+pub fn boundary_particle_estimate(scene: &Scene) -> u64 {
+    let sim = &scene.simulation;
+    if !sim.boundary_particles {
+        return 0;
+    }
+    let (Some(s), Some(h)) = (
+        scene.min_spacing(),
+        scene.fluids.iter().map(|f| f.h()).reduce(f32::max),
+    ) else {
+        return 0;
+    };
+    let bs = sim.boundary_spacing.unwrap_or(1.0) * s;
+    let layers = (2.0 * h / bs).ceil().max(1.0);
+    let size = sim.domain.size();
+    let face_areas = [size.y * size.z, size.x * size.z, size.x * size.y];
+    let mut area = 0.0f64;
+    if sim.wall_boundary_particles {
+        area += 2.0 * face_areas.iter().map(|&a| a as f64).sum::<f64>();
+    }
+    for solid in scene.solids.iter().filter(|s| s.boundary_particles) {
+        area += match solid.shape {
+            Shape::HalfSpace { normal, .. } => {
+                let n = normal.normalize_or_zero().abs();
+                let k = n.max_position();
+                (face_areas[k] / n[k].max(1e-6)) as f64
+            }
+            other => other.surface_area().unwrap_or(0.0) as f64,
+        };
+    }
+    (area * layers as f64 / (bs as f64 * bs as f64)).round() as u64
+}
+
+/// The text `check` prints.
+pub fn summary(scene: &Scene, file: &std::path::Path) -> String {
+    let sim = &scene.simulation;
+    let mut o = String::new();
+    let _ = writeln!(o, "{}: ok", file.display());
+    let _ = writeln!(o, "scene      {}", scene.name);
+    if !scene.description.is_empty() {
+        let _ = writeln!(o, "           {}", scene.description);
+    }
+    let d = &sim.domain;
+    let _ = writeln!(
+        o,
+        "domain     [{}, {}, {}] .. [{}, {}, {}] m (walled), gravity [{}, {}, {}] m/s²",
+        d.min.x,
+        d.min.y,
+        d.min.z,
+        d.max.x,
+        d.max.y,
+        d.max.z,
+        sim.gravity.x,
+        sim.gravity.y,
+        sim.gravity.z
+    );
+    let _ = writeln!(
+        o,
+        "time       {} frames at {} fps = {:.3} s; step {} s{}",
+        sim.frame_count(),
+        sim.fps,
+        sim.end_time(),
+        sim.base_time_step(),
+        if sim.adaptive_step {
+            format!(" (adaptive, CFL {})", sim.cfl)
+        } else {
+            " (fixed)".into()
+        }
+    );
+    let on = |b: bool| if b { "on" } else { "off" };
+    let _ = writeln!(
+        o,
+        "solver     density relaxation {}, viscosity {}, springs {}, boundary particles {}",
+        on(sim.density_relaxation),
+        on(sim.viscosity),
+        on(sim.springs),
+        on(sim.boundary_particles)
+    );
+    let mut initial = vec![0usize; scene.fluids.len()];
+    let mut inserted = vec![0usize; scene.fluids.len()];
+    for b in &scene.bodies {
+        if let Some(i) = scene.fluid_index(&b.fluid) {
+            let n = body_particle_count(b, scene.fluids[i].spacing);
+            if b.insert_at > 0.0 {
+                inserted[i] += n;
+            } else {
+                initial[i] += n;
+            }
+        }
+    }
+    let _ = writeln!(o, "fluids     {}", scene.fluids.len());
+    for (i, f) in scene.fluids.iter().enumerate() {
+        let _ = writeln!(
+            o,
+            "  [{i}] {:<12} {:>9} particles at start{}  spacing {} m, h {} m, {:?} pressure, mass {}, n {}",
+            f.name,
+            initial[i],
+            if inserted[i] > 0 {
+                format!(" (+{} inserted later)", inserted[i])
+            } else {
+                String::new()
+            },
+            f.spacing,
+            f.h(),
+            f.pressure,
+            f.mass,
+            f.refractive_index
+        );
+    }
+    let total: usize = initial.iter().sum();
+    let _ = writeln!(
+        o,
+        "particles  {total} fluid at start, ~{} boundary (estimate)",
+        boundary_particle_estimate(scene)
+    );
+    for (i, e) in scene.emitters.iter().enumerate() {
+        let _ = writeln!(
+            o,
+            "emitter[{i}] {} particles/step of {} at {} m/s from t = {} s{}{}",
+            e.particles_per_step,
+            e.fluid,
+            e.speed,
+            e.start,
+            e.stop.map(|s| format!(" to {s} s")).unwrap_or_default(),
+            if e.sweep.is_some() { ", sweeping" } else { "" }
+        );
+    }
+    let _ = writeln!(o, "solids     {}", scene.solids.len());
+    for (i, s) in scene.solids.iter().enumerate() {
+        let _ = writeln!(
+            o,
+            "  [{i}] {:<10} friction {}, material {}, boundary particles {}",
+            s.shape.kind(),
+            s.friction,
+            s.material.as_deref().unwrap_or("(default)"),
+            on(s.boundary_particles && sim.boundary_particles)
+        );
+    }
+    let points = scene
+        .lights
+        .iter()
+        .filter(|l| matches!(l, Light::Point { .. }))
+        .count();
+    let _ = writeln!(
+        o,
+        "lights     {} point, {} area",
+        points,
+        scene.lights.len() - points
+    );
+    let r = &scene.render;
+    let outputs: Vec<String> = r
+        .outputs
+        .iter()
+        .map(|f| format!("{f:?}").to_lowercase())
+        .collect();
+    let _ = writeln!(
+        o,
+        "render     {}x{}, {} samples/pixel, max depth {}, outputs {}",
+        r.resolution[0],
+        r.resolution[1],
+        r.supersamples,
+        r.max_depth,
+        if outputs.is_empty() {
+            "none".into()
+        } else {
+            outputs.join(", ")
+        }
+    );
+    let _ = writeln!(
+        o,
+        "mesh       cell {} m, kernel radius {} m, iso {}, {} normals",
+        scene.mesh_cell_size().unwrap_or(0.0),
+        scene.mesh_kernel_radius().unwrap_or(0.0),
+        scene.mesh.iso_level,
+        if scene.mesh.smooth_normals {
+            "smooth"
+        } else {
+            "flat"
+        }
+    );
+    let _ = writeln!(
+        o,
+        "run dir    out/{}/ (frames/, meshes/, images/)",
+        scene.name
+    );
+    o
+}

@@ -1,0 +1,204 @@
+//! The run directory (ARCHITECTURE.md "data flow"): one folder per simulated scene holding a copy
+//! of the scene it was made from, so `mesh` and `render` need only the folder and a frame number.
+//!
+//! ```text
+//! out/<scene>/scene.toml         the scene, copied at `simulate` time
+//!             frames/000042.lsf  particle frames (+ .vtk/.ply exports)
+//!             state/             solver checkpoint for --resume
+//!             stats.csv          per-frame statistics
+//!             meshes/000042.ply  surface meshes
+//!             images/000042.png  rendered images (+ .exr)
+//!             tiles/000042/      finished render tiles while a render is in progress
+//! ```
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+use liquidsim_scene::Scene;
+
+/// Paths inside one run directory.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RunDir {
+    root: PathBuf,
+}
+
+impl RunDir {
+    /// The run directory at `root`.
+    pub fn new(root: impl Into<PathBuf>) -> Self {
+        RunDir { root: root.into() }
+    }
+
+    /// The default run directory of a scene: `out/<scene name>`.
+    pub fn default_for(scene: &Scene) -> Self {
+        RunDir::new(Path::new("out").join(&scene.name))
+    }
+
+    /// The directory itself.
+    pub fn root(&self) -> &Path {
+        &self.root
+    }
+
+    /// The copy of the scene file.
+    pub fn scene_path(&self) -> PathBuf {
+        self.root.join("scene.toml")
+    }
+
+    /// Folder of particle frames.
+    pub fn frames_dir(&self) -> PathBuf {
+        self.root.join("frames")
+    }
+
+    /// Particle frame `n` with extension `ext` (`lsf`, `vtk`, `ply`).
+    pub fn frame_path(&self, n: u64, ext: &str) -> PathBuf {
+        self.frames_dir().join(format!("{n:06}.{ext}"))
+    }
+
+    /// Folder of the solver checkpoint.
+    pub fn state_dir(&self) -> PathBuf {
+        self.root.join("state")
+    }
+
+    /// Per-frame statistics.
+    pub fn stats_path(&self) -> PathBuf {
+        self.root.join("stats.csv")
+    }
+
+    /// Folder of surface meshes.
+    pub fn meshes_dir(&self) -> PathBuf {
+        self.root.join("meshes")
+    }
+
+    /// Surface mesh of frame `n`.
+    pub fn mesh_path(&self, n: u64) -> PathBuf {
+        self.meshes_dir().join(format!("{n:06}.ply"))
+    }
+
+    /// Folder of rendered images.
+    pub fn images_dir(&self) -> PathBuf {
+        self.root.join("images")
+    }
+
+    /// Rendered image of frame `n` with extension `ext` (`png`, `exr`).
+    pub fn image_path(&self, n: u64, ext: &str) -> PathBuf {
+        self.images_dir().join(format!("{n:06}.{ext}"))
+    }
+
+    /// Folder of finished tiles of frame `n` while its render is in progress.
+    pub fn tiles_dir(&self, n: u64) -> PathBuf {
+        self.root.join("tiles").join(format!("{n:06}"))
+    }
+
+    /// Loads and validates the scene copy of this run.
+    pub fn load_scene(&self) -> anyhow::Result<Scene> {
+        let path = self.scene_path();
+        if !path.exists() {
+            anyhow::bail!(
+                "{} is not a run directory: {} is missing (run `liquidsim simulate` first)",
+                self.root.display(),
+                path.display()
+            );
+        }
+        liquidsim_scene::load_scene(&path)
+            .with_context(|| format!("in run directory {}", self.root.display()))
+    }
+
+    /// Frame numbers that have a complete `.lsf` file, in increasing order.
+    pub fn complete_frames(&self) -> Vec<u64> {
+        let mut out: Vec<u64> = std::fs::read_dir(self.frames_dir())
+            .into_iter()
+            .flatten()
+            .flatten()
+            .filter_map(|e| {
+                let name = e.file_name();
+                let name = name.to_str()?;
+                let stem = name.strip_suffix(".lsf")?;
+                (stem.len() == 6).then(|| stem.parse().ok()).flatten()
+            })
+            .collect();
+        out.sort_unstable();
+        out
+    }
+}
+
+/// A frame selection from `--frame N` or `--frames A..B` (inclusive), resolved against what exists.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FrameSelection {
+    /// Every available frame.
+    All,
+    /// One frame.
+    One(u64),
+    /// An inclusive range.
+    Range(u64, u64),
+}
+
+impl FrameSelection {
+    /// From the two optional options (`--frame` wins if both are given; clap forbids that).
+    pub fn from_options(frame: Option<u64>, frames: Option<&str>) -> anyhow::Result<Self> {
+        match (frame, frames) {
+            (Some(n), _) => Ok(FrameSelection::One(n)),
+            (None, Some(r)) => parse_range(r),
+            (None, None) => Ok(FrameSelection::All),
+        }
+    }
+
+    /// The selected frames among `available` (sorted).
+    pub fn pick(&self, available: &[u64]) -> Vec<u64> {
+        available
+            .iter()
+            .copied()
+            .filter(|&n| match *self {
+                FrameSelection::All => true,
+                FrameSelection::One(f) => n == f,
+                FrameSelection::Range(a, b) => (a..=b).contains(&n),
+            })
+            .collect()
+    }
+}
+
+/// Parses `A..B` (inclusive), `A..` or `..B`.
+pub fn parse_range(text: &str) -> anyhow::Result<FrameSelection> {
+    let Some((a, b)) = text.split_once("..") else {
+        anyhow::bail!("--frames {text:?}: expected a range like 10..20 (inclusive)");
+    };
+    let a: u64 = if a.is_empty() {
+        0
+    } else {
+        a.parse()
+            .with_context(|| format!("--frames {text:?}: {a:?} is not a frame number"))?
+    };
+    let b: u64 = if b.is_empty() {
+        u64::MAX
+    } else {
+        b.trim_start_matches('=')
+            .parse()
+            .with_context(|| format!("--frames {text:?}: {b:?} is not a frame number"))?
+    };
+    if b < a {
+        anyhow::bail!("--frames {text:?}: the range is empty ({b} < {a})");
+    }
+    Ok(FrameSelection::Range(a, b))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_parse_inclusive() {
+        assert_eq!(parse_range("3..5").ok(), Some(FrameSelection::Range(3, 5)));
+        assert_eq!(parse_range("..5").ok(), Some(FrameSelection::Range(0, 5)));
+        assert!(parse_range("5..3").is_err());
+        assert!(parse_range("x..3").is_err());
+        assert_eq!(FrameSelection::Range(2, 3).pick(&[1, 2, 3, 4]), vec![2, 3]);
+    }
+
+    #[test]
+    fn paths_are_zero_padded() {
+        let r = RunDir::new("out/x");
+        assert_eq!(
+            r.frame_path(42, "lsf"),
+            Path::new("out/x/frames/000042.lsf")
+        );
+        assert_eq!(r.image_path(7, "png"), Path::new("out/x/images/000007.png"));
+    }
+}
