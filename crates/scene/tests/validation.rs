@@ -1,0 +1,175 @@
+//! Each kind of bad scene gives the expected message: file:line:column, key path, value, reason.
+
+use std::path::Path;
+
+use liquidsim_scene::{SceneError, parse_scene};
+
+const BASE: &str = r#"
+[simulation]
+domain = { min = [0.0, 0.0, 0.0], max = [1.0, 1.0, 1.0] }
+
+[[fluids]]
+name = "water"
+spacing = 0.05
+"#;
+
+fn problems(text: &str) -> Vec<String> {
+    match parse_scene(text, Path::new("bad.toml")) {
+        Err(SceneError::Invalid { problems, .. }) => {
+            problems.iter().map(|p| p.to_string()).collect()
+        }
+        Err(other) => panic!("expected validation problems, got: {other}"),
+        Ok(_) => panic!("expected validation problems, the scene was accepted"),
+    }
+}
+
+fn parse_error(text: &str) -> String {
+    match parse_scene(text, Path::new("bad.toml")) {
+        Err(e @ SceneError::Parse { .. }) => e.to_string(),
+        Err(other) => panic!("expected a parse error, got: {other}"),
+        Ok(_) => panic!("expected a parse error, the scene was accepted"),
+    }
+}
+
+/// Line (1-based) of the first occurrence of `needle` in `text`.
+fn line_of(text: &str, needle: &str) -> usize {
+    text.lines()
+        .position(|l| l.contains(needle))
+        .map(|i| i + 1)
+        .unwrap_or_else(|| panic!("{needle:?} not in text"))
+}
+
+#[test]
+fn base_scene_is_valid() {
+    let scene = parse_scene(BASE, Path::new("ok.toml")).expect("valid");
+    assert_eq!(scene.name, "ok");
+    assert_eq!(scene.fluids[0].h(), 0.1);
+}
+
+#[test]
+fn negative_radius_names_line_column_path_value_reason() {
+    let text = format!(
+        "{BASE}\n[[solids]]\nshape = {{ kind = \"sphere\", center = [0.5, 0.5, 0.5], radius = -0.2 }}\n"
+    );
+    let p = problems(&text);
+    assert_eq!(p.len(), 1, "{p:?}");
+    let line = line_of(&text, "radius = -0.2");
+    let col = text.lines().nth(line - 1).unwrap().find("-0.2").unwrap() + 1;
+    assert_eq!(
+        p[0],
+        format!("bad.toml:{line}:{col}: solids[0].shape.radius = -0.2: must be positive")
+    );
+}
+
+#[test]
+fn h_smaller_than_spacing() {
+    let text = format!("{BASE}interaction_radius = 0.04\n");
+    let p = problems(&text);
+    assert_eq!(p.len(), 1, "{p:?}");
+    let line = line_of(&text, "interaction_radius");
+    assert!(p[0].starts_with(&format!("bad.toml:{line}:22: fluids[0].interaction_radius = 0.04: h must exceed")), "{}", p[0]);
+}
+
+#[test]
+fn nan_is_rejected() {
+    let text = format!("{BASE}rest_density = nan\n");
+    let p = problems(&text);
+    assert!(p[0].contains("fluids[0].rest_density = NaN: must be a finite number"), "{p:?}");
+}
+
+#[test]
+fn light_inside_a_solid() {
+    let text = format!(
+        "{BASE}\n[[solids]]\nshape = {{ kind = \"box\", min = [0.0, 0.0, 0.0], max = [0.5, 0.5, 0.5] }}\n\
+         [[lights]]\nkind = \"point\"\nposition = [0.25, 0.25, 0.25]\nintensity = [1.0, 1.0, 1.0]\n"
+    );
+    let p = problems(&text);
+    assert_eq!(p.len(), 1, "{p:?}");
+    let line = line_of(&text, "position = [0.25");
+    assert!(p[0].starts_with(&format!("bad.toml:{line}:12: lights[0].position = [0.25, 0.25, 0.25]: the light is inside solids[0]")), "{}", p[0]);
+}
+
+#[test]
+fn emitter_outside_the_domain() {
+    let text = format!(
+        "{BASE}\n[[emitters]]\nfluid = \"water\"\nposition = [2.0, 0.5, 0.5]\ndirection = [0.0, -1.0, 0.0]\n"
+    );
+    let p = problems(&text);
+    assert_eq!(p.len(), 1, "{p:?}");
+    assert!(p[0].contains("emitters[0].position = [2, 0.5, 0.5]: emitter outside the simulation domain"), "{}", p[0]);
+}
+
+#[test]
+fn fluid_name_used_twice_and_unknown_fluid() {
+    let text = format!(
+        "{BASE}\n[[fluids]]\nname = \"water\"\nspacing = 0.05\n\n[[bodies]]\nfluid = \"oil\"\nshape = {{ kind = \"box\", min = [0.1, 0.1, 0.1], max = [0.2, 0.2, 0.2] }}\n"
+    );
+    let p = problems(&text);
+    assert_eq!(p.len(), 2, "{p:?}");
+    assert!(p[0].contains("fluids[1].name = \"water\": fluid name already used by fluids[0]"), "{}", p[0]);
+    assert!(p[1].contains("bodies[0].fluid = \"oil\": no fluid of that name"), "{}", p[1]);
+}
+
+#[test]
+fn every_problem_is_reported_at_once() {
+    let text = r#"
+[simulation]
+fps = -30
+domain = { min = [0.0, 0.0, 0.0], max = [1.0, -1.0, 1.0] }
+
+[[fluids]]
+name = "water"
+spacing = 0.0
+friction = 2.0
+
+[camera]
+fov_y = 200.0
+
+[render]
+resolution = [0, 100]
+"#;
+    let p = problems(text);
+    let paths: Vec<&str> = p
+        .iter()
+        .map(|s| s.split(": ").nth(1).unwrap_or("").split(" = ").next().unwrap_or(""))
+        .collect();
+    assert_eq!(
+        paths,
+        [
+            "simulation.fps",
+            "simulation.domain.max",
+            "fluids[0].spacing",
+            "fluids[0].friction",
+            "camera.fov_y",
+            "render.resolution"
+        ],
+        "{p:#?}"
+    );
+}
+
+#[test]
+fn unknown_key_is_a_parse_error_with_position_and_path() {
+    let text = format!("{BASE}viscosity = 0.1\n");
+    let e = parse_error(&text);
+    let line = line_of(&text, "viscosity");
+    assert!(e.starts_with(&format!("bad.toml:{line}:1: fluids[0].viscosity: unknown field `viscosity`")), "{e}");
+}
+
+#[test]
+fn wrong_type_is_a_parse_error_with_path() {
+    let text = BASE.replace("spacing = 0.05", "spacing = \"fine\"");
+    let e = parse_error(&text);
+    assert!(e.contains("fluids[0].spacing: invalid type: string \"fine\""), "{e}");
+}
+
+#[test]
+fn missing_domain_is_reported() {
+    let e = parse_error("[simulation]\nfps = 30\n[[fluids]]\nname = \"w\"\nspacing = 0.1\n");
+    assert!(e.contains("missing field `domain`"), "{e}");
+}
+
+#[test]
+fn syntax_error_has_line_and_column() {
+    let e = parse_error("[simulation\n");
+    assert!(e.starts_with("bad.toml:1:"), "{e}");
+}
