@@ -10,6 +10,7 @@ use std::fmt;
 use clap::{Parser, Subcommand};
 
 pub mod check;
+pub mod convert;
 pub mod progress;
 pub mod rundir;
 
@@ -35,6 +36,8 @@ pub struct Cli {
 pub enum Command {
     /// Validate a scene file and print a summary of what it will simulate and render.
     Check(check::CheckArgs),
+    /// Convert a particle file between formats chosen by extension (.lsf, .vtk, .ply).
+    Convert(convert::ConvertArgs),
 }
 
 /// A failure with the exit code it maps to.
@@ -89,6 +92,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     let command = cli.command;
     let go = move || match command {
         Command::Check(args) => check::run(&args, globals),
+        Command::Convert(args) => convert::run(&args, globals),
     };
     match cli.threads {
         Some(n) => {

@@ -1,0 +1,136 @@
+//! The `liquidsim` binary as a user runs it: exit codes, messages, help.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn liquidsim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_liquidsim"))
+        .args(args)
+        .output()
+        .expect("the liquidsim binary runs")
+}
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn text(out: &[u8]) -> String {
+    String::from_utf8_lossy(out).into_owned()
+}
+
+#[test]
+fn check_accepts_every_bundled_scene_with_a_summary() {
+    let mut n = 0;
+    for entry in std::fs::read_dir(repo().join("scenes")).expect("scenes/") {
+        let path = entry.expect("entry").path();
+        if path.extension().is_none_or(|e| e != "toml") {
+            continue;
+        }
+        let out = liquidsim(&["check", path.to_str().expect("utf-8 path")]);
+        let stdout = text(&out.stdout);
+        assert_eq!(out.status.code(), Some(0), "{}: {}", path.display(), text(&out.stderr));
+        assert!(stdout.contains(": ok"), "{stdout}");
+        assert!(stdout.contains("particles at start"), "{stdout}");
+        assert!(stdout.contains("boundary (estimate)"), "{stdout}");
+        n += 1;
+    }
+    assert!(n >= 6, "expected the six thesis scenes, found {n}");
+}
+
+#[test]
+fn dam_break_summary_counts_particles() {
+    let out = liquidsim(&["check", repo().join("scenes/dam_break.toml").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let stdout = text(&out.stdout);
+    let line = stdout
+        .lines()
+        .find(|l| l.contains("[0] water"))
+        .unwrap_or_else(|| panic!("no fluid line in {stdout}"));
+    let count: usize = line
+        .split_whitespace()
+        .nth(2)
+        .and_then(|c| c.parse().ok())
+        .unwrap_or_else(|| panic!("no count in {line:?}"));
+    let scene = liquidsim_scene::load_scene(&repo().join("scenes/dam_break.toml")).unwrap();
+    assert_eq!(count, liquidsim_scene::populate::initial_frame(&scene).len());
+}
+
+#[test]
+fn invalid_scene_exits_2_and_names_every_problem() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("bad.toml");
+    std::fs::write(
+        &path,
+        "[simulation]\ndomain = { min = [0, 0, 0], max = [1, 1, 1] }\n\n[[fluids]]\nname = \"w\"\nspacing = -0.01\nfriction = 3\n",
+    )
+    .unwrap();
+    let out = liquidsim(&["check", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = text(&out.stderr);
+    assert!(err.contains("2 problem(s)"), "{err}");
+    assert!(err.contains("bad.toml:6:11: fluids[0].spacing = -0.01: must be positive"), "{err}");
+    assert!(err.contains("bad.toml:7:12: fluids[0].friction = 3: must lie in [0, 1]"), "{err}");
+}
+
+#[test]
+fn unknown_key_and_missing_file_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("typo.toml");
+    std::fs::write(&path, "[simulation]\ndomain = { min = [0, 0, 0], max = [1, 1, 1] }\ngravty = [0, -9.81, 0]\n").unwrap();
+    let out = liquidsim(&["check", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = text(&out.stderr);
+    assert!(err.contains("typo.toml:3:1: simulation.gravty: unknown field `gravty`"), "{err}");
+
+    let out = liquidsim(&["check", dir.path().join("nope.toml").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("cannot read scene file"), "{}", text(&out.stderr));
+}
+
+#[test]
+fn bad_option_exits_2_and_help_exits_0() {
+    let out = liquidsim(&["check", "--no-such-option", "x.toml"]);
+    assert_eq!(out.status.code(), Some(2));
+    for sub in ["check", "convert"] {
+        let out = liquidsim(&[sub, "--help"]);
+        assert_eq!(out.status.code(), Some(0));
+        assert!(text(&out.stdout).contains("Usage: liquidsim"), "{}", text(&out.stdout));
+    }
+    let out = liquidsim(&["--threads", "0", "check", "x.toml"]);
+    assert_eq!(out.status.code(), Some(2));
+}
+
+#[test]
+fn convert_round_trips_through_vtk_and_ply() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = liquidsim_scene::load_scene(&repo().join("scenes/green_blob.toml")).unwrap();
+    let mut frame = liquidsim_scene::populate::initial_frame(&scene);
+    frame.frame = 3;
+    frame.time = 0.1;
+    let lsf = dir.path().join("a.lsf");
+    liquidsim_scene::io::lsf::write(&lsf, &frame).unwrap();
+    let mut prev = lsf.clone();
+    for ext in ["vtk", "ply", "lsf"] {
+        let next = dir.path().join(format!("b.{ext}"));
+        let out = liquidsim(&["convert", prev.to_str().unwrap(), next.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+        assert!(text(&out.stdout).contains(&format!("{} particles", frame.len())));
+        prev = next;
+    }
+    let back = liquidsim_scene::io::read_particles(&prev).unwrap();
+    assert_eq!(back.positions, frame.positions);
+    assert_eq!(back.velocities, frame.velocities);
+    assert_eq!(back.fluid_ids, frame.fluid_ids);
+}
+
+#[test]
+fn convert_rejects_unknown_extension_and_corrupt_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("x.lsf");
+    std::fs::write(&bad, b"not a frame").unwrap();
+    let out = liquidsim(&["convert", bad.to_str().unwrap(), dir.path().join("y.vtk").to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("x.lsf"), "{}", text(&out.stderr));
+    let out = liquidsim(&["convert", bad.to_str().unwrap(), dir.path().join("y.xyz").to_str().unwrap()]);
+    assert_ne!(out.status.code(), Some(0));
+}
