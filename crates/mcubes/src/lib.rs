@@ -1,3 +1,234 @@
-//! The LiquidSim surface extractor: particles to a sparse scalar field to a welded triangle mesh by
-//! marching cubes (Lorensen & Cline 1987), with shared interfaces between fluids (SPEC §2).
-//! The code arrives with the meshing issue.
+//! `liquidsim-mcubes`: the LiquidSim surface extractor (SPEC §2, thesis §3.3 and §4.2.1).
+//!
+//! Particles become a scalar field on a sparse grid, marching cubes (Lorensen & Cline 1987) turns
+//! the field into a welded, indexed triangle mesh, and every triangle is tagged with the media on its
+//! two sides, so the renderer knows the relative index of refraction between two fluids.
+//!
+//! # The field
+//! With the kernel `W(r) = (1 − r²/R²)³` for `r < R` (0 beyond; R = kernel radius), particle `j`
+//! has the number density `ρ_j = Σ_k W(|x_j − x_k|)` (all particles of all fluids within R, itself
+//! included) and carries the weight `V_j = ρ_j^−α ρ_0^(α−1)`, where `ρ_0` is the number density of
+//! its fluid's rest lattice (from [`MeshParams::fluid_spacings`], or estimated from the particles)
+//! and α = 0.8. The field of fluid `i` is
+//!
+//! `φ_i(x) = Σ_{j ∈ i} V_j W(|x − x_j|)`,
+//!
+//! which is 1 inside a rest lattice, and the occupancy is `Φ = Σ_i φ_i`. A grid point is liquid
+//! when `Φ > iso` (the iso level is a fraction of the rest lattice value, default 0.6), and it
+//! belongs to the fluid with the largest `φ_i` (ties to the lower index). A particle at the free
+//! surface has fewer neighbours and a larger weight, which pushes the surface out to where the
+//! lattice's own boundary lies, half a spacing beyond the last particles (splashsurf's `m_j/ρ_j` is
+//! α = 1; that overshoots by ≈ 0.065 s on jittered spheres, α = 0 shrinks convex surfaces).
+//!
+//! # Sparse blocks
+//! The grid (cell size `h`) exists only in blocks of [`BLOCK`]³ cells that lie within R of a particle;
+//! each block is filled, triangulated and dropped by one rayon task, so memory follows the particles
+//! and the surface, never the bounding box. A block sums its particles in one global order, so the
+//! grid values two blocks share are bit-identical and the surface has no cracks; vertices live on
+//! global edges and are owned by one block, which makes the welded output independent of the number
+//! of threads.
+//!
+//! # Several fluids
+//! Each fluid is extracted from its own indicator "label == i" with the same case table (see
+//! [`tables`]). Vertices sit on grid edges: on a fluid–outside edge where `Φ = iso`, on a fluid–fluid
+//! edge where `φ_a = φ_b`, so both fluids' surfaces run through the same vertices. In a cell that only
+//! holds two fluids, the table gives the same triangles for both (a case and its complement are
+//! triangulated alike), and they are emitted once as the interface, tagged `{back: a, front: b}` with
+//! `a < b`. In the rare cells where three media meet, each fluid keeps its own triangles, tagged
+//! against air; every fluid's region (its triangles with `back == i` or `front == i`) is a closed
+//! surface and the overlap stays inside those cells.
+//!
+//! # Walls (thesis §4.2.1, "problém hranic")
+//! The solver keeps particles about half a spacing from walls, which would leave a gap under the
+//! surface. Particles within R of a solid or a domain wall are mirrored into it ("ghost" particles,
+//! with their source's weight), so the field continues through the wall as if the liquid did, and
+//! the field is clipped by the wall's signed distance d: `min(Φ − iso, min(d / R, 1))`. The surface
+//! then closes flush on the wall (those faces are tagged against air) and keeps the volume next to it.
+//!
+//! # Output
+//! [`Mesh`] triangles are counter-clockwise seen from their front (normals point out of the back
+//! medium). Vertex normals are the negated, interpolated gradient of the function whose zero the
+//! vertex lies on ([`MeshParams::smooth_normals`]), or area-weighted face normals. An optional Taubin
+//! λ|μ pass ([`MeshParams::smoothing_iterations`]) smooths without shrinking, keeping wall vertices
+//! fixed.
+
+pub mod tables;
+
+mod clip;
+mod extract;
+mod kernel;
+mod particles;
+mod smooth;
+mod spacing;
+
+use liquidsim_scene::{Aabb, Mesh, ParticleFrame, Scene, Shape};
+
+pub use kernel::Kernel;
+pub use spacing::estimate_spacing;
+
+/// Cells along each edge of a block, the unit of sparsity and of parallel work.
+pub const BLOCK: usize = 32;
+
+/// Settings of one surface extraction.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshParams {
+    /// Marching cubes cell edge in metres.
+    pub cell_size: f32,
+    /// Kernel radius R of the field in metres (the kernel's compact support).
+    pub kernel_radius: f32,
+    /// Iso level as a fraction of the field inside a rest lattice (which is 1). Default 0.6.
+    pub iso_level: f32,
+    /// Vertex normals from the field gradient; `false` gives area-weighted face normals.
+    pub smooth_normals: bool,
+    /// Taubin smoothing iterations after extraction (0 = none).
+    pub smoothing_iterations: u32,
+    /// Particle spacing (rest lattice step, metres) of each fluid by id; a fluid without a usable
+    /// entry gets the median nearest-neighbour distance of its particles.
+    pub fluid_spacings: Vec<f32>,
+}
+
+impl MeshParams {
+    /// Parameters with the given cell size and kernel radius and every other setting at its default.
+    pub fn new(cell_size: f32, kernel_radius: f32) -> Self {
+        MeshParams {
+            cell_size,
+            kernel_radius,
+            iso_level: 0.6,
+            smooth_normals: true,
+            smoothing_iterations: 0,
+            fluid_spacings: Vec::new(),
+        }
+    }
+
+    /// The same parameters with these fluid spacings (metres, by fluid id).
+    pub fn with_spacings(mut self, spacings: Vec<f32>) -> Self {
+        self.fluid_spacings = spacings;
+        self
+    }
+
+    /// The parameters of a scene's `[mesh]` table (cell size and kernel radius from the smallest
+    /// fluid spacing unless given); `None` when the scene has neither values nor fluids.
+    pub fn from_scene(scene: &Scene) -> Option<Self> {
+        Some(MeshParams {
+            cell_size: scene.mesh_cell_size()?,
+            kernel_radius: scene.mesh_kernel_radius()?,
+            iso_level: scene.mesh.iso_level,
+            smooth_normals: scene.mesh.smooth_normals,
+            smoothing_iterations: scene.mesh.smoothing_iterations,
+            fluid_spacings: scene.fluids.iter().map(|f| f.spacing).collect(),
+        })
+    }
+
+    /// Checks that every value is usable.
+    pub fn validate(&self) -> Result<(), MeshError> {
+        let bad = |name: &'static str, value: f32, reason: &'static str| {
+            Err(MeshError::InvalidParameter {
+                name,
+                value,
+                reason,
+            })
+        };
+        if !(self.cell_size.is_finite() && self.cell_size > 0.0) {
+            return bad("cell_size", self.cell_size, "must be a positive length");
+        }
+        if !(self.kernel_radius.is_finite() && self.kernel_radius > 0.0) {
+            return bad(
+                "kernel_radius",
+                self.kernel_radius,
+                "must be a positive length",
+            );
+        }
+        if self.kernel_radius / self.cell_size > 256.0 {
+            return bad(
+                "kernel_radius",
+                self.kernel_radius,
+                "is more than 256 cells; increase the cell size",
+            );
+        }
+        if !(self.iso_level.is_finite() && self.iso_level > 0.0) {
+            return bad("iso_level", self.iso_level, "must be positive");
+        }
+        Ok(())
+    }
+}
+
+/// Why a surface could not be extracted.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MeshError {
+    /// A parameter is out of range.
+    #[error("mesh parameter {name} = {value}: {reason}")]
+    InvalidParameter {
+        /// Parameter name as in the scene's `[mesh]` table.
+        name: &'static str,
+        /// The value given.
+        value: f32,
+        /// What is wrong with it.
+        reason: &'static str,
+    },
+    /// The frame's arrays disagree in length.
+    #[error("particle frame is inconsistent: {positions} positions but {fluid_ids} fluid ids")]
+    InconsistentFrame {
+        /// Number of positions.
+        positions: usize,
+        /// Number of fluid ids.
+        fluid_ids: usize,
+    },
+    /// A particle position is NaN or infinite.
+    #[error("particle {index} has a non-finite position")]
+    NonFinitePosition {
+        /// Index of the particle in the frame.
+        index: usize,
+    },
+    /// The particles span more grid cells than the grid can address.
+    #[error(
+        "the particles span {cells} cells along one axis (at most {max}); use a larger cell size"
+    )]
+    GridTooLarge {
+        /// Cells needed along the longest axis.
+        cells: f64,
+        /// The largest supported count.
+        max: f64,
+    },
+    /// A fluid id cannot be stored as a face tag.
+    #[error("fluid id {0} is too large (at most 65534)")]
+    FluidIdTooLarge(u16),
+}
+
+/// Extracts the liquid surface of `frame`: particles → field → welded, tagged triangle mesh.
+///
+/// `solids` and `domain` clip the surface (pass `&[]` and `None` for none): the surface closes on
+/// them and keeps the volume next to them. An empty frame gives an empty mesh. The result does not
+/// depend on the number of rayon threads.
+pub fn mesh_particles(
+    frame: &ParticleFrame,
+    params: &MeshParams,
+    solids: &[Shape],
+    domain: Option<Aabb>,
+) -> Result<Mesh, MeshError> {
+    params.validate()?;
+    if frame.fluid_ids.len() != frame.positions.len() {
+        return Err(MeshError::InconsistentFrame {
+            positions: frame.positions.len(),
+            fluid_ids: frame.fluid_ids.len(),
+        });
+    }
+    if let Some(index) = frame.positions.iter().position(|p| !p.is_finite()) {
+        return Err(MeshError::NonFinitePosition { index });
+    }
+    if let Some(&id) = frame.fluid_ids.iter().find(|&&id| id == u16::MAX) {
+        return Err(MeshError::FluidIdTooLarge(id));
+    }
+    if frame.positions.is_empty() {
+        return Ok(Mesh::default());
+    }
+    let clip = clip::Clip::new(solids, domain);
+    let set = particles::ParticleSet::build(&frame.positions, &frame.fluid_ids, params, &clip)?;
+    let mut out = extract::extract(&set, params, &clip)?;
+    if params.smoothing_iterations > 0 {
+        smooth::taubin(&mut out.mesh, &out.pinned, params.smoothing_iterations);
+    }
+    if !params.smooth_normals || params.smoothing_iterations > 0 {
+        smooth::face_normals(&mut out.mesh);
+    }
+    Ok(out.mesh)
+}

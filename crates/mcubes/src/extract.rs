@@ -1,0 +1,524 @@
+//! Sparse block marching cubes: each block of [`BLOCK`]³ cells near particles is filled with the
+//! field (particles splatted in the global sort order), labelled (outside, or which fluid), and
+//! triangulated with the case table; vertices on global edges are welded across blocks by ownership
+//! (an edge belongs to the block holding its lower end point).
+
+use glam::{DVec3, Vec3};
+use liquidsim_scene::{FaceSides, Medium, Mesh};
+use rayon::prelude::*;
+
+use crate::clip::Clip;
+use crate::kernel::Kernel;
+use crate::particles::{KeyMap, ParticleSet, pack, unpack};
+use crate::tables::{EDGE_AXIS, EDGE_CORNERS, case_triangles};
+use crate::{BLOCK, MeshError, MeshParams};
+
+/// Points per block edge in the scratch arrays: one margin point below for gradients, the block's
+/// `BLOCK + 1` points, one margin point above for gradients.
+const N: usize = BLOCK + 3;
+/// Marks an edge without a vertex in the per-block lookup table.
+const NONE: u32 = u32::MAX;
+/// Marks a triangle corner that refers to a vertex owned by a neighbouring block.
+const EXTERNAL: u32 = 1 << 31;
+/// Vertices stay this fraction of an edge away from its end points, so no two coincide.
+const EDGE_EPS: f32 = 1e-3;
+
+/// A mesh fresh from extraction, with which vertices sit on walls (smoothing keeps them fixed).
+pub(crate) struct Extracted {
+    /// The welded, tagged mesh.
+    pub mesh: Mesh,
+    /// Per vertex: whether it lies on a solid or domain wall.
+    pub pinned: Vec<bool>,
+}
+
+/// One block's triangles, before welding.
+struct BlockOut {
+    key: u64,
+    /// Local ids of the edges this block owns and made vertices on, increasing.
+    edge_ids: Vec<u32>,
+    positions: Vec<Vec3>,
+    normals: Vec<Vec3>,
+    pinned: Vec<bool>,
+    /// Triangle corners: a local vertex, or `EXTERNAL | index into ext`.
+    triangles: Vec<[u32; 3]>,
+    sides: Vec<FaceSides>,
+    /// Vertices of neighbouring blocks: (which neighbour, as +x/+y/+z bits; its local edge id).
+    ext: Vec<(u8, u32)>,
+}
+
+/// Per-worker scratch memory, reused across blocks.
+struct Scratch {
+    fields: Vec<f32>,
+    total: Vec<f32>,
+    clip: Vec<f32>,
+    labels: Vec<u16>,
+    edge_vertex: Vec<u32>,
+    ranges: Vec<(u32, u32)>,
+    slot_of: Vec<u16>,
+}
+
+impl Scratch {
+    fn new(fluid_count: usize) -> Self {
+        Scratch {
+            fields: Vec::new(),
+            total: vec![0.0; N * N * N],
+            clip: vec![0.0; N * N * N],
+            labels: vec![0; N * N * N],
+            edge_vertex: vec![NONE; BLOCK * BLOCK * BLOCK * 3],
+            ranges: Vec::new(),
+            slot_of: vec![u16::MAX; fluid_count],
+        }
+    }
+}
+
+#[inline(always)]
+fn at(x: usize, y: usize, z: usize) -> usize {
+    (z * N + y) * N + x
+}
+
+/// Local id of the edge along `axis` from owned point (x, y, z), each in `1..=BLOCK`.
+#[inline(always)]
+fn edge_id(x: usize, y: usize, z: usize, axis: usize) -> u32 {
+    ((((z - 1) * BLOCK + (y - 1)) * BLOCK + (x - 1)) * 3 + axis) as u32
+}
+
+const STRIDE: [usize; 3] = [1, N, N * N];
+
+/// Extracts the welded mesh of a prepared particle set.
+pub(crate) fn extract(
+    set: &ParticleSet,
+    params: &MeshParams,
+    clip: &Clip,
+) -> Result<Extracted, MeshError> {
+    let blocks = candidate_blocks(set);
+    let outs: Vec<BlockOut> = blocks
+        .par_iter()
+        .map_init(
+            || Scratch::new(set.fluid_count),
+            |scratch, &key| process_block(key, set, params, clip, scratch),
+        )
+        .flatten()
+        .collect();
+    Ok(weld(outs))
+}
+
+/// Blocks whose points (with margins) are within R of an occupied neighbour cell, in key order.
+fn candidate_blocks(set: &ParticleSet) -> Vec<u64> {
+    let rc = set.rc as f64;
+    let b = BLOCK as f64;
+    let mut keys: Vec<u64> = set
+        .cells
+        .par_iter()
+        .flat_map_iter(|&(key, _, _)| {
+            let c = unpack(key);
+            let range = |i: usize| {
+                let lo = c[i] as f64 * rc - rc;
+                let hi = (c[i] + 1) as f64 * rc + rc;
+                (
+                    ((lo - b - 2.0) / b).floor() as i64,
+                    ((hi + 2.0) / b).floor() as i64,
+                )
+            };
+            let (rx, ry, rz) = (range(0), range(1), range(2));
+            (rz.0..=rz.1).flat_map(move |z| {
+                (ry.0..=ry.1).flat_map(move |y| (rx.0..=rx.1).map(move |x| pack(x, y, z)))
+            })
+        })
+        .collect();
+    keys.par_sort_unstable();
+    keys.dedup();
+    keys
+}
+
+/// Fills, labels and triangulates one block; `None` when it holds no surface.
+fn process_block(
+    key: u64,
+    set: &ParticleSet,
+    params: &MeshParams,
+    clip: &Clip,
+    s: &mut Scratch,
+) -> Option<BlockOut> {
+    let bk = unpack(key);
+    // Global grid index of scratch point (0, 0, 0).
+    let base = bk.map(|b| b * BLOCK as i64 - 1);
+    let rc = set.rc;
+
+    // Gather the cells that can reach the block, in key order (the global summation order).
+    s.ranges.clear();
+    let cell_lo = base.map(|g| ((g as f32 - rc) / rc).floor() as i64);
+    let cell_hi = base.map(|g| (((g + N as i64 - 1) as f32 + rc) / rc).floor() as i64);
+    for cz in cell_lo[2]..=cell_hi[2] {
+        for cy in cell_lo[1]..=cell_hi[1] {
+            for cx in cell_lo[0]..=cell_hi[0] {
+                if let Some(&ci) = set.cell_index.get(&pack(cx, cy, cz)) {
+                    let (_, a, b) = set.cells[ci as usize];
+                    s.ranges.push((a, b));
+                }
+            }
+        }
+    }
+    if s.ranges.is_empty() {
+        return None;
+    }
+
+    // Fluids present, in increasing id order: slot k holds the k-th smallest.
+    let mut present: Vec<u16> = Vec::new();
+    for &(a, b) in &s.ranges {
+        for &f in &set.fluid[a as usize..b as usize] {
+            if s.slot_of[f as usize] == u16::MAX {
+                s.slot_of[f as usize] = 0;
+                present.push(f);
+            }
+        }
+    }
+    present.sort_unstable();
+    for (k, &f) in present.iter().enumerate() {
+        s.slot_of[f as usize] = k as u16;
+    }
+    let slots = present.len();
+    let len = N * N * N;
+    s.fields.clear();
+    s.fields.resize(len * slots, 0.0);
+
+    let kernel = Kernel::new(rc);
+    let rc2 = rc * rc;
+    for &(a, b) in &s.ranges {
+        for i in a as usize..b as usize {
+            let p = set.splats[i];
+            let slot = s.slot_of[set.fluid[i] as usize] as usize;
+            let field = &mut s.fields[slot * len..(slot + 1) * len];
+            splat(field, base, p.u, p.w, rc, rc2, &kernel);
+        }
+    }
+    for &f in &present {
+        s.slot_of[f as usize] = u16::MAX;
+    }
+
+    // Occupancy Φ = Σ_i φ_i.
+    let iso = params.iso_level;
+    if slots > 1 {
+        s.total.copy_from_slice(&s.fields[..len]);
+        for k in 1..slots {
+            let f = &s.fields[k * len..(k + 1) * len];
+            for (t, v) in s.total.iter_mut().zip(f) {
+                *t += v;
+            }
+        }
+    }
+    let total: &[f32] = if slots > 1 {
+        &s.total
+    } else {
+        &s.fields[..len]
+    };
+    let inner = |f: &dyn Fn(usize) -> bool| {
+        (1..=BLOCK + 1).any(|z| (1..=BLOCK + 1).any(|y| (1..=BLOCK + 1).any(|x| f(at(x, y, z)))))
+    };
+    if !inner(&|i| total[i] > iso) {
+        return None;
+    }
+
+    // Walls near the block: clipped distance min(d / R, 1) at every point.
+    let h = set.h;
+    let centre = set.world(base.map(|g| g)) + DVec3::splat((N - 1) as f64 * 0.5 * h);
+    let half_diag = (N as f64 * h * 0.5 * 3f64.sqrt()) as f32;
+    let near = clip.near(centre.as_vec3(), params.kernel_radius + half_diag);
+    let clipped = near.is_active();
+    if clipped {
+        let inv_r = 1.0 / params.kernel_radius;
+        for z in 0..N {
+            for y in 0..N {
+                for x in 0..N {
+                    let g = [base[0] + x as i64, base[1] + y as i64, base[2] + z as i64];
+                    let d = near.distance(set.world(g).as_vec3());
+                    s.clip[at(x, y, z)] = (d * inv_r).min(1.0);
+                }
+            }
+        }
+    }
+    let clipv: &[f32] = &s.clip;
+
+    // Labels: 0 outside, 1 + slot inside.
+    for i in 0..len {
+        let inside = total[i] > iso && (!clipped || clipv[i] > 0.0);
+        s.labels[i] = if !inside {
+            0
+        } else if slots == 1 {
+            1
+        } else {
+            let mut best = 0;
+            for k in 1..slots {
+                if s.fields[k * len + i] > s.fields[best * len + i] {
+                    best = k;
+                }
+            }
+            best as u16 + 1
+        };
+    }
+    let labels = &s.labels;
+    let first = labels[at(1, 1, 1)];
+    if !inner(&|i| labels[i] != first) {
+        return None;
+    }
+
+    let fields = &s.fields;
+    // The function whose zero a vertex lies on, positive on the side of `inside`.
+    let air_fn = |i: usize| {
+        let g = total[i] - iso;
+        if clipped { g.min(clipv[i]) } else { g }
+    };
+    let pair_fn = |lo: usize, hi: usize, i: usize| fields[lo * len + i] - fields[hi * len + i];
+    let grad = |f: &dyn Fn(usize) -> f32, i: usize| {
+        Vec3::new(
+            f(i + STRIDE[0]) - f(i - STRIDE[0]),
+            f(i + STRIDE[1]) - f(i - STRIDE[1]),
+            f(i + STRIDE[2]) - f(i - STRIDE[2]),
+        )
+    };
+
+    let mut out = BlockOut {
+        key,
+        edge_ids: Vec::new(),
+        positions: Vec::new(),
+        normals: Vec::new(),
+        pinned: Vec::new(),
+        triangles: Vec::new(),
+        sides: Vec::new(),
+        ext: Vec::new(),
+    };
+
+    // Vertices on the edges this block owns.
+    for z in 1..=BLOCK {
+        for y in 1..=BLOCK {
+            for x in 1..=BLOCK {
+                let p = at(x, y, z);
+                let lp = labels[p];
+                for axis in 0..3 {
+                    let q = p + STRIDE[axis];
+                    let lq = labels[q];
+                    if lp == lq {
+                        continue;
+                    }
+                    let (t, normal, pinned) = if lp == 0 || lq == 0 {
+                        let f = |i: usize| air_fn(i);
+                        let (t, n) = crossing(&f, p, q, &grad);
+                        let out_end = if lp == 0 { p } else { q };
+                        (t, n, clipped && clipv[out_end] <= 0.0)
+                    } else {
+                        let (lo, hi) = (lp.min(lq) as usize - 1, lp.max(lq) as usize - 1);
+                        let f = |i: usize| pair_fn(lo, hi, i);
+                        let (t, n) = crossing(&f, p, q, &grad);
+                        (t, n, false)
+                    };
+                    let g = [base[0] + x as i64, base[1] + y as i64, base[2] + z as i64];
+                    let mut pos = set.world(g);
+                    pos[axis] += t as f64 * h;
+                    let id = edge_id(x, y, z, axis);
+                    s.edge_vertex[id as usize] = out.positions.len() as u32;
+                    out.edge_ids.push(id);
+                    out.positions.push(pos.as_vec3());
+                    out.normals.push(normal);
+                    out.pinned.push(pinned);
+                }
+            }
+        }
+    }
+
+    // Triangles of the cells this block owns.
+    let corner = |x: usize, y: usize, z: usize, c: u8| {
+        at(
+            x + (c & 1) as usize,
+            y + (c >> 1 & 1) as usize,
+            z + (c >> 2 & 1) as usize,
+        )
+    };
+    for z in 1..=BLOCK {
+        for y in 1..=BLOCK {
+            for x in 1..=BLOCK {
+                let mut ls = [0u16; 8];
+                for (c, l) in ls.iter_mut().enumerate() {
+                    *l = labels[corner(x, y, z, c as u8)];
+                }
+                if ls.iter().all(|&l| l == ls[0]) {
+                    continue;
+                }
+                let mut kinds: Vec<u16> = ls.to_vec();
+                kinds.sort_unstable();
+                kinds.dedup();
+                let has_out = kinds[0] == 0;
+                let fluids_here = &kinds[has_out as usize..];
+                // Two fluids alone: one shared interface, emitted from the lower fluid.
+                let interface = !has_out && fluids_here.len() == 2;
+                for (fi, &l) in fluids_here.iter().enumerate() {
+                    if interface && fi > 0 {
+                        break;
+                    }
+                    let case = ls
+                        .iter()
+                        .enumerate()
+                        .fold(0u8, |m, (c, &lc)| m | ((lc == l) as u8) << c);
+                    let back = Medium::fluid(present[l as usize - 1]);
+                    let front = if interface {
+                        Medium::fluid(present[fluids_here[1] as usize - 1])
+                    } else {
+                        Medium::AIR
+                    };
+                    for tri in case_triangles(case) {
+                        let mut v = [0u32; 3];
+                        for (k, &e) in tri.iter().enumerate() {
+                            let c0 = EDGE_CORNERS[e as usize][0];
+                            let axis = EDGE_AXIS[e as usize] as usize;
+                            let mut px = [
+                                x + (c0 & 1) as usize,
+                                y + (c0 >> 1 & 1) as usize,
+                                z + (c0 >> 2 & 1) as usize,
+                            ];
+                            if px.iter().all(|&c| c <= BLOCK) {
+                                v[k] = s.edge_vertex[edge_id(px[0], px[1], px[2], axis) as usize];
+                            } else {
+                                let mut delta = 0u8;
+                                for (a, c) in px.iter_mut().enumerate() {
+                                    if *c == BLOCK + 1 {
+                                        delta |= 1 << a;
+                                        *c = 1;
+                                    }
+                                }
+                                v[k] = EXTERNAL | out.ext.len() as u32;
+                                out.ext.push((delta, edge_id(px[0], px[1], px[2], axis)));
+                            }
+                        }
+                        out.triangles.push(v);
+                        out.sides.push(FaceSides { front, back });
+                    }
+                }
+            }
+        }
+    }
+    for &id in &out.edge_ids {
+        s.edge_vertex[id as usize] = NONE;
+    }
+    if out.triangles.is_empty() && out.positions.is_empty() {
+        return None;
+    }
+    Some(out)
+}
+
+/// Where `f` crosses zero on the edge p–q (as a fraction from p), and the unit normal there, which
+/// points to where `f` decreases (out of the medium where `f` is positive).
+#[inline]
+fn crossing(
+    f: &dyn Fn(usize) -> f32,
+    p: usize,
+    q: usize,
+    grad: &dyn Fn(&dyn Fn(usize) -> f32, usize) -> Vec3,
+) -> (f32, Vec3) {
+    let (a, b) = (f(p), f(q));
+    let t = if a != b { a / (a - b) } else { 0.5 };
+    let t = t.clamp(EDGE_EPS, 1.0 - EDGE_EPS);
+    let g = grad(f, p) * (1.0 - t) + grad(f, q) * t;
+    let n = (-g).normalize_or_zero();
+    (t, n)
+}
+
+/// Splats one particle of weight `w` at grid coordinates `u` into a block's field.
+#[inline]
+fn splat(field: &mut [f32], base: [i64; 3], u: [f32; 3], w: f32, rc: f32, rc2: f32, k: &Kernel) {
+    let lo = |a: usize| ((u[a] - rc).floor() as i64 - base[a]).max(0) as usize;
+    let hi = |a: usize| ((u[a] + rc).ceil() as i64 - base[a] + 1).clamp(0, N as i64) as usize;
+    let (x0, x1, y0, y1, z0, z1) = (lo(0), hi(0), lo(1), hi(1), lo(2), hi(2));
+    if x0 >= x1 || y0 >= y1 || z0 >= z1 {
+        return;
+    }
+    for z in z0..z1 {
+        let dz = (base[2] + z as i64) as f32 - u[2];
+        let dz2 = dz * dz;
+        if dz2 >= rc2 {
+            continue;
+        }
+        for y in y0..y1 {
+            let dy = (base[1] + y as i64) as f32 - u[1];
+            let dyz2 = dy * dy + dz2;
+            if dyz2 >= rc2 {
+                continue;
+            }
+            // A generous x range; points beyond R add exactly zero.
+            let half = (rc2 - dyz2).sqrt() + 1.0;
+            let xa = ((u[0] - half).floor() as i64 - base[0]).max(x0 as i64);
+            let xb = ((u[0] + half).ceil() as i64 - base[0] + 1).min(x1 as i64);
+            if xa >= xb {
+                continue;
+            }
+            let (xa, xb) = (xa as usize, xb as usize);
+            let row = at(0, y, z);
+            let gx0 = (base[0] + xa as i64) as i32;
+            for (j, v) in field[row + xa..row + xb].iter_mut().enumerate() {
+                let dx = (gx0 + j as i32) as f32 - u[0];
+                *v += w * k.w(dx * dx + dyz2);
+            }
+        }
+    }
+}
+
+/// Welds the blocks' vertices into one indexed mesh (block order, then local order).
+fn weld(outs: Vec<BlockOut>) -> Extracted {
+    let mut index: KeyMap<u32> = KeyMap::default();
+    index.reserve(outs.len());
+    let mut offsets = Vec::with_capacity(outs.len() + 1);
+    let mut total = 0u32;
+    for (i, o) in outs.iter().enumerate() {
+        index.insert(o.key, i as u32);
+        offsets.push(total);
+        total += o.positions.len() as u32;
+    }
+    let resolved: Vec<(Vec<[u32; 3]>, Vec<FaceSides>)> = outs
+        .par_iter()
+        .enumerate()
+        .map(|(bi, o)| {
+            let [bx, by, bz] = unpack(o.key);
+            let resolve = |v: u32| -> Option<u32> {
+                if v & EXTERNAL == 0 {
+                    return Some(offsets[bi] + v);
+                }
+                let (delta, id) = o.ext[(v & !EXTERNAL) as usize];
+                let nk = pack(
+                    bx + (delta & 1) as i64,
+                    by + (delta >> 1 & 1) as i64,
+                    bz + (delta >> 2 & 1) as i64,
+                );
+                let owner = *index.get(&nk)? as usize;
+                let pos = outs[owner].edge_ids.binary_search(&id).ok()?;
+                Some(offsets[owner] + pos as u32)
+            };
+            let mut tris = Vec::with_capacity(o.triangles.len());
+            let mut sides = Vec::with_capacity(o.triangles.len());
+            for (t, side) in o.triangles.iter().zip(&o.sides) {
+                // Ownership guarantees every reference resolves; a miss would be a bug, and
+                // dropping the face is kinder than a panic.
+                let r = [resolve(t[0]), resolve(t[1]), resolve(t[2])];
+                debug_assert!(r.iter().all(Option::is_some), "unresolved vertex");
+                if let [Some(a), Some(b), Some(c)] = r {
+                    tris.push([a, b, c]);
+                    sides.push(*side);
+                }
+            }
+            (tris, sides)
+        })
+        .collect();
+    let mut mesh = Mesh::default();
+    let mut pinned = Vec::with_capacity(total as usize);
+    mesh.positions.reserve(total as usize);
+    mesh.normals.reserve(total as usize);
+    for o in &outs {
+        mesh.positions.extend_from_slice(&o.positions);
+        mesh.normals.extend_from_slice(&o.normals);
+        pinned.extend_from_slice(&o.pinned);
+    }
+    drop(outs);
+    let ntri: usize = resolved.iter().map(|r| r.0.len()).sum();
+    mesh.triangles.reserve(ntri);
+    mesh.sides.reserve(ntri);
+    for (t, s) in resolved {
+        mesh.triangles.extend(t);
+        mesh.sides.extend(s);
+    }
+    Extracted { mesh, pinned }
+}

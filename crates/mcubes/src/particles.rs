@@ -1,0 +1,286 @@
+//! Particles prepared for the field: wall ghosts added, coordinates in grid units, sorted along a
+//! hashed grid of cells of edge R (Teschner et al. 2003), and each particle's Shepard weight
+//! `V_j = 1 / Σ_k W(|x_j − x_k|)` from its neighbours in that grid.
+//!
+//! The sort order is the global order in which every block sums its particles, which is what makes
+//! the grid values that neighbouring blocks share bit-identical.
+
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
+use glam::{DVec3, Vec3};
+use rayon::prelude::*;
+
+use crate::clip::Clip;
+use crate::kernel::Kernel;
+use crate::{BLOCK, MeshError, MeshParams};
+
+/// The exponent α of the weights `V_j = ρ_j^−α ρ_0^(α−1)` (ρ_0: the rest lattice's number density):
+/// α = 0 is a plain lattice normalisation (convex surfaces shrink: −6.5 % volume on a sphere of
+/// radius 10 s), α = 1 is Shepard's `1/ρ_j` (the surface sits ≈ 0.065 s too far out: +1.9 %).
+/// α = 0.8 keeps jittered spheres of radius 6 s to 24 s within ±0.4 % of N·s³.
+pub(crate) const SHEPARD_EXPONENT: f32 = 0.8;
+
+/// Largest grid coordinate along an axis; f32 grid coordinates keep ~1/16 cell precision there.
+pub(crate) const MAX_GRID: f64 = (1u64 << 20) as f64;
+
+/// A multiply-shift hasher for packed integer keys (the std SipHash is needlessly slow here).
+#[derive(Default, Clone, Copy)]
+pub(crate) struct KeyHasher(u64);
+
+impl Hasher for KeyHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(self.0 ^ b as u64);
+        }
+    }
+    fn write_u64(&mut self, k: u64) {
+        self.0 = (k ^ (k >> 31)).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
+    fn finish(&self) -> u64 {
+        self.0 ^ (self.0 >> 29)
+    }
+}
+
+/// A hash map keyed by packed integer coordinates.
+pub(crate) type KeyMap<V> = HashMap<u64, V, BuildHasherDefault<KeyHasher>>;
+
+/// Packs non-negative cell coordinates (each below 2²¹) into an order-preserving key: z, then y,
+/// then x.
+#[inline]
+pub(crate) fn pack(x: i64, y: i64, z: i64) -> u64 {
+    ((z as u64) << 42) | ((y as u64) << 21) | (x as u64)
+}
+
+/// Inverse of [`pack`].
+#[inline]
+pub(crate) fn unpack(k: u64) -> [i64; 3] {
+    let m = (1u64 << 21) - 1;
+    [(k & m) as i64, ((k >> 21) & m) as i64, (k >> 42) as i64]
+}
+
+/// One particle as the field sums it: grid coordinates and weight.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Splat {
+    /// Position in grid units relative to the grid origin.
+    pub u: [f32; 3],
+    /// Shepard weight V_j.
+    pub w: f32,
+}
+
+/// Particles (real and ghost) sorted by neighbour cell, with their weights.
+pub(crate) struct ParticleSet {
+    /// World position of grid point (0, 0, 0).
+    pub origin: DVec3,
+    /// Cell size h in metres.
+    pub h: f64,
+    /// Kernel radius in grid units, also the edge of a neighbour cell.
+    pub rc: f32,
+    /// Particles in cell order.
+    pub splats: Vec<Splat>,
+    /// Fluid id of each particle in cell order.
+    pub fluid: Vec<u16>,
+    /// Number of fluids (largest id + 1).
+    pub fluid_count: usize,
+    /// Occupied cells in key order: key and particle range.
+    pub cells: Vec<(u64, u32, u32)>,
+    /// Cell key to index in `cells`.
+    pub cell_index: KeyMap<u32>,
+}
+
+impl ParticleSet {
+    /// Adds ghosts, sorts and weighs the particles of a frame.
+    pub fn build(
+        positions: &[Vec3],
+        fluid_ids: &[u16],
+        params: &MeshParams,
+        clip: &Clip,
+    ) -> Result<ParticleSet, MeshError> {
+        let radius = params.kernel_radius;
+        // Ghosts: (position, index of the real particle they mirror).
+        let ghosts: Vec<(Vec3, u32)> = if clip.is_active() {
+            positions
+                .par_iter()
+                .enumerate()
+                .flat_map_iter(|(i, &p)| {
+                    let mut g = Vec::new();
+                    clip.ghosts(p, radius, &mut g);
+                    g.into_iter().map(move |q| (q, i as u32))
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
+        let total = positions.len() + ghosts.len();
+        let pos = |i: usize| -> Vec3 {
+            if i < positions.len() {
+                positions[i]
+            } else {
+                ghosts[i - positions.len()].0
+            }
+        };
+        let source = |i: usize| -> usize {
+            if i < positions.len() {
+                i
+            } else {
+                ghosts[i - positions.len()].1 as usize
+            }
+        };
+
+        let (lo, hi) = (0..total)
+            .into_par_iter()
+            .fold(
+                || (Vec3::INFINITY, Vec3::NEG_INFINITY),
+                |(lo, hi), i| (lo.min(pos(i)), hi.max(pos(i))),
+            )
+            .reduce(
+                || (Vec3::INFINITY, Vec3::NEG_INFINITY),
+                |a, b| (a.0.min(b.0), a.1.max(b.1)),
+            );
+        let h = params.cell_size as f64;
+        let rc = params.kernel_radius / params.cell_size;
+        // Margin so that every cell and block coordinate in use stays at least 1.
+        let margin = (rc as f64 + (BLOCK + 4) as f64 * 2.0) * h;
+        let origin = lo.as_dvec3() - DVec3::splat(margin);
+        let cells_needed = ((hi.as_dvec3() - origin) / h).max_element() + margin / h;
+        if !(cells_needed < MAX_GRID) {
+            return Err(MeshError::GridTooLarge {
+                cells: cells_needed,
+                max: MAX_GRID,
+            });
+        }
+
+        let inv_h = 1.0 / h;
+        let to_grid = |p: Vec3| -> [f32; 3] {
+            let g = (p.as_dvec3() - origin) * inv_h;
+            [g.x as f32, g.y as f32, g.z as f32]
+        };
+        let cell_of = |u: [f32; 3]| -> u64 {
+            pack(
+                (u[0] / rc).floor() as i64,
+                (u[1] / rc).floor() as i64,
+                (u[2] / rc).floor() as i64,
+            )
+        };
+        let mut order: Vec<(u64, u32)> = (0..total)
+            .into_par_iter()
+            .map(|i| (cell_of(to_grid(pos(i))), i as u32))
+            .collect();
+        order.par_sort_unstable();
+
+        let mut splats: Vec<Splat> = order
+            .par_iter()
+            .map(|&(_, i)| Splat {
+                u: to_grid(pos(i as usize)),
+                w: 0.0,
+            })
+            .collect();
+        let fluid: Vec<u16> = order
+            .par_iter()
+            .map(|&(_, i)| fluid_ids[source(i as usize)])
+            .collect();
+        let fluid_count = fluid_ids
+            .iter()
+            .copied()
+            .max()
+            .map_or(0, |m| m as usize + 1);
+
+        let mut cells: Vec<(u64, u32, u32)> = Vec::new();
+        for (i, &(key, _)) in order.iter().enumerate() {
+            match cells.last_mut() {
+                Some(last) if last.0 == key => last.2 = i as u32 + 1,
+                _ => cells.push((key, i as u32, i as u32 + 1)),
+            }
+        }
+        let mut cell_index = KeyMap::default();
+        cell_index.reserve(cells.len());
+        for (ci, &(key, _, _)) in cells.iter().enumerate() {
+            cell_index.insert(key, ci as u32);
+        }
+
+        // Number density of every particle (all fluids count: a particle is at a free surface only
+        // when it lacks neighbours of any kind).
+        let kernel = Kernel::new(rc);
+        let density: Vec<f32> = cells
+            .par_iter()
+            .flat_map_iter(|&(key, start, end)| {
+                let [cx, cy, cz] = unpack(key);
+                let mut ranges = [(0u32, 0u32); 27];
+                let mut n = 0;
+                for dz in -1..=1 {
+                    for dy in -1..=1 {
+                        for dx in -1..=1 {
+                            if let Some(&ci) = cell_index.get(&pack(cx + dx, cy + dy, cz + dz)) {
+                                let (_, s, e) = cells[ci as usize];
+                                ranges[n] = (s, e);
+                                n += 1;
+                            }
+                        }
+                    }
+                }
+                let splats = &splats;
+                (start..end).map(move |i| {
+                    let a = splats[i as usize].u;
+                    let mut rho = 0.0f32;
+                    for &(s, e) in &ranges[..n] {
+                        for b in &splats[s as usize..e as usize] {
+                            let d = [b.u[0] - a[0], b.u[1] - a[1], b.u[2] - a[2]];
+                            rho += kernel.w(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+                        }
+                    }
+                    rho
+                })
+            })
+            .collect();
+        // The number density of each fluid's rest lattice.
+        let lattice: Vec<f32> = (0..fluid_count)
+            .map(|f| {
+                let spacing = params
+                    .fluid_spacings
+                    .get(f)
+                    .copied()
+                    .filter(|s| s.is_finite() && *s > 0.0)
+                    .or_else(|| {
+                        let mine: Vec<Vec3> = positions
+                            .iter()
+                            .zip(fluid_ids)
+                            .filter(|&(_, &id)| id as usize == f)
+                            .map(|(p, _)| *p)
+                            .collect();
+                        crate::spacing::estimate_spacing(&mine)
+                    })
+                    .unwrap_or(0.5 * params.kernel_radius);
+                kernel.lattice_sum(spacing / params.cell_size).max(1.0)
+            })
+            .collect();
+        // Ghosts carry the weight of the particle they mirror.
+        let mut sorted_pos = vec![0u32; positions.len()];
+        for (k, &(_, i)) in order.iter().enumerate() {
+            if (i as usize) < positions.len() {
+                sorted_pos[i as usize] = k as u32;
+            }
+        }
+        splats.par_iter_mut().enumerate().for_each(|(k, s)| {
+            let i = order[k].1 as usize;
+            let rho = density[sorted_pos[source(i)] as usize];
+            let lat = lattice[fluid[k] as usize];
+            s.w = rho.max(1.0).powf(-SHEPARD_EXPONENT) * lat.powf(SHEPARD_EXPONENT - 1.0);
+        });
+
+        Ok(ParticleSet {
+            origin,
+            h,
+            rc,
+            splats,
+            fluid,
+            fluid_count,
+            cells,
+            cell_index,
+        })
+    }
+
+    /// World position of a grid point.
+    pub fn world(&self, g: [i64; 3]) -> DVec3 {
+        self.origin + DVec3::new(g[0] as f64, g[1] as f64, g[2] as f64) * self.h
+    }
+}
