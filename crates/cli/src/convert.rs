@@ -25,6 +25,17 @@ pub struct ConvertArgs {
 
 /// Runs `liquidsim convert`.
 pub fn run(args: &ConvertArgs, _globals: Globals) -> Result<(), CliError> {
+    let ext = args
+        .output
+        .extension()
+        .map(|e| e.to_string_lossy().to_lowercase())
+        .unwrap_or_default();
+    if !matches!(ext.as_str(), "lsf" | "vtk" | "ply") {
+        return Err(CliError::invalid(anyhow::anyhow!(
+            "{}: unknown output format {ext:?} (expected .lsf, .vtk or .ply)",
+            args.output.display()
+        )));
+    }
     let mut frame = io::read_particles(&args.input).map_err(|e| {
         CliError::invalid(anyhow::Error::new(e).context("cannot read the input particle file"))
     })?;
@@ -32,7 +43,7 @@ pub fn run(args: &ConvertArgs, _globals: Globals) -> Result<(), CliError> {
         frame.fluid_ids.iter_mut().for_each(|id| *id = args.fluid);
     }
     io::write_particles(&args.output, &frame)
-        .with_context(|| format!("cannot write {}", args.output.display()))?;
+        .context("cannot write the output particle file")?;
     println!(
         "{} -> {}: {} particles, frame {}, t = {} s",
         args.input.display(),

@@ -132,5 +132,6 @@ fn convert_rejects_unknown_extension_and_corrupt_input() {
     assert_eq!(out.status.code(), Some(2));
     assert!(text(&out.stderr).contains("x.lsf"), "{}", text(&out.stderr));
     let out = liquidsim(&["convert", bad.to_str().unwrap(), dir.path().join("y.xyz").to_str().unwrap()]);
-    assert_ne!(out.status.code(), Some(0));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("unknown output format"), "{}", text(&out.stderr));
 }
