@@ -1,0 +1,280 @@
+//! Fixed boundary particles (thesis Algorithm 2.1, SPEC §1.3): solids are lined inside with
+//! static particles on a regular lattice aligned with the surface, the first layer half a lattice
+//! spacing below it (so a fluid lattice resting on the wall continues into the wall), ⌈2h/s_b⌉
+//! layers deep. Each boundary particle has its own density — a static part from the other
+//! boundary particles, precomputed here, plus its fluid neighbours each step — and its own
+//! pressure; a fluid particle receives the symmetric pair displacement (SPEC §4).
+//!
+//! Lattice spacing, found by experiment (the thesis' test: a resting column, fluid number density
+//! within h of a wall against the interior): the fluid spacing (s_b = s) gave the
+//! same density at the wall as inside; see the crate docs for the measured figures.
+
+use glam::{IVec3, Vec3, Vec3A};
+use liquidsim_scene::{Aabb, Scene, Shape};
+use rayon::prelude::*;
+
+use crate::grid::{Grid, cell_of};
+
+/// Default boundary lattice spacing as a fraction of the (smallest) fluid spacing.
+pub const DEFAULT_BOUNDARY_SPACING: f32 = 1.0;
+
+/// The static boundary particles of a scene, sorted in their own grid.
+#[derive(Debug, Default, Clone)]
+pub(crate) struct Boundary {
+    pub pos: Vec<Vec3A>,
+    pub static_rho: Vec<f32>,
+    pub static_rho_near: Vec<f32>,
+    pub grid: Grid,
+}
+
+/// Per-axis spacing close to `s` that divides `len` evenly, and the count.
+fn fit(len: f32, s: f32) -> (usize, f32) {
+    let n = (len / s).round().max(1.0) as usize;
+    (n, len / n as f32)
+}
+
+/// Lattice points lining one shape, inside it, to `depth` metres below the surface; limited to
+/// `clip` (the domain grown by the depth).
+fn line_shape(shape: &Shape, s: f32, depth: f32, clip: &Aabb, out: &mut Vec<Vec3>) {
+    let keep = |p: Vec3| {
+        let d = shape.signed_distance(p);
+        d < 0.0 && d >= -depth && clip.contains(p)
+    };
+    match *shape {
+        Shape::Box { min, max } => {
+            let size = max - min;
+            let (nx, sx) = fit(size.x, s);
+            let (ny, sy) = fit(size.y, s);
+            let (nz, sz) = fit(size.z, s);
+            for k in 0..nz {
+                for j in 0..ny {
+                    for i in 0..nx {
+                        let p = min
+                            + Vec3::new(
+                                (i as f32 + 0.5) * sx,
+                                (j as f32 + 0.5) * sy,
+                                (k as f32 + 0.5) * sz,
+                            );
+                        if keep(p) {
+                            out.push(p);
+                        }
+                    }
+                }
+            }
+        }
+        Shape::HalfSpace { point, normal } => {
+            let n = normal.normalize_or_zero();
+            if n == Vec3::ZERO {
+                return;
+            }
+            let t1 = n.any_orthonormal_vector();
+            let t2 = n.cross(t1);
+            let (mut a0, mut a1, mut b0, mut b1) = (f32::MAX, f32::MIN, f32::MAX, f32::MIN);
+            for c in 0..8 {
+                let corner = Vec3::new(
+                    if c & 1 == 0 { clip.min.x } else { clip.max.x },
+                    if c & 2 == 0 { clip.min.y } else { clip.max.y },
+                    if c & 4 == 0 { clip.min.z } else { clip.max.z },
+                );
+                let a = (corner - point).dot(t1);
+                let b = (corner - point).dot(t2);
+                a0 = a0.min(a);
+                a1 = a1.max(a);
+                b0 = b0.min(b);
+                b1 = b1.max(b);
+            }
+            let layers = (depth / s).ceil() as i32;
+            let (ia0, ia1) = ((a0 / s).floor() as i64, (a1 / s).ceil() as i64);
+            let (ib0, ib1) = ((b0 / s).floor() as i64, (b1 / s).ceil() as i64);
+            if (ia1 - ia0) * (ib1 - ib0) > 50_000_000 {
+                return;
+            }
+            for l in 0..layers {
+                for ib in ib0..=ib1 {
+                    for ia in ia0..=ia1 {
+                        let p = point + t1 * ((ia as f32 + 0.5) * s) + t2 * ((ib as f32 + 0.5) * s)
+                            - n * ((l as f32 + 0.5) * s);
+                        if clip.contains(p) {
+                            out.push(p);
+                        }
+                    }
+                }
+            }
+        }
+        Shape::Plate {
+            center,
+            u,
+            v,
+            thickness,
+        } => {
+            let (eu, ev, en) = liquidsim_scene::shape::plate_frame(u, v);
+            let (nu, su) = fit(2.0 * u.length(), s);
+            let (nv, sv) = fit(2.0 * v.length(), s);
+            let (nn, sn) = fit(thickness.max(1e-6), s);
+            let corner = center - eu * u.length() - ev * v.length() - en * (0.5 * thickness);
+            for k in 0..nn {
+                for j in 0..nv {
+                    for i in 0..nu {
+                        let p = corner
+                            + eu * ((i as f32 + 0.5) * su)
+                            + ev * ((j as f32 + 0.5) * sv)
+                            + en * ((k as f32 + 0.5) * sn);
+                        if clip.contains(p) {
+                            out.push(p);
+                        }
+                    }
+                }
+            }
+        }
+        Shape::Sphere { .. } | Shape::Capsule { .. } => {
+            let Some(b) = shape.bounds() else { return };
+            let anchor = match *shape {
+                Shape::Sphere { center, .. } => center,
+                Shape::Capsule { a, .. } => a,
+                _ => b.min,
+            };
+            let lo = ((b.min - anchor) / s).floor().as_ivec3() - IVec3::ONE;
+            let hi = ((b.max - anchor) / s).ceil().as_ivec3() + IVec3::ONE;
+            let count = (hi - lo).as_i64vec3();
+            if count.x * count.y * count.z > 200_000_000 {
+                return;
+            }
+            for k in lo.z..=hi.z {
+                for j in lo.y..=hi.y {
+                    for i in lo.x..=hi.x {
+                        let p = anchor + Vec3::new(i as f32, j as f32, k as f32) * s;
+                        if keep(p) {
+                            out.push(p);
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Lattice points lining the inside-out domain box (the walls), `depth` deep.
+fn line_domain(domain: &Aabb, s: f32, depth: f32, out: &mut Vec<Vec3>) {
+    let size = domain.size();
+    let (nx, sx) = fit(size.x, s);
+    let (ny, sy) = fit(size.y, s);
+    let (nz, sz) = fit(size.z, s);
+    let lx = (depth / sx).ceil() as i64;
+    let ly = (depth / sy).ceil() as i64;
+    let lz = (depth / sz).ceil() as i64;
+    for k in -lz..nz as i64 + lz {
+        let kin = k >= 0 && k < nz as i64;
+        for j in -ly..ny as i64 + ly {
+            let jin = j >= 0 && j < ny as i64;
+            for i in -lx..nx as i64 + lx {
+                let iin = i >= 0 && i < nx as i64;
+                if iin && jin && kin {
+                    continue;
+                }
+                out.push(
+                    domain.min
+                        + Vec3::new(
+                            (i as f32 + 0.5) * sx,
+                            (j as f32 + 0.5) * sy,
+                            (k as f32 + 0.5) * sz,
+                        ),
+                );
+            }
+        }
+    }
+}
+
+impl Boundary {
+    /// Lines the scene's solids (and the domain walls) with boundary particles of spacing `s`,
+    /// ⌈2h/s⌉ layers deep, and precomputes their static densities. Empty when switched off.
+    pub fn build(scene: &Scene, s: f32, h: f32) -> Result<Boundary, String> {
+        let sim = &scene.simulation;
+        if !sim.boundary_particles || !(s > 0.0) || !s.is_finite() {
+            return Ok(Boundary::default());
+        }
+        let layers = (2.0 * h / s).ceil();
+        let depth = layers * s;
+        let dom = sim.domain;
+        let clip = Aabb::new(dom.min - Vec3::splat(depth), dom.max + Vec3::splat(depth));
+        let mut pts = Vec::new();
+        let walls = sim.wall_boundary_particles;
+        if walls {
+            line_domain(&dom, s, depth * 0.999, &mut pts);
+        }
+        let mut lined: Vec<&Shape> = Vec::new();
+        for solid in &scene.solids {
+            if !solid.boundary_particles {
+                continue;
+            }
+            let mut mine = Vec::new();
+            line_shape(&solid.shape, s, depth * 0.999, &clip, &mut mine);
+            pts.extend(mine.into_iter().filter(|&p| {
+                !(walls && !dom.contains(p)) && !lined.iter().any(|sh| sh.signed_distance(p) < 0.0)
+            }));
+            lined.push(&solid.shape);
+            if pts.len() > 200_000_000 {
+                return Err(
+                    "solids need more than 2·10⁸ boundary particles; raise the spacing \
+                            or set boundary_particles = false on large solids"
+                        .into(),
+                );
+            }
+        }
+        let inv_h = 1.0 / h;
+        let pos: Vec<Vec3A> = pts.into_iter().map(Vec3A::from).collect();
+        let coords: Vec<IVec3> = pos.iter().map(|&p| cell_of(p, inv_h)).collect();
+        let mut grid = Grid::default();
+        let mut perm = Vec::new();
+        grid.build(&coords, None, &mut perm);
+        let pos: Vec<Vec3A> = perm.iter().map(|&i| pos[i as usize]).collect();
+        let h2 = h * h;
+        let mut static_rho = vec![0f32; pos.len()];
+        let mut static_rho_near = vec![0f32; pos.len()];
+        let g = &grid;
+        let p = &pos;
+        static_rho
+            .par_iter_mut()
+            .zip(static_rho_near.par_iter_mut())
+            .enumerate()
+            .with_min_len(1024)
+            .for_each(|(b, (rho, rhon))| {
+                let pb = p[b];
+                let c = cell_of(pb, inv_h);
+                let (mut d, mut dn) = (0f32, 0f32);
+                for dz in -1..=1 {
+                    for dy in -1..=1 {
+                        for dx in -1..=1 {
+                            let Some(cell) = g.find(c + IVec3::new(dx, dy, dz)) else {
+                                continue;
+                            };
+                            let (s0, e0) = g.range(cell);
+                            for o in s0..e0 {
+                                if o as usize == b {
+                                    continue;
+                                }
+                                let r2 = (p[o as usize] - pb).length_squared();
+                                if r2 < h2 {
+                                    let om = 1.0 - r2.sqrt() * inv_h;
+                                    d += om * om;
+                                    dn += om * om * om;
+                                }
+                            }
+                        }
+                    }
+                }
+                *rho = d;
+                *rhon = dn;
+            });
+        Ok(Boundary {
+            pos,
+            static_rho,
+            static_rho_near,
+            grid,
+        })
+    }
+
+    /// Number of boundary particles.
+    pub fn len(&self) -> usize {
+        self.pos.len()
+    }
+}

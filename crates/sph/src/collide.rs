@@ -1,0 +1,115 @@
+//! Collisions (Clavet §6.3, thesis eqs. 2.16–2.19): a particle found inside a solid is moved out
+//! along the surface normal by its penetration depth; its velocity loses the part into the surface
+//! (zero restitution) and its tangential part is scaled by (1 − μ) with μ the product of the
+//! fluid's and the solid's friction. The tangential position change of the step is scaled the same
+//! way, so μ = 1 really sticks (velocity and position stay consistent, v = (x − x_prev)/dt).
+//! The domain box is always walled (inside out: the solid is everything outside it).
+
+use glam::Vec3A;
+use liquidsim_scene::{Aabb, Shape};
+
+/// A solid the fluid collides with.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Collider {
+    /// Geometry.
+    pub shape: Shape,
+    /// Friction μ of the solid.
+    pub friction: f32,
+}
+
+/// Applies one contact: `depth` > 0 metres along outward unit normal `n`.
+#[inline]
+fn contact(x: &mut Vec3A, v: &mut Vec3A, n: Vec3A, depth: f32, mu: f32, dt: f32) {
+    *x += n * depth;
+    let vn = v.dot(n);
+    let vt = *v - n * vn;
+    let vn = vn.max(0.0);
+    *v = n * vn + vt * (1.0 - mu);
+    *x -= vt * (mu * dt);
+}
+
+/// Keeps `x` inside `domain`; returns the largest penetration found (metres, 0 if none).
+#[inline]
+pub(crate) fn collide_domain(x: &mut Vec3A, v: &mut Vec3A, domain: &Aabb, mu: f32, dt: f32) -> f32 {
+    let mut worst = 0f32;
+    for a in 0..3 {
+        let lo = domain.min[a];
+        let hi = domain.max[a];
+        let mut n = Vec3A::ZERO;
+        if x[a] < lo {
+            n[a] = 1.0;
+            let d = lo - x[a];
+            worst = worst.max(d);
+            contact(x, v, n, d, mu, dt);
+            x[a] = lo;
+        } else if x[a] > hi {
+            n[a] = -1.0;
+            let d = x[a] - hi;
+            worst = worst.max(d);
+            contact(x, v, n, d, mu, dt);
+            x[a] = hi;
+        }
+    }
+    if !(worst.is_finite()) {
+        f32::INFINITY
+    } else {
+        worst
+    }
+}
+
+/// Pushes `x` out of `c` if inside, with friction `mu` (already the product).
+#[inline]
+pub(crate) fn collide_solid(
+    x: &mut Vec3A,
+    v: &mut Vec3A,
+    c: &Collider,
+    mu: f32,
+    dt: f32,
+    eps: f32,
+) {
+    let p = glam::Vec3::from(*x);
+    let d = c.shape.signed_distance(p);
+    if d < 0.0 {
+        let n = Vec3A::from(c.shape.normal(p, eps));
+        if n != Vec3A::ZERO {
+            contact(x, v, n, -d, mu, dt);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec3;
+
+    #[test]
+    fn domain_contact_removes_inward_speed_and_scales_tangent() {
+        let dom = Aabb::new(Vec3::ZERO, Vec3::ONE);
+        let mut x = Vec3A::new(0.5, -0.01, 0.5);
+        let mut v = Vec3A::new(1.0, -2.0, 0.0);
+        collide_domain(&mut x, &mut v, &dom, 0.0, 0.01);
+        assert_eq!(x.y, 0.0);
+        assert_eq!(v, Vec3A::new(1.0, 0.0, 0.0));
+        let mut x = Vec3A::new(0.5, -0.01, 0.5);
+        let mut v = Vec3A::new(1.0, -2.0, 0.0);
+        collide_domain(&mut x, &mut v, &dom, 1.0, 0.01);
+        assert_eq!(v, Vec3A::ZERO);
+        assert!((x.x - 0.49).abs() < 1e-6);
+    }
+
+    #[test]
+    fn sphere_pushes_out_along_normal() {
+        let c = Collider {
+            shape: Shape::Sphere {
+                center: Vec3::ZERO,
+                radius: 1.0,
+            },
+            friction: 0.0,
+        };
+        let mut x = Vec3A::new(0.0, 0.9, 0.0);
+        let mut v = Vec3A::new(0.0, -1.0, 0.0);
+        collide_solid(&mut x, &mut v, &c, 0.0, 0.01, 1e-4);
+        assert!((x.y - 1.0).abs() < 1e-4);
+        assert!(v.length() < 1e-3);
+    }
+}

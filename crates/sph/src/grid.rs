@@ -1,0 +1,287 @@
+//! Neighbour search (SPEC §1.8): a uniform grid of cell size h stored in a spatial hash (Teschner
+//! et al. 2003) and rebuilt every step by a parallel, stable counting sort.
+//!
+//! The hash is modular: a cell (i, j, k) goes to bucket `(i mod A) + A·((j mod B) + B·(k mod C))`
+//! with A, B, C powers of two sized each step from the occupied cells' extent and capped at about
+//! twice the particle count. While the particles' extent fits, buckets are a dense, spatially
+//! ordered table (x-neighbour cells are adjacent in memory); beyond it, far cells share buckets and
+//! are told apart by their stored coordinates. Memory is O(particles), never O(domain volume).
+//!
+//! The scatter visits particles in id order, so within a cell particles are always sorted by id:
+//! the order of work, hence every result, depends only on the state, not on thread count or on
+//! the order of the previous step (which makes a resumed run equal an uninterrupted one).
+
+use glam::{IVec3, Vec3A};
+use rayon::prelude::*;
+
+/// A raw pointer that may be shared across threads; users guarantee disjoint access.
+#[derive(Clone, Copy)]
+pub(crate) struct SharedMut<T>(pub *mut T);
+// SAFETY: the pointer is only dereferenced at indices that no other thread touches at the same
+// time (documented at each use).
+unsafe impl<T: Send> Send for SharedMut<T> {}
+unsafe impl<T: Send> Sync for SharedMut<T> {}
+
+impl<T> SharedMut<T> {
+    /// Pointer to element `i`.
+    ///
+    /// # Safety
+    /// `i` must be in bounds and no other thread may access element `i` concurrently.
+    #[inline(always)]
+    pub unsafe fn at(self, i: usize) -> *mut T {
+        // SAFETY: forwarded to the caller.
+        unsafe { self.0.add(i) }
+    }
+}
+
+/// The cell containing `p` for `inv_h = 1/h`.
+#[inline(always)]
+pub(crate) fn cell_of(p: Vec3A, inv_h: f32) -> IVec3 {
+    (p * inv_h).floor().as_ivec3()
+}
+
+/// Colour class of a cell: cells of equal colour are ≥ 2 cells apart on some axis, so their
+/// 3×3×3 neighbourhoods are disjoint.
+#[inline(always)]
+pub(crate) fn colour_of(c: IVec3) -> usize {
+    (c.x.rem_euclid(3) + 3 * c.y.rem_euclid(3) + 9 * c.z.rem_euclid(3)) as usize
+}
+
+/// A spatial hash grid over one set of points.
+#[derive(Debug, Default, Clone)]
+pub(crate) struct Grid {
+    origin: IVec3,
+    mask: [u32; 3],
+    shift: [u32; 2],
+    /// Cells of bucket b are `bucket_cells[b]..bucket_cells[b + 1]`.
+    bucket_cells: Vec<u32>,
+    /// Integer coordinates of each cell, cells in sorted order.
+    pub cell_coord: Vec<IVec3>,
+    /// Points of cell c are `cell_start[c]..cell_start[c + 1]` in sorted order.
+    pub cell_start: Vec<u32>,
+    buckets: Vec<u32>,
+    hist: Vec<u32>,
+}
+
+impl Grid {
+    #[inline(always)]
+    fn bucket(&self, c: IVec3) -> u32 {
+        let x = (c.x.wrapping_sub(self.origin.x) as u32) & self.mask[0];
+        let y = (c.y.wrapping_sub(self.origin.y) as u32) & self.mask[1];
+        let z = (c.z.wrapping_sub(self.origin.z) as u32) & self.mask[2];
+        x | (y << self.shift[0]) | (z << self.shift[1])
+    }
+
+    /// Number of cells.
+    pub fn cells(&self) -> usize {
+        self.cell_coord.len()
+    }
+
+    /// The index of the cell with coordinates `c`, if occupied.
+    #[inline]
+    pub fn find(&self, c: IVec3) -> Option<u32> {
+        if self.bucket_cells.is_empty() {
+            return None;
+        }
+        let b = self.bucket(c) as usize;
+        let (s, e) = (self.bucket_cells[b], self.bucket_cells[b + 1]);
+        (s..e).find(|&k| self.cell_coord[k as usize] == c)
+    }
+
+    /// Range of points of cell `cell` in sorted order.
+    #[inline(always)]
+    pub fn range(&self, cell: u32) -> (u32, u32) {
+        (
+            self.cell_start[cell as usize],
+            self.cell_start[cell as usize + 1],
+        )
+    }
+
+    /// Rebuilds the grid for points in cells `coords` (indexed by current position in the
+    /// arrays). `visit` lists current indices in the order the stable scatter visits them
+    /// (id order); `None` visits 0..n. On return `perm[k]` is the current index of the point that
+    /// goes to sorted slot `k`.
+    pub fn build(&mut self, coords: &[IVec3], visit: Option<&[u32]>, perm: &mut Vec<u32>) {
+        let n = coords.len();
+        perm.clear();
+        perm.resize(n, 0);
+        self.cell_coord.clear();
+        self.cell_start.clear();
+        if n == 0 {
+            self.bucket_cells.clear();
+            self.cell_start.push(0);
+            return;
+        }
+        let (lo, hi) = coords
+            .par_iter()
+            .with_min_len(4096)
+            .fold(
+                || (IVec3::MAX, IVec3::MIN),
+                |(a, b), &c| (a.min(c), b.max(c)),
+            )
+            .reduce(
+                || (IVec3::MAX, IVec3::MIN),
+                |(a, b), (c, d)| (a.min(c), b.max(d)),
+            );
+        self.origin = lo;
+        let cap = (n.next_power_of_two() * 2).max(64) as u64;
+        let mut dims = [0u64; 3];
+        for a in 0..3 {
+            let e = (hi[a] as i64 - lo[a] as i64 + 1).max(1) as u64;
+            dims[a] = e.min(1 << 30).next_power_of_two();
+        }
+        while dims[0] * dims[1] * dims[2] > cap {
+            let a = (0..3).max_by_key(|&a| (dims[a], a)).unwrap_or(0);
+            dims[a] /= 2;
+        }
+        let lg = |d: u64| d.trailing_zeros();
+        self.mask = [
+            (dims[0] - 1) as u32,
+            (dims[1] - 1) as u32,
+            (dims[2] - 1) as u32,
+        ];
+        self.shift = [lg(dims[0]), lg(dims[0]) + lg(dims[1])];
+        let t = (dims[0] * dims[1] * dims[2]) as usize;
+
+        let mut buckets = std::mem::take(&mut self.buckets);
+        buckets.clear();
+        buckets.resize(n, 0);
+        {
+            let this = &*self;
+            buckets
+                .par_iter_mut()
+                .with_min_len(4096)
+                .zip(coords.par_iter())
+                .for_each(|(b, &c)| *b = this.bucket(c));
+        }
+        // Counting sort over a fixed number of chunks (a function of n only; any count would
+        // give the same, stable, result).
+        let chunks = (n / 65_536).clamp(1, 4);
+        let chunk_len = n.div_ceil(chunks);
+        let mut hist = std::mem::take(&mut self.hist);
+        hist.clear();
+        hist.resize(chunks * t, 0);
+        let visit_at = |k: usize| -> usize {
+            match visit {
+                Some(v) => v[k] as usize,
+                None => k,
+            }
+        };
+        hist.par_chunks_mut(t).enumerate().for_each(|(c, row)| {
+            for k in c * chunk_len..((c + 1) * chunk_len).min(n) {
+                row[buckets[visit_at(k)] as usize] += 1;
+            }
+        });
+        let mut running = 0u32;
+        for b in 0..t {
+            for c in 0..chunks {
+                let v = hist[c * t + b];
+                hist[c * t + b] = running;
+                running += v;
+            }
+        }
+        let out = SharedMut(perm.as_mut_ptr());
+        hist.par_chunks_mut(t).enumerate().for_each(|(c, row)| {
+            for k in c * chunk_len..((c + 1) * chunk_len).min(n) {
+                let i = visit_at(k);
+                let b = buckets[i] as usize;
+                let dst = row[b] as usize;
+                row[b] += 1;
+                // SAFETY: the prefix sums give every (chunk, bucket) pair a disjoint slot range
+                // inside 0..n, so each `dst` is written exactly once.
+                unsafe { *out.at(dst) = i as u32 };
+            }
+        });
+        // Buckets holding several cells (hash wrap-around): group each cell, keeping id order.
+        let mut s = 0;
+        while s < n {
+            let b = buckets[perm[s] as usize];
+            let mut e = s + 1;
+            let mut mixed = false;
+            let c0 = coords[perm[s] as usize];
+            while e < n && buckets[perm[e] as usize] == b {
+                mixed |= coords[perm[e] as usize] != c0;
+                e += 1;
+            }
+            if mixed {
+                perm[s..e].sort_by_key(|&i| {
+                    let c = coords[i as usize];
+                    (c.z, c.y, c.x)
+                });
+            }
+            s = e;
+        }
+        self.bucket_cells.clear();
+        self.bucket_cells.resize(t + 1, 0);
+        let mut prev: Option<IVec3> = None;
+        for (k, &i) in perm.iter().enumerate() {
+            let c = coords[i as usize];
+            if prev != Some(c) {
+                self.cell_coord.push(c);
+                self.cell_start.push(k as u32);
+                self.bucket_cells[buckets[i as usize] as usize + 1] += 1;
+                prev = Some(c);
+            }
+        }
+        self.cell_start.push(n as u32);
+        for b in 0..t {
+            self.bucket_cells[b + 1] += self.bucket_cells[b];
+        }
+        self.buckets = buckets;
+        self.hist = hist;
+    }
+
+    /// Cells of each of the 27 colour classes, in cell order.
+    pub fn colour_classes(&self, out: &mut [Vec<u32>; 27]) {
+        for v in out.iter_mut() {
+            v.clear();
+        }
+        for (k, &c) in self.cell_coord.iter().enumerate() {
+            out[colour_of(c)].push(k as u32);
+        }
+    }
+
+    /// Approximate heap bytes held.
+    pub fn heap_bytes(&self) -> usize {
+        self.bucket_cells.capacity() * 4
+            + self.cell_coord.capacity() * 12
+            + self.cell_start.capacity() * 4
+            + self.buckets.capacity() * 4
+            + self.hist.capacity() * 4
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sort_groups_cells_and_keeps_id_order() {
+        let pts: Vec<Vec3A> = (0..500)
+            .map(|i| {
+                let f = i as f32;
+                Vec3A::new((f * 0.37).sin() * 5.0, (f * 0.11).cos() * 3.0, f * 0.01)
+            })
+            .collect();
+        let coords: Vec<IVec3> = pts.iter().map(|&p| cell_of(p, 1.0)).collect();
+        let mut g = Grid::default();
+        let mut perm = Vec::new();
+        g.build(&coords, None, &mut perm);
+        let mut seen = vec![false; pts.len()];
+        for c in 0..g.cells() as u32 {
+            let (s, e) = g.range(c);
+            for k in s..e {
+                let i = perm[k as usize] as usize;
+                assert_eq!(coords[i], g.cell_coord[c as usize]);
+                assert!(!seen[i]);
+                seen[i] = true;
+                if k > s {
+                    assert!(perm[k as usize - 1] < perm[k as usize]);
+                }
+            }
+            assert_eq!(g.find(g.cell_coord[c as usize]), Some(c));
+        }
+        assert!(seen.iter().all(|&s| s));
+        assert_eq!(g.find(IVec3::new(1000, 0, 0)), None);
+    }
+}
