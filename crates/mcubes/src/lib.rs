@@ -48,9 +48,9 @@
 //! # Output
 //! [`Mesh`] triangles are counter-clockwise seen from their front (normals point out of the back
 //! medium). Vertex normals are the negated, interpolated gradient of the function whose zero the
-//! vertex lies on ([`MeshParams::smooth_normals`]), or area-weighted face normals. An optional Taubin
-//! λ|μ pass ([`MeshParams::smoothing_iterations`]) smooths without shrinking, keeping wall vertices
-//! fixed.
+//! vertex lies on ([`MeshParams::smooth_normals`]), or area-weighted face normals. An optional
+//! smoothing pass ([`MeshParams::smoothing_iterations`]) flattens particle-scale terraces and then
+//! restores each piece's volume, keeping wall vertices fixed.
 
 pub mod tables;
 
@@ -80,7 +80,7 @@ pub struct MeshParams {
     pub iso_level: f32,
     /// Vertex normals from the field gradient; `false` gives area-weighted face normals.
     pub smooth_normals: bool,
-    /// Taubin smoothing iterations after extraction (0 = none).
+    /// Volume-keeping smoothing iterations after extraction (0 = none; about 10 is plenty).
     pub smoothing_iterations: u32,
     /// Particle spacing (rest lattice step, metres) of each fluid by id; a fluid without a usable
     /// entry gets the median nearest-neighbour distance of its particles.
@@ -225,7 +225,7 @@ pub fn mesh_particles(
     let set = particles::ParticleSet::build(&frame.positions, &frame.fluid_ids, params, &clip)?;
     let mut out = extract::extract(&set, params, &clip)?;
     if params.smoothing_iterations > 0 {
-        smooth::taubin(&mut out.mesh, &out.pinned, params.smoothing_iterations);
+        smooth::smooth(&mut out.mesh, &out.pinned, params.smoothing_iterations);
     }
     if !params.smooth_normals || params.smoothing_iterations > 0 {
         smooth::face_normals(&mut out.mesh);
