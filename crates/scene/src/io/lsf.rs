@@ -24,6 +24,7 @@
 //! checksum, so a truncated file or a changed byte is always an error, never a different frame.
 
 use std::fmt;
+use std::io::Read;
 use std::path::Path;
 
 use glam::Vec3;
@@ -167,17 +168,9 @@ pub fn encode(frame: &ParticleFrame) -> Result<Vec<u8>, InvalidData> {
 /// Encodes a frame into `out`, replacing its content (reuses its allocation).
 pub fn encode_into(frame: &ParticleFrame, out: &mut Vec<u8>) -> Result<(), InvalidData> {
     check_frame(frame)?;
-    let n = frame.len();
-    let fluid_count = frame.fluid_ids.iter().max().map_or(0, |&m| m as u64 + 1);
     out.clear();
-    out.reserve_exact(encoded_len(n));
-    out.extend_from_slice(&MAGIC);
-    out.extend_from_slice(&VERSION.to_le_bytes());
-    out.extend_from_slice(&0u32.to_le_bytes());
-    out.extend_from_slice(&frame.frame.to_le_bytes());
-    out.extend_from_slice(&frame.time.to_le_bytes());
-    out.extend_from_slice(&(n as u64).to_le_bytes());
-    out.extend_from_slice(&fluid_count.to_le_bytes());
+    out.reserve_exact(encoded_len(frame.len()));
+    out.extend_from_slice(&header_bytes(frame));
     put_vec3s(out, &frame.positions);
     put_vec3s(out, &frame.velocities);
     put_u16s(out, &frame.fluid_ids);
@@ -186,35 +179,61 @@ pub fn encode_into(frame: &ParticleFrame, out: &mut Vec<u8>) -> Result<(), Inval
     Ok(())
 }
 
-/// Decodes a frame, checking every field; never panics, whatever the input.
-pub fn decode(bytes: &[u8]) -> Result<ParticleFrame, LsfError> {
+/// The 48 header bytes of a consistent frame.
+fn header_bytes(frame: &ParticleFrame) -> [u8; HEADER_LEN] {
+    let fluid_count = frame.fluid_ids.iter().max().map_or(0, |&m| m as u64 + 1);
+    let mut h = [0u8; HEADER_LEN];
+    h[0..8].copy_from_slice(&MAGIC);
+    h[8..12].copy_from_slice(&VERSION.to_le_bytes());
+    // 12..16 reserved, zero.
+    h[16..24].copy_from_slice(&frame.frame.to_le_bytes());
+    h[24..32].copy_from_slice(&frame.time.to_le_bytes());
+    h[32..40].copy_from_slice(&(frame.len() as u64).to_le_bytes());
+    h[40..48].copy_from_slice(&fluid_count.to_le_bytes());
+    h
+}
+
+/// What the header says, once it has been checked against the file length.
+#[derive(Debug, Clone, Copy)]
+struct Header {
+    reserved: u32,
+    frame: u64,
+    time: f64,
+    count: usize,
+    fluid_count: u64,
+}
+
+/// Checks the header (`prefix`: the file's first bytes, up to [`HEADER_LEN`]) against the file
+/// length: magic, version, and that the count makes exactly `file_len` bytes.
+fn parse_header(prefix: &[u8], file_len: u64) -> Result<Header, LsfError> {
     use LsfErrorKind as K;
-    let len = bytes.len();
-    let prefix = &bytes[..len.min(MAGIC.len())];
-    if prefix != &MAGIC[..prefix.len()] {
-        return Err(LsfError::new(
+    let len = file_len;
+    let at = |offset: u64, kind| LsfError { offset, kind };
+    let magic = &prefix[..prefix.len().min(MAGIC.len())];
+    if magic != &MAGIC[..magic.len()] {
+        return Err(at(
             0,
             K::BadMagic {
-                found: prefix.to_vec(),
+                found: magic.to_vec(),
             },
         ));
     }
     let truncated_header = || {
-        LsfError::new(
+        at(
             len,
             K::Truncated {
                 section: Section::Header,
                 expected: HEADER_LEN as u64,
-                got: len as u64,
+                got: len.min(HEADER_LEN as u64),
             },
         )
     };
-    let version = read_u32(bytes, 8).ok_or_else(truncated_header)?;
+    let version = read_u32(prefix, 8).ok_or_else(truncated_header)?;
     if version == 0 {
-        return Err(LsfError::new(8, K::BadVersion { found: version }));
+        return Err(at(8, K::BadVersion { found: version }));
     }
     if version > VERSION {
-        return Err(LsfError::new(
+        return Err(at(
             8,
             K::NewerVersion {
                 found: version,
@@ -222,15 +241,12 @@ pub fn decode(bytes: &[u8]) -> Result<ParticleFrame, LsfError> {
             },
         ));
     }
-    if len < HEADER_LEN {
-        return Err(truncated_header());
-    }
     let (Some(reserved), Some(frame), Some(time), Some(count), Some(fluid_count)) = (
-        read_u32(bytes, 12),
-        read_u64(bytes, 16),
-        read_u64(bytes, 24).map(f64::from_bits),
-        read_u64(bytes, 32),
-        read_u64(bytes, 40),
+        read_u32(prefix, 12),
+        read_u64(prefix, 16),
+        read_u64(prefix, 24).map(f64::from_bits),
+        read_u64(prefix, 32),
+        read_u64(prefix, 40),
     ) else {
         return Err(truncated_header());
     };
@@ -247,54 +263,67 @@ pub fn decode(bytes: &[u8]) -> Result<ParticleFrame, LsfError> {
     for (section, size) in sections {
         let end = start + size;
         if (len as u128) < end {
-            let got = len as u128 - start;
-            return Err(LsfError::new(
+            return Err(at(
                 len,
                 K::Truncated {
                     section,
                     expected: u64::try_from(size).unwrap_or(u64::MAX),
-                    got: got as u64,
+                    got: (len as u128 - start) as u64,
                 },
             ));
         }
         start = end;
     }
-    // Every section fits in the file, so the counts fit in usize.
-    let n = count as usize;
-    let total = encoded_len(n);
+    let total = start as u64;
     if len > total {
-        return Err(LsfError::new(
+        return Err(at(
             total,
             K::InconsistentCounts {
                 what: format!(
-                    "particle count {n} makes a {total}-byte file, but it has {len} bytes"
+                    "particle count {count} makes a {total}-byte file, but it has {len} bytes"
                 ),
             },
         ));
     }
+    // The whole file has `len` bytes and is addressable, so `count` fits in usize.
+    let count = usize::try_from(count).map_err(|_| truncated_header())?;
+    Ok(Header {
+        reserved,
+        frame,
+        time,
+        count,
+        fluid_count,
+    })
+}
 
-    let body = total - CHECKSUM_LEN;
-    let stored = read_u32(bytes, body).unwrap_or_default();
-    let computed = crc32fast::hash(&bytes[..body]);
+/// The checks after the checksum matched: reserved field, fluid count against the ids.
+fn check_body(header: &Header, stored: u32, computed: u32, ids: &[u16]) -> Result<(), LsfError> {
+    use LsfErrorKind as K;
+    let n = header.count;
+    let at = |offset: usize, kind| LsfError::new(offset, kind);
     if stored != computed {
-        return Err(LsfError::new(body, K::BadChecksum { stored, computed }));
+        return Err(at(
+            encoded_len(n) - CHECKSUM_LEN,
+            K::BadChecksum { stored, computed },
+        ));
     }
-    if reserved != 0 {
-        return Err(LsfError::new(12, K::BadReserved { value: reserved }));
+    if header.reserved != 0 {
+        return Err(at(
+            12,
+            K::BadReserved {
+                value: header.reserved,
+            },
+        ));
     }
-
-    let pos_start = HEADER_LEN;
-    let vel_start = pos_start + 12 * n;
-    let id_start = vel_start + 12 * n;
-    let id_bytes = &bytes[id_start..body];
-    let fluid_ids = get_u16s(id_bytes);
-    let max_id = fluid_ids.iter().max().map_or(0, |&m| m as u64 + 1);
+    let fluid_count = header.fluid_count;
+    let max_id = ids.iter().max().map_or(0, |&m| m as u64 + 1);
     if max_id != fluid_count {
-        let offset = match fluid_ids.iter().position(|&id| id as u64 >= fluid_count) {
+        let id_start = HEADER_LEN + 24 * n;
+        let offset = match ids.iter().position(|&id| id as u64 >= fluid_count) {
             Some(i) => id_start + 2 * i,
             None => 40,
         };
-        return Err(LsfError::new(
+        return Err(at(
             offset,
             K::InconsistentCounts {
                 what: format!(
@@ -304,25 +333,143 @@ pub fn decode(bytes: &[u8]) -> Result<ParticleFrame, LsfError> {
             },
         ));
     }
+    Ok(())
+}
+
+/// Decodes a frame, checking every field; never panics, whatever the input.
+pub fn decode(bytes: &[u8]) -> Result<ParticleFrame, LsfError> {
+    let header = parse_header(&bytes[..bytes.len().min(HEADER_LEN)], bytes.len() as u64)?;
+    let n = header.count;
+    let body = encoded_len(n) - CHECKSUM_LEN;
+    let stored = read_u32(bytes, body).unwrap_or_default();
+    let computed = crc32fast::hash(&bytes[..body]);
+    let pos_start = HEADER_LEN;
+    let vel_start = pos_start + 12 * n;
+    let id_start = vel_start + 12 * n;
+    if stored != computed {
+        // Fail before decoding the arrays.
+        check_body(&header, stored, computed, &[])?;
+    }
+    let fluid_ids = get_u16s(&bytes[id_start..body]);
+    check_body(&header, stored, computed, &fluid_ids)?;
     Ok(ParticleFrame {
-        frame,
-        time,
+        frame: header.frame,
+        time: header.time,
         positions: get_vec3s(&bytes[pos_start..vel_start]),
         velocities: get_vec3s(&bytes[vel_start..id_start]),
         fluid_ids,
     })
 }
 
-/// Writes a frame to `path` atomically (temporary file, sync, rename).
+/// Chunk size for streaming: the checksum runs over each chunk while it is still in cache, and a
+/// chunk this large goes past `atomic_write`'s buffer straight to the file.
+const CHUNK: usize = 1 << 20;
+
+/// Writes a frame to `path` atomically (temporary file, sync, rename), streaming the arrays
+/// straight from memory without an intermediate buffer.
 pub fn write(path: &Path, frame: &ParticleFrame) -> Result<(), IoError> {
-    let bytes = encode(frame).map_err(|e| e.at(path))?;
-    atomic_write(path, |w| w.write_all(&bytes))
+    check_frame(frame).map_err(|e| e.at(path))?;
+    if cfg!(target_endian = "big") {
+        let bytes = encode(frame).map_err(|e| e.at(path))?;
+        return atomic_write(path, |w| w.write_all(&bytes));
+    }
+    let header = header_bytes(frame);
+    atomic_write(path, |w| {
+        let mut crc = crc32fast::Hasher::new();
+        let parts: [&[u8]; 4] = [
+            &header,
+            bytemuck::cast_slice(&frame.positions),
+            bytemuck::cast_slice(&frame.velocities),
+            bytemuck::cast_slice(&frame.fluid_ids),
+        ];
+        for part in parts {
+            for chunk in part.chunks(CHUNK) {
+                crc.update(chunk);
+                w.write_all(chunk)?;
+            }
+        }
+        w.write_all(&crc.finalize().to_le_bytes())
+    })
 }
 
-/// Reads and checks a frame from `path`.
+/// Reads and checks a frame from `path`, straight into the frame's arrays. The file length is
+/// checked against the header's count before anything is allocated.
 pub fn read(path: &Path) -> Result<ParticleFrame, IoError> {
-    let bytes = read_all(path)?;
-    decode(&bytes).map_err(|e| e.at(path))
+    if cfg!(target_endian = "big") {
+        let bytes = read_all(path)?;
+        return decode(&bytes).map_err(|e| e.at(path));
+    }
+    let os = |source| IoError::Os {
+        path: path.to_path_buf(),
+        source,
+    };
+    let mut file = std::fs::File::open(path).map_err(os)?;
+    let len = file.metadata().map_err(os)?.len();
+    let mut head = [0u8; HEADER_LEN];
+    let got = read_up_to(&mut file, &mut head).map_err(os)?;
+    let header = parse_header(&head[..got], len).map_err(|e| e.at(path))?;
+    let n = header.count;
+    let mut crc = crc32fast::Hasher::new();
+    crc.update(&head);
+    let mut positions = bytemuck::zeroed_vec::<Vec3>(n);
+    let mut velocities = bytemuck::zeroed_vec::<Vec3>(n);
+    let mut fluid_ids = bytemuck::zeroed_vec::<u16>(n);
+    let mut stored = [0u8; CHECKSUM_LEN];
+    let parts: [&mut [u8]; 4] = [
+        bytemuck::cast_slice_mut(&mut positions),
+        bytemuck::cast_slice_mut(&mut velocities),
+        bytemuck::cast_slice_mut(&mut fluid_ids),
+        &mut stored,
+    ];
+    let last = parts.len() - 1;
+    let mut offset = HEADER_LEN as u64;
+    for (i, part) in parts.into_iter().enumerate() {
+        for chunk in part.chunks_mut(CHUNK) {
+            // The file changed under us since we took its length.
+            let short = |_| {
+                LsfError {
+                    offset,
+                    kind: LsfErrorKind::InconsistentCounts {
+                        what: "the file became shorter while being read".into(),
+                    },
+                }
+                .at(path)
+            };
+            file.read_exact(chunk).map_err(short)?;
+            if i != last {
+                crc.update(chunk);
+            }
+            offset += chunk.len() as u64;
+        }
+    }
+    check_body(
+        &header,
+        u32::from_le_bytes(stored),
+        crc.finalize(),
+        &fluid_ids,
+    )
+    .map_err(|e| e.at(path))?;
+    Ok(ParticleFrame {
+        frame: header.frame,
+        time: header.time,
+        positions,
+        velocities,
+        fluid_ids,
+    })
+}
+
+/// Reads until `buf` is full or the file ends; returns how many bytes were read.
+fn read_up_to(file: &mut impl Read, buf: &mut [u8]) -> std::io::Result<usize> {
+    let mut got = 0;
+    while got < buf.len() {
+        match file.read(&mut buf[got..]) {
+            Ok(0) => break,
+            Ok(k) => got += k,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(got)
 }
 
 fn read_u32(bytes: &[u8], at: usize) -> Option<u32> {
@@ -360,7 +507,7 @@ fn put_u16s(out: &mut Vec<u8>, v: &[u16]) {
 
 /// Reads little-endian f32 triples; `bytes.len()` is a multiple of 12.
 fn get_vec3s(bytes: &[u8]) -> Vec<Vec3> {
-    let mut v = vec![Vec3::ZERO; bytes.len() / 12];
+    let mut v = bytemuck::zeroed_vec::<Vec3>(bytes.len() / 12);
     if cfg!(target_endian = "little") {
         // The file bytes need not be 4-aligned, the Vec is: copy into it as bytes.
         bytemuck::cast_slice_mut::<Vec3, u8>(&mut v).copy_from_slice(bytes);
@@ -374,7 +521,7 @@ fn get_vec3s(bytes: &[u8]) -> Vec<Vec3> {
 }
 
 fn get_u16s(bytes: &[u8]) -> Vec<u16> {
-    let mut v = vec![0u16; bytes.len() / 2];
+    let mut v = bytemuck::zeroed_vec::<u16>(bytes.len() / 2);
     if cfg!(target_endian = "little") {
         bytemuck::cast_slice_mut::<u16, u8>(&mut v).copy_from_slice(bytes);
     } else {
@@ -633,6 +780,34 @@ mod tests {
                 assert!(reason.contains("truncated in the positions"), "{reason}");
             }
             e => panic!("unexpected {e}"),
+        }
+    }
+
+    /// The streaming file reader reports exactly what the in-memory decoder reports.
+    #[test]
+    fn file_reader_agrees_with_decoder_on_every_corruption() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("c.lsf");
+        let bytes = encode(&small_frame()).unwrap();
+        let mut cases: Vec<Vec<u8>> = (0..bytes.len()).map(|c| bytes[..c].to_vec()).collect();
+        for i in 0..bytes.len() {
+            let mut b = bytes.clone();
+            b[i] ^= 0x5a;
+            cases.push(b);
+        }
+        let mut longer = bytes.clone();
+        longer.push(0);
+        cases.push(longer);
+        for case in cases {
+            std::fs::write(&path, &case).unwrap();
+            let expected = decode(&case).unwrap_err();
+            match read(&path).unwrap_err() {
+                IoError::Corrupt { offset, reason, .. } => {
+                    assert_eq!(offset, expected.offset);
+                    assert_eq!(reason, expected.kind.to_string());
+                }
+                e => panic!("unexpected {e}"),
+            }
         }
     }
 
