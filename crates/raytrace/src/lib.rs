@@ -1,3 +1,66 @@
-//! The LiquidSim renderer: a distributed ray tracer (Whitted 1980, Cook et al. 1984) with refraction,
-//! Fresnel, Beer–Lambert absorption, area lights and glossy surfaces over a BVH (SPEC §3).
-//! The code arrives with the rendering issue.
+//! `liquidsim-raytrace`: the LiquidSim renderer, a distributed ray tracer (Whitted 1980; Cook,
+//! Porter & Carpenter 1984) after the thesis' §3.2.2, §4.2.2 and §4.2.3 and SPEC §3.
+//!
+//! - [`optics`]: reflection (eq. 3.10), Snell refraction (3.1, 3.5), the Fresnel split as the mean
+//!   of s and p (3.6–3.9), Beer–Lambert (3.2), glossy directions (4.1);
+//! - [`geometry`], [`bvh`]: rays, primitives and a binned-SAH bounding volume hierarchy;
+//! - [`world`]: the scene prepared for tracing — materials, media, liquid meshes, solids, lights;
+//! - [`camera`], [`sampler`]: the pinhole camera and stratified, per-pixel seeded samples;
+//! - [`integrator`]: C = C_D + E_R C_R + E_T C_T (3.11) with radiometric Phong direct light, soft
+//!   shadows through transparent media, and the thesis' robustness rules;
+//! - [`render`]: parallel tiles with atomic checkpoints, resumable; [`film`]: PNG and EXR output;
+//! - [`mesh_gen`]: tessellated spheres for tests and benches.
+//!
+//! Units: metres; point lights in W/sr, area lights in W/(m²·sr); the film holds linear radiance.
+
+pub mod bvh;
+pub mod camera;
+pub mod film;
+pub mod geometry;
+pub mod integrator;
+pub mod mesh_gen;
+pub mod optics;
+pub mod render;
+pub mod sampler;
+pub mod world;
+
+use std::path::PathBuf;
+
+pub use camera::Camera;
+pub use film::Film;
+pub use integrator::{RayKind, RayRecord, RecordedHit};
+pub use render::{
+    Progress, RenderJob, RenderOutcome, clear_checkpoints, render, render_single_pixel, trace_pixel,
+};
+pub use world::World;
+
+/// Why a render could not be done.
+#[derive(Debug, thiserror::Error)]
+pub enum RenderError {
+    /// The camera settings define no view.
+    #[error("camera: {0}")]
+    Camera(String),
+    /// The scene cannot be rendered as given.
+    #[error("scene: {0}")]
+    Scene(String),
+    /// A mesh is malformed or does not match the scene.
+    #[error("mesh: {0}")]
+    Mesh(String),
+    /// The job (size, samples, crop) is not renderable.
+    #[error("render job: {0}")]
+    Job(String),
+    /// An image could not be encoded or decoded.
+    #[error("image: {0}")]
+    Image(String),
+    /// A file could not be read or written.
+    #[error("{}: {source}", path.display())]
+    Io {
+        /// The file or directory.
+        path: PathBuf,
+        /// The OS error.
+        source: std::io::Error,
+    },
+    /// A file could not be written (from the scene crate's atomic writer).
+    #[error(transparent)]
+    File(#[from] liquidsim_scene::io::IoError),
+}

@@ -1,0 +1,647 @@
+//! The distributed Whitted integrator (thesis §3.2.2, §4.2.2–4.2.3; SPEC §3).
+//!
+//! At every hit the colour is C = C_D + E_R·C_R + E_T·C_T (eq. 3.11): C_D is direct light by the
+//! Phong model (eq. 3.4) made radiometric — Lambert diffuse ρ/π and the energy-normalised lobe
+//! k_s (n+2)/(2π) cosⁿα — plus the ambient term (zero unless the scene sets ambient light); E_R, E_T
+//! are the Fresnel split (mean of s and p, eqs. 3.6–3.9) at dielectric interfaces, total internal
+//! reflection giving E_R = 1, and the material's reflectivity at opaque mirrors. Rays entering a
+//! medium take its tint; every segment inside a medium is attenuated by Beer–Lambert e^(−εcd)
+//! (eq. 3.2) per channel. Shadow rays pass through transparent surfaces, taking their Fresnel
+//! transmission (our addition: it keeps the glass' shadow energy-consistent), tint and absorption.
+//! Area lights are seen by reflected and refracted rays (the highlights of glass and water).
+//!
+//! Robustness rules of the thesis: a ray that would exceed the maximum depth invalidates its
+//! sample (it is dropped from the pixel average); a ray meeting a liquid face from the side it is
+//! not on (a ray inside the liquid hitting it "from outside", an artefact of interpolated normals)
+//! ignores that face; a shading normal facing away from the ray falls back to the geometric one.
+
+use glam::Vec3;
+use liquidsim_scene::rng::Rng;
+
+use crate::geometry::Ray;
+use crate::optics::{fresnel_dielectric, glossy, reflect, refract, transmittance};
+use crate::world::{HitKind, LightSource, Mat, MediumId, Surface, World};
+
+/// Offset of secondary ray origins from the surface, in metres.
+pub const RAY_EPSILON: f32 = 1e-4;
+/// How many wrong-side liquid faces a ray may skip before it accepts one anyway.
+const MAX_REJECTIONS: u32 = 4;
+/// How many transparent surfaces a shadow ray passes through at most.
+const MAX_SHADOW_CROSSINGS: u32 = 16;
+
+/// The kind of a ray in the ray tree.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RayKind {
+    /// From the eye through the view plane.
+    Primary,
+    /// Mirror or Fresnel reflection.
+    Reflected,
+    /// Refraction into the next medium.
+    Refracted,
+    /// Towards a light sample.
+    Shadow,
+}
+
+/// What a recorded ray hit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RecordedHit {
+    /// Distance along the ray in metres.
+    pub t: f32,
+    /// Hit point.
+    pub point: Vec3,
+    /// Description of the object (e.g. `triangle 12`, `object 0`, `plane 1`, `light 0`).
+    pub object: String,
+    /// Shading normal, oriented towards the incoming ray (after the fall-back rule).
+    pub shading_normal: Vec3,
+    /// Geometric normal as stored (not oriented).
+    pub geometric_normal: Vec3,
+    /// `true` when the ray met the front (normal) side.
+    pub front: bool,
+    /// Media on the incoming and outgoing side, by name.
+    pub media: (String, String),
+}
+
+/// One ray of a pixel's ray tree (`--trace-pixel`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RayRecord {
+    /// Index of the parent ray in the tree, `None` for primary rays.
+    pub parent: Option<usize>,
+    /// Kind of ray.
+    pub kind: RayKind,
+    /// Recursion depth (primary = 0).
+    pub depth: u32,
+    /// Origin.
+    pub origin: Vec3,
+    /// Unit direction.
+    pub dir: Vec3,
+    /// Energy (throughput weight) the ray carries.
+    pub energy: Vec3,
+    /// The hit, if any.
+    pub hit: Option<RecordedHit>,
+    /// Colour returned (for shadow rays: the transmittance); `None` when the ray was invalid.
+    pub color: Option<Vec3>,
+    /// Number of wrong-side liquid faces skipped.
+    pub rejected: u32,
+}
+
+/// Collects ray trees; compiled away when disabled.
+pub trait Recorder {
+    /// Whether recording is on (a constant, so the no-op recorder costs nothing).
+    const ON: bool;
+    /// Starts a ray, returning its id.
+    fn begin(
+        &mut self,
+        parent: Option<usize>,
+        kind: RayKind,
+        depth: u32,
+        ray: &Ray,
+        energy: Vec3,
+    ) -> usize;
+    /// Records the ray's hit.
+    fn hit(&mut self, id: usize, hit: RecordedHit, rejected: u32);
+    /// Records the ray's returned colour.
+    fn finish(&mut self, id: usize, color: Option<Vec3>);
+}
+
+/// The recorder that records nothing.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct NoRecord;
+
+impl Recorder for NoRecord {
+    const ON: bool = false;
+    #[inline(always)]
+    fn begin(&mut self, _: Option<usize>, _: RayKind, _: u32, _: &Ray, _: Vec3) -> usize {
+        0
+    }
+    #[inline(always)]
+    fn hit(&mut self, _: usize, _: RecordedHit, _: u32) {}
+    #[inline(always)]
+    fn finish(&mut self, _: usize, _: Option<Vec3>) {}
+}
+
+/// A recorder that keeps every ray.
+#[derive(Debug, Default, Clone)]
+pub struct TreeRecorder {
+    /// The rays in the order they were started.
+    pub rays: Vec<RayRecord>,
+}
+
+impl Recorder for TreeRecorder {
+    const ON: bool = true;
+    fn begin(
+        &mut self,
+        parent: Option<usize>,
+        kind: RayKind,
+        depth: u32,
+        ray: &Ray,
+        energy: Vec3,
+    ) -> usize {
+        self.rays.push(RayRecord {
+            parent,
+            kind,
+            depth,
+            origin: ray.origin,
+            dir: ray.dir,
+            energy,
+            hit: None,
+            color: None,
+            rejected: 0,
+        });
+        self.rays.len() - 1
+    }
+    fn hit(&mut self, id: usize, hit: RecordedHit, rejected: u32) {
+        self.rays[id].hit = Some(hit);
+        self.rays[id].rejected = rejected;
+    }
+    fn finish(&mut self, id: usize, color: Option<Vec3>) {
+        self.rays[id].color = color;
+    }
+}
+
+/// A small stack of the media a ray is in (innermost on top); empty means air.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct MediumStack {
+    items: [MediumId; 6],
+    len: u8,
+}
+
+impl MediumStack {
+    /// The medium the ray travels in.
+    #[inline]
+    pub fn top(&self) -> MediumId {
+        if self.len == 0 {
+            0
+        } else {
+            self.items[self.len as usize - 1]
+        }
+    }
+    /// The medium below the top (what surrounds the innermost one).
+    #[inline]
+    fn below(&self) -> MediumId {
+        if self.len < 2 {
+            0
+        } else {
+            self.items[self.len as usize - 2]
+        }
+    }
+    #[inline]
+    fn replace_top(mut self, m: MediumId) -> Self {
+        if self.len == 0 {
+            return self.push(m);
+        }
+        self.items[self.len as usize - 1] = m;
+        self
+    }
+    #[inline]
+    fn push(mut self, m: MediumId) -> Self {
+        if m == 0 && self.len == 0 {
+            return self;
+        }
+        if (self.len as usize) < self.items.len() {
+            self.items[self.len as usize] = m;
+            self.len += 1;
+        } else {
+            self.items[self.items.len() - 1] = m;
+        }
+        self
+    }
+    #[inline]
+    fn pop(mut self) -> Self {
+        self.len = self.len.saturating_sub(1);
+        self
+    }
+}
+
+/// The media on both sides of a transparent crossing and the stack after it.
+#[derive(Debug, Clone, Copy)]
+struct Crossing {
+    from: MediumId,
+    to: MediumId,
+    after: MediumStack,
+    wrong_side: bool,
+}
+
+#[inline]
+fn crossing(surface: Surface, front: bool, stack: MediumStack) -> Option<Crossing> {
+    match surface {
+        Surface::Opaque { .. } => None,
+        Surface::Interface { front: f, back: b } => {
+            let (from, to) = if front { (f, b) } else { (b, f) };
+            Some(Crossing {
+                from,
+                to,
+                after: stack.replace_top(to),
+                wrong_side: from != stack.top(),
+            })
+        }
+        Surface::Solid { medium, .. } => {
+            if front {
+                Some(Crossing {
+                    from: stack.top(),
+                    to: medium,
+                    after: stack.push(medium),
+                    wrong_side: false,
+                })
+            } else {
+                let (to, after) = if stack.top() == medium {
+                    (stack.below(), stack.pop())
+                } else {
+                    (0, MediumStack::default())
+                };
+                Some(Crossing {
+                    from: medium,
+                    to,
+                    after,
+                    wrong_side: false,
+                })
+            }
+        }
+    }
+}
+
+/// Per-sample tracing state.
+pub struct Tracer<'a, R: Recorder> {
+    /// The scene.
+    pub world: &'a World,
+    /// The pixel's random stream.
+    pub rng: &'a mut Rng,
+    /// This sample's stratified offset inside area-light cells.
+    pub light_offset: [f32; 2],
+    /// Rays traced so far (all kinds).
+    pub rays: u64,
+    /// Ray-tree recorder.
+    pub rec: &'a mut R,
+}
+
+#[inline]
+fn max3(v: Vec3) -> f32 {
+    v.max_element()
+}
+
+impl<R: Recorder> Tracer<'_, R> {
+    /// Radiance along `ray` travelling in the media `stack`; `None` when the sample is invalid
+    /// (the tree reached the maximum depth).
+    pub fn radiance(
+        &mut self,
+        ray: &Ray,
+        stack: MediumStack,
+        depth: u32,
+        weight: Vec3,
+        kind: RayKind,
+        parent: Option<usize>,
+    ) -> Option<Vec3> {
+        let id = self.rec.begin(parent, kind, depth, ray, weight);
+        if depth >= self.world.settings.max_depth {
+            self.rec.finish(id, None);
+            return None;
+        }
+        let world = self.world;
+        self.rays += 1;
+        let medium = stack.top();
+        let sigma = world.media[medium as usize].sigma;
+        let mut t_min = 0.0f32;
+        let mut rejected = 0u32;
+        let hit = loop {
+            let Some(h) = world.intersect(ray, t_min, f32::INFINITY, true) else {
+                break None;
+            };
+            if let HitKind::Triangle { id: tri, .. } = h.kind
+                && rejected < MAX_REJECTIONS
+            {
+                let front = ray.dir.dot(world.triangle_normal(tri)) < 0.0;
+                let (f, b) = world.triangle_sides(tri);
+                if (if front { f } else { b }) != medium {
+                    rejected += 1;
+                    t_min = h.t + 1e-5;
+                    continue;
+                }
+            }
+            break Some(h);
+        };
+        let Some(hit) = hit else {
+            let c = world.settings.background * transmittance(sigma, f32::INFINITY);
+            self.rec.finish(id, Some(c));
+            return Some(c);
+        };
+        let atten = transmittance(sigma, hit.t);
+        let p = ray.at(hit.t);
+        let (ng, ns, surface) = world.surface_at(&hit, p);
+        let front = ray.dir.dot(ng) < 0.0;
+        let n_face = if front { ng } else { -ng };
+        let mut ns_face = if front { ns } else { -ns };
+        if ns_face.dot(ray.dir) >= 0.0 {
+            ns_face = n_face;
+        }
+        let cross = crossing(surface, front, stack);
+        if R::ON {
+            let (from, to) = match cross {
+                Some(c) => (c.from, c.to),
+                None => (medium, medium),
+            };
+            let object = match hit.kind {
+                HitKind::Triangle { id, .. } => format!("triangle {id}"),
+                HitKind::Object(i) => format!("object {i}"),
+                HitKind::Plane(i) => format!("plane {i}"),
+                HitKind::Light(i) => format!("light {i}"),
+            };
+            self.rec.hit(
+                id,
+                RecordedHit {
+                    t: hit.t,
+                    point: p,
+                    object,
+                    shading_normal: ns_face,
+                    geometric_normal: ng,
+                    front,
+                    media: (
+                        world.media[from as usize].name.clone(),
+                        world.media[to as usize].name.clone(),
+                    ),
+                },
+                rejected,
+            );
+        }
+        if let HitKind::Light(i) = hit.kind {
+            let c = match world.lights[i as usize] {
+                LightSource::Area { radiance, .. } if front => radiance * atten,
+                _ => Vec3::ZERO,
+            };
+            self.rec.finish(id, Some(c));
+            return Some(c);
+        }
+        let min_energy = world.settings.min_energy;
+        let p_out = p + n_face * RAY_EPSILON;
+        let p_in = p - n_face * RAY_EPSILON;
+        let w = weight * atten;
+        let mut color = Vec3::ZERO;
+        match cross {
+            None => {
+                let Surface::Opaque { material } = surface else {
+                    unreachable!("only opaque surfaces have no crossing")
+                };
+                let mat = &world.materials[material as usize];
+                color += self.local(p_out, ns_face, n_face, -ray.dir, mat, stack, Some(id));
+                if mat.reflectivity > 0.0 && max3(w * mat.reflectivity) >= min_energy {
+                    let r = self.reflected(ray.dir, ns_face, n_face, mat.blur);
+                    let c = self.radiance(
+                        &Ray::new(p_out, r),
+                        stack,
+                        depth + 1,
+                        w * mat.reflectivity,
+                        RayKind::Reflected,
+                        Some(id),
+                    );
+                    let Some(c) = c else {
+                        self.rec.finish(id, None);
+                        return None;
+                    };
+                    color += mat.reflectivity * c;
+                }
+            }
+            Some(cr) => {
+                if let Surface::Solid { material, .. } = surface {
+                    let mat = &world.materials[material as usize];
+                    if front && mat.has_local() {
+                        color += self.local(p_out, ns_face, n_face, -ray.dir, mat, stack, Some(id));
+                    }
+                }
+                let m_from = &world.media[cr.from as usize];
+                let m_to = &world.media[cr.to as usize];
+                let blur = m_from.blur.max(m_to.blur);
+                let (n1, n2) = (m_from.ior, m_to.ior);
+                let eta = n1 / n2;
+                let mut t_dir = refract(ray.dir, ns_face, eta);
+                let mut n_used = ns_face;
+                if t_dir.is_some_and(|t| t.dot(n_face) >= 0.0) {
+                    t_dir = refract(ray.dir, n_face, eta);
+                    n_used = n_face;
+                }
+                let f = match t_dir {
+                    None => 1.0,
+                    Some(_) => fresnel_dielectric(-ray.dir.dot(n_used), n1, n2),
+                };
+                if max3(w * f) >= min_energy {
+                    let r = self.reflected(ray.dir, ns_face, n_face, blur);
+                    let c = self.radiance(
+                        &Ray::new(p_out, r),
+                        stack,
+                        depth + 1,
+                        w * f,
+                        RayKind::Reflected,
+                        Some(id),
+                    );
+                    let Some(c) = c else {
+                        self.rec.finish(id, None);
+                        return None;
+                    };
+                    color += f * c;
+                }
+                if let Some(t) = t_dir {
+                    let e_t = (1.0 - f) * m_to.tint;
+                    if max3(w * e_t) >= min_energy {
+                        let mut tg = t;
+                        if blur > 0.0 {
+                            let (r1, r2) = (self.rng.next_f32(), self.rng.next_f32());
+                            let g = glossy(t, blur, r1, r2);
+                            if g.dot(n_face) < 0.0 {
+                                tg = g;
+                            }
+                        }
+                        let c = self.radiance(
+                            &Ray::new(p_in, tg),
+                            cr.after,
+                            depth + 1,
+                            w * e_t,
+                            RayKind::Refracted,
+                            Some(id),
+                        );
+                        let Some(c) = c else {
+                            self.rec.finish(id, None);
+                            return None;
+                        };
+                        color += e_t * c;
+                    }
+                }
+            }
+        }
+        let c = color * atten;
+        self.rec.finish(id, Some(c));
+        Some(c)
+    }
+
+    /// Mirror direction about the shading normal, blurred by eq. 4.1, kept above the surface.
+    #[inline]
+    fn reflected(&mut self, d: Vec3, ns: Vec3, ng: Vec3, blur: f32) -> Vec3 {
+        let mut r = reflect(d, ns);
+        if r.dot(ng) <= 0.0 {
+            r = reflect(d, ng);
+        }
+        if blur > 0.0 {
+            let (r1, r2) = (self.rng.next_f32(), self.rng.next_f32());
+            let g = glossy(r, blur, r1, r2);
+            if g.dot(ng) > 0.0 {
+                return g;
+            }
+        }
+        r
+    }
+
+    /// Direct light (Phong eq. 3.4, radiometric) and ambient at `p` seen from direction `v`.
+    #[allow(clippy::too_many_arguments)]
+    fn local(
+        &mut self,
+        p: Vec3,
+        ns: Vec3,
+        ng: Vec3,
+        v: Vec3,
+        mat: &Mat,
+        stack: MediumStack,
+        parent: Option<usize>,
+    ) -> Vec3 {
+        let world = self.world;
+        let mut c = mat.ambient * world.settings.ambient_light;
+        let albedo = mat.albedo(p, ng);
+        let has_spec = mat.specular != Vec3::ZERO;
+        if albedo == Vec3::ZERO && !has_spec {
+            return c;
+        }
+        let diffuse = albedo * std::f32::consts::FRAC_1_PI;
+        let spec_norm = (mat.shininess + 2.0) * 0.5 * std::f32::consts::FRAC_1_PI;
+        let brdf = |l: Vec3| -> Vec3 {
+            if has_spec {
+                let r = reflect(-l, ns);
+                let cos_a = r.dot(v).max(0.0);
+                diffuse + mat.specular * spec_norm * cos_a.powf(mat.shininess)
+            } else {
+                diffuse
+            }
+        };
+        for light in &world.lights {
+            match *light {
+                LightSource::Point {
+                    position,
+                    intensity,
+                } => {
+                    let l = position - p;
+                    let d2 = l.length_squared();
+                    let d = d2.sqrt();
+                    let ldir = l / d;
+                    let cos_i = ldir.dot(ns);
+                    if ldir.dot(ng) <= 0.0 || cos_i <= 0.0 {
+                        continue;
+                    }
+                    let tr = self.shadow(p, ldir, d, stack, parent);
+                    if tr == Vec3::ZERO {
+                        continue;
+                    }
+                    c += tr * intensity / d2 * cos_i * brdf(ldir);
+                }
+                LightSource::Area {
+                    center,
+                    u,
+                    v: lv,
+                    normal,
+                    area,
+                    radiance,
+                    gx,
+                    gy,
+                } => {
+                    let n = gx * gy;
+                    let scale = radiance * (area / n as f32);
+                    for j in 0..gy {
+                        for i in 0..gx {
+                            let off = if n == 1 {
+                                self.light_offset
+                            } else {
+                                [self.rng.next_f32(), self.rng.next_f32()]
+                            };
+                            let s = (i as f32 + off[0]) / gx as f32;
+                            let t = (j as f32 + off[1]) / gy as f32;
+                            let q = center + (2.0 * s - 1.0) * u + (2.0 * t - 1.0) * lv;
+                            let l = q - p;
+                            let d2 = l.length_squared();
+                            let d = d2.sqrt();
+                            let ldir = l / d;
+                            let cos_l = -ldir.dot(normal);
+                            let cos_i = ldir.dot(ns);
+                            if cos_l <= 0.0 || cos_i <= 0.0 || ldir.dot(ng) <= 0.0 {
+                                continue;
+                            }
+                            let tr = self.shadow(p, ldir, d * (1.0 - 1e-5), stack, parent);
+                            if tr == Vec3::ZERO {
+                                continue;
+                            }
+                            c += tr * scale * (cos_l * cos_i / d2) * brdf(ldir);
+                        }
+                    }
+                }
+            }
+        }
+        c
+    }
+
+    /// Transmittance from `origin` along `dir` over `dist`: zero at an opaque surface, reduced by
+    /// Fresnel transmission, tint and absorption through transparent ones.
+    fn shadow(
+        &mut self,
+        origin: Vec3,
+        dir: Vec3,
+        dist: f32,
+        mut stack: MediumStack,
+        parent: Option<usize>,
+    ) -> Vec3 {
+        let world = self.world;
+        let ray = Ray::new(origin, dir);
+        let id = self.rec.begin(parent, RayKind::Shadow, 0, &ray, Vec3::ONE);
+        let mut tr = Vec3::ONE;
+        let mut t0 = 0.0f32;
+        for _ in 0..MAX_SHADOW_CROSSINGS {
+            self.rays += 1;
+            let sigma = world.media[stack.top() as usize].sigma;
+            let Some(h) = world.intersect(&ray, t0, dist, false) else {
+                tr *= transmittance(sigma, dist - t0);
+                self.rec.finish(id, Some(tr));
+                return tr;
+            };
+            tr *= transmittance(sigma, h.t - t0);
+            let p = ray.at(h.t);
+            let (ng, _, surface) = world.surface_at(&h, p);
+            let front = dir.dot(ng) < 0.0;
+            if R::ON && t0 == 0.0 {
+                self.rec.hit(
+                    id,
+                    RecordedHit {
+                        t: h.t,
+                        point: p,
+                        object: format!("{:?}", h.kind),
+                        shading_normal: ng,
+                        geometric_normal: ng,
+                        front,
+                        media: (String::new(), String::new()),
+                    },
+                    0,
+                );
+            }
+            let Some(cr) = crossing(surface, front, stack) else {
+                self.rec.finish(id, Some(Vec3::ZERO));
+                return Vec3::ZERO;
+            };
+            t0 = h.t + 1e-5;
+            if cr.wrong_side {
+                continue;
+            }
+            let (n1, n2) = (
+                world.media[cr.from as usize].ior,
+                world.media[cr.to as usize].ior,
+            );
+            let f = fresnel_dielectric(dir.dot(ng).abs(), n1, n2);
+            tr *= (1.0 - f) * world.media[cr.to as usize].tint;
+            stack = cr.after;
+            if max3(tr) < 1e-4 {
+                break;
+            }
+        }
+        self.rec.finish(id, Some(Vec3::ZERO));
+        Vec3::ZERO
+    }
+}

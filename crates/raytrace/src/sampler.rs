@@ -1,0 +1,98 @@
+//! Stratified, reproducible samples (thesis §4.2.3). Every pixel owns a random stream derived from
+//! the render seed and the pixel's index in the full image, so the image is the same for any thread
+//! count, tile size or tile order. Sub-pixel positions sit on a jittered grid (a k × k grid when the
+//! sample count is a square, Latin hypercube otherwise); the area-light offsets of the samples form
+//! a second, independently permuted stratification, so one light sample per pixel sample still
+//! covers the light evenly over the pixel.
+
+use liquidsim_scene::rng::Rng;
+
+/// Upper bound on samples per pixel (keeps per-pixel buffers on the stack).
+pub const MAX_SPP: usize = 4096;
+
+/// The 2D points of one pixel: sub-pixel offsets and light offsets, both in `[0, 1)²`.
+#[derive(Debug, Clone)]
+pub struct PixelSamples {
+    /// Sub-pixel positions.
+    pub pixel: Vec<[f32; 2]>,
+    /// Offsets within each area-light cell.
+    pub light: Vec<[f32; 2]>,
+}
+
+/// The random stream of pixel `(x, y)` of an image `width` wide.
+#[inline]
+pub fn pixel_rng(seed: u64, x: u32, y: u32, width: u32) -> Rng {
+    Rng::stream(seed, y as u64 * width as u64 + x as u64)
+}
+
+/// Fills `out` with `n` stratified points in `[0, 1)²`, in a random order when `shuffle`.
+pub fn stratified(rng: &mut Rng, n: usize, shuffle: bool, out: &mut Vec<[f32; 2]>) {
+    out.clear();
+    let k = (n as f64).sqrt().round() as usize;
+    if k * k == n {
+        let inv = 1.0 / k as f32;
+        for j in 0..k {
+            for i in 0..k {
+                out.push([
+                    (i as f32 + rng.next_f32()) * inv,
+                    (j as f32 + rng.next_f32()) * inv,
+                ]);
+            }
+        }
+        if shuffle {
+            shuffle_in_place(rng, out);
+        }
+    } else {
+        // Latin hypercube: one sample in every row and every column of an n × n grid.
+        let inv = 1.0 / n as f32;
+        for i in 0..n {
+            out.push([
+                (i as f32 + rng.next_f32()) * inv,
+                (i as f32 + rng.next_f32()) * inv,
+            ]);
+        }
+        let mut ys: Vec<f32> = out.iter().map(|p| p[1]).collect();
+        shuffle_in_place(rng, &mut ys);
+        for (p, y) in out.iter_mut().zip(ys) {
+            p[1] = y;
+        }
+    }
+}
+
+fn shuffle_in_place<T>(rng: &mut Rng, v: &mut [T]) {
+    for i in (1..v.len()).rev() {
+        let j = (rng.next_u64() % (i as u64 + 1)) as usize;
+        v.swap(i, j);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_point_per_stratum() {
+        let mut rng = Rng::new(1);
+        let mut out = Vec::new();
+        for n in [1usize, 4, 16, 64, 7, 12] {
+            stratified(&mut rng, n, true, &mut out);
+            assert_eq!(out.len(), n);
+            let k = (n as f64).sqrt().round() as usize;
+            if k * k == n {
+                let mut seen = vec![false; n];
+                for p in &out {
+                    let c = (p[1] * k as f32) as usize * k + (p[0] * k as f32) as usize;
+                    assert!(!seen[c]);
+                    seen[c] = true;
+                }
+            } else {
+                let mut rows = vec![false; n];
+                for p in &out {
+                    let r = (p[1] * n as f32) as usize;
+                    assert!(!rows[r]);
+                    rows[r] = true;
+                }
+            }
+        }
+    }
+}

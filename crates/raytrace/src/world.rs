@@ -1,0 +1,656 @@
+//! The scene prepared for tracing: resolved materials and media, the liquid meshes' triangles and
+//! the scene's bounded solids under one BVH, half-spaces as infinite planes beside it, point and
+//! rectangular area lights (SPEC §3).
+//!
+//! Media: index 0 is air (n = 1, no absorption); fluid `i` of the scene is medium `1 + i`; each
+//! transparent solid has its own medium from its material. A mesh triangle's [`FaceSides`] name the
+//! media in front of and behind it, which gives the relative index of refraction at fluid–fluid
+//! interfaces.
+
+use glam::Vec3;
+use liquidsim_scene::{
+    Checker, FaceSides, Light, Material, Medium, Mesh, RenderSettings, Scene, Shape,
+};
+
+use crate::RenderError;
+use crate::bvh::Bvh;
+use crate::geometry::{Analytic, Plane, Ray, TriAccel};
+
+/// Index of a medium in [`World::media`]; 0 is air.
+pub type MediumId = u16;
+
+/// The optical properties of a medium.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MediumProps {
+    /// Index of refraction.
+    pub ior: f32,
+    /// Beer–Lambert coefficient σ = ε·c per metre and channel (eq. 3.2).
+    pub sigma: Vec3,
+    /// Tint multiplied into rays entering the medium.
+    pub tint: Vec3,
+    /// Glossy blur of surfaces bounding the medium (eq. 4.1).
+    pub blur: f32,
+    /// Name for ray-tree output.
+    pub name: String,
+}
+
+/// A resolved surface material (Phong eq. 3.4 with Lambert diffuse and a normalised lobe).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mat {
+    /// Name for ray-tree output.
+    pub name: String,
+    /// Ambient colour (multiplied by the scene's ambient light).
+    pub ambient: Vec3,
+    /// Diffuse albedo.
+    pub diffuse: Vec3,
+    /// Specular colour of the normalised Phong lobe.
+    pub specular: Vec3,
+    /// Phong exponent.
+    pub shininess: f32,
+    /// Mirror fraction (opaque materials).
+    pub reflectivity: f32,
+    /// Blur of mirror reflections (eq. 4.1).
+    pub blur: f32,
+    /// Optional checker: odd squares' colour and square size.
+    pub checker: Option<Checker>,
+}
+
+impl Mat {
+    fn from_material(m: &Material) -> Mat {
+        Mat {
+            name: m.name.clone(),
+            ambient: m.ambient,
+            diffuse: m.diffuse,
+            specular: m.specular,
+            shininess: m.shininess,
+            reflectivity: m.reflectivity,
+            blur: m.blur,
+            checker: m.checker,
+        }
+    }
+
+    /// Whether the local (Phong) term can be non-zero.
+    pub fn has_local(&self) -> bool {
+        self.diffuse != Vec3::ZERO
+            || self.specular != Vec3::ZERO
+            || self.ambient != Vec3::ZERO
+            || self.checker.is_some_and(|c| c.color != Vec3::ZERO)
+    }
+
+    /// Diffuse albedo at `p` on a surface with geometric normal `ng`. The checker is planar: the
+    /// axis along which the normal is largest is dropped and the parity of
+    /// ⌊a/size⌋ + ⌊b/size⌋ over the other two picks the colour (even: `diffuse`), so a floor at
+    /// y = 0 does not flicker with rounding of y.
+    #[inline]
+    pub fn albedo(&self, p: Vec3, ng: Vec3) -> Vec3 {
+        let Some(ch) = self.checker else {
+            return self.diffuse;
+        };
+        if ch.size <= 0.0 {
+            return self.diffuse;
+        }
+        let a = ng.abs();
+        let (x, y) = if a.x >= a.y && a.x >= a.z {
+            (p.y, p.z)
+        } else if a.y >= a.z {
+            (p.x, p.z)
+        } else {
+            (p.x, p.y)
+        };
+        let inv = 1.0 / ch.size;
+        let parity = ((x * inv).floor() as i64 + (y * inv).floor() as i64) & 1;
+        if parity == 0 { self.diffuse } else { ch.color }
+    }
+}
+
+/// What a ray meets at a surface.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Surface {
+    /// An opaque surface with a material.
+    Opaque {
+        /// Index into [`World::materials`].
+        material: u32,
+    },
+    /// A liquid mesh face between two media.
+    Interface {
+        /// Medium the face normal points into.
+        front: MediumId,
+        /// Medium behind the face.
+        back: MediumId,
+    },
+    /// A transparent solid: its boundary encloses `medium`; `material` adds its local term.
+    Solid {
+        /// Material (for the local Phong term).
+        material: u32,
+        /// Medium inside.
+        medium: MediumId,
+    },
+}
+
+/// A bounded analytic solid with its surface.
+#[derive(Debug, Clone, Copy)]
+pub struct Object {
+    /// Geometry.
+    pub shape: Analytic,
+    /// Surface behaviour.
+    pub surface: Surface,
+}
+
+/// A light prepared for sampling.
+#[derive(Debug, Clone, Copy)]
+pub enum LightSource {
+    /// Point light: position and radiant intensity (W/sr).
+    Point {
+        /// Position.
+        position: Vec3,
+        /// Intensity per channel in W/sr.
+        intensity: Vec3,
+    },
+    /// One-sided parallelogram emitting along `normal`.
+    Area {
+        /// Centre.
+        center: Vec3,
+        /// Half edge.
+        u: Vec3,
+        /// Other half edge.
+        v: Vec3,
+        /// Unit normal `u × v`.
+        normal: Vec3,
+        /// Area in m².
+        area: f32,
+        /// Radiance per channel in W/(m²·sr).
+        radiance: Vec3,
+        /// Sample grid columns.
+        gx: u32,
+        /// Sample grid rows.
+        gy: u32,
+    },
+}
+
+/// What a ray hit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum HitKind {
+    /// A mesh triangle (global index) with barycentrics of its 2nd and 3rd vertex.
+    Triangle {
+        /// Triangle index in the concatenated meshes.
+        id: u32,
+        /// Barycentric of vertex 1.
+        u: f32,
+        /// Barycentric of vertex 2.
+        v: f32,
+    },
+    /// An analytic object.
+    Object(u32),
+    /// An infinite plane.
+    Plane(u32),
+    /// An area light (index into [`World::lights`]).
+    Light(u32),
+}
+
+/// A ray hit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hit {
+    /// Ray parameter (metres, unit direction).
+    pub t: f32,
+    /// What was hit.
+    pub kind: HitKind,
+}
+
+/// The whole scene prepared for tracing.
+#[derive(Debug, Clone)]
+pub struct World {
+    /// Render settings from the scene.
+    pub settings: RenderSettings,
+    /// Camera settings from the scene.
+    pub camera: liquidsim_scene::Camera,
+    /// Surface materials; 0 is the renderer's default grey diffuse.
+    pub materials: Vec<Mat>,
+    /// Media; 0 is air.
+    pub media: Vec<MediumProps>,
+    /// Lights.
+    pub lights: Vec<LightSource>,
+    /// Analytic objects.
+    pub objects: Vec<Object>,
+    /// Infinite planes and their materials.
+    pub planes: Vec<(Plane, u32)>,
+    /// Mesh vertex positions (all meshes concatenated).
+    pub positions: Vec<Vec3>,
+    /// Mesh vertex normals.
+    pub normals: Vec<Vec3>,
+    /// Mesh triangles (global vertex indices).
+    pub triangles: Vec<[u32; 3]>,
+    /// Media on both sides of each triangle.
+    pub sides: Vec<(MediumId, MediumId)>,
+    /// The hierarchy over triangles (ids `0..n`) and objects (ids `n..`).
+    pub bvh: Bvh,
+    /// Triangles in BVH slot order (objects' slots hold a placeholder).
+    pub slot_tris: Vec<TriAccel>,
+    tri_count: u32,
+    /// A hash of everything that determines the image (for checkpoint validity).
+    pub fingerprint: u64,
+}
+
+fn medium_of(m: Medium, fluids: usize) -> Result<MediumId, RenderError> {
+    match m.fluid_index() {
+        None => Ok(0),
+        Some(i) if i < fluids => Ok(1 + i as MediumId),
+        Some(i) => Err(RenderError::Mesh(format!(
+            "a face names fluid {i}, but the scene has {fluids} fluid(s)"
+        ))),
+    }
+}
+
+impl World {
+    /// Prepares `scene` with the liquid `meshes` (any number, possibly none) for tracing.
+    pub fn new(scene: &Scene, meshes: &[Mesh]) -> Result<World, RenderError> {
+        let mut materials = vec![Mat::from_material(&Material::diffuse(
+            "default grey",
+            Vec3::splat(0.8),
+        ))];
+        let mut media = vec![MediumProps {
+            ior: 1.0,
+            sigma: Vec3::ZERO,
+            tint: Vec3::ONE,
+            blur: 0.0,
+            name: "air".into(),
+        }];
+        for f in &scene.fluids {
+            media.push(MediumProps {
+                ior: f.refractive_index,
+                sigma: f.absorption(),
+                tint: f.tint,
+                blur: f.blur,
+                name: f.name.clone(),
+            });
+        }
+        let mut objects = Vec::new();
+        let mut planes = Vec::new();
+        for (i, solid) in scene.solids.iter().enumerate() {
+            if !solid.visible {
+                continue;
+            }
+            let mat = match &solid.material {
+                None => None,
+                Some(name) => Some(scene.material(name).ok_or_else(|| {
+                    RenderError::Scene(format!("solids[{i}] names unknown material {name:?}"))
+                })?),
+            };
+            let mat_index = match mat {
+                None => 0,
+                Some(m) => {
+                    materials.push(Mat::from_material(m));
+                    (materials.len() - 1) as u32
+                }
+            };
+            match solid.shape {
+                Shape::HalfSpace { point, normal } => {
+                    let n = normal.normalize_or_zero();
+                    if n == Vec3::ZERO {
+                        return Err(RenderError::Scene(format!("solids[{i}] has a zero normal")));
+                    }
+                    planes.push((Plane { point, normal: n }, mat_index));
+                }
+                ref shape => {
+                    let Some(analytic) = Analytic::from_shape(shape) else {
+                        continue;
+                    };
+                    let surface = match mat {
+                        Some(m) if m.transparent => {
+                            media.push(MediumProps {
+                                ior: m.refractive_index,
+                                sigma: m.absorption(),
+                                tint: m.tint,
+                                blur: m.blur,
+                                name: format!("{} (solids[{i}])", m.name),
+                            });
+                            Surface::Solid {
+                                material: mat_index,
+                                medium: (media.len() - 1) as MediumId,
+                            }
+                        }
+                        _ => Surface::Opaque {
+                            material: mat_index,
+                        },
+                    };
+                    objects.push(Object {
+                        shape: analytic,
+                        surface,
+                    });
+                }
+            }
+        }
+        if let Some(ps) = scene.render.preview_sphere {
+            if scene.fluids.is_empty() {
+                return Err(RenderError::Scene(
+                    "render.preview_sphere needs a fluid for its material".into(),
+                ));
+            }
+            objects.push(Object {
+                shape: Analytic::Sphere {
+                    center: ps.center,
+                    radius: ps.radius,
+                },
+                surface: Surface::Interface { front: 0, back: 1 },
+            });
+        }
+        if media.len() > MediumId::MAX as usize {
+            return Err(RenderError::Scene("too many media".into()));
+        }
+
+        let mut lights = Vec::new();
+        for l in &scene.lights {
+            match *l {
+                Light::Point {
+                    position,
+                    intensity,
+                } => lights.push(LightSource::Point {
+                    position,
+                    intensity,
+                }),
+                Light::Area {
+                    center,
+                    u,
+                    v,
+                    radiance,
+                    sample_density,
+                } => {
+                    let cross = u.cross(v);
+                    let area = 4.0 * cross.length();
+                    if area <= 0.0 {
+                        return Err(RenderError::Scene("an area light has zero area".into()));
+                    }
+                    let n = (area * sample_density).round().clamp(1.0, 65536.0);
+                    let ratio = (u.length() / v.length().max(1e-12)).clamp(1e-3, 1e3);
+                    let gx = ((n * ratio).sqrt().round() as u32).max(1);
+                    let gy = ((n / gx as f32).round() as u32).max(1);
+                    lights.push(LightSource::Area {
+                        center,
+                        u,
+                        v,
+                        normal: cross.normalize(),
+                        area,
+                        radiance,
+                        gx,
+                        gy,
+                    });
+                }
+            }
+        }
+
+        // Concatenate the meshes.
+        let mut positions = Vec::new();
+        let mut normals = Vec::new();
+        let mut triangles = Vec::new();
+        let mut sides = Vec::new();
+        for (k, m) in meshes.iter().enumerate() {
+            if !m.is_consistent() {
+                return Err(RenderError::Mesh(format!(
+                    "mesh {k} is inconsistent (array lengths or indices out of range)"
+                )));
+            }
+            let base = positions.len() as u32;
+            positions.extend_from_slice(&m.positions);
+            normals.extend(m.normals.iter().map(|n| n.normalize_or_zero()));
+            triangles.extend(m.triangles.iter().map(|t| t.map(|i| i + base)));
+            for s in &m.sides {
+                sides.push(face_media(*s, scene.fluids.len())?);
+            }
+        }
+        let tri_count = triangles.len() as u32;
+        if triangles.len() + objects.len() >= u32::MAX as usize / 2 {
+            return Err(RenderError::Mesh("too many triangles".into()));
+        }
+        let mut bounds: Vec<(Vec3, Vec3)> = {
+            use rayon::prelude::*;
+            triangles
+                .par_iter()
+                .map(|t| {
+                    let [a, b, c] = t.map(|i| positions[i as usize]);
+                    (a.min(b).min(c), a.max(b).max(c))
+                })
+                .collect()
+        };
+        bounds.extend(objects.iter().map(|o| o.shape.bounds()));
+        let bvh = Bvh::build(&bounds);
+        let slot_tris: Vec<TriAccel> = {
+            use rayon::prelude::*;
+            bvh.order
+                .par_iter()
+                .map(|&id| {
+                    if id < tri_count {
+                        let [a, b, c] = triangles[id as usize].map(|i| positions[i as usize]);
+                        TriAccel::new(a, b, c)
+                    } else {
+                        TriAccel::default()
+                    }
+                })
+                .collect()
+        };
+
+        let mut world = World {
+            settings: scene.render.clone(),
+            camera: scene.camera,
+            materials,
+            media,
+            lights,
+            objects,
+            planes,
+            positions,
+            normals,
+            triangles,
+            sides,
+            bvh,
+            slot_tris,
+            tri_count,
+            fingerprint: 0,
+        };
+        world.fingerprint = world.compute_fingerprint(scene);
+        Ok(world)
+    }
+
+    fn compute_fingerprint(&self, scene: &Scene) -> u64 {
+        let mut h = Fnv::default();
+        let text = format!(
+            "{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}",
+            scene.render,
+            scene.camera,
+            scene.lights,
+            scene.solids,
+            scene.materials,
+            scene.fluids,
+            self.planes
+        );
+        h.write(text.as_bytes());
+        for p in &self.positions {
+            for c in p.to_array() {
+                h.write(&c.to_bits().to_le_bytes());
+            }
+        }
+        for n in &self.normals {
+            for c in n.to_array() {
+                h.write(&c.to_bits().to_le_bytes());
+            }
+        }
+        for t in &self.triangles {
+            for i in t {
+                h.write(&i.to_le_bytes());
+            }
+        }
+        for s in &self.sides {
+            h.write(&s.0.to_le_bytes());
+            h.write(&s.1.to_le_bytes());
+        }
+        h.finish()
+    }
+
+    /// Number of mesh triangles.
+    pub fn triangle_count(&self) -> usize {
+        self.tri_count as usize
+    }
+
+    /// Closest hit in `(t_min, t_max)`; area lights count when `lights` is set.
+    #[inline]
+    pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32, lights: bool) -> Option<Hit> {
+        let mut best: Option<Hit> = None;
+        let mut t_max = t_max;
+        let tri_count = self.tri_count;
+        let order = &self.bvh.order[..];
+        let tris = &self.slot_tris[..];
+        let mut uv = (0.0f32, 0.0f32);
+        if let Some((slot, t)) = self.bvh.closest(ray, t_min, t_max, |slot, tmax| {
+            let id = order[slot as usize];
+            if id < tri_count {
+                let (t, u, v) = tris[slot as usize].intersect(ray, t_min, tmax)?;
+                uv = (u, v);
+                Some(t)
+            } else {
+                self.objects[(id - tri_count) as usize]
+                    .shape
+                    .intersect(ray, t_min, tmax)
+            }
+        }) {
+            let id = order[slot as usize];
+            t_max = t;
+            best = Some(Hit {
+                t,
+                kind: if id < tri_count {
+                    // Recompute barycentrics: `uv` holds those of the last accepted primitive,
+                    // which is the closest one because acceptance only ever shrinks t_max.
+                    HitKind::Triangle {
+                        id,
+                        u: uv.0,
+                        v: uv.1,
+                    }
+                } else {
+                    HitKind::Object(id - tri_count)
+                },
+            });
+        }
+        for (i, (plane, _)) in self.planes.iter().enumerate() {
+            if let Some(t) = plane.intersect(ray, t_min, t_max) {
+                t_max = t;
+                best = Some(Hit {
+                    t,
+                    kind: HitKind::Plane(i as u32),
+                });
+            }
+        }
+        if lights {
+            for (i, l) in self.lights.iter().enumerate() {
+                if let LightSource::Area {
+                    center,
+                    u,
+                    v,
+                    normal,
+                    ..
+                } = *l
+                {
+                    let denom = ray.dir.dot(normal);
+                    if denom.abs() < 1e-12 {
+                        continue;
+                    }
+                    let t = (center - ray.origin).dot(normal) / denom;
+                    if t <= t_min || t >= t_max {
+                        continue;
+                    }
+                    let d = ray.at(t) - center;
+                    let a = d.dot(u) / u.length_squared();
+                    let b = d.dot(v) / v.length_squared();
+                    if a.abs() <= 1.0 && b.abs() <= 1.0 {
+                        t_max = t;
+                        best = Some(Hit {
+                            t,
+                            kind: HitKind::Light(i as u32),
+                        });
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    /// Geometric and shading normals (unit) at a hit point, and the hit surface.
+    #[inline]
+    pub fn surface_at(&self, hit: &Hit, p: Vec3) -> (Vec3, Vec3, Surface) {
+        match hit.kind {
+            HitKind::Triangle { id, u, v } => {
+                let [i0, i1, i2] = self.triangles[id as usize];
+                let (a, b, c) = (
+                    self.positions[i0 as usize],
+                    self.positions[i1 as usize],
+                    self.positions[i2 as usize],
+                );
+                let ng = (b - a).cross(c - a).normalize_or(Vec3::Y);
+                let ns = ((1.0 - u - v) * self.normals[i0 as usize]
+                    + u * self.normals[i1 as usize]
+                    + v * self.normals[i2 as usize])
+                    .normalize_or(ng);
+                let (front, back) = self.sides[id as usize];
+                (ng, ns, Surface::Interface { front, back })
+            }
+            HitKind::Object(i) => {
+                let o = &self.objects[i as usize];
+                let n = o.shape.normal(p);
+                (n, n, o.surface)
+            }
+            HitKind::Plane(i) => {
+                let (plane, m) = self.planes[i as usize];
+                (plane.normal, plane.normal, Surface::Opaque { material: m })
+            }
+            HitKind::Light(i) => {
+                let n = match self.lights[i as usize] {
+                    LightSource::Area { normal, .. } => normal,
+                    LightSource::Point { .. } => Vec3::Y,
+                };
+                (n, n, Surface::Opaque { material: 0 })
+            }
+        }
+    }
+
+    /// The media on the (front, back) side of a triangle.
+    #[inline]
+    pub fn triangle_sides(&self, id: u32) -> (MediumId, MediumId) {
+        self.sides[id as usize]
+    }
+
+    /// Unit geometric normal of a triangle.
+    #[inline]
+    pub fn triangle_normal(&self, id: u32) -> Vec3 {
+        let [i0, i1, i2] = self.triangles[id as usize];
+        let (a, b, c) = (
+            self.positions[i0 as usize],
+            self.positions[i1 as usize],
+            self.positions[i2 as usize],
+        );
+        (b - a).cross(c - a)
+    }
+}
+
+fn face_media(s: FaceSides, fluids: usize) -> Result<(MediumId, MediumId), RenderError> {
+    Ok((medium_of(s.front, fluids)?, medium_of(s.back, fluids)?))
+}
+
+/// 64-bit FNV-1a, for fingerprints and checkpoint checksums.
+#[derive(Debug, Clone, Copy)]
+pub struct Fnv(u64);
+
+impl Default for Fnv {
+    fn default() -> Self {
+        Fnv(0xcbf2_9ce4_8422_2325)
+    }
+}
+
+impl Fnv {
+    /// Feeds bytes.
+    pub fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 ^= b as u64;
+            self.0 = self.0.wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+
+    /// The hash so far.
+    pub fn finish(&self) -> u64 {
+        self.0
+    }
+}
