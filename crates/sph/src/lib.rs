@@ -21,9 +21,25 @@
 //!   initial frame's order and frames are written in id order ([`Solver::frame`]).
 //! - Boundary lattice spacing: the fluid spacing (`simulation.boundary_spacing = 1`, the
 //!   default), first layer s/2 inside the surface, ⌈2h/s⌉ layers. Chosen by the thesis'
-//!   experiment (a column resting in a box, fluid number density within h of the walls against
-//!   the interior), see `tests/rest.rs`: at s_b = s the wall/interior ratio is within a few
-//!   percent of 1, while without boundary particles fluid clumps at the walls.
+//!   experiment (`tests/rest.rs`, `boundary_spacing_experiment`): a 12 × 20 × 8 cm column
+//!   (s = 1 cm) resting 1 s in a closed box; "height" is 2·mean(y) against the initial 20 cm,
+//!   "wall" the fluid number density within 2 s of the side walls against the interior:
+//!
+//!   | h/s | s_b/s | density error | height | wall  |
+//!   |-----|-------|---------------|--------|-------|
+//!   | 2   | 0.8   | unstable      |        |       |
+//!   | 2   | 0.9   | 0.18 %        | 1.301  | 0.678 |
+//!   | 2   | 1.0   | 0.14 %        | 0.968  | 0.931 |
+//!   | 2   | 1.1   | 0.16 %        | 0.832  | 1.152 |
+//!   | 2.5 | 0.9   | 0.18 %        | 1.394  | 0.958 |
+//!   | 2.5 | 1.0   | 0.15 %        | 0.997  | 1.000 |
+//!   | 2.5 | 1.1   | 0.19 %        | 0.845  | 1.365 |
+//!
+//!   A denser lattice lifts the fluid off the walls (gap), a sparser one lets it clump; s_b = s
+//!   is the only value that does neither. Without boundary particles the wall ratio is 1.99 and
+//!   the column settles to 0.61 of its height (the thesis' clumping). At h = 2 s the disordered
+//!   fluid settles 3 % below the lattice volume (as SPEC §4 measured); h = 2.5 s keeps it to
+//!   0.3 % at twice the neighbour count.
 //! - Viscosity between two fluids uses the mean of their σ and β; springs the mean of their
 //!   stiffness, plasticity and yield ratio.
 //! - Friction also scales the step's tangential displacement, so μ = 1 sticks.
