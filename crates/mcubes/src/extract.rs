@@ -145,8 +145,8 @@ fn process_block(
 
     // Gather the cells that can reach the block, in key order (the global summation order).
     s.ranges.clear();
-    let cell_lo = base.map(|g| ((g as f32 - rc) / rc).floor() as i64);
-    let cell_hi = base.map(|g| (((g + N as i64 - 1) as f32 + rc) / rc).floor() as i64);
+    let cell_lo = base.map(|g| ffloor((g as f32 - rc) / rc));
+    let cell_hi = base.map(|g| ffloor(((g + N as i64 - 1) as f32 + rc) / rc));
     for cz in cell_lo[2]..=cell_hi[2] {
         for cy in cell_lo[1]..=cell_hi[1] {
             for cx in cell_lo[0]..=cell_hi[0] {
@@ -178,18 +178,10 @@ fn process_block(
     let slots = present.len();
     let len = N * N * N;
     s.fields.clear();
-    s.fields.resize(len * slots, 0.0);
+    // Rows are written in whole lanes; the slack takes the last row's overhang (zeros).
+    s.fields.resize(len * slots + LANES, 0.0);
 
-    let kernel = Kernel::new(rc);
-    let rc2 = rc * rc;
-    for &(a, b) in &s.ranges {
-        for i in a as usize..b as usize {
-            let p = set.splats[i];
-            let slot = s.slot_of[set.fluid[i] as usize] as usize;
-            let field = &mut s.fields[slot * len..(slot + 1) * len];
-            splat(field, base, p.u, p.w, rc, rc2, &kernel);
-        }
-    }
+    splat_all(s, set, base, len);
     for &f in &present {
         s.slot_of[f as usize] = u16::MAX;
     }
@@ -419,15 +411,137 @@ fn crossing(
     (t, n)
 }
 
-/// Splats one particle of weight `w` at grid coordinates `u` into a block's field.
+/// `floor` without a libm call (the grid coordinates here are small).
+#[inline(always)]
+fn ffloor(x: f32) -> i64 {
+    let i = x as i64;
+    if (i as f32) > x { i - 1 } else { i }
+}
+
+/// Splats every gathered particle into its fluid's field, with AVX2 where the CPU has it (the same
+/// operations in wider registers: the values are bit-identical either way).
+fn splat_all(s: &mut Scratch, set: &ParticleSet, base: [i64; 3], len: usize) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            unsafe { splat_all_avx2(s, set, base, len) };
+            return;
+        }
+    }
+    splat_all_generic::<ScalarRows>(s, set, base, len);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn splat_all_avx2(s: &mut Scratch, set: &ParticleSet, base: [i64; 3], len: usize) {
+    splat_all_generic::<Avx2Rows>(s, set, base, len);
+}
+
+/// How a row of kernel values is added: `out[i] += w · max(a − dx2[i], 0)³`.
+trait Rows {
+    /// Adds one padded row (lengths are whole multiples of [`LANES`]).
+    fn add(out: &mut [f32], dx2: &[f32], a: f32, w: f32);
+}
+
+/// Portable rows.
+struct ScalarRows;
+
+impl Rows for ScalarRows {
+    #[inline(always)]
+    fn add(out: &mut [f32], dx2: &[f32], a: f32, w: f32) {
+        for (v, &d) in out.iter_mut().zip(dx2) {
+            let t = a - d;
+            let t = if t > 0.0 { t } else { 0.0 };
+            *v += w * (t * t * t);
+        }
+    }
+}
+
+/// Rows in AVX2 registers, eight points at a time (same operations, same results).
+#[cfg(target_arch = "x86_64")]
+struct Avx2Rows;
+
+#[cfg(target_arch = "x86_64")]
+impl Rows for Avx2Rows {
+    #[inline(always)]
+    fn add(out: &mut [f32], dx2: &[f32], a: f32, w: f32) {
+        // SAFETY: only reached from `splat_all_avx2`, which runs when the CPU has AVX2.
+        unsafe { avx2_row(out, dx2, a, w) }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
 #[inline]
-fn splat(field: &mut [f32], base: [i64; 3], u: [f32; 3], w: f32, rc: f32, rc2: f32, k: &Kernel) {
-    let lo = |a: usize| ((u[a] - rc).floor() as i64 - base[a]).max(0) as usize;
-    let hi = |a: usize| ((u[a] + rc).ceil() as i64 - base[a] + 1).clamp(0, N as i64) as usize;
+unsafe fn avx2_row(out: &mut [f32], dx2: &[f32], a: f32, w: f32) {
+    use std::arch::x86_64::*;
+    let n = out.len().min(dx2.len()) / LANES;
+    let va = _mm256_set1_ps(a);
+    let vw = _mm256_set1_ps(w);
+    let zero = _mm256_setzero_ps();
+    for k in 0..n {
+        // SAFETY: k·8 + 8 ≤ len of both slices.
+        unsafe {
+            let d = _mm256_loadu_ps(dx2.as_ptr().add(k * LANES));
+            let o = out.as_mut_ptr().add(k * LANES);
+            // max(t, 0) equals the scalar `if t > 0 { t } else { 0 }` for every non-NaN t.
+            let t = _mm256_max_ps(_mm256_sub_ps(va, d), zero);
+            let t3 = _mm256_mul_ps(_mm256_mul_ps(t, t), t);
+            _mm256_storeu_ps(o, _mm256_add_ps(_mm256_loadu_ps(o), _mm256_mul_ps(vw, t3)));
+        }
+    }
+}
+
+#[inline(always)]
+fn splat_all_generic<R: Rows>(s: &mut Scratch, set: &ParticleSet, base: [i64; 3], len: usize) {
+    let rc = set.rc;
+    let kernel = Kernel::new(rc);
+    let rc2 = rc * rc;
+    for &(a, b) in &s.ranges {
+        for i in a as usize..b as usize {
+            let p = set.splats[i];
+            let slot = s.slot_of[set.fluid[i] as usize] as usize;
+            let field = &mut s.fields[slot * len..];
+            splat::<R>(field, base, p.u, p.w, rc, rc2, &kernel);
+        }
+    }
+}
+
+/// Width of the row loop's chunks.
+const LANES: usize = 8;
+
+/// Splats one particle of weight `w` at grid coordinates `u` into a block's field.
+///
+/// Every value is a function of the global grid index and the particle alone (never of the block),
+/// so blocks that share a point compute it bit for bit alike; points beyond R add exactly zero.
+#[inline(always)]
+fn splat<R: Rows>(
+    field: &mut [f32],
+    base: [i64; 3],
+    u: [f32; 3],
+    w: f32,
+    rc: f32,
+    rc2: f32,
+    k: &Kernel,
+) {
+    let lo = |a: usize| (ffloor(u[a] - rc) - base[a]).max(0) as usize;
+    let hi = |a: usize| (ffloor(u[a] + rc) + 2 - base[a]).clamp(0, N as i64) as usize;
     let (x0, x1, y0, y1, z0, z1) = (lo(0), hi(0), lo(1), hi(1), lo(2), hi(2));
     if x0 >= x1 || y0 >= y1 || z0 >= z1 {
         return;
     }
+    let inv = k.inv_r2();
+    // dx²/R² along the particle's row, shared by all its rows, padded to whole lanes with values
+    // beyond the kernel (they add exactly zero).
+    let mut dx2 = [2f32; N + LANES];
+    let gx0 = (base[0] + x0 as i64) as i32;
+    for (j, d) in dx2[..x1 - x0].iter_mut().enumerate() {
+        let dx = (gx0 + j as i32) as f32 - u[0];
+        *d = dx * dx * inv;
+    }
+    let padded = (x1 - x0).div_ceil(LANES) * LANES;
+    let dx2 = &dx2[..padded];
     for z in z0..z1 {
         let dz = (base[2] + z as i64) as f32 - u[2];
         let dz2 = dz * dz;
@@ -440,20 +554,9 @@ fn splat(field: &mut [f32], base: [i64; 3], u: [f32; 3], w: f32, rc: f32, rc2: f
             if dyz2 >= rc2 {
                 continue;
             }
-            // A generous x range; points beyond R add exactly zero.
-            let half = (rc2 - dyz2).sqrt() + 1.0;
-            let xa = ((u[0] - half).floor() as i64 - base[0]).max(x0 as i64);
-            let xb = ((u[0] + half).ceil() as i64 - base[0] + 1).min(x1 as i64);
-            if xa >= xb {
-                continue;
-            }
-            let (xa, xb) = (xa as usize, xb as usize);
-            let row = at(0, y, z);
-            let gx0 = (base[0] + xa as i64) as i32;
-            for (j, v) in field[row + xa..row + xb].iter_mut().enumerate() {
-                let dx = (gx0 + j as i32) as f32 - u[0];
-                *v += w * k.w(dx * dx + dyz2);
-            }
+            let a = 1.0 - dyz2 * inv;
+            let row = at(x0, y, z);
+            R::add(&mut field[row..row + padded], dx2, a, w);
         }
     }
 }

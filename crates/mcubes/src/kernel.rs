@@ -16,6 +16,12 @@ impl Kernel {
         }
     }
 
+    /// 1 / R².
+    #[inline(always)]
+    pub fn inv_r2(&self) -> f32 {
+        self.inv_r2
+    }
+
     /// `W` at squared distance `r2`: 1 at 0, falling smoothly to 0 at R and 0 beyond.
     #[inline(always)]
     pub fn w(&self, r2: f32) -> f32 {

@@ -1,0 +1,53 @@
+//! Meshes a jittered sphere of N particles (argument, default 100 000) once and prints the timing:
+//! a target for `perf record` and `/usr/bin/time -v`.
+
+use std::time::Instant;
+
+use glam::Vec3;
+use liquidsim_mcubes::{MeshParams, mesh_particles};
+use liquidsim_scene::ParticleFrame;
+use liquidsim_scene::rng::Rng;
+
+fn main() {
+    let n: usize = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(100_000);
+    let (r, s) = (0.01f32, 0.02f32);
+    let radius = (n as f32 * 3.0 / (4.0 * std::f32::consts::PI)).cbrt() * s;
+    let k = (2.0 * radius / s).ceil() as usize + 1;
+    let centre = Vec3::splat(k as f32 * 0.5 * s);
+    let mut rng = Rng::new(42);
+    let mut positions = Vec::new();
+    for z in 0..k {
+        for y in 0..k {
+            for x in 0..k {
+                let c = (Vec3::new(x as f32, y as f32, z as f32) + 0.5) * s;
+                if c.distance(centre) < radius {
+                    let j = Vec3::new(
+                        rng.range_f32(-0.1, 0.1),
+                        rng.range_f32(-0.1, 0.1),
+                        rng.range_f32(-0.1, 0.1),
+                    );
+                    positions.push(c + j * s);
+                }
+            }
+        }
+    }
+    let frame = ParticleFrame {
+        velocities: vec![Vec3::ZERO; positions.len()],
+        fluid_ids: vec![0; positions.len()],
+        positions,
+        ..Default::default()
+    };
+    let params = MeshParams::new(0.5 * r, 4.0 * r).with_spacings(vec![s]);
+    let t = Instant::now();
+    let mesh = mesh_particles(&frame, &params, &[], None).expect("mesh");
+    println!(
+        "{} particles: {} vertices, {} triangles in {:.3} s",
+        frame.len(),
+        mesh.positions.len(),
+        mesh.triangle_count(),
+        t.elapsed().as_secs_f64()
+    );
+}
