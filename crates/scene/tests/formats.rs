@@ -153,3 +153,35 @@ fn missing_and_corrupt_files_name_the_path() {
     let err = io::read_particles(&vtk).unwrap_err().to_string();
     assert!(err.contains("bad.vtk") && err.contains("ends"), "{err}");
 }
+
+/// Files written by VTK 9.7 itself (`tools/check_exports.py --fixtures tests/data/vtk9`): legacy
+/// 5.1 and 4.2, ASCII and BINARY, an unstructured grid and a polydata, and a big-endian PLY.
+/// 20 points: point i at (0.05 i, 1 − 0.025 i, 0.5), velocity (i, 0.5 i, −1).
+#[test]
+fn files_written_by_vtk() {
+    for name in [
+        "ugrid_ascii_5.1.vtk",
+        "ugrid_binary_5.1.vtk",
+        "ugrid_ascii_4.2.vtk",
+        "ugrid_binary_4.2.vtk",
+        "polydata_binary_5.1.vtk",
+        "vtk_binary_be.ply",
+    ] {
+        let f = io::read_particles(&data("vtk9").join(name)).unwrap();
+        assert_eq!(f.len(), 20, "{name}");
+        for (i, p) in f.positions.iter().enumerate() {
+            let i = i as f32;
+            let want = Vec3::new(0.05 * i, 1.0 - 0.025 * i, 0.5);
+            assert!(
+                p.distance(want) < 1e-6,
+                "{name}: point {i} at {p}, want {want}"
+            );
+        }
+        if name.ends_with(".vtk") {
+            for (i, v) in f.velocities.iter().enumerate() {
+                let i = i as f32;
+                assert_eq!(*v, Vec3::new(i, 0.5 * i, -1.0), "{name}");
+            }
+        }
+    }
+}
