@@ -68,6 +68,20 @@ impl Scalar {
         })
     }
 
+    /// The PLY type name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Scalar::I8 => "char",
+            Scalar::U8 => "uchar",
+            Scalar::I16 => "short",
+            Scalar::U16 => "ushort",
+            Scalar::I32 => "int",
+            Scalar::U32 => "uint",
+            Scalar::F32 => "float",
+            Scalar::F64 => "double",
+        }
+    }
+
     /// Size in bytes in a binary body.
     pub fn size(self) -> usize {
         match self {
@@ -316,11 +330,11 @@ impl Body<'_> {
             ));
         }
         let token = std::str::from_utf8(&b[start..self.pos]).unwrap_or("\u{fffd}");
-        let bad = || ParseError::new(start, format!("PLY body: {token:?} is not a {ty:?}"));
-        if ty.is_integer() {
-            token.parse::<i64>().map(|v| v as f64).map_err(|_| bad())
-        } else {
-            token.parse::<f64>().map_err(|_| bad())
+        let bad = || ParseError::new(start, format!("PLY body: {token:?} is not a {}", ty.name()));
+        // Integers written as "3.0" by some exporters are accepted; "3.5" for an int is not.
+        match token.parse::<f64>() {
+            Ok(v) if !ty.is_integer() || v.fract() == 0.0 => Ok(v),
+            _ => Err(bad()),
         }
     }
 
