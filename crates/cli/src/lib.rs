@@ -13,6 +13,7 @@ pub mod check;
 pub mod convert;
 pub mod progress;
 pub mod rundir;
+pub mod simulate;
 
 /// LiquidSim: simulate liquids with particles and render them photorealistically.
 #[derive(Debug, Parser)]
@@ -38,6 +39,8 @@ pub enum Command {
     Check(check::CheckArgs),
     /// Convert a particle file between formats chosen by extension (.lsf, .vtk, .ply).
     Convert(convert::ConvertArgs),
+    /// Simulate a scene into a run directory: frames, stats.csv and checkpoints (--resume).
+    Simulate(simulate::SimulateArgs),
 }
 
 /// A failure with the exit code it maps to.
@@ -93,6 +96,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     let go = move || match command {
         Command::Check(args) => check::run(&args, globals),
         Command::Convert(args) => convert::run(&args, globals),
+        Command::Simulate(args) => simulate::run(&args, globals),
     };
     match cli.threads {
         Some(n) => {
