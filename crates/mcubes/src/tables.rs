@@ -107,7 +107,83 @@ pub(crate) mod generator {
         segs
     }
 
-    /// Triangles of a case: loops of segments fanned from their lowest edge.
+    /// Whether two edges lie on a common face.
+    pub fn share_face(a: u8, b: u8) -> bool {
+        faces().iter().any(|ring| {
+            let on = |e: u8| {
+                let [x, y] = EDGE_CORNERS[e as usize];
+                ring.contains(&x) && ring.contains(&y)
+            };
+            on(a) && on(b)
+        })
+    }
+
+    /// Whether two edges lie on a common lower face (x, y or z = 0 of the cell).
+    pub fn share_lower_face(a: u8, b: u8) -> bool {
+        faces().iter().step_by(2).any(|ring| {
+            let on = |e: u8| {
+                let [x, y] = EDGE_CORNERS[e as usize];
+                ring.contains(&x) && ring.contains(&y)
+            };
+            on(a) && on(b)
+        })
+    }
+
+    /// Triangulates a polygon without diagonals between two vertices on a common lower face. Such a
+    /// diagonal lies in the face (only an ambiguous face has two vertices that are not joined by
+    /// its segments), and if the cells on both sides drew it, four triangles would meet at one edge;
+    /// only the cell below a face may draw in it. Fans are tried from each vertex in ring order,
+    /// then any triangulation.
+    fn triangulate(ring: &[u8]) -> Vec<[u8; 3]> {
+        let n = ring.len();
+        let ok = |i: usize, j: usize| {
+            let adjacent = (i + 1) % n == j || (j + 1) % n == i;
+            adjacent || !share_lower_face(ring[i], ring[j])
+        };
+        for root in 0..n {
+            if (0..n).all(|j| j == root || ok(root, j)) {
+                return (1..n - 1)
+                    .map(|k| [ring[root], ring[(root + k) % n], ring[(root + k + 1) % n]])
+                    .collect();
+            }
+        }
+        // Any triangulation: the triangle on the side (0, last) with apex k, recursively.
+        fn search(
+            idx: &[usize],
+            ok: &dyn Fn(usize, usize) -> bool,
+            out: &mut Vec<[usize; 3]>,
+        ) -> bool {
+            if idx.len() < 3 {
+                return true;
+            }
+            let (a, b) = (idx[0], idx[idx.len() - 1]);
+            for k in 1..idx.len() - 1 {
+                let c = idx[k];
+                if (k == 1 || ok(a, c)) && (k == idx.len() - 2 || ok(c, b)) {
+                    let mark = out.len();
+                    out.push([a, c, b]);
+                    if search(&idx[..=k], ok, out) && search(&idx[k..], ok, out) {
+                        return true;
+                    }
+                    out.truncate(mark);
+                }
+            }
+            false
+        }
+        let idx: Vec<usize> = (0..n).collect();
+        let mut out = Vec::new();
+        assert!(
+            search(&idx, &ok, &mut out),
+            "loop {ring:?} has no clean triangulation"
+        );
+        // `search` emits (first, apex, last): in ring order.
+        out.into_iter()
+            .map(|[a, b, c]| [ring[a], ring[b], ring[c]])
+            .collect()
+    }
+
+    /// Triangles of a case: the loops of face segments, each triangulated in a canonical
+    /// orientation (so a case and its complement give the same triangles, reversed).
     pub fn triangles(case: u8) -> Vec<[u8; 3]> {
         let segs = segments(case);
         let mut next = [u8::MAX; 12];
@@ -129,9 +205,19 @@ pub(crate) mod generator {
                 e = next[e as usize];
             }
             assert_eq!(e, start, "segments close into loops");
-            // `start` is the loop's lowest edge because edges are visited in increasing order.
-            for i in 1..ring.len() - 1 {
-                tris.push([ring[0], ring[i], ring[i + 1]]);
+            // `start` is the loop's lowest edge (edges are visited in increasing order). The
+            // canonical orientation has the smaller neighbour second.
+            let n = ring.len();
+            let flip = ring[1] > ring[n - 1];
+            let canonical: Vec<u8> = if flip {
+                std::iter::once(ring[0])
+                    .chain(ring[1..].iter().rev().copied())
+                    .collect()
+            } else {
+                ring.clone()
+            };
+            for t in triangulate(&canonical) {
+                tris.push(if flip { [t[0], t[2], t[1]] } else { t });
             }
         }
         tris
@@ -182,6 +268,27 @@ mod tests {
         }
         assert_eq!(&CASE_OFFSETS[..], &offsets[..]);
         assert_eq!(&CASE_TRIANGLES[..], &tris[..]);
+    }
+
+    /// No triangle side joins two vertices on a common lower face unless it is that face's
+    /// segment, so the two cells beside a face never both draw the same side in it.
+    #[test]
+    fn no_side_lies_in_a_face_except_segments() {
+        for case in 0..=255u8 {
+            let segs: Vec<(u8, u8)> = generator::segments(case);
+            for t in case_triangles(case) {
+                for i in 0..3 {
+                    let (a, b) = (t[i], t[(i + 1) % 3]);
+                    let segment = segs
+                        .iter()
+                        .any(|&(x, y)| (x, y) == (a, b) || (x, y) == (b, a));
+                    assert!(
+                        segment || !generator::share_lower_face(a, b),
+                        "case {case}: side {a}-{b} lies in a face"
+                    );
+                }
+            }
+        }
     }
 
     #[test]
