@@ -118,9 +118,7 @@ impl Bvh {
         let mut sp = 0usize;
         let nodes = &self.nodes[..];
         let root = &nodes[0];
-        if box_entry(root, inv, oinv, t_min, t_max).is_none() {
-            return None;
-        }
+        box_entry(root, inv, oinv, t_min, t_max)?;
         let mut index = 0u32;
         loop {
             let node = &nodes[index as usize];

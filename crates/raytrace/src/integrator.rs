@@ -98,7 +98,9 @@ pub trait Recorder {
         energy: Vec3,
     ) -> usize;
     /// Records the ray's hit.
-    fn hit(&mut self, id: usize, hit: RecordedHit, rejected: u32);
+    fn hit(&mut self, id: usize, hit: RecordedHit);
+    /// Records how many wrong-side liquid faces the ray skipped.
+    fn rejected(&mut self, id: usize, n: u32);
     /// Records the ray's returned colour.
     fn finish(&mut self, id: usize, color: Option<Vec3>);
 }
@@ -114,7 +116,9 @@ impl Recorder for NoRecord {
         0
     }
     #[inline(always)]
-    fn hit(&mut self, _: usize, _: RecordedHit, _: u32) {}
+    fn hit(&mut self, _: usize, _: RecordedHit) {}
+    #[inline(always)]
+    fn rejected(&mut self, _: usize, _: u32) {}
     #[inline(always)]
     fn finish(&mut self, _: usize, _: Option<Vec3>) {}
 }
@@ -149,9 +153,11 @@ impl Recorder for TreeRecorder {
         });
         self.rays.len() - 1
     }
-    fn hit(&mut self, id: usize, hit: RecordedHit, rejected: u32) {
+    fn hit(&mut self, id: usize, hit: RecordedHit) {
         self.rays[id].hit = Some(hit);
-        self.rays[id].rejected = rejected;
+    }
+    fn rejected(&mut self, id: usize, n: u32) {
+        self.rays[id].rejected = n;
     }
     fn finish(&mut self, id: usize, color: Option<Vec3>) {
         self.rays[id].color = color;
@@ -318,6 +324,9 @@ impl<R: Recorder> Tracer<'_, R> {
             }
             break Some(h);
         };
+        if R::ON {
+            self.rec.rejected(id, rejected);
+        }
         let Some(hit) = hit else {
             let c = world.settings.background * transmittance(sigma, f32::INFINITY);
             self.rec.finish(id, Some(c));
@@ -358,7 +367,6 @@ impl<R: Recorder> Tracer<'_, R> {
                         world.media[to as usize].name.clone(),
                     ),
                 },
-                rejected,
             );
         }
         if let HitKind::Light(i) = hit.kind {
@@ -619,7 +627,6 @@ impl<R: Recorder> Tracer<'_, R> {
                         front,
                         media: (String::new(), String::new()),
                     },
-                    0,
                 );
             }
             let Some(cr) = crossing(surface, front, stack) else {
@@ -634,6 +641,11 @@ impl<R: Recorder> Tracer<'_, R> {
                 world.media[cr.from as usize].ior,
                 world.media[cr.to as usize].ior,
             );
+            // Fresnel of the straight ray at each crossing, total internal reflection included.
+            // A straight shadow ray is not a light path; through a ball this keeps the outer ring
+            // of its shadow dark, as in reality (light there is bent into the central caustic), and
+            // it matched Mitsuba on the penumbra (+0.9 % against +5.8 % when Fresnel is taken from
+            // the less dense side, which never totally reflects).
             let f = fresnel_dielectric(dir.dot(ng).abs(), n1, n2);
             tr *= (1.0 - f) * world.media[cr.to as usize].tint;
             stack = cr.after;

@@ -216,6 +216,7 @@ fn decode_tile(key: u64, rect: [u32; 4], b: &[u8]) -> Option<TileData> {
 }
 
 /// Renders one pixel: the mean of its valid samples and whether there was one; rays are counted.
+#[allow(clippy::too_many_arguments)]
 fn render_pixel<R: Recorder>(
     world: &World,
     camera: &Camera,

@@ -1,0 +1,346 @@
+//! `liquidsim render`: ray-trace frames of a run directory (`meshes/NNNNNN.ply` →
+//! `images/NNNNNN.png`, and `.exr` on request), or a scene file with no fluid straight to an image
+//! (`--scene`). Tiles render in parallel and are checkpointed under `tiles/NNNNNN/`, so a killed
+//! render resumes where it stopped with the identical image. `--trace-pixel X,Y` prints that
+//! pixel's ray tree instead (the thesis' ray-debug mode).
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::{Context, anyhow};
+use clap::Args;
+use liquidsim_raytrace::{
+    Film, RayKind, RayRecord, RenderJob, RenderOutcome, World, clear_checkpoints, render,
+    trace_pixel,
+};
+use liquidsim_scene::{ImageFormat, Mesh, Scene};
+
+use crate::progress;
+use crate::rundir::{FrameSelection, RunDir};
+use crate::{CliError, Globals};
+
+/// Arguments of `liquidsim render`.
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// Run directory with `scene.toml` and `meshes/` (from `liquidsim simulate` and `mesh`).
+    #[arg(required_unless_present = "scene", conflicts_with = "scene")]
+    pub run_dir: Option<PathBuf>,
+    /// Render this scene file directly, objects only (no fluid), to the image given by `-o`.
+    #[arg(long, value_name = "SCENE.toml", requires = "output")]
+    pub scene: Option<PathBuf>,
+    /// Output image of `--scene` (`.png`; `.exr` for linear radiance).
+    #[arg(short, long, value_name = "IMAGE")]
+    pub output: Option<PathBuf>,
+    /// Render only this frame.
+    #[arg(long, value_name = "N", conflicts_with = "frames")]
+    pub frame: Option<u64>,
+    /// Render an inclusive range of frames, `A..B` (default: every meshed frame).
+    #[arg(long, value_name = "A..B")]
+    pub frames: Option<String>,
+    /// Image size, overriding the scene's `render.resolution`.
+    #[arg(long, value_name = "WxH")]
+    pub resolution: Option<String>,
+    /// Samples per pixel, overriding `render.supersamples`.
+    #[arg(long, value_name = "N")]
+    pub spp: Option<u32>,
+    /// Render only the window `[x0, x1) × [y0, y1)` of the image (the image has its size).
+    #[arg(long, value_name = "x0,y0,x1,y1")]
+    pub crop: Option<String>,
+    /// Also write linear-radiance OpenEXR images (besides the scene's `render.outputs`).
+    #[arg(long)]
+    pub exr: bool,
+    /// Re-render frames whose images already exist.
+    #[arg(long)]
+    pub force: bool,
+    /// Print the ray tree of pixel X,Y (every primary, shadow, reflected and refracted ray) and
+    /// write no image.
+    #[arg(long, value_name = "X,Y")]
+    pub trace_pixel: Option<String>,
+}
+
+fn parse_list<const N: usize>(text: &str, sep: char, what: &str) -> Result<[u32; N], CliError> {
+    let parts: Vec<&str> = text.split(sep).map(str::trim).collect();
+    let bad = || {
+        CliError::invalid(anyhow!(
+            "{what} {text:?}: expected {N} whole numbers separated by {sep:?}"
+        ))
+    };
+    if parts.len() != N {
+        return Err(bad());
+    }
+    let mut out = [0u32; N];
+    for (o, p) in out.iter_mut().zip(parts) {
+        *o = p.parse().map_err(|_| bad())?;
+    }
+    Ok(out)
+}
+
+fn job_for(world: &World, args: &RenderArgs) -> Result<RenderJob, CliError> {
+    let mut job = RenderJob::from_world(world);
+    if let Some(r) = &args.resolution {
+        let [w, h] = parse_list::<2>(&r.to_lowercase(), 'x', "--resolution")?;
+        if w == 0 || h == 0 {
+            return Err(CliError::invalid(anyhow!(
+                "--resolution {r}: width and height must be at least 1"
+            )));
+        }
+        job.width = w;
+        job.height = h;
+    }
+    if let Some(spp) = args.spp {
+        job.spp = spp;
+    }
+    if let Some(c) = &args.crop {
+        job.crop = Some(parse_list::<4>(c, ',', "--crop")?);
+    }
+    // Checks size, samples and crop now, so a bad option is exit code 2.
+    job.tiles().map_err(CliError::invalid)?;
+    Ok(job)
+}
+
+fn mesh_frames(run: &RunDir) -> Vec<u64> {
+    let mut out: Vec<u64> = std::fs::read_dir(run.meshes_dir())
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|e| {
+            let name = e.file_name();
+            let stem = name.to_str()?.strip_suffix(".ply")?.to_string();
+            (stem.len() == 6).then(|| stem.parse().ok()).flatten()
+        })
+        .collect();
+    out.sort_unstable();
+    out
+}
+
+/// Runs `liquidsim render`.
+pub fn run(args: &RenderArgs, globals: Globals) -> Result<(), CliError> {
+    if let Some(scene_path) = &args.scene {
+        let scene = liquidsim_scene::load_scene(scene_path).map_err(CliError::invalid)?;
+        let world = World::new(&scene, &[]).map_err(CliError::invalid)?;
+        let job = job_for(&world, args)?;
+        if let Some(p) = &args.trace_pixel {
+            return print_trace(&world, &job, p);
+        }
+        let Some(out) = &args.output else {
+            return Err(CliError::invalid(anyhow!("--scene needs -o IMAGE")));
+        };
+        let film = render_frame(&world, &job, &scene.name, globals)?;
+        let is_exr = out
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("exr"));
+        if is_exr {
+            film.write_exr(out).context("cannot write the image")?;
+        } else {
+            film.write_png(out).context("cannot write the image")?;
+            if args.exr {
+                film.write_exr(&out.with_extension("exr"))
+                    .context("cannot write the image")?;
+            }
+        }
+        println!("wrote {}", out.display());
+        return Ok(());
+    }
+    let Some(root) = &args.run_dir else {
+        return Err(CliError::invalid(anyhow!(
+            "give a run directory or --scene"
+        )));
+    };
+    let run = RunDir::new(root);
+    let scene = run.load_scene().map_err(CliError::invalid)?;
+    let selection = FrameSelection::from_options(args.frame, args.frames.as_deref())
+        .map_err(CliError::invalid)?;
+    let available = mesh_frames(&run);
+    let frames = selection.pick(&available);
+    if frames.is_empty() {
+        return Err(CliError::invalid(anyhow!(
+            "no meshed frame to render in {} (selection {selection:?}; run `liquidsim mesh` first)",
+            run.meshes_dir().display()
+        )));
+    }
+    if let Some(p) = &args.trace_pixel {
+        let world = world_for_frame(&scene, &run, frames[0])?;
+        let job = job_for(&world, args)?;
+        return print_trace(&world, &job, p);
+    }
+    let mut outputs = scene.render.outputs.clone();
+    if args.exr && !outputs.contains(&ImageFormat::Exr) {
+        outputs.push(ImageFormat::Exr);
+    }
+    for &n in &frames {
+        let png = run.image_path(n, "png");
+        let exr = run.image_path(n, "exr");
+        let done = outputs.iter().all(|f| match f {
+            ImageFormat::Png => png.exists(),
+            ImageFormat::Exr => exr.exists(),
+        });
+        if done && !args.force {
+            if !globals.quiet {
+                eprintln!(
+                    "frame {n}: already rendered ({}; --force re-renders)",
+                    png.display()
+                );
+            }
+            continue;
+        }
+        let world = world_for_frame(&scene, &run, n)?;
+        let mut job = job_for(&world, args)?;
+        job.checkpoint_dir = Some(run.tiles_dir(n));
+        let film = render_frame(&world, &job, &format!("frame {n}"), globals)?;
+        for f in &outputs {
+            match f {
+                ImageFormat::Png => film.write_png(&png),
+                ImageFormat::Exr => film.write_exr(&exr),
+            }
+            .with_context(|| format!("cannot write the image of frame {n}"))?;
+        }
+        clear_checkpoints(&run.tiles_dir(n)).context("cannot remove finished tiles")?;
+    }
+    Ok(())
+}
+
+fn world_for_frame(scene: &Scene, run: &RunDir, n: u64) -> Result<World, CliError> {
+    let path = run.mesh_path(n);
+    let mesh: Mesh = liquidsim_scene::io::read_mesh(&path).map_err(|e| {
+        CliError::invalid(
+            anyhow::Error::new(e).context(format!("cannot read the mesh of frame {n}")),
+        )
+    })?;
+    World::new(scene, &[mesh]).map_err(CliError::invalid)
+}
+
+/// Renders one job with a progress bar (tiles, rays per second); Ctrl-C stops after the tiles in
+/// flight, which stay checkpointed.
+fn render_frame(
+    world: &World,
+    job: &RenderJob,
+    label: &str,
+    globals: Globals,
+) -> Result<Film, CliError> {
+    let tiles = job.tiles().map_err(CliError::invalid)?.len() as u64;
+    let bar = progress::bar(tiles, globals.quiet, progress::DEFAULT_TEMPLATE);
+    bar.set_prefix(label.to_string());
+    let start = Instant::now();
+    let cancel = progress::interrupt_flag();
+    let outcome = render(world, job, Some(&cancel), &|p| {
+        bar.set_position(p.tiles_done as u64);
+        let secs = start.elapsed().as_secs_f64().max(1e-9);
+        bar.set_message(format!("{:.1} Mrays/s", p.rays as f64 / secs / 1e6));
+    })
+    .map_err(|e| CliError::runtime(anyhow::Error::new(e)))?;
+    bar.finish_and_clear();
+    match outcome {
+        RenderOutcome::Complete {
+            film,
+            rays,
+            resumed,
+        } => {
+            let secs = start.elapsed().as_secs_f64();
+            if !globals.quiet {
+                eprintln!(
+                    "{label}: {}×{} at {} spp in {secs:.2} s, {:.1} M rays ({:.1} Mrays/s){}",
+                    film.width,
+                    film.height,
+                    job.spp,
+                    rays as f64 / 1e6,
+                    rays as f64 / secs.max(1e-9) / 1e6,
+                    if resumed > 0 {
+                        format!(", {resumed} tiles resumed")
+                    } else {
+                        String::new()
+                    }
+                );
+            }
+            Ok(film)
+        }
+        RenderOutcome::Incomplete { done, total } => Err(CliError::runtime(anyhow!(
+            "{label}: stopped after {done} of {total} tiles; run the same command again to resume"
+        ))),
+    }
+}
+
+fn fmt_v(v: glam::Vec3) -> String {
+    format!("({:.4}, {:.4}, {:.4})", v.x, v.y, v.z)
+}
+
+fn print_trace(world: &World, job: &RenderJob, text: &str) -> Result<(), CliError> {
+    let [x, y] = parse_list::<2>(text, ',', "--trace-pixel")?;
+    let (color, rays) = trace_pixel(world, job, x, y).map_err(CliError::invalid)?;
+    let mut out = String::new();
+    out.push_str(&format!(
+        "pixel ({x}, {y}) of {}×{} at {} spp: {}\n",
+        job.width,
+        job.height,
+        job.spp,
+        match color {
+            Some(c) => format!("colour {}", fmt_v(c)),
+            None => "no valid sample (filled from neighbours in the image)".into(),
+        }
+    ));
+    let mut children: Vec<Vec<usize>> = vec![Vec::new(); rays.len()];
+    for (i, r) in rays.iter().enumerate() {
+        if let Some(p) = r.parent {
+            children[p].push(i);
+        }
+    }
+    let mut sample = 0;
+    for (i, r) in rays.iter().enumerate() {
+        if r.parent.is_none() {
+            out.push_str(&format!("sample {sample}:\n"));
+            sample += 1;
+            write_ray(&mut out, &rays, &children, i, 1);
+        }
+    }
+    print!("{out}");
+    Ok(())
+}
+
+fn write_ray(
+    out: &mut String,
+    rays: &[RayRecord],
+    children: &[Vec<usize>],
+    i: usize,
+    indent: usize,
+) {
+    let r = &rays[i];
+    let pad = "  ".repeat(indent);
+    let kind = match r.kind {
+        RayKind::Primary => "primary",
+        RayKind::Reflected => "reflected",
+        RayKind::Refracted => "refracted",
+        RayKind::Shadow => "shadow",
+    };
+    out.push_str(&format!(
+        "{pad}{kind} depth {} from {} dir {} energy {}\n",
+        r.depth,
+        fmt_v(r.origin),
+        fmt_v(r.dir),
+        fmt_v(r.energy)
+    ));
+    match &r.hit {
+        Some(h) => out.push_str(&format!(
+            "{pad}  hit {} at t = {:.5} m, point {}, {} side, shading normal {}, geometric normal {}{}{}\n",
+            h.object,
+            h.t,
+            fmt_v(h.point),
+            if h.front { "front" } else { "back" },
+            fmt_v(h.shading_normal),
+            fmt_v(h.geometric_normal),
+            if h.media.0.is_empty() { String::new() } else { format!(", media {} -> {}", h.media.0, h.media.1) },
+            if r.rejected > 0 { format!(", {} wrong-side face(s) skipped", r.rejected) } else { String::new() }
+        )),
+        None => out.push_str(&format!("{pad}  no hit\n")),
+    }
+    for &c in &children[i] {
+        write_ray(out, rays, children, c, indent + 1);
+    }
+    let what = if r.kind == RayKind::Shadow {
+        "transmittance"
+    } else {
+        "returned"
+    };
+    match r.color {
+        Some(c) => out.push_str(&format!("{pad}  {what} {}\n", fmt_v(c))),
+        None => out.push_str(&format!("{pad}  invalid (maximum depth reached)\n")),
+    }
+}
