@@ -52,26 +52,26 @@ impl Clip {
     /// Appends to `out` the mirror images of a particle at `p` in every wall closer than `radius`:
     /// across each solid, and across every combination of near domain walls (so box corners fill).
     pub fn ghosts(&self, p: Vec3, radius: f32, out: &mut Vec<Vec3>) {
-        if let Some(b) = self.domain {
-            if b.contains(p) {
-                let mut options: [[Option<f32>; 3]; 3] = [[None; 3]; 3];
-                for axis in 0..3 {
-                    let x = p[axis];
-                    options[axis][0] = Some(x);
-                    if x - b.min[axis] < radius {
-                        options[axis][1] = Some(2.0 * b.min[axis] - x);
-                    }
-                    if b.max[axis] - x < radius {
-                        options[axis][2] = Some(2.0 * b.max[axis] - x);
-                    }
+        if let Some(b) = self.domain
+            && b.contains(p)
+        {
+            let mut options: [[Option<f32>; 3]; 3] = [[None; 3]; 3];
+            for axis in 0..3 {
+                let x = p[axis];
+                options[axis][0] = Some(x);
+                if x - b.min[axis] < radius {
+                    options[axis][1] = Some(2.0 * b.min[axis] - x);
                 }
-                for ox in options[0].iter().flatten() {
-                    for oy in options[1].iter().flatten() {
-                        for oz in options[2].iter().flatten() {
-                            let q = Vec3::new(*ox, *oy, *oz);
-                            if q != p {
-                                out.push(q);
-                            }
+                if b.max[axis] - x < radius {
+                    options[axis][2] = Some(2.0 * b.max[axis] - x);
+                }
+            }
+            for ox in options[0].iter().flatten() {
+                for oy in options[1].iter().flatten() {
+                    for oz in options[2].iter().flatten() {
+                        let q = Vec3::new(*ox, *oy, *oz);
+                        if q != p {
+                            out.push(q);
                         }
                     }
                 }

@@ -394,15 +394,13 @@ fn process_block(
     Some(out)
 }
 
+/// Central-difference gradient of a grid function at a point.
+type Gradient<'a> = dyn Fn(&dyn Fn(usize) -> f32, usize) -> Vec3 + 'a;
+
 /// Where `f` crosses zero on the edge p–q (as a fraction from p), and the unit normal there, which
 /// points to where `f` decreases (out of the medium where `f` is positive).
 #[inline]
-fn crossing(
-    f: &dyn Fn(usize) -> f32,
-    p: usize,
-    q: usize,
-    grad: &dyn Fn(&dyn Fn(usize) -> f32, usize) -> Vec3,
-) -> (f32, Vec3) {
+fn crossing(f: &dyn Fn(usize) -> f32, p: usize, q: usize, grad: &Gradient) -> (f32, Vec3) {
     let (a, b) = (f(p), f(q));
     let t = if a != b { a / (a - b) } else { 0.5 };
     let t = t.clamp(EDGE_EPS, 1.0 - EDGE_EPS);

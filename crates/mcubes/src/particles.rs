@@ -143,7 +143,7 @@ impl ParticleSet {
         let margin = (rc as f64 + (BLOCK + 4) as f64 * 2.0) * h;
         let origin = lo.as_dvec3() - DVec3::splat(margin);
         let cells_needed = ((hi.as_dvec3() - origin) / h).max_element() + margin / h;
-        if !(cells_needed < MAX_GRID) {
+        if cells_needed.is_nan() || cells_needed >= MAX_GRID {
             return Err(MeshError::GridTooLarge {
                 cells: cells_needed,
                 max: MAX_GRID,

@@ -68,13 +68,13 @@ fn pieces(mesh: &Mesh) -> (Vec<u32>, usize) {
     let mut id = vec![u32::MAX; n];
     let mut count = 0;
     let mut piece = vec![0u32; n];
-    for v in 0..n {
+    for (v, slot) in piece.iter_mut().enumerate() {
         let r = find(&mut parent, v as u32) as usize;
         if id[r] == u32::MAX {
             id[r] = count;
             count += 1;
         }
-        piece[v] = id[r];
+        *slot = id[r];
     }
     (piece, count as usize)
 }

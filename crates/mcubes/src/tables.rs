@@ -107,17 +107,6 @@ pub(crate) mod generator {
         segs
     }
 
-    /// Whether two edges lie on a common face.
-    pub fn share_face(a: u8, b: u8) -> bool {
-        faces().iter().any(|ring| {
-            let on = |e: u8| {
-                let [x, y] = EDGE_CORNERS[e as usize];
-                ring.contains(&x) && ring.contains(&y)
-            };
-            on(a) && on(b)
-        })
-    }
-
     /// Whether two edges lie on a common lower face (x, y or z = 0 of the cell).
     pub fn share_lower_face(a: u8, b: u8) -> bool {
         faces().iter().step_by(2).any(|ring| {
