@@ -1,7 +1,8 @@
 //! Benches of the scene crate: `.lsf` frame file I/O of a 1 000 000-particle frame (26 MB).
 //!
-//! - `scene/frame_io/1m/write`: `lsf::write`, the production path: encode, write a temporary
-//!   file, `fsync` it, rename, sync the directory. The fsync makes this depend on the disk.
+//! - `scene/frame_io/1m/write`: `lsf::write`, the production path: stream the frame into a
+//!   temporary file, `fsync` it, rename it over the previous iteration's file. The fsync makes
+//!   this depend on the disk (and on what else is writing to it).
 //! - `scene/frame_io/1m/read`: `lsf::read`: read the file (page cache warm) and decode with every
 //!   check and the CRC-32.
 //! - `.../encode`, `.../decode`: the in-memory halves alone;

@@ -234,18 +234,9 @@ pub fn atomic_write(
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
-    result.map_err(os)?;
-    sync_dir(dir);
-    Ok(())
-}
-
-/// Makes the rename itself durable. Best effort: some platforms and file systems cannot open or
-/// sync a directory, and the file's own data is already synced.
-fn sync_dir(dir: &Path) {
-    #[cfg(unix)]
-    if let Ok(d) = std::fs::File::open(dir) {
-        let _ = d.sync_all();
-    }
-    #[cfg(not(unix))]
-    let _ = dir;
+    // The directory is not synced after the rename: that would only make the rename itself
+    // survive a power cut (costing up to tens of ms per frame here), while the guarantee we
+    // need, that the final name never shows a partial file, already holds because the data
+    // was synced before the rename.
+    result.map_err(os)
 }

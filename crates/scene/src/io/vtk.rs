@@ -344,7 +344,11 @@ pub fn decode(bytes: &[u8]) -> Result<ParticleFrame, ParseError> {
 
     while let Some((at, line)) = c.keyword_line() {
         let words: Vec<&str> = line.split_whitespace().collect();
-        let key = words[0].to_ascii_uppercase();
+        // Non-empty after skip_ws, but a line of only Unicode whitespace has no words.
+        let Some(first) = words.first() else {
+            return Err(verr(at, format!("unexpected line {line:?}")));
+        };
+        let key = first.to_ascii_uppercase();
         let arg = |i: usize| -> Result<&str, ParseError> {
             words
                 .get(i)
@@ -389,7 +393,10 @@ pub fn decode(bytes: &[u8]) -> Result<ParticleFrame, ParseError> {
                         return Err(verr(c.pos, "file ends before CONNECTIVITY"));
                     };
                     let w3: Vec<&str> = l3.split_whitespace().collect();
-                    if !w3[0].eq_ignore_ascii_case("CONNECTIVITY") {
+                    if !w3
+                        .first()
+                        .is_some_and(|w| w.eq_ignore_ascii_case("CONNECTIVITY"))
+                    {
                         return Err(verr(at3, format!("expected CONNECTIVITY, found {l3:?}")));
                     }
                     let ty = parse_ty(at3, w3.get(1).copied().unwrap_or(""))?;
@@ -660,6 +667,8 @@ mod tests {
                 .reason
                 .contains("no particles")
         );
+        // Found by the fuzzer: a line of only vertical tab (whitespace to Unicode, not to ASCII).
+        assert!(decode(b"# vtk DataFile Version 4.2\nx\nASCII\n\x0b\nDATASET POLYDATA\n").is_err());
         let huge =
             b"# vtk DataFile Version 4.2\nx\nBINARY\nDATASET POLYDATA\nPOINTS 999999999999 float\n";
         assert!(decode(huge).unwrap_err().reason.contains("file ends"));
