@@ -42,8 +42,7 @@ pub fn run(args: &ConvertArgs, _globals: Globals) -> Result<(), CliError> {
     if args.fluid != 0 && frame.fluid_ids.iter().all(|&id| id == 0) {
         frame.fluid_ids.iter_mut().for_each(|id| *id = args.fluid);
     }
-    io::write_particles(&args.output, &frame)
-        .context("cannot write the output particle file")?;
+    io::write_particles(&args.output, &frame).context("cannot write the output particle file")?;
     println!(
         "{} -> {}: {} particles, frame {}, t = {} s",
         args.input.display(),

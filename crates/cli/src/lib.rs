@@ -11,7 +11,10 @@ use clap::{Parser, Subcommand};
 
 pub mod check;
 pub mod convert;
+pub mod mesh;
+pub mod pipeline;
 pub mod progress;
+pub mod render;
 pub mod rundir;
 pub mod simulate;
 
@@ -41,6 +44,12 @@ pub enum Command {
     Convert(convert::ConvertArgs),
     /// Simulate a scene into a run directory: frames, stats.csv and checkpoints (--resume).
     Simulate(simulate::SimulateArgs),
+    /// Mesh particle frames of a run directory (or one particle file) by marching cubes.
+    Mesh(mesh::MeshArgs),
+    /// Ray-trace meshed frames of a run directory to images (or a scene file with no fluid).
+    Render(render::RenderArgs),
+    /// Simulate, mesh and render every frame of a scene in one go (resumable).
+    Run(pipeline::RunArgs),
 }
 
 /// A failure with the exit code it maps to.
@@ -97,6 +106,9 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Check(args) => check::run(&args, globals),
         Command::Convert(args) => convert::run(&args, globals),
         Command::Simulate(args) => simulate::run(&args, globals),
+        Command::Mesh(args) => mesh::run(&args, globals),
+        Command::Render(args) => render::run(&args, globals),
+        Command::Run(args) => pipeline::run(&args, globals),
     };
     match cli.threads {
         Some(n) => {

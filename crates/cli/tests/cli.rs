@@ -28,7 +28,13 @@ fn check_accepts_every_bundled_scene_with_a_summary() {
         }
         let out = liquidsim(&["check", path.to_str().expect("utf-8 path")]);
         let stdout = text(&out.stdout);
-        assert_eq!(out.status.code(), Some(0), "{}: {}", path.display(), text(&out.stderr));
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}: {}",
+            path.display(),
+            text(&out.stderr)
+        );
         assert!(stdout.contains(": ok"), "{stdout}");
         assert!(stdout.contains("particles at start"), "{stdout}");
         assert!(stdout.contains("boundary (estimate)"), "{stdout}");
@@ -39,7 +45,10 @@ fn check_accepts_every_bundled_scene_with_a_summary() {
 
 #[test]
 fn dam_break_summary_counts_particles() {
-    let out = liquidsim(&["check", repo().join("scenes/dam_break.toml").to_str().unwrap()]);
+    let out = liquidsim(&[
+        "check",
+        repo().join("scenes/dam_break.toml").to_str().unwrap(),
+    ]);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     let stdout = text(&out.stdout);
     let line = stdout
@@ -52,7 +61,10 @@ fn dam_break_summary_counts_particles() {
         .and_then(|c| c.parse().ok())
         .unwrap_or_else(|| panic!("no count in {line:?}"));
     let scene = liquidsim_scene::load_scene(&repo().join("scenes/dam_break.toml")).unwrap();
-    assert_eq!(count, liquidsim_scene::populate::initial_frame(&scene).len());
+    assert_eq!(
+        count,
+        liquidsim_scene::populate::initial_frame(&scene).len()
+    );
 }
 
 #[test]
@@ -68,23 +80,40 @@ fn invalid_scene_exits_2_and_names_every_problem() {
     assert_eq!(out.status.code(), Some(2));
     let err = text(&out.stderr);
     assert!(err.contains("2 problem(s)"), "{err}");
-    assert!(err.contains("bad.toml:6:11: fluids[0].spacing = -0.01: must be positive"), "{err}");
-    assert!(err.contains("bad.toml:7:12: fluids[0].friction = 3: must lie in [0, 1]"), "{err}");
+    assert!(
+        err.contains("bad.toml:6:11: fluids[0].spacing = -0.01: must be positive"),
+        "{err}"
+    );
+    assert!(
+        err.contains("bad.toml:7:12: fluids[0].friction = 3: must lie in [0, 1]"),
+        "{err}"
+    );
 }
 
 #[test]
 fn unknown_key_and_missing_file_exit_2() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("typo.toml");
-    std::fs::write(&path, "[simulation]\ndomain = { min = [0, 0, 0], max = [1, 1, 1] }\ngravty = [0, -9.81, 0]\n").unwrap();
+    std::fs::write(
+        &path,
+        "[simulation]\ndomain = { min = [0, 0, 0], max = [1, 1, 1] }\ngravty = [0, -9.81, 0]\n",
+    )
+    .unwrap();
     let out = liquidsim(&["check", path.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     let err = text(&out.stderr);
-    assert!(err.contains("typo.toml:3:1: simulation.gravty: unknown field `gravty`"), "{err}");
+    assert!(
+        err.contains("typo.toml:3:1: simulation.gravty: unknown field `gravty`"),
+        "{err}"
+    );
 
     let out = liquidsim(&["check", dir.path().join("nope.toml").to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(text(&out.stderr).contains("cannot read scene file"), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("cannot read scene file"),
+        "{}",
+        text(&out.stderr)
+    );
 }
 
 #[test]
@@ -94,7 +123,11 @@ fn bad_option_exits_2_and_help_exits_0() {
     for sub in ["check", "convert"] {
         let out = liquidsim(&[sub, "--help"]);
         assert_eq!(out.status.code(), Some(0));
-        assert!(text(&out.stdout).contains("Usage: liquidsim"), "{}", text(&out.stdout));
+        assert!(
+            text(&out.stdout).contains("Usage: liquidsim"),
+            "{}",
+            text(&out.stdout)
+        );
     }
     let out = liquidsim(&["--threads", "0", "check", "x.toml"]);
     assert_eq!(out.status.code(), Some(2));
@@ -128,10 +161,22 @@ fn convert_rejects_unknown_extension_and_corrupt_input() {
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("x.lsf");
     std::fs::write(&bad, b"not a frame").unwrap();
-    let out = liquidsim(&["convert", bad.to_str().unwrap(), dir.path().join("y.vtk").to_str().unwrap()]);
+    let out = liquidsim(&[
+        "convert",
+        bad.to_str().unwrap(),
+        dir.path().join("y.vtk").to_str().unwrap(),
+    ]);
     assert_eq!(out.status.code(), Some(2));
     assert!(text(&out.stderr).contains("x.lsf"), "{}", text(&out.stderr));
-    let out = liquidsim(&["convert", bad.to_str().unwrap(), dir.path().join("y.xyz").to_str().unwrap()]);
+    let out = liquidsim(&[
+        "convert",
+        bad.to_str().unwrap(),
+        dir.path().join("y.xyz").to_str().unwrap(),
+    ]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(text(&out.stderr).contains("unknown output format"), "{}", text(&out.stderr));
+    assert!(
+        text(&out.stderr).contains("unknown output format"),
+        "{}",
+        text(&out.stderr)
+    );
 }

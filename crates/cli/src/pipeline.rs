@@ -1,0 +1,112 @@
+//! `liquidsim run`: simulate → mesh → render every frame of a scene in one command. Each stage is
+//! the same code as its own subcommand and each is resumable, so a second `run` (after Ctrl-C, a
+//! crash, or to add frames) skips what is already done: the solver resumes from its checkpoint,
+//! frames that have a mesh are not meshed again, images that exist are not rendered again.
+
+use std::path::PathBuf;
+
+use anyhow::Context;
+use clap::Args;
+
+use crate::rundir::RunDir;
+use crate::{CliError, Globals, mesh, render, simulate};
+
+/// Arguments of `liquidsim run`.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// The scene file (TOML).
+    pub scene: PathBuf,
+    /// Run directory (default `out/<scene name>`).
+    #[arg(short, long, value_name = "DIR")]
+    pub output: Option<PathBuf>,
+    /// Image size, overriding the scene's `render.resolution` (e.g. `320x240` for a quick look).
+    #[arg(long, value_name = "WxH")]
+    pub resolution: Option<String>,
+    /// Samples per pixel, overriding `render.supersamples`.
+    #[arg(long, value_name = "N")]
+    pub spp: Option<u32>,
+    /// Also write linear-radiance OpenEXR images.
+    #[arg(long)]
+    pub exr: bool,
+    /// Start over: simulate from frame 0 and re-mesh and re-render every frame.
+    #[arg(long)]
+    pub fresh: bool,
+}
+
+/// Runs `liquidsim run`.
+pub fn run(args: &RunArgs, globals: Globals) -> Result<(), CliError> {
+    let text = std::fs::read_to_string(&args.scene)
+        .with_context(|| format!("cannot read scene file {}", args.scene.display()))
+        .map_err(CliError::invalid)?;
+    let scene = liquidsim_scene::parse_scene(&text, &args.scene)
+        .map_err(|e| CliError::invalid(anyhow::anyhow!("{e}")))?;
+    let root = args
+        .output
+        .clone()
+        .unwrap_or_else(|| RunDir::default_for(&scene).root().to_path_buf());
+    let run = RunDir::new(&root);
+
+    // Resume when this directory holds a run of the very same scene with a checkpoint.
+    let same_scene = std::fs::read_to_string(run.scene_path()).is_ok_and(|copy| copy == text);
+    let resume = !args.fresh && same_scene && !simulate::checkpoints(&run).is_empty();
+    stage(globals, 1, "simulate", &root, resume);
+    simulate::run(
+        &simulate::SimulateArgs {
+            scene: args.scene.clone(),
+            output: Some(root.clone()),
+            resume,
+        },
+        globals,
+    )?;
+
+    stage(globals, 2, "mesh", &root, false);
+    mesh::run(
+        &mesh::MeshArgs {
+            run_dir: Some(root.clone()),
+            frame: None,
+            frames: None,
+            force: args.fresh,
+            particles: None,
+            output: None,
+            spacing: None,
+            cell_size: None,
+            kernel_radius: None,
+            iso: None,
+            smoothing: None,
+            no_clip: false,
+        },
+        globals,
+    )?;
+
+    stage(globals, 3, "render", &root, false);
+    render::run(
+        &render::RenderArgs {
+            run_dir: Some(root.clone()),
+            scene: None,
+            output: None,
+            frame: None,
+            frames: None,
+            resolution: args.resolution.clone(),
+            spp: args.spp,
+            crop: None,
+            exr: args.exr,
+            force: args.fresh,
+            trace_pixel: None,
+        },
+        globals,
+    )?;
+    if !globals.quiet {
+        eprintln!("done: images in {}", run.images_dir().display());
+    }
+    Ok(())
+}
+
+fn stage(globals: Globals, n: u32, name: &str, root: &std::path::Path, resume: bool) {
+    if !globals.quiet {
+        eprintln!(
+            "[{n}/3] {name}{} ({})",
+            if resume { " (resuming)" } else { "" },
+            root.display()
+        );
+    }
+}
