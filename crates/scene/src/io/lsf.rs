@@ -1,7 +1,8 @@
 //! `.lsf`, LiquidSim's particle frame: a small versioned little-endian binary format whose arrays
-//! are stored exactly as they lie in memory, so writing and reading a frame are bulk copies (a
-//! 1 000 000-particle frame is 26 MB; the `scene/frame_io/1m` bench keeps each direction well under
-//! 60 ms). A CRC-32 over everything before it closes the file.
+//! are stored exactly as they lie in memory, so writing and reading a frame are bulk copies between
+//! the frame's arrays and the file, with no intermediate buffer (a 1 000 000-particle frame is
+//! 26 MB; the `scene/frame_io/1m` bench target is under 60 ms each way, fsync included). A CRC-32
+//! over everything before it closes the file.
 //!
 //! Layout (all integers and floats little-endian; `n` = particle count):
 //!
