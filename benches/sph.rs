@@ -1,7 +1,81 @@
 //! Benches of the sph crate (names `sph/...`, stable across changes: the performance record).
-use criterion::{Criterion, criterion_group, criterion_main};
+//!
+//! `sph/step/dam_break/{10k,100k,1m}`: one solver step of the classic dam break (a column twice
+//! as tall as wide at one end of a 1 m tank, as `scenes/dam_break.toml`) with the spacing chosen
+//! for the particle count; water regime, boundary particles on, springs off, fixed 0.5 ms step.
+//! The state evolves across iterations (the column collapses), as in a real run.
+use std::path::Path;
 
-fn placeholder(_c: &mut Criterion) {}
+use criterion::{Criterion, SamplingMode, criterion_group, criterion_main};
+use liquidsim_sph::Solver;
 
-criterion_group!(benches, placeholder);
+fn dam_break(particles: f64) -> liquidsim_scene::Scene {
+    // The column is 0.25 × 0.5 × 0.2 m: N = 0.025 / s³.
+    let s = (0.025 / particles).cbrt();
+    let text = format!(
+        r#"
+name = "dam_break_bench"
+[simulation]
+time_step = 0.0005
+fps = 30
+domain = {{ min = [0, 0, 0], max = [1.0, 0.7, 0.2] }}
+
+[[fluids]]
+name = "water"
+spacing = {s}
+pressure = "water"
+speed_of_sound = 33.0
+quadratic_viscosity = 0.5
+
+[[bodies]]
+fluid = "water"
+shape = {{ kind = "box", min = [0, 0, 0], max = [0.25, 0.5, 0.2] }}
+"#
+    );
+    match liquidsim_scene::parse_scene(&text, Path::new("bench.toml")) {
+        Ok(s) => s,
+        Err(e) => panic!("bench scene: {e}"),
+    }
+}
+
+fn step(c: &mut Criterion) {
+    let mut g = c.benchmark_group("sph/step/dam_break");
+    g.sampling_mode(SamplingMode::Flat);
+    for (name, n, samples, secs) in [
+        ("10k", 1.0e4, 30, 3.0),
+        ("100k", 1.0e5, 10, 5.0),
+        ("1m", 1.0e6, 10, 10.0),
+    ] {
+        let scene = dam_break(n);
+        let mut solver = match Solver::new(&scene) {
+            Ok(s) => s,
+            Err(e) => panic!("{e}"),
+        };
+        // Let the column start moving so the bench sees a flowing state, not a lattice.
+        for _ in 0..5 {
+            if let Err(e) = solver.step() {
+                panic!("{e}");
+            }
+        }
+        eprintln!(
+            "sph/step/dam_break/{name}: {} particles, {} boundary, {:.0} bytes per particle",
+            solver.particle_count(),
+            solver.boundary_count(),
+            solver.memory_bytes() as f64 / solver.particle_count() as f64
+        );
+        g.sample_size(samples);
+        g.warm_up_time(std::time::Duration::from_secs_f64(secs / 3.0));
+        g.measurement_time(std::time::Duration::from_secs_f64(secs));
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                if let Err(e) = solver.step() {
+                    panic!("{e}");
+                }
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, step);
 criterion_main!(benches);

@@ -189,7 +189,7 @@ impl Boundary {
     /// ⌈2h/s⌉ layers deep, and precomputes their static densities. Empty when switched off.
     pub fn build(scene: &Scene, s: f32, h: f32) -> Result<Boundary, String> {
         let sim = &scene.simulation;
-        if !sim.boundary_particles || !(s > 0.0) || !s.is_finite() {
+        if !sim.boundary_particles || s.is_nan() || s <= 0.0 || !s.is_finite() {
             return Ok(Boundary::default());
         }
         let layers = (2.0 * h / s).ceil();
@@ -209,7 +209,7 @@ impl Boundary {
             let mut mine = Vec::new();
             line_shape(&solid.shape, s, depth * 0.999, &clip, &mut mine);
             pts.extend(mine.into_iter().filter(|&p| {
-                !(walls && !dom.contains(p)) && !lined.iter().any(|sh| sh.signed_distance(p) < 0.0)
+                (!walls || dom.contains(p)) && !lined.iter().any(|sh| sh.signed_distance(p) < 0.0)
             }));
             lined.push(&solid.shape);
             if pts.len() > 200_000_000 {

@@ -13,7 +13,7 @@
 //! - [`springs`]: springs with plasticity (Clavet Algorithms 3–4, thesis eqs. 2.12–2.15) in a
 //!   sparse store;
 //! - `collide`: collisions with zero restitution and wet friction (thesis eqs. 2.16–2.19);
-//! - [`state`]: checkpoints;
+//! - [`state`](crate::state): checkpoints;
 //! - [`error`]: typed failures naming frame, time, particle count and likely cause.
 //!
 //! # Choices and measurements

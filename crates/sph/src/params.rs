@@ -110,7 +110,7 @@ impl FluidParams {
                     .speed_of_sound
                     .unwrap_or(Fluid::DEFAULT_SPEED_OF_SOUND);
                 let k = (c * c - c_sq_near) / (0.5 * sums.m * rest_density);
-                if !(k >= 0.0) || !k.is_finite() {
+                if k.is_nan() || k < 0.0 || !k.is_finite() {
                     return Err(format!(
                         "fluids[{index}]: speed_of_sound {c} m/s is too low for near_stiffness {near} \
                          (the near pressure alone gives a faster sound speed); raise it or give stiffness"

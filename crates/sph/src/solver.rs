@@ -102,23 +102,12 @@ pub struct FrameStats {
 
 /// Up to 27 neighbour ranges of one fluid cell: fluid point ranges (merged where contiguous)
 /// and boundary cells.
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, Default)]
 struct NbrCell {
     nf: u8,
     nb: u8,
     f: [[u32; 2]; 27],
     b: [u32; 27],
-}
-
-impl Default for NbrCell {
-    fn default() -> Self {
-        NbrCell {
-            nf: 0,
-            nb: 0,
-            f: [[0; 2]; 27],
-            b: [0; 27],
-        }
-    }
 }
 
 /// A neighbour found in the first relaxation pass: index, 1 − q and the unit vector from i.
@@ -274,7 +263,7 @@ impl Solver {
         let bs = min_s * sim.boundary_spacing.unwrap_or(DEFAULT_BOUNDARY_SPACING);
         let boundary = Boundary::build(scene, bs, h).map_err(SimError::Scene)?;
         let base_dt = sim.base_time_step();
-        if !(base_dt > 0.0) || !base_dt.is_finite() {
+        if base_dt.is_nan() || base_dt <= 0.0 || !base_dt.is_finite() {
             return Err(SimError::Scene(format!(
                 "time step {base_dt} s must be positive"
             )));

@@ -150,7 +150,7 @@ impl Solver {
         let nfluids = rd.u32()? as usize;
         let h = rd.f32()?;
         let n = rd.u64()? as usize;
-        if n > (body.len() / 30) + 1 {
+        if n > (body.len() / 26) + 1 {
             return Err(bad(format!("particle count {n} exceeds the file size")));
         }
         let mut solver = Solver::new(scene)?;

@@ -41,7 +41,7 @@ fn resume_equals_uninterrupted() {
             checkpoint = full.state_bytes();
         }
     }
-    assert!(full.springs().len() > 0, "the scene makes springs");
+    assert!(!full.springs().is_empty(), "the scene makes springs");
     let mut resumed = Solver::load_state(&scene, &mut checkpoint.as_slice()).expect("load");
     assert_eq!(resumed.frame_index(), 3);
     for f in 4..=6 {
