@@ -759,17 +759,6 @@ fn split_path(path: &str) -> Vec<Seg<'_>> {
     out
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn line_col_counts_from_one() {
-        assert_eq!(line_col("ab\ncd", 0), (1, 1));
-        assert_eq!(line_col("ab\ncd", 4), (2, 2));
-    }
-}
-
 impl SpanIndex {
     /// Key path of the innermost key or value whose source span contains byte `at`
     /// (empty when none does, e.g. for a syntax error).
@@ -862,5 +851,16 @@ fn walk_value(value: &toml_edit::Value, at: usize, path: &mut String) {
             }
         }
         _ => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn line_col_counts_from_one() {
+        assert_eq!(line_col("ab\ncd", 0), (1, 1));
+        assert_eq!(line_col("ab\ncd", 4), (2, 2));
     }
 }
