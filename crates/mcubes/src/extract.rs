@@ -315,7 +315,8 @@ fn process_block(
         }
     }
 
-    // Triangles of the cells this block owns.
+    // Triangles of the cells this block owns: (edges, fluid label behind, label in front or 0).
+    let mut cell_tris: Vec<([u8; 3], u16, u16)> = Vec::new();
     let corner = |x: usize, y: usize, z: usize, c: u8| {
         at(
             x + (c & 1) as usize,
@@ -340,6 +341,7 @@ fn process_block(
                 let fluids_here = &kinds[has_out as usize..];
                 // Two fluids alone: one shared interface, emitted from the lower fluid.
                 let interface = !has_out && fluids_here.len() == 2;
+                cell_tris.clear();
                 for (fi, &l) in fluids_here.iter().enumerate() {
                     if interface && fi > 0 {
                         break;
@@ -348,39 +350,64 @@ fn process_block(
                         .iter()
                         .enumerate()
                         .fold(0u8, |m, (c, &lc)| m | ((lc == l) as u8) << c);
-                    let back = Medium::fluid(present[l as usize - 1]);
-                    let front = if interface {
-                        Medium::fluid(present[fluids_here[1] as usize - 1])
-                    } else {
-                        Medium::AIR
-                    };
+                    let front = if interface { fluids_here[1] } else { 0 };
                     for tri in case_triangles(case) {
-                        let mut v = [0u32; 3];
-                        for (k, &e) in tri.iter().enumerate() {
-                            let c0 = EDGE_CORNERS[e as usize][0];
-                            let axis = EDGE_AXIS[e as usize] as usize;
-                            let mut px = [
-                                x + (c0 & 1) as usize,
-                                y + (c0 >> 1 & 1) as usize,
-                                z + (c0 >> 2 & 1) as usize,
-                            ];
-                            if px.iter().all(|&c| c <= BLOCK) {
-                                v[k] = s.edge_vertex[edge_id(px[0], px[1], px[2], axis) as usize];
-                            } else {
-                                let mut delta = 0u8;
-                                for (a, c) in px.iter_mut().enumerate() {
-                                    if *c == BLOCK + 1 {
-                                        delta |= 1 << a;
-                                        *c = 1;
-                                    }
-                                }
-                                v[k] = EXTERNAL | out.ext.len() as u32;
-                                out.ext.push((delta, edge_id(px[0], px[1], px[2], axis)));
+                        cell_tris.push((*tri, l, front));
+                    }
+                }
+                // Where three media meet, two fluids can still draw the very same triangle (the
+                // same three edges, opposite windings): keep one, as their interface.
+                if fluids_here.len() > 1 && !interface {
+                    let norm = |t: [u8; 3]| {
+                        let r = (0..3).min_by_key(|&i| t[i]).unwrap_or(0);
+                        [t[r], t[(r + 1) % 3], t[(r + 2) % 3]]
+                    };
+                    for i in 0..cell_tris.len() {
+                        for j in i + 1..cell_tris.len() {
+                            let (ti, li, _) = cell_tris[i];
+                            let (tj, lj, _) = cell_tris[j];
+                            if lj != 0 && li != lj && norm(ti) == norm([tj[0], tj[2], tj[1]]) {
+                                cell_tris[i].2 = lj;
+                                cell_tris[j].1 = 0;
                             }
                         }
-                        out.triangles.push(v);
-                        out.sides.push(FaceSides { front, back });
                     }
+                }
+                for &(tri, l, front) in cell_tris.iter() {
+                    if l == 0 {
+                        continue;
+                    }
+                    let back = Medium::fluid(present[l as usize - 1]);
+                    let front = if front == 0 {
+                        Medium::AIR
+                    } else {
+                        Medium::fluid(present[front as usize - 1])
+                    };
+                    let mut v = [0u32; 3];
+                    for (k, &e) in tri.iter().enumerate() {
+                        let c0 = EDGE_CORNERS[e as usize][0];
+                        let axis = EDGE_AXIS[e as usize] as usize;
+                        let mut px = [
+                            x + (c0 & 1) as usize,
+                            y + (c0 >> 1 & 1) as usize,
+                            z + (c0 >> 2 & 1) as usize,
+                        ];
+                        if px.iter().all(|&c| c <= BLOCK) {
+                            v[k] = s.edge_vertex[edge_id(px[0], px[1], px[2], axis) as usize];
+                        } else {
+                            let mut delta = 0u8;
+                            for (a, c) in px.iter_mut().enumerate() {
+                                if *c == BLOCK + 1 {
+                                    delta |= 1 << a;
+                                    *c = 1;
+                                }
+                            }
+                            v[k] = EXTERNAL | out.ext.len() as u32;
+                            out.ext.push((delta, edge_id(px[0], px[1], px[2], axis)));
+                        }
+                    }
+                    out.triangles.push(v);
+                    out.sides.push(FaceSides { front, back });
                 }
             }
         }

@@ -34,9 +34,12 @@
 //! edge where `φ_a = φ_b`, so both fluids' surfaces run through the same vertices. In a cell that only
 //! holds two fluids, the table gives the same triangles for both (a case and its complement are
 //! triangulated alike), and they are emitted once as the interface, tagged `{back: a, front: b}` with
-//! `a < b`. In the rare cells where three media meet, each fluid keeps its own triangles, tagged
-//! against air; every fluid's region (its triangles with `back == i` or `front == i`) is a closed
-//! surface and the overlap stays inside those cells.
+//! `a < b`. In the rare cells where three media meet (two fluids and air, or three fluids), each
+//! fluid keeps its own triangles, tagged against air, except those both fluids draw alike, which are
+//! kept once as their interface. Every fluid's region (its triangles with `back == i` or
+//! `front == i`) is a closed surface, and where the two fluids' own triangles overlap, the overlap
+//! stays inside those cells. (This is the "choice" the issue asks to document: per-fluid indicator
+//! marching cubes sharing the vertices, rather than a multi-material case table.)
 //!
 //! # Walls (thesis §4.2.1, "problém hranic")
 //! The solver keeps particles about half a spacing from walls, which would leave a gap under the

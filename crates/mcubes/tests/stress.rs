@@ -40,6 +40,19 @@ fn random_clouds_of_several_fluids_give_closed_regions() {
             assert!(mesh.is_consistent());
             assert!(mesh.triangle_count() > 1000);
             assert_eq!(zero_area(&mesh), 0);
+            let mut sets: Vec<[u32; 3]> = mesh
+                .triangles
+                .iter()
+                .map(|t| {
+                    let mut t = *t;
+                    t.sort_unstable();
+                    t
+                })
+                .collect();
+            sets.sort_unstable();
+            let n = sets.len();
+            sets.dedup();
+            assert_eq!(sets.len(), n, "duplicate triangles");
             for k in 0..fluids {
                 let tris = region(&mesh, Medium::fluid(k));
                 assert_eq!(
