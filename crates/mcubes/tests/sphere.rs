@@ -68,3 +68,16 @@ fn smoothed_sphere_area_within_one_percent() {
     let (m, n) = mesh(10);
     check(&m, n, 0.01);
 }
+
+#[test]
+fn flat_normals_are_unit_and_outward() {
+    let positions = sphere(6.0 * S, S, 3);
+    let mut params = MeshParams::new(0.5 * S, 2.0 * S).with_spacings(vec![S]);
+    params.smooth_normals = false;
+    let mesh = mesh_particles(&frame(positions), &params, &[], None).unwrap();
+    assert!(mesh.triangle_count() > 1000);
+    for (p, n) in mesh.positions.iter().zip(&mesh.normals) {
+        assert!((n.length() - 1.0).abs() < 1e-4);
+        assert!(p.dot(*n) > 0.0, "inward normal at {p}");
+    }
+}
