@@ -1,7 +1,115 @@
 //! Benches of the raytrace crate (names `raytrace/...`, stable across changes: the performance record).
-use criterion::{Criterion, criterion_group, criterion_main};
+//!
+//! - `raytrace/bvh_build/1m_tris`: SAH-binned BVH over a 1 M-triangle sphere (bounds given).
+//! - `raytrace/trace/incoherent/1m_tris`: closest-hit throughput of random rays (origins around
+//!   the sphere, directions at random points in its box) against that mesh on all cores; the
+//!   reported elements per second are rays per second.
+//! - `raytrace/frame/glass_sphere/512`: `scenes/glass_sphere.toml` at 512 × 512, 64 spp, one light
+//!   sample per sample, analytic sphere. Set `LIQUIDSIM_BENCH_MITSUBA=1` to time Mitsuba 3's
+//!   `llvm_ad_rgb` path integrator on the same scene in the same run (needs `pip install mitsuba`).
+use std::path::Path;
+use std::time::Duration;
 
-fn placeholder(_c: &mut Criterion) {}
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use glam::Vec3;
+use liquidsim_raytrace::bvh::Bvh;
+use liquidsim_raytrace::geometry::Ray;
+use liquidsim_raytrace::mesh_gen::uv_sphere;
+use liquidsim_raytrace::{RenderJob, World, render, trace_closest};
+use liquidsim_scene::rng::Rng;
+use liquidsim_scene::{FaceSides, Mesh};
 
-criterion_group!(benches, placeholder);
+fn million_triangle_sphere() -> Mesh {
+    // 2 · 708 · 707 ≈ 1.0 M triangles.
+    uv_sphere(
+        Vec3::new(0.0, 0.6, 0.0),
+        0.5,
+        708,
+        707,
+        FaceSides::fluid_air(0),
+    )
+}
+
+fn bvh_build(c: &mut Criterion) {
+    let mesh = million_triangle_sphere();
+    let bounds: Vec<(Vec3, Vec3)> = mesh
+        .triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+            (a.min(b).min(c), a.max(b).max(c))
+        })
+        .collect();
+    let mut g = c.benchmark_group("raytrace/bvh_build");
+    g.sample_size(10).measurement_time(Duration::from_secs(8));
+    g.throughput(Throughput::Elements(bounds.len() as u64));
+    g.bench_function("1m_tris", |b| b.iter(|| Bvh::build(&bounds)));
+    g.finish();
+}
+
+fn scene_file(name: &str) -> liquidsim_scene::Scene {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenes")
+        .join(name);
+    match liquidsim_scene::load_scene(&path) {
+        Ok(s) => s,
+        Err(e) => panic!("{e}"),
+    }
+}
+
+fn trace_incoherent(c: &mut Criterion) {
+    let mut scene = scene_file("glass_sphere.toml");
+    scene.solids.clear();
+    let world = match World::new(&scene, &[million_triangle_sphere()]) {
+        Ok(w) => w,
+        Err(e) => panic!("{e}"),
+    };
+    let mut rng = Rng::new(1);
+    let center = Vec3::new(0.0, 0.6, 0.0);
+    let rays: Vec<Ray> = (0..1_000_000)
+        .map(|_| {
+            let mut u = || rng.next_f32() * 2.0 - 1.0;
+            let o = center + Vec3::new(u(), u(), u()).normalize_or(Vec3::X) * 1.5;
+            let target = center + 0.6 * Vec3::new(u(), u(), u());
+            Ray::new(o, (target - o).normalize())
+        })
+        .collect();
+    let mut g = c.benchmark_group("raytrace/trace/incoherent");
+    g.sample_size(10).measurement_time(Duration::from_secs(8));
+    g.throughput(Throughput::Elements(rays.len() as u64));
+    g.bench_function("1m_tris", |b| b.iter(|| trace_closest(&world, &rays)));
+    g.finish();
+}
+
+fn frame(c: &mut Criterion) {
+    if std::env::var_os("LIQUIDSIM_BENCH_MITSUBA").is_some() {
+        let script =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("crates/raytrace/tools/mitsuba_time.py");
+        match std::process::Command::new("python3").arg(script).output() {
+            Ok(out) => eprintln!(
+                "{}{}",
+                String::from_utf8_lossy(&out.stdout),
+                String::from_utf8_lossy(&out.stderr)
+                    .lines()
+                    .last()
+                    .unwrap_or_default()
+            ),
+            Err(e) => eprintln!("mitsuba: cannot run python3: {e}"),
+        }
+    }
+    let scene = scene_file("glass_sphere.toml");
+    let world = match World::new(&scene, &[]) {
+        Ok(w) => w,
+        Err(e) => panic!("{e}"),
+    };
+    let job = RenderJob::from_world(&world);
+    let mut g = c.benchmark_group("raytrace/frame/glass_sphere");
+    g.sample_size(10).measurement_time(Duration::from_secs(20));
+    g.bench_function("512", |b| {
+        b.iter(|| render(&world, &job, None, &|_| {}).map(|_| ()))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bvh_build, trace_incoherent, frame);
 criterion_main!(benches);

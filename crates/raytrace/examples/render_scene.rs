@@ -1,5 +1,6 @@
 //! Renders a scene file without fluid to a PNG (and an EXR beside it), printing the time:
-//! `cargo run --release -p liquidsim-raytrace --example render_scene -- scene.toml out.png [spp]`.
+//! `cargo run --release -p liquidsim-raytrace --example render_scene -- scene.toml out.png [spp] [crop size]` (a
+//! centred square crop, for profiling).
 use std::path::Path;
 use std::time::Instant;
 
@@ -16,6 +17,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut job = RenderJob::from_world(&world);
     if let Some(spp) = args.get(3) {
         job.spp = spp.parse()?;
+    }
+    if let Some(size) = args.get(4) {
+        job.crop = Some([0, 0, size.parse()?, size.parse()?]);
+        job.crop = job
+            .crop
+            .map(|[a, b, c, d]| [a + 192, b + 192, c + 192, d + 192]);
     }
     let t = Instant::now();
     let outcome = render(&world, &job, None, &|_| {})?;

@@ -1,14 +1,31 @@
 //! A bounding volume hierarchy: built top-down with the binned surface area heuristic (Wald 2007,
-//! 16 bins on every axis), subtrees built in parallel with rayon, then flattened depth first into
-//! 32-byte nodes (left child next to its parent, the right child's index stored). Traversal tests
-//! both children with the precomputed reciprocal direction and descends into the nearer first.
+//! 16 bins along the axis of largest centroid extent), primitive records partitioned in place so
+//! every pass streams through memory, subtrees built in parallel with rayon, then flattened depth
+//! first into 32-byte nodes (left child next to its parent). For traversal the tree is repacked into
+//! 64-byte nodes that hold both children's boxes in SIMD lanes, so one cache line and one pass of
+//! four-wide slab arithmetic decide both children; the nearer child is visited first and leaves
+//! are tested as soon as their box is hit.
 //!
 //! The hierarchy knows only primitive bounds; the caller supplies the primitive test, so one tree
 //! serves the liquid's triangles and the scene's analytic solids alike.
 
-use glam::Vec3;
+use glam::{Vec3, Vec4, Vec4Swizzles};
 
 use crate::geometry::Ray;
+
+/// An interior node repacked for traversal: the boxes of both children, lane-wise
+/// `(left min, right min, left max, right max)` per axis, and what each child is.
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(64))]
+pub struct PackedNode {
+    xs: Vec4,
+    ys: Vec4,
+    zs: Vec4,
+    /// Per child: first primitive slot (leaf) or packed node index (interior).
+    child: [u32; 2],
+    /// Per child: number of primitives (leaf) or 0 (interior).
+    count: [u32; 2],
+}
 
 /// One flattened node.
 #[derive(Debug, Clone, Copy)]
@@ -31,6 +48,38 @@ pub struct Bvh {
     pub nodes: Vec<Node>,
     /// Primitive ids in leaf order: leaf slot `i` holds primitive `order[i]`.
     pub order: Vec<u32>,
+    /// The interior nodes repacked for traversal (empty when the root is a leaf).
+    pub packed: Vec<PackedNode>,
+}
+
+fn pack(nodes: &[Node]) -> Vec<PackedNode> {
+    let mut out = Vec::with_capacity(nodes.len() / 2);
+    if nodes.first().is_none_or(|n| n.count > 0) {
+        return out;
+    }
+    fn rec(nodes: &[Node], i: usize, out: &mut Vec<PackedNode>) -> u32 {
+        let me = out.len();
+        let n = &nodes[i];
+        let (l, r) = (&nodes[i + 1], &nodes[n.index as usize]);
+        out.push(PackedNode {
+            xs: Vec4::new(l.min[0], r.min[0], l.max[0], r.max[0]),
+            ys: Vec4::new(l.min[1], r.min[1], l.max[1], r.max[1]),
+            zs: Vec4::new(l.min[2], r.min[2], l.max[2], r.max[2]),
+            child: [0, 0],
+            count: [l.count, r.count],
+        });
+        for (k, c) in [i + 1, n.index as usize].into_iter().enumerate() {
+            let child = if nodes[c].count > 0 {
+                nodes[c].index
+            } else {
+                rec(nodes, c, out)
+            };
+            out[me].child[k] = child;
+        }
+        me as u32
+    }
+    rec(nodes, 0, &mut out);
+    out
 }
 
 const BINS: usize = 16;
@@ -68,9 +117,20 @@ impl Bounds {
     }
 }
 
-struct Input<'a> {
-    bounds: &'a [Bounds],
-    centroids: &'a [Vec3],
+/// A primitive's box and id, partitioned in place during the build so every pass streams
+/// through memory instead of gathering through an index array.
+#[derive(Clone, Copy)]
+struct PrimRef {
+    min: Vec3,
+    max: Vec3,
+    id: u32,
+}
+
+impl PrimRef {
+    #[inline(always)]
+    fn centroid2(&self) -> Vec3 {
+        self.min + self.max
+    }
 }
 
 impl Bvh {
@@ -80,18 +140,23 @@ impl Bvh {
             return Bvh::default();
         }
         use rayon::prelude::*;
-        let bounds: Vec<Bounds> = prim_bounds
+        let mut refs: Vec<PrimRef> = prim_bounds
             .par_iter()
-            .map(|&(min, max)| Bounds { min, max })
+            .enumerate()
+            .map(|(i, &(min, max))| PrimRef {
+                min,
+                max,
+                id: i as u32,
+            })
             .collect();
-        let centroids: Vec<Vec3> = bounds.par_iter().map(|b| 0.5 * (b.min + b.max)).collect();
-        let mut order: Vec<u32> = (0..prim_bounds.len() as u32).collect();
-        let input = Input {
-            bounds: &bounds,
-            centroids: &centroids,
-        };
-        let nodes = build_subtree(&input, &mut order, 0);
-        Bvh { nodes, order }
+        let nodes = build_subtree(&mut refs, 0);
+        let order = refs.par_iter().map(|r| r.id).collect();
+        let packed = pack(&nodes);
+        Bvh {
+            nodes,
+            order,
+            packed,
+        }
     }
 
     /// Closest hit along `ray` in `(t_min, t_max)`: `prim(slot, t_max)` tests the primitive in leaf
@@ -108,62 +173,100 @@ impl Bvh {
     where
         F: FnMut(u32, f32) -> Option<f32>,
     {
-        if self.nodes.is_empty() {
-            return None;
-        }
-        let inv = ray.inv_dir;
-        let oinv = ray.origin * inv;
+        let root = self.nodes.first()?;
         let mut best: Option<(u32, f32)> = None;
-        let mut stack = [0u32; STACK];
-        let mut sp = 0usize;
-        let nodes = &self.nodes[..];
-        let root = &nodes[0];
-        box_entry(root, inv, oinv, t_min, t_max)?;
-        let mut index = 0u32;
-        loop {
-            let node = &nodes[index as usize];
-            if node.count > 0 {
-                let first = node.index;
-                for slot in first..first + node.count {
-                    if let Some(t) = prim(slot, t_max) {
-                        t_max = t;
-                        best = Some((slot, t));
-                    }
-                }
-            } else {
-                let l = index + 1;
-                let r = node.index;
-                let tl = box_entry(&nodes[l as usize], inv, oinv, t_min, t_max);
-                let tr = box_entry(&nodes[r as usize], inv, oinv, t_min, t_max);
-                match (tl, tr) {
-                    (Some(a), Some(b)) => {
-                        let (near, far) = if a <= b { (l, r) } else { (r, l) };
-                        if sp < STACK {
-                            stack[sp] = far;
-                            sp += 1;
-                        }
-                        index = near;
-                        continue;
-                    }
-                    (Some(_), None) => {
-                        index = l;
-                        continue;
-                    }
-                    (None, Some(_)) => {
-                        index = r;
-                        continue;
-                    }
-                    (None, None) => {}
+        if self.packed.is_empty() {
+            // The root is a leaf.
+            let inv = ray.inv_dir;
+            box_entry(root, inv, ray.origin * inv, t_min, t_max)?;
+            for slot in root.index..root.index + root.count {
+                if let Some(t) = prim(slot, t_max) {
+                    t_max = t;
+                    best = Some((slot, t));
                 }
             }
-            // Pop the next node whose box the ray can still reach before t_max.
+            return best;
+        }
+        let (ox, oy, oz) = (
+            Vec4::splat(ray.origin.x),
+            Vec4::splat(ray.origin.y),
+            Vec4::splat(ray.origin.z),
+        );
+        let (ix, iy, iz) = (
+            Vec4::splat(ray.inv_dir.x),
+            Vec4::splat(ray.inv_dir.y),
+            Vec4::splat(ray.inv_dir.z),
+        );
+        let packed = &self.packed[..];
+        let mut stack = [(0u32, 0.0f32); STACK];
+        let mut sp = 0usize;
+        let mut index = 0u32;
+        loop {
+            let n = &packed[index as usize];
+            let tx = (n.xs - ox) * ix;
+            let ty = (n.ys - oy) * iy;
+            let tz = (n.zs - oz) * iz;
+            let (sx, sy, sz) = (tx.zwxy(), ty.zwxy(), tz.zwxy());
+            // Lanes 0 and 1: entry and exit of the left and right child.
+            let near = tx
+                .min(sx)
+                .max(ty.min(sy))
+                .max(tz.min(sz))
+                .max(Vec4::splat(t_min));
+            let far = tx
+                .max(sx)
+                .min(ty.max(sy))
+                .min(tz.max(sz))
+                .min(Vec4::splat(t_max));
+            let hit = [near.x <= far.x, near.y <= far.y];
+            let mut next = [(0u32, 0.0f32); 2];
+            let mut k = 0;
+            // Visit the nearer child first.
+            let order = if near.y < near.x { [1usize, 0] } else { [0, 1] };
+            for c in order {
+                if !hit[c] {
+                    continue;
+                }
+                let t_near = if c == 0 { near.x } else { near.y };
+                if n.count[c] > 0 {
+                    if t_near > t_max {
+                        continue;
+                    }
+                    let first = n.child[c];
+                    for slot in first..first + n.count[c] {
+                        if let Some(t) = prim(slot, t_max) {
+                            t_max = t;
+                            best = Some((slot, t));
+                        }
+                    }
+                } else {
+                    next[k] = (n.child[c], t_near);
+                    k += 1;
+                }
+            }
+            match k {
+                2 => {
+                    // `order` already sorted them near first.
+                    if sp < STACK {
+                        stack[sp] = next[1];
+                        sp += 1;
+                    }
+                    index = next[0].0;
+                    continue;
+                }
+                1 if next[0].1 <= t_max => {
+                    index = next[0].0;
+                    continue;
+                }
+                _ => {}
+            }
             loop {
                 if sp == 0 {
                     return best;
                 }
                 sp -= 1;
-                let cand = stack[sp];
-                if box_entry(&nodes[cand as usize], inv, oinv, t_min, t_max).is_some() {
+                let (cand, t_near) = stack[sp];
+                if t_near <= t_max {
                     index = cand;
                     break;
                 }
@@ -209,20 +312,21 @@ fn node_of(b: &Bounds, index: u32, count: u32) -> Node {
     }
 }
 
-/// Builds the subtree over `prims` (a slice of `order` starting at slot `offset`), returning its
-/// nodes with indices relative to the subtree's first node.
-fn build_subtree(input: &Input, prims: &mut [u32], offset: usize) -> Vec<Node> {
+/// Builds the subtree over `prims` (occupying leaf slots from `offset`), returning its nodes
+/// with indices relative to the subtree's first node.
+fn build_subtree(prims: &mut [PrimRef], offset: usize) -> Vec<Node> {
     let mut nodes = Vec::with_capacity(2 * prims.len() / 3 + 1);
-    build_into(input, prims, offset, &mut nodes);
+    build_into(prims, offset, &mut nodes);
     nodes
 }
 
-fn build_into(input: &Input, prims: &mut [u32], offset: usize, nodes: &mut Vec<Node>) {
+fn build_into(prims: &mut [PrimRef], offset: usize, nodes: &mut Vec<Node>) {
     let mut bounds = Bounds::EMPTY;
     let mut cbounds = Bounds::EMPTY;
-    for &p in prims.iter() {
-        bounds.grow(&input.bounds[p as usize]);
-        cbounds.grow_point(input.centroids[p as usize]);
+    for p in prims.iter() {
+        bounds.min = bounds.min.min(p.min);
+        bounds.max = bounds.max.max(p.max);
+        cbounds.grow_point(p.centroid2());
     }
     let n = prims.len();
     let me = nodes.len();
@@ -230,18 +334,14 @@ fn build_into(input: &Input, prims: &mut [u32], offset: usize, nodes: &mut Vec<N
     if n <= 2 {
         return;
     }
-    let split = find_split(input, prims, &bounds, &cbounds);
-    let mid = match split {
+    let mid = match find_split(prims, &bounds, &cbounds) {
         Some((axis, pos, cost)) => {
-            let leaf_cost = INTERSECT_COST * n as f32;
-            if n <= MAX_LEAF && leaf_cost <= cost {
+            if n <= MAX_LEAF && INTERSECT_COST * n as f32 <= cost {
                 return;
             }
             let lo = cbounds.min[axis];
             let scale = BINS as f32 / (cbounds.max[axis] - lo);
-            partition(prims, |p| {
-                bin_of(input.centroids[p as usize][axis], lo, scale) < pos
-            })
+            partition(prims, |p| bin_of(p.centroid2()[axis], lo, scale) < pos)
         }
         None => {
             if n <= MAX_LEAF {
@@ -254,8 +354,8 @@ fn build_into(input: &Input, prims: &mut [u32], offset: usize, nodes: &mut Vec<N
     let (left, right) = prims.split_at_mut(mid);
     if n >= PARALLEL_THRESHOLD {
         let (ln, rn) = rayon::join(
-            || build_subtree(input, left, offset),
-            || build_subtree(input, right, offset + mid),
+            || build_subtree(left, offset),
+            || build_subtree(right, offset + mid),
         );
         let base = nodes.len() as u32;
         let right_base = base + ln.len() as u32;
@@ -263,9 +363,9 @@ fn build_into(input: &Input, prims: &mut [u32], offset: usize, nodes: &mut Vec<N
         append_shifted(nodes, &rn, right_base);
         nodes[me].index = right_base;
     } else {
-        build_into(input, left, offset, nodes);
+        build_into(left, offset, nodes);
         let right_index = nodes.len() as u32;
-        build_into(input, right, offset + mid, nodes);
+        build_into(right, offset + mid, nodes);
         nodes[me].index = right_index;
     }
     nodes[me].count = 0;
@@ -281,90 +381,71 @@ fn append_shifted(nodes: &mut Vec<Node>, sub: &[Node], base: u32) {
     }));
 }
 
-#[inline]
+#[inline(always)]
 fn bin_of(c: f32, lo: f32, scale: f32) -> usize {
     (((c - lo) * scale) as usize).min(BINS - 1)
 }
 
-/// Best binned SAH split: axis, first bin of the right side, and its cost.
-fn find_split(
-    input: &Input,
-    prims: &[u32],
-    bounds: &Bounds,
-    cbounds: &Bounds,
-) -> Option<(usize, usize, f32)> {
+/// Best binned SAH split along the axis of largest centroid extent (centroids doubled, as
+/// `min + max`): axis, first bin of the right side, and its cost.
+fn find_split(prims: &[PrimRef], bounds: &Bounds, cbounds: &Bounds) -> Option<(usize, usize, f32)> {
     let extent = cbounds.max - cbounds.min;
-    let mut bins = [[Bounds::EMPTY; BINS]; 3];
-    let mut counts = [[0u32; BINS]; 3];
-    let lo = cbounds.min;
-    let scale = Vec3::new(
-        if extent.x > 0.0 {
-            BINS as f32 / extent.x
-        } else {
-            0.0
-        },
-        if extent.y > 0.0 {
-            BINS as f32 / extent.y
-        } else {
-            0.0
-        },
-        if extent.z > 0.0 {
-            BINS as f32 / extent.z
-        } else {
-            0.0
-        },
-    );
-    for &p in prims {
-        let c = input.centroids[p as usize];
-        let b = &input.bounds[p as usize];
-        for axis in 0..3 {
-            let i = bin_of(c[axis], lo[axis], scale[axis]);
-            bins[axis][i].grow(b);
-            counts[axis][i] += 1;
-        }
+    let axis = if extent.x >= extent.y && extent.x >= extent.z {
+        0
+    } else if extent.y >= extent.z {
+        1
+    } else {
+        2
+    };
+    if extent[axis] <= 0.0 {
+        return None;
+    }
+    let lo = cbounds.min[axis];
+    let scale = BINS as f32 / extent[axis];
+    let mut bins = [Bounds::EMPTY; BINS];
+    let mut counts = [0u32; BINS];
+    for p in prims {
+        let i = bin_of(p.centroid2()[axis], lo, scale);
+        bins[i].min = bins[i].min.min(p.min);
+        bins[i].max = bins[i].max.max(p.max);
+        counts[i] += 1;
     }
     let parent_area = bounds.half_area().max(1e-30);
+    let mut right_area = [0.0f32; BINS];
+    let mut right_count = [0u32; BINS];
+    let mut acc = Bounds::EMPTY;
+    let mut cnt = 0;
+    for i in (1..BINS).rev() {
+        acc.grow(&bins[i]);
+        cnt += counts[i];
+        right_area[i] = acc.half_area();
+        right_count[i] = cnt;
+    }
     let mut best: Option<(usize, usize, f32)> = None;
-    for axis in 0..3 {
-        if extent[axis] <= 0.0 {
+    let mut acc = Bounds::EMPTY;
+    let mut cnt = 0;
+    for i in 1..BINS {
+        acc.grow(&bins[i - 1]);
+        cnt += counts[i - 1];
+        if cnt == 0 || right_count[i] == 0 {
             continue;
         }
-        // Sweep from the right to get the right-side areas and counts for every split.
-        let mut right_area = [0.0f32; BINS];
-        let mut right_count = [0u32; BINS];
-        let mut acc = Bounds::EMPTY;
-        let mut cnt = 0;
-        for i in (1..BINS).rev() {
-            acc.grow(&bins[axis][i]);
-            cnt += counts[axis][i];
-            right_area[i] = acc.half_area();
-            right_count[i] = cnt;
-        }
-        let mut acc = Bounds::EMPTY;
-        let mut cnt = 0;
-        for i in 1..BINS {
-            acc.grow(&bins[axis][i - 1]);
-            cnt += counts[axis][i - 1];
-            if cnt == 0 || right_count[i] == 0 {
-                continue;
-            }
-            let cost = TRAVERSAL_COST
-                + INTERSECT_COST
-                    * (acc.half_area() * cnt as f32 + right_area[i] * right_count[i] as f32)
-                    / parent_area;
-            if best.is_none_or(|(_, _, c)| cost < c) {
-                best = Some((axis, i, cost));
-            }
+        let cost = TRAVERSAL_COST
+            + INTERSECT_COST
+                * (acc.half_area() * cnt as f32 + right_area[i] * right_count[i] as f32)
+                / parent_area;
+        if best.is_none_or(|(_, _, c)| cost < c) {
+            best = Some((axis, i, cost));
         }
     }
     best
 }
 
-fn partition(prims: &mut [u32], pred: impl Fn(u32) -> bool) -> usize {
+fn partition(prims: &mut [PrimRef], pred: impl Fn(&PrimRef) -> bool) -> usize {
     let mut i = 0;
     let mut j = prims.len();
     while i < j {
-        if pred(prims[i]) {
+        if pred(&prims[i]) {
             i += 1;
         } else {
             j -= 1;

@@ -16,7 +16,7 @@ pub struct Ray {
     pub origin: Vec3,
     /// Unit direction.
     pub dir: Vec3,
-    /// Component-wise reciprocal of `dir`, with zero components replaced by a huge finite value.
+    /// Component-wise reciprocal of `dir` (±∞ where a component is zero).
     pub inv_dir: Vec3,
 }
 
@@ -24,17 +24,11 @@ impl Ray {
     /// A ray from `origin` along the unit direction `dir`.
     #[inline]
     pub fn new(origin: Vec3, dir: Vec3) -> Self {
-        let safe = |c: f32| {
-            if c.abs() < 1e-20 {
-                1e20f32.copysign(c)
-            } else {
-                1.0 / c
-            }
-        };
+        // A zero component gives ±∞, which the slab tests handle (NaNs from 0·∞ lose in min/max).
         Ray {
             origin,
             dir,
-            inv_dir: Vec3::new(safe(dir.x), safe(dir.y), safe(dir.z)),
+            inv_dir: dir.recip(),
         }
     }
 
@@ -183,7 +177,7 @@ impl Analytic {
     }
 
     /// Nearest intersection parameter in `(t_min, t_max)`.
-    #[inline]
+    #[inline(always)]
     pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<f32> {
         let t = match *self {
             Analytic::Sphere { center, radius } => {
@@ -253,7 +247,7 @@ impl Plane {
     }
 }
 
-#[inline]
+#[inline(always)]
 fn sphere_hit(oc: Vec3, d: Vec3, radius: f32, t_min: f32) -> Option<f32> {
     let b = oc.dot(d);
     // Distance² from the centre to the line, computed stably (Haines et al., Ray Tracing Gems 7).
@@ -275,7 +269,7 @@ fn sphere_hit(oc: Vec3, d: Vec3, radius: f32, t_min: f32) -> Option<f32> {
     }
 }
 
-#[inline]
+#[inline(always)]
 fn slab_hit(o: Vec3, inv: Vec3, min: Vec3, max: Vec3, t_min: f32) -> Option<f32> {
     let t0 = (min - o) * inv;
     let t1 = (max - o) * inv;

@@ -20,6 +20,7 @@ use liquidsim_scene::rng::Rng;
 
 use crate::geometry::Ray;
 use crate::optics::{fresnel_dielectric, glossy, reflect, refract, transmittance};
+use crate::sampler::pair;
 use crate::world::{HitKind, LightSource, Mat, MediumId, Surface, World};
 
 /// Offset of secondary ray origins from the surface, in metres.
@@ -449,7 +450,7 @@ impl<R: Recorder> Tracer<'_, R> {
                     if max3(w * e_t) >= min_energy {
                         let mut tg = t;
                         if blur > 0.0 {
-                            let (r1, r2) = (self.rng.next_f32(), self.rng.next_f32());
+                            let [r1, r2] = pair(self.rng);
                             let g = glossy(t, blur, r1, r2);
                             if g.dot(n_face) < 0.0 {
                                 tg = g;
@@ -485,7 +486,7 @@ impl<R: Recorder> Tracer<'_, R> {
             r = reflect(d, ng);
         }
         if blur > 0.0 {
-            let (r1, r2) = (self.rng.next_f32(), self.rng.next_f32());
+            let [r1, r2] = pair(self.rng);
             let g = glossy(r, blur, r1, r2);
             if g.dot(ng) > 0.0 {
                 return g;
@@ -556,15 +557,16 @@ impl<R: Recorder> Tracer<'_, R> {
                 } => {
                     let n = gx * gy;
                     let scale = radiance * (area / n as f32);
+                    let (inv_gx, inv_gy) = (1.0 / gx as f32, 1.0 / gy as f32);
                     for j in 0..gy {
                         for i in 0..gx {
                             let off = if n == 1 {
                                 self.light_offset
                             } else {
-                                [self.rng.next_f32(), self.rng.next_f32()]
+                                pair(self.rng)
                             };
-                            let s = (i as f32 + off[0]) / gx as f32;
-                            let t = (j as f32 + off[1]) / gy as f32;
+                            let s = (i as f32 + off[0]) * inv_gx;
+                            let t = (j as f32 + off[1]) * inv_gy;
                             let q = center + (2.0 * s - 1.0) * u + (2.0 * t - 1.0) * lv;
                             let l = q - p;
                             let d2 = l.length_squared();

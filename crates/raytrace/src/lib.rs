@@ -30,7 +30,8 @@ pub use camera::Camera;
 pub use film::Film;
 pub use integrator::{RayKind, RayRecord, RecordedHit};
 pub use render::{
-    Progress, RenderJob, RenderOutcome, clear_checkpoints, render, render_single_pixel, trace_pixel,
+    Progress, RenderJob, RenderOutcome, clear_checkpoints, render, render_single_pixel,
+    trace_closest, trace_pixel,
 };
 pub use world::World;
 

@@ -453,3 +453,17 @@ pub fn render_single_pixel(
     );
     Ok(ok.then_some(c))
 }
+
+/// Traces `rays` (closest hit, no shading) in parallel on the current rayon pool and returns how
+/// many hit something: the kernel of the ray-throughput bench.
+pub fn trace_closest(world: &World, rays: &[crate::geometry::Ray]) -> usize {
+    use rayon::prelude::*;
+    rays.par_chunks(4096)
+        .map(|chunk| {
+            chunk
+                .iter()
+                .filter(|r| world.intersect(r, 0.0, f32::INFINITY, false).is_some())
+                .count()
+        })
+        .sum()
+}

@@ -33,10 +33,8 @@ pub fn stratified(rng: &mut Rng, n: usize, shuffle: bool, out: &mut Vec<[f32; 2]
         let inv = 1.0 / k as f32;
         for j in 0..k {
             for i in 0..k {
-                out.push([
-                    (i as f32 + rng.next_f32()) * inv,
-                    (j as f32 + rng.next_f32()) * inv,
-                ]);
+                let [a, b] = pair(rng);
+                out.push([(i as f32 + a) * inv, (j as f32 + b) * inv]);
             }
         }
         if shuffle {
@@ -59,9 +57,21 @@ pub fn stratified(rng: &mut Rng, n: usize, shuffle: bool, out: &mut Vec<[f32; 2]
     }
 }
 
+/// Two uniform numbers in [0, 1) with 24 bits each from one 64-bit draw.
+#[inline]
+pub fn pair(rng: &mut Rng) -> [f32; 2] {
+    let r = rng.next_u64();
+    let scale = 1.0 / (1u32 << 24) as f32;
+    [
+        (r >> 40) as f32 * scale,
+        ((r >> 8) & 0xFF_FFFF) as f32 * scale,
+    ]
+}
+
 fn shuffle_in_place<T>(rng: &mut Rng, v: &mut [T]) {
     for i in (1..v.len()).rev() {
-        let j = (rng.next_u64() % (i as u64 + 1)) as usize;
+        // Lemire's multiply-shift: a uniform index in 0..=i without a division.
+        let j = (((rng.next_u64() >> 32) * (i as u64 + 1)) >> 32) as usize;
         v.swap(i, j);
     }
 }

@@ -16,6 +16,9 @@ use crate::RenderError;
 use crate::bvh::Bvh;
 use crate::geometry::{Analytic, Plane, Ray, TriAccel};
 
+/// Up to this many analytic objects and no triangles are tested without the BVH.
+const SMALL_SCENE: usize = 4;
+
 /// Index of a medium in [`World::media`]; 0 is air.
 pub type MediumId = u16;
 
@@ -98,9 +101,16 @@ impl Mat {
             (p.x, p.y)
         };
         let inv = 1.0 / ch.size;
-        let parity = ((x * inv).floor() as i64 + (y * inv).floor() as i64) & 1;
+        let parity = (fast_floor(x * inv) + fast_floor(y * inv)) & 1;
         if parity == 0 { self.diffuse } else { ch.color }
     }
+}
+
+/// ⌊x⌋ as an integer without a libm call (targets without SSE4.1 have no rounding instruction).
+#[inline(always)]
+fn fast_floor(x: f32) -> i64 {
+    let i = x as i64;
+    if (i as f32) > x { i - 1 } else { i }
 }
 
 /// What a ray meets at a surface.
@@ -497,7 +507,18 @@ impl World {
         let order = &self.bvh.order[..];
         let tris = &self.slot_tris[..];
         let mut uv = (0.0f32, 0.0f32);
-        if let Some((slot, t)) = self.bvh.closest(ray, t_min, t_max, |slot, tmax| {
+        if tri_count == 0 && self.objects.len() <= SMALL_SCENE {
+            // A handful of solids and no mesh: testing them all beats walking a tree.
+            for (i, o) in self.objects.iter().enumerate() {
+                if let Some(t) = o.shape.intersect(ray, t_min, t_max) {
+                    t_max = t;
+                    best = Some(Hit {
+                        t,
+                        kind: HitKind::Object(i as u32),
+                    });
+                }
+            }
+        } else if let Some((slot, t)) = self.bvh.closest(ray, t_min, t_max, |slot, tmax| {
             let id = order[slot as usize];
             if id < tri_count {
                 let (t, u, v) = tris[slot as usize].intersect(ray, t_min, tmax)?;
