@@ -46,6 +46,8 @@
 //! - Not yet: several interacting fluids' mass/diffusibility/repulsion terms (§1.7), emitters and
 //!   insertion (§1.9), the plate's visibility rule for thin obstacles (§1.3).
 
+#![warn(missing_docs)]
+
 pub mod boundary;
 mod collide;
 pub mod error;

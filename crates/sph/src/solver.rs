@@ -815,12 +815,15 @@ impl Solver {
                     if r2 <= 0.0 {
                         continue;
                     }
-                    let rl = r2.sqrt();
-                    let dir = d * (1.0 / rl);
                     // SAFETY: j is in the block (see above).
                     let vj = unsafe { &mut *vel.at(j) };
-                    let u = (vi - *vj).dot(dir);
-                    if u > 0.0 {
+                    // Approaching pairs only; the sign test needs no square root.
+                    let w = (vi - *vj).dot(d);
+                    if w > 0.0 {
+                        let rl = r2.sqrt();
+                        let inv = 1.0 / rl;
+                        let dir = d * inv;
+                        let u = w * inv;
                         let (sigma, beta) = if single {
                             (fi.sigma, fi.beta)
                         } else {
