@@ -6,8 +6,9 @@
 //! corner of its domain, clipped against the three walls it touches.
 //!
 //! With `MCUBES_BENCH_SPLASHSURF=1` and `pysplashsurf` installed, each data set is also written to
-//! `target/mcubes-bench/<name>.npy` and meshed by splashsurf (iso 0.6, no post-processing) in the
-//! same run; its best wall time of three is printed beside ours.
+//! `target/mcubes-bench/<name>.npy` and meshed by splashsurf's `reconstruction_pipeline` (iso 0.6,
+//! no post-processing; its `reconstruct_surface` entry was ten times slower here) in the same run;
+//! its best wall time of three is printed beside ours.
 
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -95,12 +96,10 @@ fn splashsurf_seconds(name: &str, positions: &[Vec3]) -> Option<f64> {
          best = 1e9\n\
          for _ in range(3):\n\
          \x20   t = time.perf_counter()\n\
-         \x20   ps.reconstruct_surface(p, particle_radius={R}, rest_density=1000.0, smoothing_length={}, cube_size={}, iso_surface_threshold=0.6, multi_threading=True)\n\
+         \x20   ps.reconstruction_pipeline(p, particle_radius={R}, rest_density=1000.0, smoothing_length=2.0, cube_size=0.5, iso_surface_threshold=0.6)\n\
          \x20   best = min(best, time.perf_counter() - t)\n\
          print(best)\n",
         path.display(),
-        2.0 * R,
-        0.5 * R
     );
     let out = std::process::Command::new("python3")
         .arg("-c")
@@ -110,7 +109,13 @@ fn splashsurf_seconds(name: &str, positions: &[Vec3]) -> Option<f64> {
     String::from_utf8_lossy(&out.stdout).trim().parse().ok()
 }
 
-fn bench_one(c: &mut Criterion, name: &str, f: ParticleFrame, domain: Option<Aabb>, samples: usize) {
+fn bench_one(
+    c: &mut Criterion,
+    name: &str,
+    f: ParticleFrame,
+    domain: Option<Aabb>,
+    samples: usize,
+) {
     let p = params();
     let t = Instant::now();
     let mesh = mesh_particles(&f, &p, &[], domain).expect("bench particles mesh");

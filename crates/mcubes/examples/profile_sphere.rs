@@ -1,5 +1,6 @@
 //! Meshes a jittered sphere of N particles (argument, default 100 000) once and prints the timing:
-//! a target for `perf record` and `/usr/bin/time -v`.
+//! a target for `perf record` and `/usr/bin/time -v`. With `column` as second argument: the
+//! dam-break column of the bench (40 × 62 × 40 particles in the corner of a 2 × 1.5 × 1 m tank).
 
 use std::time::Instant;
 
@@ -17,13 +18,15 @@ fn main() {
     let radius = (n as f32 * 3.0 / (4.0 * std::f32::consts::PI)).cbrt() * s;
     let k = (2.0 * radius / s).ceil() as usize + 1;
     let centre = Vec3::splat(k as f32 * 0.5 * s);
+    let column = std::env::args().nth(2).is_some_and(|a| a == "column");
+    let counts = if column { [40, 62, 40] } else { [k; 3] };
     let mut rng = Rng::new(42);
     let mut positions = Vec::new();
-    for z in 0..k {
-        for y in 0..k {
-            for x in 0..k {
+    for z in 0..counts[2] {
+        for y in 0..counts[1] {
+            for x in 0..counts[0] {
                 let c = (Vec3::new(x as f32, y as f32, z as f32) + 0.5) * s;
-                if c.distance(centre) < radius {
+                if column || c.distance(centre) < radius {
                     let j = Vec3::new(
                         rng.range_f32(-0.1, 0.1),
                         rng.range_f32(-0.1, 0.1),
@@ -42,7 +45,10 @@ fn main() {
     };
     let params = MeshParams::new(0.5 * r, 4.0 * r).with_spacings(vec![s]);
     let t = Instant::now();
-    let mesh = mesh_particles(&frame, &params, &[], None).expect("mesh");
+    let domain = column.then(|| {
+        liquidsim_scene::Aabb::new(Vec3::ZERO, Vec3::new(2.0, 1.5, 1.0))
+    });
+    let mesh = mesh_particles(&frame, &params, &[], domain).expect("mesh");
     println!(
         "{} particles: {} vertices, {} triangles in {:.3} s",
         frame.len(),
