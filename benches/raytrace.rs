@@ -1,9 +1,11 @@
 //! Benches of the raytrace crate (names `raytrace/...`, stable across changes: the performance record).
 //!
 //! - `raytrace/bvh_build/1m_tris`: SAH-binned BVH over a 1 M-triangle sphere (bounds given).
-//! - `raytrace/trace/incoherent/1m_tris`: closest-hit throughput of random rays (origins around
-//!   the sphere, directions at random points in its box) against that mesh on all cores; the
-//!   reported elements per second are rays per second.
+//! - `raytrace/trace/incoherent/1m_tris`: the glass-sphere scene with the ball as that 1 M-triangle
+//!   liquid mesh, rendered at 256 × 256, 16 spp on all cores; elements per second are rays per
+//!   second (primary, reflected, refracted and shadow rays, as the renderer traces them).
+//! - `raytrace/trace/random/1m_tris`: closest-hit throughput of random rays (origins around the
+//!   ball, aimed at random points of its box) against the mesh alone.
 //! - `raytrace/frame/glass_sphere/512`: `scenes/glass_sphere.toml` at 512 × 512, 64 spp, one light
 //!   sample per sample, analytic sphere. Set `LIQUIDSIM_BENCH_MITSUBA=1` to time Mitsuba 3's
 //!   `llvm_ad_rgb` path integrator on the same scene in the same run (needs `pip install mitsuba`).
@@ -15,7 +17,7 @@ use glam::Vec3;
 use liquidsim_raytrace::bvh::Bvh;
 use liquidsim_raytrace::geometry::Ray;
 use liquidsim_raytrace::mesh_gen::uv_sphere;
-use liquidsim_raytrace::{RenderJob, World, render, trace_closest};
+use liquidsim_raytrace::{RenderJob, RenderOutcome, World, render, trace_closest};
 use liquidsim_scene::rng::Rng;
 use liquidsim_scene::{FaceSides, Mesh};
 
@@ -57,13 +59,39 @@ fn scene_file(name: &str) -> liquidsim_scene::Scene {
     }
 }
 
-fn trace_incoherent(c: &mut Criterion) {
+/// The glass-sphere scene with the ball as a 1 M-triangle liquid mesh (n = 1.33, air outside).
+fn mesh_sphere_world() -> World {
     let mut scene = scene_file("glass_sphere.toml");
-    scene.solids.clear();
-    let world = match World::new(&scene, &[million_triangle_sphere()]) {
+    scene.solids.truncate(1);
+    scene.fluids[0].refractive_index = 1.33;
+    match World::new(&scene, &[million_triangle_sphere()]) {
         Ok(w) => w,
         Err(e) => panic!("{e}"),
+    }
+}
+
+fn trace_incoherent(c: &mut Criterion) {
+    let world = mesh_sphere_world();
+    // The renderer's own rays (primary, Fresnel-split reflected and refracted, shadow) of a
+    // 256 × 256, 16 spp frame; throughput counts every ray traced.
+    let mut job = RenderJob::from_world(&world);
+    job.width = 256;
+    job.height = 256;
+    job.spp = 16;
+    let rays = match render(&world, &job, None, &|_| {}) {
+        Ok(RenderOutcome::Complete { rays, .. }) => rays,
+        _ => panic!("render failed"),
     };
+    let mut g = c.benchmark_group("raytrace/trace/incoherent");
+    g.sample_size(10).measurement_time(Duration::from_secs(10));
+    g.throughput(Throughput::Elements(rays));
+    g.bench_function("1m_tris", |b| {
+        b.iter(|| render(&world, &job, None, &|_| {}).map(|_| ()))
+    });
+    g.finish();
+
+    // Random rays from a shell around the ball aimed at random points of its box: a harsher,
+    // cache-hostile test of the hierarchy alone (closest hit, no shading).
     let mut rng = Rng::new(1);
     let center = Vec3::new(0.0, 0.6, 0.0);
     let rays: Vec<Ray> = (0..1_000_000)
@@ -74,7 +102,7 @@ fn trace_incoherent(c: &mut Criterion) {
             Ray::new(o, (target - o).normalize())
         })
         .collect();
-    let mut g = c.benchmark_group("raytrace/trace/incoherent");
+    let mut g = c.benchmark_group("raytrace/trace/random");
     g.sample_size(10).measurement_time(Duration::from_secs(8));
     g.throughput(Throughput::Elements(rays.len() as u64));
     g.bench_function("1m_tris", |b| b.iter(|| trace_closest(&world, &rays)));

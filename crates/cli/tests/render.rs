@@ -1,0 +1,131 @@
+//! `liquidsim render`: a scene file without fluid straight to an image, a run directory's meshed
+//! frame to `images/`, resume from checkpointed tiles, the ray-debug mode and bad options.
+
+use std::path::Path;
+
+use glam::Vec3;
+use liquidsim::main_with_args;
+use liquidsim_raytrace::mesh_gen::uv_sphere;
+use liquidsim_scene::FaceSides;
+
+fn root() -> &'static Path {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+}
+
+fn liquidsim(args: &[&str]) -> u8 {
+    let mut all = vec!["liquidsim", "--quiet"];
+    all.extend_from_slice(args);
+    main_with_args(all)
+}
+
+#[test]
+fn renders_a_scene_without_fluid_to_png_and_exr() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = root().join("scenes/glass_sphere.toml");
+    let out = dir.path().join("sphere.png");
+    let code = liquidsim(&[
+        "render",
+        "--scene",
+        scene.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--resolution",
+        "48x32",
+        "--spp",
+        "4",
+        "--exr",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.exists() && out.with_extension("exr").exists());
+    // The ray-debug mode prints and writes nothing.
+    let code = liquidsim(&[
+        "render",
+        "--scene",
+        scene.to_str().unwrap(),
+        "-o",
+        dir.path().join("none.png").to_str().unwrap(),
+        "--resolution",
+        "48x32",
+        "--spp",
+        "1",
+        "--trace-pixel",
+        "24,16",
+    ]);
+    assert_eq!(code, 0);
+    assert!(!dir.path().join("none.png").exists());
+}
+
+#[test]
+fn bad_options_are_invalid_input() {
+    let scene = root().join("scenes/glass_sphere.toml");
+    let s = scene.to_str().unwrap();
+    for bad in [
+        ["--resolution", "0x10"],
+        ["--resolution", "64"],
+        ["--crop", "10,10,5,5"],
+        ["--spp", "0"],
+        ["--trace-pixel", "9999,1"],
+    ] {
+        let code = liquidsim(&[
+            "render",
+            "--scene",
+            s,
+            "-o",
+            "/nonexistent/x.png",
+            bad[0],
+            bad[1],
+        ]);
+        assert_eq!(code, 2, "{bad:?}");
+    }
+    assert_eq!(liquidsim(&["render", "/nonexistent/run"]), 2);
+}
+
+#[test]
+fn renders_a_meshed_frame_of_a_run_directory_and_skips_it_next_time() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    std::fs::create_dir_all(run.join("meshes")).unwrap();
+    let text = std::fs::read_to_string(root().join("scenes/glass_sphere.toml")).unwrap();
+    // Replace the glass ball with a liquid one: a tessellated sphere of the scene's fluid.
+    let text = text.replace(
+        "shape = { kind = \"sphere\", center = [0.0, 0.6, 0.0], radius = 0.5 }\nmaterial = \"glass\"",
+        "shape = { kind = \"sphere\", center = [0.0, 0.6, 0.0], radius = 0.5 }\nmaterial = \"glass\"\nvisible = false",
+    );
+    std::fs::write(run.join("scene.toml"), text).unwrap();
+    let mesh = uv_sphere(
+        Vec3::new(0.0, 0.6, 0.0),
+        0.5,
+        32,
+        64,
+        FaceSides::fluid_air(0),
+    );
+    liquidsim_scene::io::write_mesh(&run.join("meshes/000000.ply"), &mesh).unwrap();
+    let r = run.to_str().unwrap();
+    let args = [
+        "render",
+        r,
+        "--frame",
+        "0",
+        "--resolution",
+        "40x30",
+        "--spp",
+        "4",
+        "--exr",
+    ];
+    assert_eq!(liquidsim(&args), 0);
+    let png = run.join("images/000000.png");
+    assert!(png.exists() && run.join("images/000000.exr").exists());
+    assert!(
+        !run.join("tiles/000000").exists(),
+        "finished tiles are removed"
+    );
+    let first = std::fs::read(&png).unwrap();
+    // A second run skips the finished frame; --force renders it again, identically.
+    assert_eq!(liquidsim(&args), 0);
+    let mut forced = args.to_vec();
+    forced.push("--force");
+    assert_eq!(liquidsim(&forced), 0);
+    assert_eq!(std::fs::read(&png).unwrap(), first);
+    // A frame without a mesh is invalid input.
+    assert_eq!(liquidsim(&["render", r, "--frame", "7"]), 2);
+}
