@@ -67,14 +67,23 @@ fn h_smaller_than_spacing() {
     let p = problems(&text);
     assert_eq!(p.len(), 1, "{p:?}");
     let line = line_of(&text, "interaction_radius");
-    assert!(p[0].starts_with(&format!("bad.toml:{line}:22: fluids[0].interaction_radius = 0.04: h must exceed")), "{}", p[0]);
+    assert!(
+        p[0].starts_with(&format!(
+            "bad.toml:{line}:22: fluids[0].interaction_radius = 0.04: h must exceed"
+        )),
+        "{}",
+        p[0]
+    );
 }
 
 #[test]
 fn nan_is_rejected() {
     let text = format!("{BASE}rest_density = nan\n");
     let p = problems(&text);
-    assert!(p[0].contains("fluids[0].rest_density = NaN: must be a finite number"), "{p:?}");
+    assert!(
+        p[0].contains("fluids[0].rest_density = NaN: must be a finite number"),
+        "{p:?}"
+    );
 }
 
 #[test]
@@ -96,7 +105,13 @@ fn emitter_outside_the_domain() {
     );
     let p = problems(&text);
     assert_eq!(p.len(), 1, "{p:?}");
-    assert!(p[0].contains("emitters[0].position = [2, 0.5, 0.5]: emitter outside the simulation domain"), "{}", p[0]);
+    assert!(
+        p[0].contains(
+            "emitters[0].position = [2, 0.5, 0.5]: emitter outside the simulation domain"
+        ),
+        "{}",
+        p[0]
+    );
 }
 
 #[test]
@@ -106,8 +121,16 @@ fn fluid_name_used_twice_and_unknown_fluid() {
     );
     let p = problems(&text);
     assert_eq!(p.len(), 2, "{p:?}");
-    assert!(p[0].contains("fluids[1].name = \"water\": fluid name already used by fluids[0]"), "{}", p[0]);
-    assert!(p[1].contains("bodies[0].fluid = \"oil\": no fluid of that name"), "{}", p[1]);
+    assert!(
+        p[0].contains("fluids[1].name = \"water\": fluid name already used by fluids[0]"),
+        "{}",
+        p[0]
+    );
+    assert!(
+        p[1].contains("bodies[0].fluid = \"oil\": no fluid of that name"),
+        "{}",
+        p[1]
+    );
 }
 
 #[test]
@@ -131,7 +154,14 @@ resolution = [0, 100]
     let p = problems(text);
     let paths: Vec<&str> = p
         .iter()
-        .map(|s| s.split(": ").nth(1).unwrap_or("").split(" = ").next().unwrap_or(""))
+        .map(|s| {
+            s.split(": ")
+                .nth(1)
+                .unwrap_or("")
+                .split(" = ")
+                .next()
+                .unwrap_or("")
+        })
         .collect();
     assert_eq!(
         paths,
@@ -152,14 +182,22 @@ fn unknown_key_is_a_parse_error_with_position_and_path() {
     let text = format!("{BASE}viscosity = 0.1\n");
     let e = parse_error(&text);
     let line = line_of(&text, "viscosity");
-    assert!(e.starts_with(&format!("bad.toml:{line}:1: fluids[0].viscosity: unknown field `viscosity`")), "{e}");
+    assert!(
+        e.starts_with(&format!(
+            "bad.toml:{line}:1: fluids[0].viscosity: unknown field `viscosity`"
+        )),
+        "{e}"
+    );
 }
 
 #[test]
 fn wrong_type_is_a_parse_error_with_path() {
     let text = BASE.replace("spacing = 0.05", "spacing = \"fine\"");
     let e = parse_error(&text);
-    assert!(e.contains("fluids[0].spacing: invalid type: string \"fine\""), "{e}");
+    assert!(
+        e.contains("fluids[0].spacing: invalid type: string \"fine\""),
+        "{e}"
+    );
 }
 
 #[test]
