@@ -1,4 +1,5 @@
-//! Development probe: runs a scene file and prints statistics per frame.
+//! Throughput probe: runs a scene file for N frames, prints statistics per frame and the
+//! simulated seconds per wall-clock second (`probe SCENE [FRAMES]`).
 use std::path::Path;
 
 use liquidsim_sph::Solver;
@@ -39,11 +40,17 @@ fn main() {
             std::process::exit(1);
         }
         let st = s.stats();
+        let fr = s.frame();
+        let (ylo, yhi) = fr
+            .positions
+            .iter()
+            .fold((f32::MAX, f32::MIN), |(a, b), p| (a.min(p.y), b.max(p.y)));
         worst = worst.max(st.mean_density_error);
         println!(
-            "f {:4} t {:.3} steps {:6} err {:.4} max {:.3} vmax {:.3} ke {:.4e} edge {:.3} wall {:.2}s",
+            "f {:4} t {:.3} height {:.3} steps {:6} err {:.4} max {:.3} vmax {:.3} ke {:.4e} edge {:.3} wall {:.2}s",
             s.frame_index(),
             st.time,
+            yhi - ylo,
             st.steps,
             st.mean_density_error,
             st.max_density_error,

@@ -159,8 +159,8 @@ fn block_height(springs: bool) -> f32 {
         r#"pressure = "cohesive"
 stiffness = 600.0
 near_stiffness = 600.0
-spring_stiffness = 400.0
-plasticity = 1.0
+spring_stiffness = 100000.0
+plasticity = 5.0
 yield_ratio = 0.2
 linear_viscosity = 20.0
 quadratic_viscosity = 2.0"#

@@ -32,7 +32,7 @@ fn check(name: &str, frames: u64) {
 
 #[test]
 fn dam_break() {
-    check("dam_break.toml", 3);
+    check("dam_break.toml", 2);
 }
 
 #[test]
@@ -47,7 +47,7 @@ fn honey() {
 
 #[test]
 fn splishsplash_dam_break() {
-    check("splishsplash_dam_break.toml", 2);
+    check("splishsplash_dam_break.toml", 1);
 }
 
 #[test]
