@@ -154,8 +154,7 @@ pub fn run(args: &SimulateArgs, globals: Globals) -> Result<(), CliError> {
         let last = run.complete_frames().last().copied();
         let Some(cp) = checkpoints(&run)
             .into_iter()
-            .filter(|&c| last.is_some_and(|l| c <= l))
-            .next_back()
+            .rfind(|&c| last.is_some_and(|l| c <= l))
         else {
             return Err(CliError::invalid(anyhow!(
                 "cannot resume: {} has no usable checkpoint in {}",

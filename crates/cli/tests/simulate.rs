@@ -57,7 +57,10 @@ fn run_directory_and_resume_equal_uninterrupted() {
     assert_eq!(lines[3].split(',').count(), lines[0].split(',').count());
 
     // An interrupted run: frames 5 and 6 and their checkpoints lost.
-    assert_eq!(simulate(&[s, "-o", b.to_str().expect("utf-8"), "--threads", "1"]), 0);
+    assert_eq!(
+        simulate(&[s, "-o", b.to_str().expect("utf-8"), "--threads", "1"]),
+        0
+    );
     for f in 5..=6 {
         let _ = std::fs::remove_file(b.join(format!("frames/{f:06}.lsf")));
         let _ = std::fs::remove_file(b.join(format!("state/{f:06}.state")));
@@ -68,7 +71,10 @@ fn run_directory_and_resume_equal_uninterrupted() {
     );
     for f in 0..=6 {
         let name = format!("frames/{f:06}.lsf");
-        assert!(read(&a.join(&name)) == read(&b.join(&name)), "{name} differs");
+        assert!(
+            read(&a.join(&name)) == read(&b.join(&name)),
+            "{name} differs"
+        );
     }
     let sa = String::from_utf8(read(&a.join("stats.csv"))).expect("utf-8");
     let sb = String::from_utf8(read(&b.join("stats.csv"))).expect("utf-8");
@@ -87,7 +93,10 @@ fn resume_without_a_run_and_bad_scenes_exit_2() {
     std::fs::write(&scene, SCENE).expect("write scene");
     let out = tmp.path().join("none");
     let s = scene.to_str().expect("utf-8");
-    assert_eq!(simulate(&[s, "-o", out.to_str().expect("utf-8"), "--resume"]), 2);
+    assert_eq!(
+        simulate(&[s, "-o", out.to_str().expect("utf-8"), "--resume"]),
+        2
+    );
     let bad = tmp.path().join("bad.toml");
     std::fs::write(&bad, "[simulation]\nfps = -1\n").expect("write");
     assert_eq!(simulate(&[bad.to_str().expect("utf-8")]), 2);
