@@ -43,12 +43,15 @@
 //! - Viscosity between two fluids uses the mean of their σ and β; springs the mean of their
 //!   stiffness, plasticity and yield ratio.
 //! - Friction also scales the step's tangential displacement, so μ = 1 sticks.
-//! - Performance (2-core machine shared with four other builds, load average ≈ 8, so wall times
-//!   are inflated about 2–4×): `sph/step/dam_break/10k` 15.7 ms, `100k` 194–400 ms; the
-//!   SPlisHSPlasH DamBreakModel geometry (`scenes/splishsplash_dam_break.toml`, 32 768
-//!   particles, 2.5 ms steps) ran at 0.026 simulated s per wall s using 22.6 s of CPU per
-//!   simulated second, mean density error ≤ 0.84 %; SPlisHSPlasH 2.19 itself, measured in the
-//!   same session, ran at 0.0047 (150 s of CPU). Per particle-step the relaxation and viscosity
+//! - Performance (2-core machine shared with four other builds, load average 5–8, so wall
+//!   times are inflated 2–4× and vary run to run): `sph/step/dam_break/10k` 15.7–29.7 ms,
+//!   `100k` 266–400 ms, `1m` 3.03 s per step (targets 4, 40, 450 ms: not met); 242 B per
+//!   particle at 1 M including the boundary particles (498 B at 10 k, where the walls hold 8×
+//!   more boundary than fluid particles). The SPlisHSPlasH DamBreakModel geometry
+//!   (`scenes/splishsplash_dam_break.toml`, 32 768 particles, 2.5 ms steps) ran at 0.024–0.026
+//!   simulated s per wall s using 22.6 s of CPU per simulated second (≈ 0.088 extrapolated to two
+//!   idle cores with perfect scaling — an estimate, not a measurement), mean density error ≤ 0.84 %; SPlisHSPlasH 2.19 itself, measured in the same session,
+//!   ran at 0.0047 (150 s of CPU). Per particle-step the relaxation and viscosity
 //!   kernels dominate (≈ 55 % and 35 %), their per-neighbour work more than the candidate scan;
 //!   a structure-of-arrays candidate filter and per-cell local copies were tried and measured
 //!   slower (copy cost not amortised over ~8 particles per cell).
