@@ -287,8 +287,11 @@ fn slab_hit(o: Vec3, inv: Vec3, min: Vec3, max: Vec3, t_min: f32) -> Option<f32>
     }
 }
 
+/// Normal of the face nearest to the box-local point `local` (the face the hit lies on).
+#[inline]
 fn box_normal(local: Vec3, half: Vec3) -> Vec3 {
-    let q = local.abs() / half.max(Vec3::splat(1e-12));
+    // Distance to the nearer face on each axis; no division.
+    let q = -(half - local.abs()).abs();
     if q.x >= q.y && q.x >= q.z {
         Vec3::X * local.x.signum()
     } else if q.y >= q.z {

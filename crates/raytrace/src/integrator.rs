@@ -8,7 +8,9 @@
 //! medium take its tint; every segment inside a medium is attenuated by Beer–Lambert e^(−εcd)
 //! (eq. 3.2) per channel. Shadow rays pass through transparent surfaces, taking their Fresnel
 //! transmission (our addition: it keeps the glass' shadow energy-consistent), tint and absorption.
-//! Area lights are seen by reflected and refracted rays (the highlights of glass and water).
+//! Area lights are seen by reflected and refracted rays (the highlights of glass and water); an
+//! opaque material with both a Phong lobe and mirror reflectivity sees a light twice, as in the
+//! thesis' model — give mirrors no specular colour.
 //!
 //! Robustness rules of the thesis: a ray that would exceed the maximum depth invalidates its
 //! sample (it is dropped from the pixel average); a ray meeting a liquid face from the side it is
@@ -349,10 +351,10 @@ impl<R: Recorder> Tracer<'_, R> {
                 None => (medium, medium),
             };
             let object = match hit.kind {
-                HitKind::Triangle { id, .. } => format!("triangle {id}"),
-                HitKind::Object(i) => format!("object {i}"),
-                HitKind::Plane(i) => format!("plane {i}"),
-                HitKind::Light(i) => format!("light {i}"),
+                HitKind::Triangle { id, .. } => format!("mesh triangle {id}"),
+                HitKind::Object(i) => world.object_labels[i as usize].clone(),
+                HitKind::Plane(i) => format!("half-space plane {i}"),
+                HitKind::Light(i) => format!("lights[{i}] (area)"),
             };
             self.rec.hit(
                 id,
@@ -623,7 +625,10 @@ impl<R: Recorder> Tracer<'_, R> {
                     RecordedHit {
                         t: h.t,
                         point: p,
-                        object: format!("{:?}", h.kind),
+                        object: match h.kind {
+                            HitKind::Object(i) => world.object_labels[i as usize].clone(),
+                            k => format!("{k:?}"),
+                        },
                         shading_normal: ng,
                         geometric_normal: ng,
                         front,

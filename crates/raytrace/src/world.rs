@@ -221,6 +221,8 @@ pub struct World {
     pub lights: Vec<LightSource>,
     /// Analytic objects.
     pub objects: Vec<Object>,
+    /// What each analytic object is, for ray-tree output (`solids[2] sphere (glass)`).
+    pub object_labels: Vec<String>,
     /// Infinite planes and their materials.
     pub planes: Vec<(Plane, u32)>,
     /// Mesh vertex positions (all meshes concatenated).
@@ -274,6 +276,7 @@ impl World {
             });
         }
         let mut objects = Vec::new();
+        let mut object_labels = Vec::new();
         let mut planes = Vec::new();
         for (i, solid) in scene.solids.iter().enumerate() {
             if !solid.visible {
@@ -326,6 +329,11 @@ impl World {
                         shape: analytic,
                         surface,
                     });
+                    object_labels.push(format!(
+                        "solids[{i}] {} ({})",
+                        shape.kind(),
+                        solid.material.as_deref().unwrap_or("default grey")
+                    ));
                 }
             }
         }
@@ -342,6 +350,7 @@ impl World {
                 },
                 surface: Surface::Interface { front: 0, back: 1 },
             });
+            object_labels.push(format!("preview sphere ({})", scene.fluids[0].name));
         }
         if media.len() > MediumId::MAX as usize {
             return Err(RenderError::Scene("too many media".into()));
@@ -444,6 +453,7 @@ impl World {
             media,
             lights,
             objects,
+            object_labels,
             planes,
             positions,
             normals,
