@@ -45,9 +45,7 @@ fn main() {
     };
     let params = MeshParams::new(0.5 * r, 4.0 * r).with_spacings(vec![s]);
     let t = Instant::now();
-    let domain = column.then(|| {
-        liquidsim_scene::Aabb::new(Vec3::ZERO, Vec3::new(2.0, 1.5, 1.0))
-    });
+    let domain = column.then(|| liquidsim_scene::Aabb::new(Vec3::ZERO, Vec3::new(2.0, 1.5, 1.0)));
     let mesh = mesh_particles(&frame, &params, &[], domain).expect("mesh");
     println!(
         "{} particles: {} vertices, {} triangles in {:.3} s",
