@@ -2,7 +2,8 @@
 //!
 //! `sph/step/dam_break/{10k,100k,1m}`: one solver step of the classic dam break (a column twice
 //! as tall as wide at one end of a 1 m tank, as `scenes/dam_break.toml`) with the spacing chosen
-//! for the particle count; water regime, boundary particles on, springs off, fixed 0.5 ms step.
+//! for the particle count; water regime, boundary particles on, springs off, fixed step
+//! with c·dt/h = 0.8 (0.66 ms at 10k, 0.14 ms at 1m).
 //! The state evolves across iterations (the column collapses), as in a real run.
 use std::path::Path;
 
@@ -12,11 +13,13 @@ use liquidsim_sph::Solver;
 fn dam_break(particles: f64) -> liquidsim_scene::Scene {
     // The column is 0.25 × 0.5 × 0.2 m: N = 0.025 / s³.
     let s = (0.025 / particles).cbrt();
+    // c·dt/h = 0.8 at every resolution (h = 2 s, c = 33 m/s).
+    let dt = 0.8 * 2.0 * s / 33.0;
     let text = format!(
         r#"
 name = "dam_break_bench"
 [simulation]
-time_step = 0.0005
+time_step = {dt}
 fps = 30
 domain = {{ min = [0, 0, 0], max = [1.0, 0.7, 0.2] }}
 
