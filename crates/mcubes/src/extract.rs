@@ -278,9 +278,29 @@ fn process_block(
         ext: Vec::new(),
     };
 
+    // Rows of points (fixed y, z; x in 1..=BLOCK+1) with a single label, which most rows have:
+    // where a row and its neighbours agree, there are no edges to cut and no cells to triangulate.
+    const MIXED: u16 = u16::MAX;
+    let mut row_label = [[MIXED; N]; N];
+    for (z, rows) in row_label.iter_mut().enumerate().take(BLOCK + 2).skip(1) {
+        for (y, r) in rows.iter_mut().enumerate().take(BLOCK + 2).skip(1) {
+            let row = &labels[at(1, y, z)..=at(BLOCK + 1, y, z)];
+            if row.iter().all(|&l| l == row[0]) {
+                *r = row[0];
+            }
+        }
+    }
+    let quiet = |y: usize, z: usize, pairs: &[(usize, usize)]| {
+        let l = row_label[z][y];
+        l != MIXED && pairs.iter().all(|&(dy, dz)| row_label[z + dz][y + dy] == l)
+    };
+
     // Vertices on the edges this block owns.
     for z in 1..=BLOCK {
         for y in 1..=BLOCK {
+            if quiet(y, z, &[(1, 0), (0, 1)]) {
+                continue;
+            }
             for x in 1..=BLOCK {
                 let p = at(x, y, z);
                 let lp = labels[p];
@@ -326,6 +346,9 @@ fn process_block(
     };
     for z in 1..=BLOCK {
         for y in 1..=BLOCK {
+            if quiet(y, z, &[(1, 0), (0, 1), (1, 1)]) {
+                continue;
+            }
             for x in 1..=BLOCK {
                 let mut ls = [0u16; 8];
                 for (c, l) in ls.iter_mut().enumerate() {
