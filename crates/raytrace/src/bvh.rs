@@ -218,47 +218,50 @@ impl Bvh {
                 .min(ty.max(sy))
                 .min(tz.max(sz))
                 .min(Vec4::splat(t_max));
-            let hit = [near.x <= far.x, near.y <= far.y];
-            let mut next = [(0u32, 0.0f32); 2];
-            let mut k = 0;
-            // Visit the nearer child first.
-            let order = if near.y < near.x { [1usize, 0] } else { [0, 1] };
-            for c in order {
-                if !hit[c] {
-                    continue;
-                }
-                let t_near = if c == 0 { near.x } else { near.y };
-                if n.count[c] > 0 {
-                    if t_near > t_max {
-                        continue;
-                    }
-                    let first = n.child[c];
-                    for slot in first..first + n.count[c] {
+            let (hit_l, hit_r) = (near.x <= far.x, near.y <= far.y);
+            let (count_l, count_r) = (n.count[0], n.count[1]);
+            // Leaf children are tested at once (nearer first), interior ones visited near first.
+            let leaves_first_r = near.y < near.x;
+            for right in [leaves_first_r, !leaves_first_r] {
+                let (hit, count, first, t_near) = if right {
+                    (hit_r, count_r, n.child[1], near.y)
+                } else {
+                    (hit_l, count_l, n.child[0], near.x)
+                };
+                if hit && count > 0 && t_near <= t_max {
+                    for slot in first..first + count {
                         if let Some(t) = prim(slot, t_max) {
                             t_max = t;
                             best = Some((slot, t));
                         }
                     }
-                } else {
-                    next[k] = (n.child[c], t_near);
-                    k += 1;
                 }
             }
-            match k {
-                2 => {
-                    // `order` already sorted them near first.
+            let go_l = hit_l && count_l == 0 && near.x <= t_max;
+            let go_r = hit_r && count_r == 0 && near.y <= t_max;
+            match (go_l, go_r) {
+                (true, true) => {
+                    let (first, second) = if near.x <= near.y {
+                        ((n.child[0], near.x), (n.child[1], near.y))
+                    } else {
+                        ((n.child[1], near.y), (n.child[0], near.x))
+                    };
                     if sp < STACK {
-                        stack[sp] = next[1];
+                        stack[sp] = second;
                         sp += 1;
                     }
-                    index = next[0].0;
+                    index = first.0;
                     continue;
                 }
-                1 if next[0].1 <= t_max => {
-                    index = next[0].0;
+                (true, false) => {
+                    index = n.child[0];
                     continue;
                 }
-                _ => {}
+                (false, true) => {
+                    index = n.child[1];
+                    continue;
+                }
+                (false, false) => {}
             }
             loop {
                 if sp == 0 {
