@@ -59,6 +59,71 @@ pub(crate) fn unpack(k: u64) -> [i64; 3] {
     [(k & m) as i64, ((k >> 21) & m) as i64, (k >> 42) as i64]
 }
 
+/// Lanes of the neighbour sums (partial sums added in a fixed order: thread-independent).
+const LANES: usize = 8;
+
+/// The particles of a cell's 27 neighbour cells as structure of arrays, padded to whole lanes with
+/// far-away points, so the density sum vectorises.
+#[derive(Default)]
+struct Neighbourhood {
+    x: Vec<f32>,
+    y: Vec<f32>,
+    z: Vec<f32>,
+}
+
+impl Neighbourhood {
+    /// Collects the neighbours of cell `key` in key order.
+    fn gather(
+        &mut self,
+        key: u64,
+        cells: &[(u64, u32, u32)],
+        index: &KeyMap<u32>,
+        splats: &[Splat],
+    ) {
+        self.x.clear();
+        self.y.clear();
+        self.z.clear();
+        let [cx, cy, cz] = unpack(key);
+        for dz in -1..=1 {
+            for dy in -1..=1 {
+                for dx in -1..=1 {
+                    if let Some(&ci) = index.get(&pack(cx + dx, cy + dy, cz + dz)) {
+                        let (_, s, e) = cells[ci as usize];
+                        for p in &splats[s as usize..e as usize] {
+                            self.x.push(p.u[0]);
+                            self.y.push(p.u[1]);
+                            self.z.push(p.u[2]);
+                        }
+                    }
+                }
+            }
+        }
+        while !self.x.len().is_multiple_of(LANES) {
+            self.x.push(1e15);
+            self.y.push(1e15);
+            self.z.push(1e15);
+        }
+    }
+
+    /// Σ_k W(|a − x_k|) over the gathered particles.
+    #[inline]
+    fn density(&self, a: [f32; 3], kernel: &Kernel) -> f32 {
+        let mut acc = [0f32; LANES];
+        for ((xs, ys), zs) in self
+            .x
+            .chunks_exact(LANES)
+            .zip(self.y.chunks_exact(LANES))
+            .zip(self.z.chunks_exact(LANES))
+        {
+            for l in 0..LANES {
+                let (dx, dy, dz) = (xs[l] - a[0], ys[l] - a[1], zs[l] - a[2]);
+                acc[l] += kernel.w(dx * dx + dy * dy + dz * dz);
+            }
+        }
+        acc.iter().sum()
+    }
+}
+
 /// One particle as the field sums it: grid coordinates and weight.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Splat {
@@ -203,34 +268,13 @@ impl ParticleSet {
         let kernel = Kernel::new(rc);
         let density: Vec<f32> = cells
             .par_iter()
-            .flat_map_iter(|&(key, start, end)| {
-                let [cx, cy, cz] = unpack(key);
-                let mut ranges = [(0u32, 0u32); 27];
-                let mut n = 0;
-                for dz in -1..=1 {
-                    for dy in -1..=1 {
-                        for dx in -1..=1 {
-                            if let Some(&ci) = cell_index.get(&pack(cx + dx, cy + dy, cz + dz)) {
-                                let (_, s, e) = cells[ci as usize];
-                                ranges[n] = (s, e);
-                                n += 1;
-                            }
-                        }
-                    }
-                }
-                let splats = &splats;
-                (start..end).map(move |i| {
-                    let a = splats[i as usize].u;
-                    let mut rho = 0.0f32;
-                    for &(s, e) in &ranges[..n] {
-                        for b in &splats[s as usize..e as usize] {
-                            let d = [b.u[0] - a[0], b.u[1] - a[1], b.u[2] - a[2]];
-                            rho += kernel.w(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-                        }
-                    }
-                    rho
-                })
+            .map_init(Neighbourhood::default, |nb, &(key, start, end)| {
+                nb.gather(key, &cells, &cell_index, &splats);
+                (start..end)
+                    .map(|i| nb.density(splats[i as usize].u, &kernel))
+                    .collect::<Vec<f32>>()
             })
+            .flatten_iter()
             .collect();
         // The number density of each fluid's rest lattice.
         let lattice: Vec<f32> = (0..fluid_count)
