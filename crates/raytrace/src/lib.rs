@@ -13,6 +13,8 @@
 //!
 //! Units: metres; point lights in W/sr, area lights in W/(m²·sr); the film holds linear radiance.
 
+#![warn(missing_docs)]
+
 pub mod bvh;
 pub mod camera;
 pub mod film;
