@@ -99,7 +99,7 @@ impl FluidParams {
             ));
         }
         let sums = lattice_sums(s, h);
-        let rest_density = fluid.rest_density.unwrap_or(sums.density);
+        let lattice_density = fluid.rest_density.unwrap_or(sums.density);
         let water = fluid.pressure == PressureModel::Water;
         let near = if water { 0.0 } else { fluid.near_stiffness };
         let c_sq_near = 1.5 * near * sums.m_near * sums.near_density;
@@ -109,7 +109,7 @@ impl FluidParams {
                 let c = fluid
                     .speed_of_sound
                     .unwrap_or(Fluid::DEFAULT_SPEED_OF_SOUND);
-                let k = (c * c - c_sq_near) / (0.5 * sums.m * rest_density);
+                let k = (c * c - c_sq_near) / (0.5 * sums.m * lattice_density);
                 if k.is_nan() || k < 0.0 || !k.is_finite() {
                     return Err(format!(
                         "fluids[{index}]: speed_of_sound {c} m/s is too low for near_stiffness {near} \
@@ -119,7 +119,17 @@ impl FluidParams {
                 k
             }
         };
-        let c_sq = 0.5 * stiffness * sums.m * rest_density + c_sq_near;
+        // The near pressure always pushes; with an unclamped pressure the lattice is at rest only
+        // where the two balance, k(ρ−ρ0)·M + k^near·ρ^near·M_n = 0 (the pair displacements' virial
+        // across a plane). Without this shift a cohesive body swells until its density has fallen
+        // by ρ^near·k^near/k — a blob spreads into a film. An explicit rest_density is kept.
+        let rest_density = match fluid.rest_density {
+            None if !water && stiffness > 0.0 => {
+                lattice_density + near / stiffness * sums.near_density * sums.m_near / sums.m
+            }
+            _ => lattice_density,
+        };
+        let c_sq = 0.5 * stiffness * sums.m * lattice_density + c_sq_near;
         Ok(FluidParams {
             h,
             spacing: s,

@@ -1080,7 +1080,12 @@ impl Solver {
                 }
                 for &(b, om, dir) in sc.boundary.iter() {
                     let b = b as usize;
-                    let dd = dir * (0.5 * dt2 * om * ((p + b_p[b]) + (pn + b_pn[b]) * om));
+                    // Walls push and never pull: a cohesive fluid's negative pressure is its
+                    // surface tension, and letting it act on boundary particles glues the
+                    // fluid to every wall (a falling blob spreads into a film). Water's
+                    // pressures are never negative, so this changes nothing for it.
+                    let pb = (p + b_p[b]).max(0.0);
+                    let dd = dir * (0.5 * dt2 * om * (pb + (pn + b_pn[b]) * om));
                     dx -= dd;
                 }
                 unsafe {
