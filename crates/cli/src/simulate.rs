@@ -118,6 +118,37 @@ fn save_checkpoint(run: &RunDir, solver: &Solver) -> Result<(), CliError> {
     Ok(())
 }
 
+/// Scene features the solver does not simulate yet, each as a sentence naming the keys.
+pub fn unsupported(scene: &liquidsim_scene::Scene) -> Vec<String> {
+    let mut out = Vec::new();
+    if !scene.emitters.is_empty() {
+        out.push(format!(
+            "emitters are not simulated yet: the {} [[emitters]] of this scene emit nothing",
+            scene.emitters.len()
+        ));
+    }
+    let later = scene.bodies.iter().filter(|b| b.insert_at > 0.0).count();
+    if later > 0 {
+        out.push(format!(
+            "bodies inserted later (insert_at > 0) are not simulated yet: {later} of them are left out"
+        ));
+    }
+    let first = scene.fluids.first();
+    let differ = scene.fluids.iter().any(|f| {
+        first.is_some_and(|g| {
+            f.mass != g.mass || f.diffusibility != g.diffusibility || f.repulsion != g.repulsion
+        })
+    });
+    if differ {
+        out.push(
+            "the interaction of fluids of different mass, diffusibility or repulsion \
+             (thesis §2.3.4) is not simulated yet: the fluids move as one mixture"
+                .to_string(),
+        );
+    }
+    out
+}
+
 /// Runs `liquidsim simulate`.
 pub fn run(args: &SimulateArgs, globals: Globals) -> Result<(), CliError> {
     let scene_text = std::fs::read_to_string(&args.scene)
@@ -210,6 +241,11 @@ pub fn run(args: &SimulateArgs, globals: Globals) -> Result<(), CliError> {
              lower simulation.time_step or the speed of sound",
             solver.courant_number()
         );
+    }
+    if !globals.quiet {
+        for w in unsupported(&scene) {
+            eprintln!("warning: {w}");
+        }
     }
     let start = solver.frame_index();
     let pb = progress::bar(total, globals.quiet, progress::DEFAULT_TEMPLATE);

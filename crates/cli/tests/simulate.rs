@@ -101,3 +101,18 @@ fn resume_without_a_run_and_bad_scenes_exit_2() {
     std::fs::write(&bad, "[simulation]\nfps = -1\n").expect("write");
     assert_eq!(simulate(&[bad.to_str().expect("utf-8")]), 2);
 }
+
+#[test]
+fn features_not_simulated_yet_are_named() {
+    let repo = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let fountain = liquidsim_scene::load_scene(&repo.join("scenes/red_fountain.toml")).unwrap();
+    let w = liquidsim::simulate::unsupported(&fountain);
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(w[0].contains("emitters"));
+    let layers = liquidsim_scene::load_scene(&repo.join("scenes/four_layers.toml")).unwrap();
+    let w = liquidsim::simulate::unsupported(&layers);
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(w[0].contains("different mass"));
+    let dam = liquidsim_scene::load_scene(&repo.join("scenes/dam_break.toml")).unwrap();
+    assert!(liquidsim::simulate::unsupported(&dam).is_empty());
+}
