@@ -98,21 +98,6 @@ fn job_for(world: &World, args: &RenderArgs) -> Result<RenderJob, CliError> {
     Ok(job)
 }
 
-fn mesh_frames(run: &RunDir) -> Vec<u64> {
-    let mut out: Vec<u64> = std::fs::read_dir(run.meshes_dir())
-        .into_iter()
-        .flatten()
-        .flatten()
-        .filter_map(|e| {
-            let name = e.file_name();
-            let stem = name.to_str()?.strip_suffix(".ply")?.to_string();
-            (stem.len() == 6).then(|| stem.parse().ok()).flatten()
-        })
-        .collect();
-    out.sort_unstable();
-    out
-}
-
 /// Runs `liquidsim render`.
 pub fn run(args: &RenderArgs, globals: Globals) -> Result<(), CliError> {
     if let Some(scene_path) = &args.scene {
@@ -150,7 +135,7 @@ pub fn run(args: &RenderArgs, globals: Globals) -> Result<(), CliError> {
     let scene = run.load_scene().map_err(CliError::invalid)?;
     let selection = FrameSelection::from_options(args.frame, args.frames.as_deref())
         .map_err(CliError::invalid)?;
-    let available = mesh_frames(&run);
+    let available = run.meshed_frames();
     let frames = selection.pick(&available);
     if frames.is_empty() {
         return Err(CliError::invalid(anyhow!(

@@ -104,20 +104,32 @@ impl RunDir {
 
     /// Frame numbers that have a complete `.lsf` file, in increasing order.
     pub fn complete_frames(&self) -> Vec<u64> {
-        let mut out: Vec<u64> = std::fs::read_dir(self.frames_dir())
-            .into_iter()
-            .flatten()
-            .flatten()
-            .filter_map(|e| {
-                let name = e.file_name();
-                let name = name.to_str()?;
-                let stem = name.strip_suffix(".lsf")?;
-                (stem.len() == 6).then(|| stem.parse().ok()).flatten()
-            })
-            .collect();
-        out.sort_unstable();
-        out
+        numbered_files(&self.frames_dir(), ".lsf")
     }
+
+    /// Frame numbers that have a mesh, in increasing order.
+    pub fn meshed_frames(&self) -> Vec<u64> {
+        numbered_files(&self.meshes_dir(), ".ply")
+    }
+}
+
+/// Numbers `N` of the files `NNNNNN<suffix>` (six digits) in `dir`, increasing; temporary files
+/// (dot-prefixed) never match, so a half-written file is never counted.
+pub fn numbered_files(dir: &Path, suffix: &str) -> Vec<u64> {
+    let mut out: Vec<u64> = std::fs::read_dir(dir)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|e| {
+            let name = e.file_name();
+            let stem = name.to_str()?.strip_suffix(suffix)?.to_owned();
+            (stem.len() == 6 && stem.bytes().all(|b| b.is_ascii_digit()))
+                .then(|| stem.parse().ok())
+                .flatten()
+        })
+        .collect();
+    out.sort_unstable();
+    out
 }
 
 /// A frame selection from `--frame N` or `--frames A..B` (inclusive), resolved against what exists.

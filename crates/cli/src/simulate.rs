@@ -65,18 +65,7 @@ fn checkpoint_path(run: &RunDir, frame: u64) -> PathBuf {
 
 /// Frame numbers of the checkpoints in `run`, increasing.
 pub fn checkpoints(run: &RunDir) -> Vec<u64> {
-    let mut out: Vec<u64> = std::fs::read_dir(run.state_dir())
-        .into_iter()
-        .flatten()
-        .flatten()
-        .filter_map(|e| {
-            let name = e.file_name();
-            let stem = name.to_str()?.strip_suffix(".state")?.to_owned();
-            (stem.len() == 6).then(|| stem.parse().ok()).flatten()
-        })
-        .collect();
-    out.sort_unstable();
-    out
+    crate::rundir::numbered_files(&run.state_dir(), ".state")
 }
 
 fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), CliError> {

@@ -219,6 +219,26 @@ impl Checker {
         }
     }
 
+    /// The optical settings fluids and transparent materials share; `prefix` ends with a dot.
+    fn optics(
+        &mut self,
+        prefix: &str,
+        ior: f32,
+        absorptivity: Vec3,
+        concentration: f32,
+        tint: Vec3,
+        blur: f32,
+    ) {
+        let k = |key: &str| format!("{prefix}{key}");
+        if self.finite(&k("refractive_index"), ior) && ior < 1.0 {
+            self.fail(k("refractive_index"), ior, "must be at least 1");
+        }
+        self.colour(&k("molar_absorptivity"), absorptivity);
+        self.non_negative(&k("concentration"), concentration);
+        self.colour(&k("tint"), tint);
+        self.non_negative(&k("blur"), blur);
+    }
+
     fn aabb(&mut self, path: &str, b: &Aabb) -> bool {
         let ok = self.vec(&format!("{path}.min"), b.min) & self.vec(&format!("{path}.max"), b.max);
         if ok && !b.max.cmpgt(b.min).all() {
@@ -347,17 +367,14 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
         c.non_negative(&p("linear_viscosity"), f.linear_viscosity);
         c.non_negative(&p("quadratic_viscosity"), f.quadratic_viscosity);
         c.unit(&p("friction"), f.friction);
-        if c.finite(&p("refractive_index"), f.refractive_index) && f.refractive_index < 1.0 {
-            c.fail(
-                p("refractive_index"),
-                f.refractive_index,
-                "must be at least 1",
-            );
-        }
-        c.colour(&p("molar_absorptivity"), f.molar_absorptivity);
-        c.non_negative(&p("concentration"), f.concentration);
-        c.colour(&p("tint"), f.tint);
-        c.non_negative(&p("blur"), f.blur);
+        c.optics(
+            &p(""),
+            f.refractive_index,
+            f.molar_absorptivity,
+            f.concentration,
+            f.tint,
+            f.blur,
+        );
     }
 
     let fluid_ok = |c: &mut Checker, path: String, name: &str| {
@@ -481,17 +498,14 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
         c.colour(&p("specular"), m.specular);
         c.non_negative(&p("shininess"), m.shininess);
         c.unit(&p("reflectivity"), m.reflectivity);
-        if c.finite(&p("refractive_index"), m.refractive_index) && m.refractive_index < 1.0 {
-            c.fail(
-                p("refractive_index"),
-                m.refractive_index,
-                "must be at least 1",
-            );
-        }
-        c.colour(&p("molar_absorptivity"), m.molar_absorptivity);
-        c.non_negative(&p("concentration"), m.concentration);
-        c.colour(&p("tint"), m.tint);
-        c.non_negative(&p("blur"), m.blur);
+        c.optics(
+            &p(""),
+            m.refractive_index,
+            m.molar_absorptivity,
+            m.concentration,
+            m.tint,
+            m.blur,
+        );
         if let Some(ch) = &m.checker {
             c.colour(&p("checker.color"), ch.color);
             c.positive(&p("checker.size"), ch.size);
