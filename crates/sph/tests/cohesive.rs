@@ -52,7 +52,10 @@ fn weightless_blob_keeps_its_size() {
         s.advance_frame().expect("stable");
     }
     let after = spread(&s);
-    assert!((after / before - 1.0).abs() < 0.08, "radius {before} -> {after}");
+    assert!(
+        (after / before - 1.0).abs() < 0.08,
+        "radius {before} -> {after}"
+    );
 }
 
 #[test]
