@@ -203,6 +203,13 @@ impl Bvh {
         let mut index = 0u32;
         loop {
             let n = &packed[index as usize];
+            // Traversal waits on memory: start fetching the interior children now, so the one
+            // visited later (from the stack) is on its way while the nearer subtree is walked.
+            for k in 0..2 {
+                if n.count[k] == 0 {
+                    prefetch(packed.as_ptr().wrapping_add(n.child[k] as usize));
+                }
+            }
             let tx = (n.xs - ox) * ix;
             let ty = (n.ys - oy) * iy;
             let tz = (n.zs - oz) * iz;
@@ -293,6 +300,20 @@ impl Bvh {
             rec(&self.nodes, 0)
         }
     }
+}
+
+/// Hints the cache to load the line at `p` (no effect where there is no prefetch instruction).
+#[inline(always)]
+fn prefetch<T>(p: *const T) {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: a prefetch never faults and changes no state visible to the program, whatever the
+    // address.
+    unsafe {
+        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+        _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>());
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = p;
 }
 
 #[inline(always)]
