@@ -1,31 +1,40 @@
 //! A bounding volume hierarchy: built top-down with the binned surface area heuristic (Wald 2007,
 //! 16 bins along the axis of largest centroid extent), primitive records partitioned in place so
 //! every pass streams through memory, subtrees built in parallel with rayon, then flattened depth
-//! first into 32-byte nodes (left child next to its parent). For traversal the tree is repacked into
-//! 64-byte nodes that hold both children's boxes in SIMD lanes, so one cache line and one pass of
-//! four-wide slab arithmetic decide both children; the nearer child is visited first and leaves
-//! are tested as soon as their box is hit.
+//! first into 32-byte nodes (left child next to its parent). For traversal the tree is collapsed
+//! into 128-byte four-wide nodes (each binary node with its grandchildren) that hold up to four
+//! children's boxes in SIMD lanes, so two cache lines and one pass of four-wide slab arithmetic
+//! decide all four and a ray waits on half as many dependent loads; hit children are visited
+//! nearest first, leaves tested as soon as their box is hit, and the children's nodes are
+//! prefetched.
 //!
 //! The hierarchy knows only primitive bounds; the caller supplies the primitive test, so one tree
 //! serves the liquid's triangles and the scene's analytic solids alike.
 
-use glam::{Vec3, Vec4, Vec4Swizzles};
+use glam::{Vec3, Vec4};
 
 use crate::geometry::Ray;
 
-/// An interior node repacked for traversal: the boxes of both children, lane-wise
-/// `(left min, right min, left max, right max)` per axis, and what each child is.
+/// An interior node repacked for traversal: the boxes of up to four children (the binary tree's
+/// grandchildren, collapsed), lane-wise per axis, and what each child is. Halving the depth halves
+/// the dependent memory loads a ray waits on.
 #[derive(Debug, Clone, Copy)]
 #[repr(C, align(64))]
 pub struct PackedNode {
-    xs: Vec4,
-    ys: Vec4,
-    zs: Vec4,
+    min_x: Vec4,
+    min_y: Vec4,
+    min_z: Vec4,
+    max_x: Vec4,
+    max_y: Vec4,
+    max_z: Vec4,
     /// Per child: first primitive slot (leaf) or packed node index (interior).
-    child: [u32; 2],
-    /// Per child: number of primitives (leaf) or 0 (interior).
-    count: [u32; 2],
+    child: [u32; 4],
+    /// Per child: number of primitives (leaf), 0 (interior) or [`EMPTY`] (no child).
+    count: [u32; 4],
 }
+
+/// Marks an unused child lane of a [`PackedNode`].
+const EMPTY: u32 = u32::MAX;
 
 /// One flattened node.
 #[derive(Debug, Clone, Copy)]
@@ -53,28 +62,56 @@ pub struct Bvh {
 }
 
 fn pack(nodes: &[Node]) -> Vec<PackedNode> {
-    let mut out = Vec::with_capacity(nodes.len() / 2);
+    let mut out = Vec::with_capacity(nodes.len() / 3 + 1);
     if nodes.first().is_none_or(|n| n.count > 0) {
         return out;
     }
     fn rec(nodes: &[Node], i: usize, out: &mut Vec<PackedNode>) -> u32 {
         let me = out.len();
         let n = &nodes[i];
-        let (l, r) = (&nodes[i + 1], &nodes[n.index as usize]);
-        out.push(PackedNode {
-            xs: Vec4::new(l.min[0], r.min[0], l.max[0], r.max[0]),
-            ys: Vec4::new(l.min[1], r.min[1], l.max[1], r.max[1]),
-            zs: Vec4::new(l.min[2], r.min[2], l.max[2], r.max[2]),
-            child: [0, 0],
-            count: [l.count, r.count],
-        });
-        for (k, c) in [i + 1, n.index as usize].into_iter().enumerate() {
+        // The children, interior ones replaced by their own two children (left before right,
+        // so the lanes keep the binary tree's order).
+        let mut kids = [0usize; 4];
+        let mut k = 0;
+        for c in [i + 1, n.index as usize] {
+            if nodes[c].count > 0 {
+                kids[k] = c;
+                k += 1;
+            } else {
+                kids[k] = c + 1;
+                kids[k + 1] = nodes[c].index as usize;
+                k += 2;
+            }
+        }
+        let inf = f32::INFINITY;
+        let mut p = PackedNode {
+            min_x: Vec4::splat(inf),
+            min_y: Vec4::splat(inf),
+            min_z: Vec4::splat(inf),
+            max_x: Vec4::splat(-inf),
+            max_y: Vec4::splat(-inf),
+            max_z: Vec4::splat(-inf),
+            child: [0; 4],
+            count: [EMPTY; 4],
+        };
+        for (lane, &c) in kids[..k].iter().enumerate() {
+            let b = &nodes[c];
+            p.min_x[lane] = b.min[0];
+            p.min_y[lane] = b.min[1];
+            p.min_z[lane] = b.min[2];
+            p.max_x[lane] = b.max[0];
+            p.max_y[lane] = b.max[1];
+            p.max_z[lane] = b.max[2];
+            p.count[lane] = b.count;
+        }
+        out.push(p);
+        for (lane, &c) in kids[..k].iter().enumerate() {
             let child = if nodes[c].count > 0 {
                 nodes[c].index
             } else {
                 rec(nodes, c, out)
             };
-            out[me].child[k] = child;
+            out[me].child[lane] = child;
         }
         me as u32
     }
@@ -203,39 +240,47 @@ impl Bvh {
         let mut index = 0u32;
         loop {
             let n = &packed[index as usize];
-            // Traversal waits on memory: start fetching the interior children now, so the one
-            // visited later (from the stack) is on its way while the nearer subtree is walked.
-            for k in 0..2 {
+            // Traversal waits on memory: start fetching the interior children now, so the ones
+            // visited later (from the stack) are on their way while the nearest is walked.
+            for k in 0..4 {
                 if n.count[k] == 0 {
                     prefetch(packed.as_ptr().wrapping_add(n.child[k] as usize));
                 }
             }
-            let tx = (n.xs - ox) * ix;
-            let ty = (n.ys - oy) * iy;
-            let tz = (n.zs - oz) * iz;
-            let (sx, sy, sz) = (tx.zwxy(), ty.zwxy(), tz.zwxy());
-            // Lanes 0 and 1: entry and exit of the left and right child.
-            let near = tx
-                .min(sx)
-                .max(ty.min(sy))
-                .max(tz.min(sz))
-                .max(Vec4::splat(t_min));
-            let far = tx
-                .max(sx)
-                .min(ty.max(sy))
-                .min(tz.max(sz))
-                .min(Vec4::splat(t_max));
-            let (hit_l, hit_r) = (near.x <= far.x, near.y <= far.y);
-            let (count_l, count_r) = (n.count[0], n.count[1]);
+            let (x0, x1) = ((n.min_x - ox) * ix, (n.max_x - ox) * ix);
+            let (y0, y1) = ((n.min_y - oy) * iy, (n.max_y - oy) * iy);
+            let (z0, z1) = ((n.min_z - oz) * iz, (n.max_z - oz) * iz);
+            let near = x0
+                .min(x1)
+                .max(y0.min(y1))
+                .max(z0.min(z1))
+                .max(Vec4::splat(t_min))
+                .to_array();
+            let far = x0
+                .max(x1)
+                .min(y0.max(y1))
+                .min(z0.max(z1))
+                .min(Vec4::splat(t_max))
+                .to_array();
+            // Hit children, nearest first (insertion sort of at most four).
+            let mut order = [(0usize, 0.0f32); 4];
+            let mut m = 0usize;
+            for lane in 0..4 {
+                if n.count[lane] != EMPTY && near[lane] <= far[lane] {
+                    let mut j = m;
+                    while j > 0 && order[j - 1].1 > near[lane] {
+                        order[j] = order[j - 1];
+                        j -= 1;
+                    }
+                    order[j] = (lane, near[lane]);
+                    m += 1;
+                }
+            }
             // Leaf children are tested at once (nearer first), interior ones visited near first.
-            let leaves_first_r = near.y < near.x;
-            for right in [leaves_first_r, !leaves_first_r] {
-                let (hit, count, first, t_near) = if right {
-                    (hit_r, count_r, n.child[1], near.y)
-                } else {
-                    (hit_l, count_l, n.child[0], near.x)
-                };
-                if hit && count > 0 && t_near <= t_max {
+            for &(lane, t_near) in &order[..m] {
+                let count = n.count[lane];
+                if count > 0 && t_near <= t_max {
+                    let first = n.child[lane];
                     for slot in first..first + count {
                         if let Some(t) = prim(slot, t_max) {
                             t_max = t;
@@ -244,31 +289,12 @@ impl Bvh {
                     }
                 }
             }
-            let go_l = hit_l && count_l == 0 && near.x <= t_max;
-            let go_r = hit_r && count_r == 0 && near.y <= t_max;
-            match (go_l, go_r) {
-                (true, true) => {
-                    let (first, second) = if near.x <= near.y {
-                        ((n.child[0], near.x), (n.child[1], near.y))
-                    } else {
-                        ((n.child[1], near.y), (n.child[0], near.x))
-                    };
-                    if sp < STACK {
-                        stack[sp] = second;
-                        sp += 1;
-                    }
-                    index = first.0;
-                    continue;
+            // Interior children onto the stack farthest first; the nearest is popped next.
+            for &(lane, t_near) in order[..m].iter().rev() {
+                if n.count[lane] == 0 && t_near <= t_max && sp < STACK {
+                    stack[sp] = (n.child[lane], t_near);
+                    sp += 1;
                 }
-                (true, false) => {
-                    index = n.child[0];
-                    continue;
-                }
-                (false, true) => {
-                    index = n.child[1];
-                    continue;
-                }
-                (false, false) => {}
             }
             loop {
                 if sp == 0 {
