@@ -171,7 +171,7 @@ impl Soa {
 }
 
 /// Appends to `out` the indices of `ranges` (ascending), other than `skip`, whose points lie
-/// closer than `sqrt(r2)` to `pi`: squared distances eight at a time into a bit mask, then one
+/// closer than `sqrt(r2)` to `pi`: squared distances four at a time (SIMD) into a bit mask, then one
 /// write per hit.
 #[inline(always)]
 fn push_close(pts: &Soa, ranges: &[[u32; 2]], skip: u32, pi: Vec3A, r2: f32, out: &mut Vec<u32>) {
@@ -195,20 +195,21 @@ fn push_close(pts: &Soa, ranges: &[[u32; 2]], skip: u32, pi: Vec3A, r2: f32, out
                 *k += (j != skip) as usize;
             }
         };
-        let (cx, cy, cz) = (xs.chunks_exact(8), ys.chunks_exact(8), zs.chunks_exact(8));
+        let (cx, cy, cz) = (xs.chunks_exact(4), ys.chunks_exact(4), zs.chunks_exact(4));
         let (rx, ry, rz) = (cx.remainder(), cy.remainder(), cz.remainder());
-        for ((x8, y8), z8) in cx.zip(cy).zip(cz) {
-            let mut d = [0f32; 8];
-            for t in 0..8 {
-                let (dx, dy, dz) = (x8[t] - px, y8[t] - py, z8[t] - pz);
-                d[t] = dx * dx + dy * dy + dz * dz;
-            }
-            let mut bits = 0u32;
-            for (t, &v) in d.iter().enumerate() {
-                bits |= ((v < r2) as u32) << t;
-            }
-            emit(bits, base, &mut k);
-            base += 8;
+        let (pxv, pyv, pzv, r2v) = (
+            glam::Vec4::splat(px),
+            glam::Vec4::splat(py),
+            glam::Vec4::splat(pz),
+            glam::Vec4::splat(r2),
+        );
+        for ((x4, y4), z4) in cx.zip(cy).zip(cz) {
+            let dx = glam::Vec4::from_slice(x4) - pxv;
+            let dy = glam::Vec4::from_slice(y4) - pyv;
+            let dz = glam::Vec4::from_slice(z4) - pzv;
+            let d = dx * dx + dy * dy + dz * dz;
+            emit(d.cmplt(r2v).bitmask(), base, &mut k);
+            base += 4;
         }
         let mut bits = 0u32;
         for t in 0..rx.len() {
