@@ -121,107 +121,6 @@ struct Scratch {
     boundary: Vec<Found>,
 }
 
-/// Candidate neighbours of the particles of one cell, found once per step within the list
-/// radius `h + 2·D` (D = [`LIST_MARGIN_IN_H`]·h) of the positions at the neighbour search: for
-/// the cell's k-th particle, fluid candidates are `idx[off[2k]..off[2k + 1]]` (ascending, itself
-/// excluded) and boundary candidates `idx[off[2k + 1]..off[2k + 2]]` (in the order of the cell's
-/// boundary cells). A subset of the cell's 3×3×3 block, in the order the block scan visits it,
-/// so filtering it by the true radius h gives exactly the block scan's neighbours while no
-/// particle has moved D from where the lists were built.
-#[derive(Default, Clone)]
-struct CellList {
-    off: Vec<u32>,
-    idx: Vec<u32>,
-}
-
-/// Largest displacement from the neighbour-search positions, in h, for which the candidate
-/// lists stay complete (the list radius is h·(1 + 2·LIST_MARGIN_IN_H)).
-pub const LIST_MARGIN_IN_H: f32 = 0.05;
-
-/// Point coordinates as three arrays (for vectorised distance scans).
-#[derive(Default, Clone)]
-struct Soa {
-    x: Vec<f32>,
-    y: Vec<f32>,
-    z: Vec<f32>,
-}
-
-impl Soa {
-    fn fill(&mut self, pos: &[Vec3A]) {
-        let n = pos.len();
-        for v in [&mut self.x, &mut self.y, &mut self.z] {
-            v.clear();
-            v.resize(n, 0.0);
-        }
-        self.x
-            .par_iter_mut()
-            .zip(self.y.par_iter_mut().zip(self.z.par_iter_mut()))
-            .zip(pos.par_iter())
-            .with_min_len(8192)
-            .for_each(|((x, (y, z)), p)| {
-                *x = p.x;
-                *y = p.y;
-                *z = p.z;
-            });
-    }
-
-    fn heap_bytes(&self) -> usize {
-        (self.x.capacity() + self.y.capacity() + self.z.capacity()) * 4
-    }
-}
-
-/// Appends to `out` the indices of `ranges` (ascending), other than `skip`, whose points lie
-/// closer than `sqrt(r2)` to `pi`: squared distances four at a time (SIMD) into a bit mask, then one
-/// write per hit.
-#[inline(always)]
-fn push_close(pts: &Soa, ranges: &[[u32; 2]], skip: u32, pi: Vec3A, r2: f32, out: &mut Vec<u32>) {
-    let total: usize = ranges.iter().map(|r| (r[1] - r[0]) as usize).sum();
-    out.reserve(total);
-    let len = out.len();
-    let spare = out.spare_capacity_mut();
-    let mut k = 0usize;
-    let (px, py, pz) = (pi.x, pi.y, pi.z);
-    for r in ranges {
-        let (a, b) = (r[0] as usize, r[1] as usize);
-        let (xs, ys, zs) = (&pts.x[a..b], &pts.y[a..b], &pts.z[a..b]);
-        let mut base = r[0];
-        let mut emit = |mut bits: u32, base: u32, k: &mut usize| {
-            while bits != 0 {
-                let j = base + bits.trailing_zeros();
-                bits &= bits - 1;
-                debug_assert!(*k < spare.len());
-                // SAFETY: one slot per visited point at most, `spare` holds `total` slots.
-                unsafe { spare.get_unchecked_mut(*k).write(j) };
-                *k += (j != skip) as usize;
-            }
-        };
-        let (cx, cy, cz) = (xs.chunks_exact(4), ys.chunks_exact(4), zs.chunks_exact(4));
-        let (rx, ry, rz) = (cx.remainder(), cy.remainder(), cz.remainder());
-        let (pxv, pyv, pzv, r2v) = (
-            glam::Vec4::splat(px),
-            glam::Vec4::splat(py),
-            glam::Vec4::splat(pz),
-            glam::Vec4::splat(r2),
-        );
-        for ((x4, y4), z4) in cx.zip(cy).zip(cz) {
-            let dx = glam::Vec4::from_slice(x4) - pxv;
-            let dy = glam::Vec4::from_slice(y4) - pyv;
-            let dz = glam::Vec4::from_slice(z4) - pzv;
-            let d = dx * dx + dy * dy + dz * dz;
-            emit(d.cmplt(r2v).bitmask(), base, &mut k);
-            base += 4;
-        }
-        let mut bits = 0u32;
-        for t in 0..rx.len() {
-            let (dx, dy, dz) = (rx[t] - px, ry[t] - py, rz[t] - pz);
-            bits |= ((dx * dx + dy * dy + dz * dz < r2) as u32) << t;
-        }
-        emit(bits, base, &mut k);
-    }
-    // SAFETY: the first k spare slots were written above.
-    unsafe { out.set_len(len + k) };
-}
-
 /// Writes into `cand` the indices `j` of `ranges` (a sub-range starting no lower than `from`)
 /// whose points lie closer than `sqrt(h2)` to `pi`, without branches on the distance test;
 /// returns how many. `cand` must hold at least the ranges' total length.
@@ -305,10 +204,6 @@ pub struct Solver {
     slot_cell: Vec<u32>,
     colours: [Vec<u32>; 27],
     nbr: Vec<NbrCell>,
-    lists: Vec<CellList>,
-    path: Vec<f32>,
-    soa: Soa,
-    b_soa: Soa,
     scratch3: Vec<Vec3A>,
     scratch_u32: Vec<u32>,
     scratch_u16: Vec<u16>,
@@ -427,10 +322,6 @@ impl Solver {
             slot_cell: Vec::new(),
             colours: Default::default(),
             nbr: Vec::new(),
-            lists: Vec::new(),
-            path: Vec::new(),
-            soa: Soa::default(),
-            b_soa: Soa::default(),
             scratch3: Vec::new(),
             scratch_u32: Vec::new(),
             scratch_u16: Vec::new(),
@@ -506,14 +397,6 @@ impl Solver {
             + self.scratch_u32.capacity() * 4
             + self.scratch_u16.capacity() * 2
             + self.nbr.capacity() * std::mem::size_of::<NbrCell>()
-            + self
-                .lists
-                .iter()
-                .map(|l| (l.off.capacity() + l.idx.capacity()) * 4 + 48)
-                .sum::<usize>()
-            + self.path.capacity() * 4
-            + self.soa.heap_bytes()
-            + self.b_soa.heap_bytes()
             + self.grid.heap_bytes()
             + self.boundary.grid.heap_bytes()
             + self.boundary.len() * (16 + 4 * 4)
@@ -875,59 +758,6 @@ impl Solver {
                 nc.nf = if nf == 0 { 0 } else { (m + 1) as u8 };
                 nc.nb = nb as u8;
             });
-        self.build_lists();
-    }
-
-    /// Candidate lists of every cell on the current positions (see [`CellList`]).
-    fn build_lists(&mut self) {
-        let cells = self.grid.cells();
-        self.lists.truncate(cells);
-        self.lists.resize_with(cells, CellList::default);
-        let r = self.h * (1.0 + 2.0 * LIST_MARGIN_IN_H);
-        let r2 = r * r;
-        self.soa.fill(&self.pos);
-        if self.b_soa.x.len() != self.boundary.len() {
-            self.b_soa.fill(&self.boundary.pos);
-        }
-        let pos = &self.pos;
-        let soa = &self.soa;
-        let b_soa = &self.b_soa;
-        let grid = &self.grid;
-        let nbr = &self.nbr;
-        let bd = &self.boundary;
-        self.lists
-            .par_iter_mut()
-            .enumerate()
-            .with_min_len(16)
-            .for_each(|(cell, cl)| {
-                cl.off.clear();
-                cl.idx.clear();
-                cl.off.push(0);
-                let nc = &nbr[cell];
-                let ranges = &nc.f[..nc.nf as usize];
-                let (s, e) = grid.range(cell as u32);
-                // Boundary ranges in the relaxation's scan order, merged where one continues
-                // the previous (x-neighbour cells are adjacent in the dense case).
-                let mut branges = [[0u32; 2]; 27];
-                let mut nbr_b = 0usize;
-                for &bc in &nc.b[..nc.nb as usize] {
-                    let (s0, e0) = bd.grid.range(bc);
-                    if nbr_b > 0 && branges[nbr_b - 1][1] == s0 {
-                        branges[nbr_b - 1][1] = e0;
-                    } else {
-                        branges[nbr_b] = [s0, e0];
-                        nbr_b += 1;
-                    }
-                }
-                let branges = &branges[..nbr_b];
-                for i in s..e {
-                    let pi = pos[i as usize];
-                    push_close(soa, ranges, i, pi, r2, &mut cl.idx);
-                    cl.off.push(cl.idx.len() as u32);
-                    push_close(b_soa, branges, u32::MAX, pi, r2, &mut cl.idx);
-                    cl.off.push(cl.idx.len() as u32);
-                }
-            });
     }
 
     /// Runs `work(cell)` over all cells, colour class by colour class, in parallel within a
@@ -959,49 +789,52 @@ impl Solver {
         let fluid = &self.fluid;
         let fluids = &self.fluids;
         let grid = &self.grid;
-        let lists = &self.lists;
+        let nbr = &self.nbr;
         let vel = SharedMut(self.vel.as_mut_ptr());
         let single = fluids.len() == 1;
-        Self::sweep(&self.colours, |cell, _sc| {
-            let cl = &lists[cell as usize];
+        let posp = SharedMut(self.pos.as_ptr() as *mut Vec3A);
+        Self::sweep(&self.colours, |cell, sc| {
+            let nc = &nbr[cell as usize];
+            let ranges = &nc.f[..nc.nf as usize];
+            let total: usize = ranges.iter().map(|r| (r[1] - r[0]) as usize).sum();
+            if sc.cand.len() < total {
+                sc.cand.resize(total, 0);
+            }
             let (s, e) = grid.range(cell);
-            for (k, i) in (s as usize..e as usize).enumerate() {
+            for i in s as usize..e as usize {
                 let pi = pos[i];
-                // The lists were built on these positions (unchanged until the prediction).
-                let f = &cl.idx[cl.off[2 * k] as usize..cl.off[2 * k + 1] as usize];
-                let from = f.partition_point(|&j| j <= i as u32);
-                // SAFETY: the colour classes make this cell's block (i and every j) exclusive
-                // to this task for velocities.
+                // SAFETY: positions are only read during this sweep; the colour classes make
+                // this cell's block (i and every j) exclusive to this task for velocities.
+                let k = unsafe { gather_close(posp, ranges, i as u32 + 1, pi, h2, &mut sc.cand) };
                 let mut vi = unsafe { *vel.at(i) };
                 let fi = &fluids[fluid[i] as usize];
-                for &j in &f[from..] {
+                for &j in &sc.cand[..k] {
                     let j = j as usize;
                     let d = pos[j] - pi;
                     let r2 = d.length_squared();
-                    // Everything but the approach test is independent of the running vi, so
-                    // the loop is branch-free; pairs out of range, coincident or separating
-                    // get a zero impulse (x − (+0) = x bit for bit, so skipped pairs leave
-                    // both velocities exactly unchanged).
-                    let rl = r2.sqrt();
-                    let inv = 1.0 / rl;
-                    let dir = d * inv;
-                    let om = 1.0 - rl * inv_h;
-                    let (sigma, beta) = if single {
-                        (fi.sigma, fi.beta)
-                    } else {
-                        let fj = &fluids[fluid[j] as usize];
-                        (0.5 * (fi.sigma + fj.sigma), 0.5 * (fi.beta + fj.beta))
-                    };
+                    if r2 <= 0.0 {
+                        continue;
+                    }
                     // SAFETY: j is in the block (see above).
                     let vj = unsafe { &mut *vel.at(j) };
-                    // Approaching pairs only.
+                    // Approaching pairs only; the sign test needs no square root.
                     let w = (vi - *vj).dot(d);
-                    let u = w * inv;
-                    let imp = dir * (0.5 * dt * om * (sigma * u + beta * u * u));
-                    let on = (r2 < h2) & (r2 > 0.0) & (w > 0.0);
-                    let mask = glam::BVec3A::splat(on);
-                    vi -= Vec3A::select(mask, imp, Vec3A::ZERO);
-                    *vj -= Vec3A::select(mask, -imp, Vec3A::ZERO);
+                    if w > 0.0 {
+                        let rl = r2.sqrt();
+                        let inv = 1.0 / rl;
+                        let dir = d * inv;
+                        let u = w * inv;
+                        let (sigma, beta) = if single {
+                            (fi.sigma, fi.beta)
+                        } else {
+                            let fj = &fluids[fluid[j] as usize];
+                            (0.5 * (fi.sigma + fj.sigma), 0.5 * (fi.beta + fj.beta))
+                        };
+                        let om = 1.0 - rl * inv_h;
+                        let imp = dir * (0.5 * dt * om * (sigma * u + beta * u * u));
+                        vi -= imp;
+                        *vj += imp;
+                    }
                 }
                 // SAFETY: as above.
                 unsafe { *vel.at(i) = vi };
@@ -1169,129 +1002,8 @@ impl Solver {
     }
 
     /// Double density relaxation (Clavet Algorithm 2, thesis eqs. 2.5–2.9) with boundary
-    /// particles, Gauss–Seidel by colour class: over the candidate lists, then checked — if any
-    /// particle may have moved [`LIST_MARGIN_IN_H`]·h from where the lists were built (bounded
-    /// by its displacement before the relaxation plus the path length of every push it got),
-    /// the positions are restored and the relaxation is redone over the full 3×3×3 blocks. Both
-    /// give the same neighbours in the same order, so the result does not depend on which ran.
+    /// particles, Gauss–Seidel by colour class.
     fn relax(&mut self, dt: f32) {
-        let n = self.pos.len();
-        self.scratch3.clone_from(&self.pos);
-        self.path.clear();
-        self.path.resize(n, 0.0);
-        self.relax_lists(dt);
-        let limit = 0.99 * LIST_MARGIN_IN_H * self.h;
-        let ok = self
-            .scratch3
-            .par_iter()
-            .zip(self.prev.par_iter())
-            .zip(self.path.par_iter())
-            .with_min_len(8192)
-            .all(|((x, x0), q)| (*x - *x0).length() + q < limit);
-        if !ok {
-            self.pos.copy_from_slice(&self.scratch3);
-            self.relax_full(dt);
-        }
-    }
-
-    /// [`Self::relax`] over the candidate lists, accumulating each particle's path length.
-    fn relax_lists(&mut self, dt: f32) {
-        let h2 = self.h * self.h;
-        let inv_h = self.inv_h;
-        let dt2 = dt * dt;
-        let grid = &self.grid;
-        let lists = &self.lists;
-        let fluid = &self.fluid;
-        let fluids = &self.fluids;
-        let bd = &self.boundary;
-        let b_p = &self.b_p;
-        let b_pn = &self.b_pn;
-        let pos = SharedMut(self.pos.as_mut_ptr());
-        let rho_out = SharedMut(self.rho.as_mut_ptr());
-        let path = SharedMut(self.path.as_mut_ptr());
-        Self::sweep(&self.colours, |cell, sc| {
-            let cl = &lists[cell as usize];
-            let (s, e) = grid.range(cell);
-            for (k, i) in (s as usize..e as usize).enumerate() {
-                // SAFETY (all accesses below): the colour classes make this cell's 3×3×3 block,
-                // which holds i and every j, exclusive to this task.
-                let pi = unsafe { *pos.at(i) };
-                let fp = &fluids[fluid[i] as usize];
-                let (mut rho, mut rhon) = (0f32, 0f32);
-                let f = &cl.idx[cl.off[2 * k] as usize..cl.off[2 * k + 1] as usize];
-                let bl = &cl.idx[cl.off[2 * k + 1] as usize..cl.off[2 * k + 2] as usize];
-                if sc.cand.len() < f.len() {
-                    sc.cand.resize(f.len(), 0);
-                }
-                let mut m = 0usize;
-                for &j in f {
-                    let r2 = (unsafe { *pos.at(j as usize) } - pi).length_squared();
-                    // SAFETY: m never exceeds the number of candidates visited.
-                    unsafe { *sc.cand.get_unchecked_mut(m) = j };
-                    m += (r2 < h2) as usize;
-                }
-                sc.fluid.clear();
-                sc.boundary.clear();
-                for &j in &sc.cand[..m] {
-                    let d = unsafe { *pos.at(j as usize) } - pi;
-                    let rl = d.length();
-                    let om = 1.0 - rl * inv_h;
-                    rho += om * om;
-                    rhon += om * om * om;
-                    let dir = if rl > 0.0 {
-                        d * (1.0 / rl)
-                    } else {
-                        Vec3A::ZERO
-                    };
-                    sc.fluid.push((j, om, dir));
-                }
-                for &b in bl {
-                    let b = b as usize;
-                    let d = bd.pos[b] - pi;
-                    let r2 = d.length_squared();
-                    if r2 < h2 {
-                        let rl = r2.sqrt();
-                        let om = 1.0 - rl * inv_h;
-                        rho += om * om;
-                        rhon += om * om * om;
-                        let dir = if rl > 0.0 {
-                            d * (1.0 / rl)
-                        } else {
-                            Vec3A::ZERO
-                        };
-                        sc.boundary.push((b as u32, om, dir));
-                    }
-                }
-                let (p, pn) = fp.pressures(rho, rhon);
-                let mut dx = Vec3A::ZERO;
-                if p != 0.0 || pn != 0.0 {
-                    let half = 0.5 * dt2;
-                    for &(j, om, dir) in sc.fluid.iter() {
-                        let a = half * om * (p + pn * om);
-                        let dd = dir * a;
-                        unsafe {
-                            *pos.at(j as usize) += dd;
-                            *path.at(j as usize) += a.abs();
-                        }
-                        dx -= dd;
-                    }
-                }
-                for &(b, om, dir) in sc.boundary.iter() {
-                    let b = b as usize;
-                    let dd = dir * (0.5 * dt2 * om * ((p + b_p[b]) + (pn + b_pn[b]) * om));
-                    dx -= dd;
-                }
-                unsafe {
-                    *pos.at(i) += dx;
-                    *path.at(i) += dx.length();
-                    *rho_out.at(i) = rho;
-                }
-            }
-        });
-    }
-
-    /// [`Self::relax`] over the full 3×3×3 blocks.
-    fn relax_full(&mut self, dt: f32) {
         let h2 = self.h * self.h;
         let inv_h = self.inv_h;
         let dt2 = dt * dt;
