@@ -81,9 +81,14 @@ impl MeshArgs {
 
 /// Runs `liquidsim mesh`.
 pub fn run(args: &MeshArgs, globals: Globals) -> Result<(), CliError> {
+    run_in(args, &progress::Display::standalone(globals.quiet))
+}
+
+/// Runs `liquidsim mesh`, drawing its progress in `display`.
+pub fn run_in(args: &MeshArgs, display: &progress::Display) -> Result<(), CliError> {
     match (&args.particles, &args.output, &args.run_dir) {
         (Some(input), Some(output), _) => mesh_file(args, input, output),
-        (None, _, Some(dir)) => mesh_run(args, dir, globals),
+        (None, _, Some(dir)) => mesh_run(args, dir, display),
         _ => Err(CliError::invalid(anyhow!(
             "give a run directory, or --particles FILE -o OUT.ply"
         ))),
@@ -124,7 +129,7 @@ fn mesh_file(args: &MeshArgs, input: &Path, output: &Path) -> Result<(), CliErro
 }
 
 /// A run directory: every selected frame to `meshes/NNNNNN.ply`.
-fn mesh_run(args: &MeshArgs, dir: &Path, globals: Globals) -> Result<(), CliError> {
+fn mesh_run(args: &MeshArgs, dir: &Path, display: &progress::Display) -> Result<(), CliError> {
     let run = RunDir::new(dir);
     let scene = run.load_scene().map_err(CliError::invalid)?;
     let base = MeshParams::from_scene(&scene)
@@ -156,8 +161,8 @@ fn mesh_run(args: &MeshArgs, dir: &Path, globals: Globals) -> Result<(), CliErro
         .filter(|&n| args.force || !run.mesh_path(n).exists())
         .collect();
     let skipped = chosen.len() - todo.len();
-    let pb = progress::bar(todo.len() as u64, globals.quiet, progress::DEFAULT_TEMPLATE);
-    pb.set_prefix("mesh");
+    let pb = display.stage("mesh", chosen.len() as u64);
+    pb.set_position(skipped as u64);
     let triangles = AtomicUsize::new(0);
     let done = AtomicUsize::new(0);
     // Frames in parallel; each frame also splits its cells over the pool (rayon nests the two).
@@ -184,14 +189,23 @@ fn mesh_run(args: &MeshArgs, dir: &Path, globals: Globals) -> Result<(), CliErro
         pb.inc(1);
         Ok(())
     });
-    pb.finish_and_clear();
+    if result.is_err() {
+        pb.abandon();
+    } else {
+        display.finish(
+            &pb,
+            format!("{} triangles", triangles.load(Ordering::Relaxed)),
+        );
+    }
     result?;
-    println!(
-        "meshed {} frames into {} ({} already meshed, skipped; {} triangles in all)",
-        todo.len(),
-        run.meshes_dir().display(),
-        skipped,
-        triangles.load(Ordering::Relaxed)
-    );
+    display.suspend(|| {
+        println!(
+            "meshed {} frames into {} ({} already meshed, skipped; {} triangles in all)",
+            todo.len(),
+            run.meshes_dir().display(),
+            skipped,
+            triangles.load(Ordering::Relaxed)
+        )
+    });
     Ok(())
 }

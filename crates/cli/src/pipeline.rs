@@ -2,12 +2,15 @@
 //! the same code as its own subcommand and each is resumable, so a second `run` (after Ctrl-C, a
 //! crash, or to add frames) skips what is already done: the solver resumes from its checkpoint,
 //! frames that have a mesh are not meshed again, images that exist are not rendered again.
+//! One progress display shows the three stages from the start (frames simulated, meshed,
+//! rendered), with the tiles of the frame being rendered beneath.
 
 use std::path::PathBuf;
 
 use anyhow::Context;
 use clap::Args;
 
+use crate::progress::Display;
 use crate::rundir::RunDir;
 use crate::{CliError, Globals, mesh, render, simulate};
 
@@ -49,18 +52,31 @@ pub fn run(args: &RunArgs, globals: Globals) -> Result<(), CliError> {
     // Resume when this directory holds a run of the very same scene with a checkpoint.
     let same_scene = std::fs::read_to_string(run.scene_path()).is_ok_and(|copy| copy == text);
     let resume = !args.fresh && same_scene && !simulate::checkpoints(&run).is_empty();
-    stage(globals, 1, "simulate", &root, resume);
-    simulate::run(
+    if !globals.quiet {
+        eprintln!(
+            "{}: simulate → mesh → render {} frames{} into {}",
+            scene.name,
+            scene.simulation.frame_count(),
+            if resume { " (resuming)" } else { "" },
+            root.display()
+        );
+    }
+    let display = Display::pipeline(
+        globals.quiet,
+        &["simulate", "mesh", "render"],
+        scene.simulation.frame_count() as u64 + 1,
+    );
+    simulate::run_in(
         &simulate::SimulateArgs {
             scene: args.scene.clone(),
             output: Some(root.clone()),
             resume,
         },
         globals,
+        &display,
     )?;
 
-    stage(globals, 2, "mesh", &root, false);
-    mesh::run(
+    mesh::run_in(
         &mesh::MeshArgs {
             run_dir: Some(root.clone()),
             frame: None,
@@ -75,11 +91,10 @@ pub fn run(args: &RunArgs, globals: Globals) -> Result<(), CliError> {
             smoothing: None,
             no_clip: false,
         },
-        globals,
+        &display,
     )?;
 
-    stage(globals, 3, "render", &root, false);
-    render::run(
+    render::run_in(
         &render::RenderArgs {
             run_dir: Some(root.clone()),
             scene: None,
@@ -94,19 +109,10 @@ pub fn run(args: &RunArgs, globals: Globals) -> Result<(), CliError> {
             trace_pixel: None,
         },
         globals,
+        &display,
     )?;
     if !globals.quiet {
         eprintln!("done: images in {}", run.images_dir().display());
     }
     Ok(())
-}
-
-fn stage(globals: Globals, n: u32, name: &str, root: &std::path::Path, resume: bool) {
-    if !globals.quiet {
-        eprintln!(
-            "[{n}/3] {name}{} ({})",
-            if resume { " (resuming)" } else { "" },
-            root.display()
-        );
-    }
 }

@@ -100,6 +100,16 @@ fn job_for(world: &World, args: &RenderArgs) -> Result<RenderJob, CliError> {
 
 /// Runs `liquidsim render`.
 pub fn run(args: &RenderArgs, globals: Globals) -> Result<(), CliError> {
+    run_in(args, globals, &progress::Display::standalone(globals.quiet))
+}
+
+/// Runs `liquidsim render`, drawing its progress in `display`: a bar of frames and, below it,
+/// the tiles of the frame in flight.
+pub fn run_in(
+    args: &RenderArgs,
+    globals: Globals,
+    display: &progress::Display,
+) -> Result<(), CliError> {
     if let Some(scene_path) = &args.scene {
         let scene = liquidsim_scene::load_scene(scene_path).map_err(CliError::invalid)?;
         let world = World::new(&scene, &[]).map_err(CliError::invalid)?;
@@ -110,7 +120,7 @@ pub fn run(args: &RenderArgs, globals: Globals) -> Result<(), CliError> {
         let Some(out) = &args.output else {
             return Err(CliError::invalid(anyhow!("--scene needs -o IMAGE")));
         };
-        let film = render_frame(&world, &job, &scene.name, globals)?;
+        let (film, _) = render_frame(&world, &job, &scene.name, globals, display)?;
         let is_exr = out
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("exr"));
@@ -152,6 +162,9 @@ pub fn run(args: &RenderArgs, globals: Globals) -> Result<(), CliError> {
     if args.exr && !outputs.contains(&ImageFormat::Exr) {
         outputs.push(ImageFormat::Exr);
     }
+    let stage = display.stage("render", frames.len() as u64);
+    let start = Instant::now();
+    let mut rays = 0u64;
     for &n in &frames {
         let png = run.image_path(n, "png");
         let exr = run.image_path(n, "exr");
@@ -161,17 +174,21 @@ pub fn run(args: &RenderArgs, globals: Globals) -> Result<(), CliError> {
         });
         if done && !args.force {
             if !globals.quiet {
-                eprintln!(
+                display.println(format!(
                     "frame {n}: already rendered ({}; --force re-renders)",
                     png.display()
-                );
+                ));
             }
+            stage.inc(1);
             continue;
         }
         let world = world_for_frame(&scene, &run, n)?;
         let mut job = job_for(&world, args)?;
         job.checkpoint_dir = Some(run.tiles_dir(n));
-        let film = render_frame(&world, &job, &format!("frame {n}"), globals)?;
+        let (film, frame_rays) =
+            render_frame(&world, &job, &format!("frame {n}"), globals, display)
+                .inspect_err(|_| stage.abandon())?;
+        rays += frame_rays;
         for f in &outputs {
             match f {
                 ImageFormat::Png => film.write_png(&png),
@@ -180,7 +197,18 @@ pub fn run(args: &RenderArgs, globals: Globals) -> Result<(), CliError> {
             .with_context(|| format!("cannot write the image of frame {n}"))?;
         }
         clear_checkpoints(&run.tiles_dir(n)).context("cannot remove finished tiles")?;
+        stage.inc(1);
+        stage.set_message(format!("frame {n} written"));
     }
+    let secs = start.elapsed().as_secs_f64().max(1e-9);
+    display.finish(
+        &stage,
+        format!(
+            "{:.1} M rays, {:.1} Mrays/s",
+            rays as f64 / 1e6,
+            rays as f64 / secs / 1e6
+        ),
+    );
     Ok(())
 }
 
@@ -194,17 +222,17 @@ fn world_for_frame(scene: &Scene, run: &RunDir, n: u64) -> Result<World, CliErro
     World::new(scene, &[mesh]).map_err(CliError::invalid)
 }
 
-/// Renders one job with a progress bar (tiles, rays per second); Ctrl-C stops after the tiles in
-/// flight, which stay checkpointed.
+/// Renders one job with a progress bar (tiles, rays per second) and returns the image and the
+/// number of rays traced; Ctrl-C stops after the tiles in flight, which stay checkpointed.
 fn render_frame(
     world: &World,
     job: &RenderJob,
     label: &str,
     globals: Globals,
-) -> Result<Film, CliError> {
+    display: &progress::Display,
+) -> Result<(Film, u64), CliError> {
     let tiles = job.tiles().map_err(CliError::invalid)?.len() as u64;
-    let bar = progress::bar(tiles, globals.quiet, progress::DEFAULT_TEMPLATE);
-    bar.set_prefix(label.to_string());
+    let bar = display.sub(tiles, label.to_string());
     let start = Instant::now();
     let cancel = progress::interrupt_flag();
     let outcome = render(world, job, Some(&cancel), &|p| {
@@ -213,7 +241,7 @@ fn render_frame(
         bar.set_message(format!("{:.1} Mrays/s", p.rays as f64 / secs / 1e6));
     })
     .map_err(|e| CliError::runtime(anyhow::Error::new(e)))?;
-    bar.finish_and_clear();
+    display.clear(&bar);
     match outcome {
         RenderOutcome::Complete {
             film,
@@ -222,7 +250,7 @@ fn render_frame(
         } => {
             let secs = start.elapsed().as_secs_f64();
             if !globals.quiet {
-                eprintln!(
+                display.println(format!(
                     "{label}: {}×{} at {} spp in {secs:.2} s, {:.1} M rays ({:.1} Mrays/s){}",
                     film.width,
                     film.height,
@@ -234,9 +262,9 @@ fn render_frame(
                     } else {
                         String::new()
                     }
-                );
+                ));
             }
-            Ok(film)
+            Ok((film, rays))
         }
         RenderOutcome::Incomplete { done, total } => Err(CliError::runtime(anyhow!(
             "{label}: stopped after {done} of {total} tiles; run the same command again to resume"

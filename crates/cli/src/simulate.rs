@@ -140,6 +140,15 @@ pub fn unsupported(scene: &liquidsim_scene::Scene) -> Vec<String> {
 
 /// Runs `liquidsim simulate`.
 pub fn run(args: &SimulateArgs, globals: Globals) -> Result<(), CliError> {
+    run_in(args, globals, &progress::Display::standalone(globals.quiet))
+}
+
+/// Runs `liquidsim simulate`, drawing its progress in `display`.
+pub fn run_in(
+    args: &SimulateArgs,
+    globals: Globals,
+    display: &progress::Display,
+) -> Result<(), CliError> {
     let scene_text = std::fs::read_to_string(&args.scene)
         .with_context(|| format!("cannot read scene file {}", args.scene.display()))
         .map_err(CliError::invalid)?;
@@ -225,20 +234,19 @@ pub fn run(args: &SimulateArgs, globals: Globals) -> Result<(), CliError> {
     };
 
     if !globals.quiet && solver.courant_number() > 1.1 {
-        eprintln!(
+        display.println(format!(
             "warning: c·dt/h = {:.2} exceeds the relaxation's stability limit (about 1.1); \
              lower simulation.time_step or the speed of sound",
             solver.courant_number()
-        );
+        ));
     }
     if !globals.quiet {
         for w in unsupported(&scene) {
-            eprintln!("warning: {w}");
+            display.println(format!("warning: {w}"));
         }
     }
     let start = solver.frame_index();
-    let pb = progress::bar(total, globals.quiet, progress::DEFAULT_TEMPLATE);
-    pb.set_prefix("simulate");
+    let pb = display.stage("simulate", total);
     pb.set_position(start);
     let end_time = scene.simulation.end_time();
     let wall = Instant::now();
@@ -285,11 +293,18 @@ pub fn run(args: &SimulateArgs, globals: Globals) -> Result<(), CliError> {
         );
         pb.set_message(msg);
     }
-    pb.finish_and_clear();
     let secs = wall.elapsed().as_secs_f64();
     let simulated = solver.time() - start as f64 / scene.simulation.fps;
+    display.finish(
+        &pb,
+        format!(
+            "{} particles, {:.3} simulated s per wall s",
+            solver.particle_count(),
+            if secs > 0.0 { simulated / secs } else { 0.0 }
+        ),
+    );
     if !globals.quiet {
-        eprintln!(
+        display.println(format!(
             "simulated {} frames ({:.3} s) of {} particles in {:.1} s ({:.4} simulated s per \
              wall s, worst mean density error {:.2} %) -> {}",
             total - start,
@@ -299,7 +314,7 @@ pub fn run(args: &SimulateArgs, globals: Globals) -> Result<(), CliError> {
             if secs > 0.0 { simulated / secs } else { 0.0 },
             worst_error * 100.0,
             run.root().display()
-        );
+        ));
     }
     Ok(())
 }
