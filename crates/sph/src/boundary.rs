@@ -14,6 +14,7 @@ use liquidsim_scene::{Aabb, Scene, Shape};
 use rayon::prelude::*;
 
 use crate::grid::{Grid, cell_of};
+use crate::lanes::{Soa, SoaPtr};
 
 /// Default boundary lattice spacing as a fraction of the (smallest) fluid spacing.
 pub const DEFAULT_BOUNDARY_SPACING: f32 = 1.0;
@@ -24,6 +25,8 @@ pub(crate) struct Boundary {
     pub pos: Vec<Vec3A>,
     pub static_rho: Vec<f32>,
     pub static_rho_near: Vec<f32>,
+    /// `pos` as a structure of arrays.
+    pub soa: Soa,
     pub grid: Grid,
 }
 
@@ -265,12 +268,20 @@ impl Boundary {
                 *rho = d;
                 *rhon = dn;
             });
+        let mut soa = Soa::default();
+        soa.fill_from(&pos);
         Ok(Boundary {
             pos,
+            soa,
             static_rho,
             static_rho_near,
             grid,
         })
+    }
+
+    /// Read-only pointers to the positions as a structure of arrays.
+    pub fn soa_ptr(&self) -> SoaPtr {
+        self.soa.ptr_const()
     }
 
     /// Number of boundary particles.

@@ -40,11 +40,62 @@ pub(crate) fn cell_of(p: Vec3A, inv_h: f32) -> IVec3 {
     (p * inv_h).floor().as_ivec3()
 }
 
-/// Colour class of a cell: cells of equal colour are ≥ 2 cells apart on some axis, so their
-/// 3×3×3 neighbourhoods are disjoint.
+/// Colour class of a cell: the parities of its 2×2×2 block's coordinates. Two cells of one class
+/// in different blocks are ≥ 3 cells apart on some axis, so their 3×3×3 neighbourhoods are
+/// disjoint (the blocks, of edge 2h, are ≥ 2h apart).
 #[inline(always)]
 pub(crate) fn colour_of(c: IVec3) -> usize {
-    (c.x.rem_euclid(3) + 3 * c.y.rem_euclid(3) + 9 * c.z.rem_euclid(3)) as usize
+    let b: IVec3 = c >> 1i32;
+    ((b.x & 1) | ((b.y & 1) << 1) | ((b.z & 1) << 2)) as usize
+}
+
+/// The cells of a grid grouped for the parallel Gauss–Seidel sweeps: blocks of 2×2×2 cells in
+/// 8 colour classes ([`colour_of`]).
+#[derive(Debug, Default, Clone)]
+pub(crate) struct Colouring {
+    /// Cell indices ordered by class, then block (z, y, x), then cell index.
+    pub cells: Vec<u32>,
+    /// Cells of block k are `cells[blocks[k]..blocks[k + 1]]`.
+    pub blocks: Vec<u32>,
+    /// Blocks of class c are `class[c]..class[c + 1]`.
+    pub class: [u32; 9],
+    keys: Vec<(u32, i32, i32, i32, u32)>,
+}
+
+impl Colouring {
+    /// Groups the cells of `grid`.
+    pub fn build(&mut self, grid: &Grid) {
+        self.keys.clear();
+        self.keys
+            .par_extend(grid.cell_coord.par_iter().enumerate().map(|(k, &c)| {
+                let b: IVec3 = c >> 1i32;
+                (colour_of(c) as u32, b.z, b.y, b.x, k as u32)
+            }));
+        // Keys are unique (the cell index), so the unstable sort is deterministic.
+        self.keys.par_sort_unstable();
+        self.cells.clear();
+        self.blocks.clear();
+        self.class = [0; 9];
+        let mut prev = None;
+        for &(col, z, y, x, k) in &self.keys {
+            if prev != Some((col, z, y, x)) {
+                self.blocks.push(self.cells.len() as u32);
+                self.class[col as usize + 1] = self.blocks.len() as u32;
+                prev = Some((col, z, y, x));
+            }
+            self.cells.push(k);
+        }
+        self.blocks.push(self.cells.len() as u32);
+        // Classes without blocks start where the previous one ended.
+        for c in 1..9 {
+            self.class[c] = self.class[c].max(self.class[c - 1]);
+        }
+    }
+
+    /// Approximate heap bytes held.
+    pub fn heap_bytes(&self) -> usize {
+        self.cells.capacity() * 4 + self.blocks.capacity() * 4 + self.keys.capacity() * 20
+    }
 }
 
 /// A spatial hash grid over one set of points.
@@ -229,16 +280,6 @@ impl Grid {
         }
         self.buckets = buckets;
         self.hist = hist;
-    }
-
-    /// Cells of each of the 27 colour classes, in cell order.
-    pub fn colour_classes(&self, out: &mut [Vec<u32>; 27]) {
-        for v in out.iter_mut() {
-            v.clear();
-        }
-        for (k, &c) in self.cell_coord.iter().enumerate() {
-            out[colour_of(c)].push(k as u32);
-        }
     }
 
     /// Approximate heap bytes held.

@@ -11,22 +11,32 @@
 //!    (thesis Algorithm 2.1 with SPEC §4's symmetric rule), Gauss–Seidel by colour class;
 //! 7. v = (x − x_prev)/dt, then collisions with wet friction (thesis eqs. 2.16–2.19).
 //!
-//! Parallel Gauss–Seidel: the grid's cells are split into 27 colour classes by their coordinates
-//! modulo 3. A cell's work reads and writes only particles of its 3×3×3 block, and blocks of cells
-//! of one class are disjoint, so a class runs in parallel with exactly the result of running it
-//! sequentially; classes run one after another, cells of a class and particles of a cell in a
-//! fixed order. Results are therefore byte-identical for any thread count.
+//! Parallel Gauss–Seidel: the grid's cells (edge h) are grouped into blocks of 2×2×2 cells
+//! (edge 2h), and the blocks into 8 colour classes by the parities of their coordinates. A
+//! cell's work reads and writes only particles of its 3×3×3 neighbourhood; two blocks of one
+//! class are ≥ 2h apart, so their neighbourhoods are disjoint and a class runs in parallel with
+//! exactly the result of running it sequentially. Classes run one after another, cells of a
+//! block and particles of a cell in a fixed order, reversed every other step (symmetric
+//! Gauss–Seidel, so the order of the in-place updates does not push the fluid one way). Results
+//! are therefore byte-identical for any thread count.
+//!
+//! The neighbour loops run over positions (and velocities) copied into a structure of arrays,
+//! four neighbours at a time (`lanes`): a cell's neighbour ranges are its 3×3 rows of x-adjacent
+//! cells, contiguous in memory; within a chunk of four the updates are Jacobi, between chunks
+//! Gauss–Seidel.
 
+use std::sync::Mutex;
 use std::time::Instant;
 
-use glam::{IVec3, Vec3, Vec3A};
+use glam::{IVec3, Vec3, Vec3A, Vec4};
 use liquidsim_scene::{Aabb, ParticleFrame, Scene, populate};
 use rayon::prelude::*;
 
 use crate::boundary::{Boundary, DEFAULT_BOUNDARY_SPACING};
 use crate::collide::{Collider, collide_domain, collide_solid};
 use crate::error::{Cause, SimError};
-use crate::grid::{Grid, SharedMut, cell_of};
+use crate::grid::{Colouring, Grid, SharedMut, cell_of};
+use crate::lanes::{P4, Soa, SoaPtr, chunks, load_slice, sqrt4};
 use crate::params::FluidParams;
 use crate::springs::{Spring, SpringStore, plastic_update};
 
@@ -110,55 +120,21 @@ struct NbrCell {
     b: [u32; 27],
 }
 
-/// A neighbour found in the first relaxation pass: index, 1 − q and the unit vector from i.
-type Found = (u32, f32, Vec3A);
-
-/// Per-task scratch buffers of the colour sweeps.
-#[derive(Default)]
-struct Scratch {
-    cand: Vec<u32>,
-    fluid: Vec<Found>,
-    boundary: Vec<Found>,
+/// Four neighbours found in the first relaxation pass: the first index, the lanes in range,
+/// 1 − q (0 for lanes at or beyond h) and the unit vectors from i (0 for coincident points).
+#[derive(Clone, Copy)]
+struct Found4 {
+    j: u32,
+    valid: u32,
+    om: Vec4,
+    dir: P4,
 }
 
-/// Writes into `cand` the indices `j` of `ranges` (a sub-range starting no lower than `from`)
-/// whose points lie closer than `sqrt(h2)` to `pi`, without branches on the distance test;
-/// returns how many. `cand` must hold at least the ranges' total length.
-///
-/// # Safety
-/// Every index in the ranges must be in bounds of `pos`, and no other thread may write those
-/// points during the call.
-#[inline(always)]
-unsafe fn gather_close(
-    pos: SharedMut<Vec3A>,
-    ranges: &[[u32; 2]],
-    from: u32,
-    pi: Vec3A,
-    h2: f32,
-    cand: &mut [u32],
-) -> usize {
-    let mut k = 0usize;
-    for r in ranges {
-        let start = r[0].max(from);
-        if start >= r[1] {
-            continue;
-        }
-        // SAFETY: forwarded to the caller.
-        let sl = unsafe {
-            std::slice::from_raw_parts(
-                pos.at(start as usize) as *const Vec3A,
-                (r[1] - start) as usize,
-            )
-        };
-        for (o, &pj) in sl.iter().enumerate() {
-            let r2 = (pj - pi).length_squared();
-            debug_assert!(k < cand.len());
-            // SAFETY: k never exceeds the number of points visited, at most `cand.len()`.
-            unsafe { *cand.get_unchecked_mut(k) = start + o as u32 };
-            k += (r2 < h2) as usize;
-        }
-    }
-    k
+/// Per-worker scratch buffers of the colour sweeps.
+#[derive(Default)]
+struct Scratch {
+    fluid: Vec<Found4>,
+    boundary: Vec<Found4>,
 }
 
 /// The viscoelastic SPH solver for one scene.
@@ -186,6 +162,9 @@ pub struct Solver {
     id: Vec<u32>,
     index_of: Vec<u32>,
     rho: Vec<f32>,
+    /// Positions and velocities as structures of arrays during the colour sweeps.
+    sp: Soa,
+    sv: Soa,
     springs: SpringStore,
     time: f64,
     steps: u64,
@@ -202,17 +181,13 @@ pub struct Solver {
     coords: Vec<IVec3>,
     perm: Vec<u32>,
     slot_cell: Vec<u32>,
-    colours: [Vec<u32>; 27],
+    colours: Colouring,
+    pool: Vec<Mutex<Scratch>>,
     nbr: Vec<NbrCell>,
     scratch3: Vec<Vec3A>,
     scratch_u32: Vec<u32>,
     scratch_u16: Vec<u16>,
     times: PhaseTimes,
-}
-
-fn split_cells(n: usize) -> usize {
-    // Cells per rayon task: big enough to amortise scheduling, small enough to balance.
-    (n / 64).clamp(1, 16)
 }
 
 impl Solver {
@@ -306,6 +281,8 @@ impl Solver {
             id: (0..n as u32).collect(),
             index_of: (0..n as u32).collect(),
             rho: vec![0.0; n],
+            sp: Soa::default(),
+            sv: Soa::default(),
             springs,
             time: frame.time,
             steps: 0,
@@ -320,7 +297,8 @@ impl Solver {
             coords: Vec::new(),
             perm: Vec::new(),
             slot_cell: Vec::new(),
-            colours: Default::default(),
+            colours: Colouring::default(),
+            pool: Vec::new(),
             nbr: Vec::new(),
             scratch3: Vec::new(),
             scratch_u32: Vec::new(),
@@ -398,8 +376,11 @@ impl Solver {
             + self.scratch_u16.capacity() * 2
             + self.nbr.capacity() * std::mem::size_of::<NbrCell>()
             + self.grid.heap_bytes()
+            + self.colours.heap_bytes()
+            + self.sp.heap_bytes()
+            + self.sv.heap_bytes()
             + self.boundary.grid.heap_bytes()
-            + self.boundary.len() * (16 + 4 * 4)
+            + self.boundary.len() * (16 + 12 + 4 * 4)
             + self.springs.heap_bytes()
     }
 
@@ -572,7 +553,10 @@ impl Solver {
         self.neighbour_search(dtf);
         let t2 = Instant::now();
         if self.use_viscosity && self.fluids.iter().any(|f| f.sigma > 0.0 || f.beta > 0.0) {
+            self.sp.fill_from(&self.pos);
+            self.sv.fill_from(&self.vel);
             self.viscosity(dtf);
+            self.sv.write_to(&mut self.vel);
         }
         let t3 = Instant::now();
         self.prev.clone_from(&self.pos);
@@ -587,8 +571,10 @@ impl Solver {
         }
         let t5 = Instant::now();
         if self.use_relaxation {
+            self.sp.fill_from(&self.pos);
             self.boundary_pressures();
             self.relax(dtf);
+            self.sp.write_to(&mut self.pos);
         }
         let t6 = Instant::now();
         let escaped = self.collide(dtf);
@@ -698,7 +684,7 @@ impl Solver {
                 unsafe { *idx.at(id as usize) = k as u32 };
             });
         self.rho.resize(n, 0.0);
-        self.grid.colour_classes(&mut self.colours);
+        self.colours.build(&self.grid);
         let cells = self.grid.cells();
         if self.use_springs {
             self.slot_cell.resize(n, 0);
@@ -760,84 +746,108 @@ impl Solver {
             });
     }
 
-    /// Runs `work(cell)` over all cells, colour class by colour class, in parallel within a
-    /// class. `work` may touch only particles of the cell's 3×3×3 block.
-    fn sweep<F>(colours: &[Vec<u32>; 27], work: F)
+    /// Runs `work(cell, rev)` over all cells, colour class by colour class, in parallel over
+    /// the blocks of a class, cells of a block in order. `work` may touch only particles of the
+    /// cell's 3×3×3 neighbourhood. With `rev` classes, cells and (by `work`) particles go in
+    /// reverse order: alternating it step by step (symmetric Gauss–Seidel) keeps the order of
+    /// the in-place updates from drifting the fluid in one direction.
+    fn sweep<F>(colours: &Colouring, pool: &mut Vec<Mutex<Scratch>>, rev: bool, work: F)
     where
         F: Fn(u32, &mut Scratch) + Sync,
     {
-        for class in colours.iter() {
-            if class.is_empty() {
+        let threads = rayon::current_num_threads().max(1);
+        if pool.len() < threads {
+            pool.resize_with(threads, Default::default);
+        }
+        let pool = &*pool;
+        for c in 0..8 {
+            let c = if rev { 7 - c } else { c };
+            let (b0, b1) = (colours.class[c] as usize, colours.class[c + 1] as usize);
+            if b0 == b1 {
                 continue;
             }
-            let chunk = split_cells(class.len());
-            class
-                .par_chunks(chunk)
-                .for_each_init(Scratch::default, |sc, cells| {
-                    for &c in cells {
-                        work(c, sc);
-                    }
-                });
+            (b0..b1).into_par_iter().for_each(|b| {
+                let k = rayon::current_thread_index().unwrap_or(0) % pool.len();
+                // A worker runs one block at a time, so the lock is never contended; a
+                // poisoned lock only means an earlier panic, and the scratch is reset anyway.
+                let mut sc = pool[k].lock().unwrap_or_else(|e| e.into_inner());
+                let (s, e) = (colours.blocks[b] as usize, colours.blocks[b + 1] as usize);
+                let cells = &colours.cells[s..e];
+                if rev {
+                    cells.iter().rev().for_each(|&cell| work(cell, &mut sc));
+                } else {
+                    cells.iter().for_each(|&cell| work(cell, &mut sc));
+                }
+            });
         }
     }
 
-    /// Viscosity impulses (thesis eqs. 2.10–2.11), each pair once, Gauss–Seidel.
+    /// Viscosity impulses (thesis eqs. 2.10–2.11), each pair once, Gauss–Seidel by colour class
+    /// (Jacobi within a chunk of four neighbours). Reads and writes `sp`/`sv`.
     fn viscosity(&mut self, dt: f32) {
-        let h2 = self.h * self.h;
+        let h2v = Vec4::splat(self.h * self.h);
         let inv_h = self.inv_h;
-        let pos = &self.pos;
+        let half_dt = 0.5 * dt;
+        let far = Vec3A::new(2.0 * self.h, 0.0, 0.0);
         let fluid = &self.fluid;
         let fluids = &self.fluids;
         let grid = &self.grid;
         let nbr = &self.nbr;
-        let vel = SharedMut(self.vel.as_mut_ptr());
+        let pos = self.sp.ptr();
+        let vel = self.sv.ptr();
         let single = fluids.len() == 1;
-        let posp = SharedMut(self.pos.as_ptr() as *mut Vec3A);
-        Self::sweep(&self.colours, |cell, sc| {
+        let rev = self.steps % 2 == 1;
+        Self::sweep(&self.colours, &mut self.pool, rev, |cell, _| {
             let nc = &nbr[cell as usize];
             let ranges = &nc.f[..nc.nf as usize];
-            let total: usize = ranges.iter().map(|r| (r[1] - r[0]) as usize).sum();
-            if sc.cand.len() < total {
-                sc.cand.resize(total, 0);
-            }
             let (s, e) = grid.range(cell);
-            for i in s as usize..e as usize {
-                let pi = pos[i];
-                // SAFETY: positions are only read during this sweep; the colour classes make
-                // this cell's block (i and every j) exclusive to this task for velocities.
-                let k = unsafe { gather_close(posp, ranges, i as u32 + 1, pi, h2, &mut sc.cand) };
-                let mut vi = unsafe { *vel.at(i) };
-                let fi = &fluids[fluid[i] as usize];
-                for &j in &sc.cand[..k] {
-                    let j = j as usize;
-                    let d = pos[j] - pi;
-                    let r2 = d.length_squared();
-                    if r2 <= 0.0 {
+            for k in 0..e - s {
+                let i = if rev { e - 1 - k } else { s + k };
+                let iu = i as usize;
+                // SAFETY (all accesses below): positions are only read during this sweep; the
+                // colour classes make this cell's 3×3×3 block (i and every j) exclusive to this
+                // task for velocities.
+                let pi = unsafe { pos.get(iu) };
+                let p4 = P4::splat(pi);
+                let mut vi = unsafe { vel.get(iu) };
+                let fi = &fluids[fluid[iu] as usize];
+                for (j, valid) in chunks(ranges, i + 1, u32::MAX) {
+                    let d = unsafe { pos.load4(j, valid, pi + far) }.sub(p4);
+                    let r2 = d.dot(d);
+                    let close = r2.cmplt(h2v) & r2.cmpgt(Vec4::ZERO);
+                    if !close.any() {
                         continue;
                     }
-                    // SAFETY: j is in the block (see above).
-                    let vj = unsafe { &mut *vel.at(j) };
                     // Approaching pairs only; the sign test needs no square root.
-                    let w = (vi - *vj).dot(d);
-                    if w > 0.0 {
-                        let rl = r2.sqrt();
-                        let inv = 1.0 / rl;
-                        let dir = d * inv;
-                        let u = w * inv;
-                        let (sigma, beta) = if single {
-                            (fi.sigma, fi.beta)
-                        } else {
-                            let fj = &fluids[fluid[j] as usize];
-                            (0.5 * (fi.sigma + fj.sigma), 0.5 * (fi.beta + fj.beta))
-                        };
-                        let om = 1.0 - rl * inv_h;
-                        let imp = dir * (0.5 * dt * om * (sigma * u + beta * u * u));
-                        vi -= imp;
-                        *vj += imp;
+                    let w = P4::splat(vi)
+                        .sub(unsafe { vel.load4(j, valid, Vec3A::ZERO) })
+                        .dot(d);
+                    let m = close & w.cmpgt(Vec4::ZERO);
+                    if !m.any() {
+                        continue;
                     }
+                    let rl = sqrt4(r2);
+                    let inv = Vec4::select(m, Vec4::ONE / rl, Vec4::ZERO);
+                    let u = w * inv;
+                    let (sigma, beta) = if single {
+                        (Vec4::splat(fi.sigma), Vec4::splat(fi.beta))
+                    } else {
+                        let (mut sg, mut bt) = ([fi.sigma; 4], [fi.beta; 4]);
+                        for k in 0..4 {
+                            if valid >> k & 1 != 0 {
+                                let fj = &fluids[fluid[j + k] as usize];
+                                sg[k] = 0.5 * (fi.sigma + fj.sigma);
+                                bt[k] = 0.5 * (fi.beta + fj.beta);
+                            }
+                        }
+                        (Vec4::from_array(sg), Vec4::from_array(bt))
+                    };
+                    let om = Vec4::ONE - rl * inv_h;
+                    let imp = d.scale(inv * (half_dt * om * (sigma * u + beta * u * u)));
+                    unsafe { vel.add4(j, valid, imp) };
+                    vi -= imp.sum();
                 }
-                // SAFETY: as above.
-                unsafe { *vel.at(i) = vi };
+                unsafe { vel.set(iu, vi) };
             }
         });
     }
@@ -944,13 +954,15 @@ impl Solver {
             }
         }
         self.b_active.sort_unstable();
-        let h2 = self.h * self.h;
+        let h2v = Vec4::splat(self.h * self.h);
         let inv_h = self.inv_h;
+        let far = Vec3A::new(2.0 * self.h, 0.0, 0.0);
         let bd = &self.boundary;
         let grid = &self.grid;
-        let pos = &self.pos;
+        let pos = self.sp.ptr();
         let fluid = &self.fluid;
         let fluids = &self.fluids;
+        let single = fluids.len() == 1;
         let bp = SharedMut(self.b_p.as_mut_ptr());
         let bpn = SharedMut(self.b_pn.as_mut_ptr());
         self.b_active.par_iter().with_min_len(16).for_each(|&bc| {
@@ -962,8 +974,12 @@ impl Solver {
                     for dx in -1..=1 {
                         if let Some(k) = grid.find(c + IVec3::new(dx, dy, dz)) {
                             let (s, e) = grid.range(k);
-                            ranges[nr] = [s, e];
-                            nr += 1;
+                            if nr > 0 && ranges[nr - 1][1] == s {
+                                ranges[nr - 1][1] = e;
+                            } else {
+                                ranges[nr] = [s, e];
+                                nr += 1;
+                            }
                         }
                     }
                 }
@@ -971,22 +987,31 @@ impl Solver {
             let (s, e) = bd.grid.range(bc);
             for b in s as usize..e as usize {
                 let pb = bd.pos[b];
-                let mut rho = bd.static_rho[b];
-                let mut rhon = bd.static_rho_near[b];
+                let p4 = P4::splat(pb);
+                let (mut rho4, mut rhon4) = (Vec4::ZERO, Vec4::ZERO);
                 let mut nearest = (f32::MAX, 0u16);
-                for r in &ranges[..nr] {
-                    for j in r[0] as usize..r[1] as usize {
-                        let r2 = (pos[j] - pb).length_squared();
-                        if r2 < h2 {
-                            let om = 1.0 - r2.sqrt() * inv_h;
-                            rho += om * om;
-                            rhon += om * om * om;
-                            if r2 < nearest.0 {
-                                nearest = (r2, fluid[j]);
+                for (j, valid) in chunks(&ranges[..nr], 0, u32::MAX) {
+                    // SAFETY: fluid positions are only read in this phase.
+                    let d = unsafe { pos.load4(j, valid, pb + far) }.sub(p4);
+                    let r2 = d.dot(d);
+                    let close = r2.cmplt(h2v);
+                    if !close.any() {
+                        continue;
+                    }
+                    let om = Vec4::select(close, Vec4::ONE - sqrt4(r2) * inv_h, Vec4::ZERO);
+                    rho4 += om * om;
+                    rhon4 += om * om * om;
+                    if !single {
+                        let (bits, r2) = (close.bitmask(), r2.to_array());
+                        for k in 0..4 {
+                            if bits >> k & 1 != 0 && r2[k] < nearest.0 {
+                                nearest = (r2[k], fluid[j + k]);
                             }
                         }
                     }
                 }
+                let rho = bd.static_rho[b] + rho4.element_sum();
+                let rhon = bd.static_rho_near[b] + rhon4.element_sum();
                 let (p, pn) = fluids[nearest.1 as usize].pressures(rho, rhon);
                 // SAFETY: boundary cells in `b_active` are distinct, so their point ranges
                 // are disjoint.
@@ -1002,95 +1027,102 @@ impl Solver {
     }
 
     /// Double density relaxation (Clavet Algorithm 2, thesis eqs. 2.5–2.9) with boundary
-    /// particles, Gauss–Seidel by colour class.
+    /// particles, Gauss–Seidel by colour class, on `sp`.
     fn relax(&mut self, dt: f32) {
-        let h2 = self.h * self.h;
+        let h2v = Vec4::splat(self.h * self.h);
         let inv_h = self.inv_h;
-        let dt2 = dt * dt;
+        let half = Vec4::splat(0.5 * dt * dt);
+        let far = Vec3A::new(2.0 * self.h, 0.0, 0.0);
         let grid = &self.grid;
         let nbr = &self.nbr;
         let fluid = &self.fluid;
         let fluids = &self.fluids;
         let bd = &self.boundary;
+        let bpos = bd.soa_ptr();
         let b_p = &self.b_p;
         let b_pn = &self.b_pn;
-        let pos = SharedMut(self.pos.as_mut_ptr());
+        let pos = self.sp.ptr();
         let rho_out = SharedMut(self.rho.as_mut_ptr());
-        Self::sweep(&self.colours, |cell, sc| {
+        let rev = self.steps % 2 == 1;
+        Self::sweep(&self.colours, &mut self.pool, rev, |cell, sc| {
             let nc = &nbr[cell as usize];
             let ranges = &nc.f[..nc.nf as usize];
-            let total: usize = ranges.iter().map(|r| (r[1] - r[0]) as usize).sum();
-            if sc.cand.len() < total {
-                sc.cand.resize(total, 0);
+            let mut branges = [[0u32; 2]; 27];
+            let mut nbr_ = 0;
+            for &bc in &nc.b[..nc.nb as usize] {
+                let (s, e) = bd.grid.range(bc);
+                if nbr_ > 0 && branges[nbr_ - 1][1] == s {
+                    branges[nbr_ - 1][1] = e;
+                } else {
+                    branges[nbr_] = [s, e];
+                    nbr_ += 1;
+                }
             }
+            let branges = &branges[..nbr_];
             let (s, e) = grid.range(cell);
-            for i in s as usize..e as usize {
-                // SAFETY (all accesses below): the colour classes make this cell's 3×3×3 block,
-                // which holds i and every j, exclusive to this task.
-                let pi = unsafe { *pos.at(i) };
-                let fp = &fluids[fluid[i] as usize];
-                let (mut rho, mut rhon) = (0f32, 0f32);
-                let k = unsafe { gather_close(pos, ranges, 0, pi, h2, &mut sc.cand) };
+            for k in 0..e - s {
+                let i = if rev { e - 1 - k } else { s + k };
+                let iu = i as usize;
+                // SAFETY (all fluid accesses below): the colour classes make this cell's 3×3×3
+                // block, which holds i and every j, exclusive to this task; boundary positions
+                // are never written.
+                let pi = unsafe { pos.get(iu) };
+                let p4 = P4::splat(pi);
+                let (mut rho4, mut rhon4) = (Vec4::ZERO, Vec4::ZERO);
+                let mut scan = |src: SoaPtr, j: usize, valid: u32, out: &mut Vec<Found4>| {
+                    let d = unsafe { src.load4(j, valid, pi + far) }.sub(p4);
+                    let r2 = d.dot(d);
+                    let close = r2.cmplt(h2v);
+                    if !close.any() {
+                        return;
+                    }
+                    let rl = sqrt4(r2);
+                    let om = Vec4::select(close, Vec4::ONE - rl * inv_h, Vec4::ZERO);
+                    let om2 = om * om;
+                    rho4 += om2;
+                    rhon4 += om2 * om;
+                    let inv =
+                        Vec4::select(close & r2.cmpgt(Vec4::ZERO), Vec4::ONE / rl, Vec4::ZERO);
+                    out.push(Found4 {
+                        j: j as u32,
+                        valid,
+                        om,
+                        dir: d.scale(inv),
+                    });
+                };
                 sc.fluid.clear();
                 sc.boundary.clear();
-                for &j in &sc.cand[..k] {
-                    if j as usize == i {
-                        continue;
-                    }
-                    let d = unsafe { *pos.at(j as usize) } - pi;
-                    let rl = d.length();
-                    let om = 1.0 - rl * inv_h;
-                    rho += om * om;
-                    rhon += om * om * om;
-                    let dir = if rl > 0.0 {
-                        d * (1.0 / rl)
-                    } else {
-                        Vec3A::ZERO
-                    };
-                    sc.fluid.push((j, om, dir));
+                for (j, valid) in chunks(ranges, 0, i) {
+                    scan(pos, j, valid, &mut sc.fluid);
                 }
-                for &bc in &nc.b[..nc.nb as usize] {
-                    let (s0, e0) = bd.grid.range(bc);
-                    for b in s0 as usize..e0 as usize {
-                        let d = bd.pos[b] - pi;
-                        let r2 = d.length_squared();
-                        if r2 < h2 {
-                            let rl = r2.sqrt();
-                            let om = 1.0 - rl * inv_h;
-                            rho += om * om;
-                            rhon += om * om * om;
-                            let dir = if rl > 0.0 {
-                                d * (1.0 / rl)
-                            } else {
-                                Vec3A::ZERO
-                            };
-                            sc.boundary.push((b as u32, om, dir));
-                        }
-                    }
+                for (j, valid) in chunks(branges, 0, u32::MAX) {
+                    scan(bpos, j, valid, &mut sc.boundary);
                 }
-                let (p, pn) = fp.pressures(rho, rhon);
-                let mut dx = Vec3A::ZERO;
+                let rho = rho4.element_sum();
+                let rhon = rhon4.element_sum();
+                let (p, pn) = fluids[fluid[iu] as usize].pressures(rho, rhon);
+                let (pv, pnv) = (Vec4::splat(p), Vec4::splat(pn));
+                let mut dx = P4::splat(Vec3A::ZERO);
                 if p != 0.0 || pn != 0.0 {
-                    let half = 0.5 * dt2;
-                    for &(j, om, dir) in sc.fluid.iter() {
-                        let dd = dir * (half * om * (p + pn * om));
-                        unsafe { *pos.at(j as usize) += dd };
-                        dx -= dd;
+                    for f in &sc.fluid {
+                        let dd = f.dir.scale(half * f.om * (pv + pnv * f.om));
+                        unsafe { pos.add4(f.j as usize, f.valid, dd) };
+                        dx += dd;
                     }
                 }
-                for &(b, om, dir) in sc.boundary.iter() {
-                    let b = b as usize;
+                for f in &sc.boundary {
+                    let (j, valid) = (f.j as usize, f.valid);
                     // Walls push and never pull: a cohesive fluid's negative pressure is its
                     // surface tension, and letting it act on boundary particles glues the
                     // fluid to every wall (a falling blob spreads into a film). Water's
                     // pressures are never negative, so this changes nothing for it.
-                    let pb = (p + b_p[b]).max(0.0);
-                    let dd = dir * (0.5 * dt2 * om * (pb + (pn + b_pn[b]) * om));
-                    dx -= dd;
+                    let pb = (pv + load_slice(b_p, j, valid)).max(Vec4::ZERO);
+                    let pbn = pnv + load_slice(b_pn, j, valid);
+                    dx += f.dir.scale(half * f.om * (pb + pbn * f.om));
                 }
                 unsafe {
-                    *pos.at(i) += dx;
-                    *rho_out.at(i) = rho;
+                    pos.set(iu, pi - dx.sum());
+                    *rho_out.at(iu) = rho;
                 }
             }
         });
