@@ -290,51 +290,42 @@ pub(crate) fn sqrt4(v: Vec4) -> Vec4 {
     Vec4::from_array(v.to_array().map(f32::sqrt))
 }
 
-/// The chunks of four of a cell's neighbour ranges, as `(first index, lanes in range)`: each
-/// range starts no lower than `from`, and `skip` (if in a range) is left out of its chunk.
-pub(crate) struct Chunks<'a> {
-    ranges: &'a [[u32; 2]],
-    from: u32,
-    skip: u32,
-    j: u32,
-    end: u32,
-}
-
-/// The chunks of `ranges` (see [`Chunks`]).
-#[inline(always)]
-pub(crate) fn chunks(ranges: &[[u32; 2]], from: u32, skip: u32) -> Chunks<'_> {
-    Chunks {
-        ranges,
-        from,
-        skip,
-        j: 0,
-        end: 0,
-    }
-}
-
-impl Iterator for Chunks<'_> {
-    type Item = (usize, u32);
-
-    #[inline(always)]
-    fn next(&mut self) -> Option<(usize, u32)> {
-        loop {
-            if self.j < self.end {
-                let j = self.j;
-                let left = self.end - j;
-                let mut valid = if left >= 4 { FULL } else { (1 << left) - 1 };
-                if self.skip.wrapping_sub(j) < 4 {
-                    valid &= !(1 << (self.skip - j));
-                }
-                self.j = j.saturating_add(4);
-                if valid != 0 {
-                    return Some((j as usize, valid));
-                }
-                continue;
+/// Runs `body` with `$j` (first index, usize) and `$valid` (lanes in range) bound, for the
+/// chunks of four of a cell's neighbour ranges `$ranges`: each range starts no lower than
+/// `$from`, and `$skip` (if in a range) is left out of its chunk. A macro, so that the body is
+/// inlined into the loops over full chunks and tails (`continue` skips to the next chunk).
+macro_rules! for_chunks {
+    ($ranges:expr, $from:expr, $skip:expr, |$j:ident, $valid:ident| $body:block) => {{
+        let (from, skip): (u32, u32) = ($from, $skip);
+        for r in $ranges {
+            let mut jj = r[0].max(from);
+            let end = r[1];
+            while jj + 4 <= end {
+                let $j = jj as usize;
+                let $valid = if skip.wrapping_sub(jj) < 4 {
+                    $crate::lanes::FULL & !(1 << (skip - jj))
+                } else {
+                    $crate::lanes::FULL
+                };
+                jj += 4;
+                $body
             }
-            let (r, rest) = self.ranges.split_first()?;
-            self.ranges = rest;
-            self.j = r[0].max(self.from);
-            self.end = r[1];
+            if jj < end {
+                let mut v: u32 = (1 << (end - jj)) - 1;
+                if skip.wrapping_sub(jj) < 4 {
+                    v &= !(1 << (skip - jj));
+                }
+                if v != 0 {
+                    let $j = jj as usize;
+                    let $valid = v;
+                    let mut once = true;
+                    while once {
+                        once = false;
+                        $body
+                    }
+                }
+            }
         }
-    }
+    }};
 }
+pub(crate) use for_chunks;

@@ -36,7 +36,7 @@ use crate::boundary::{Boundary, DEFAULT_BOUNDARY_SPACING};
 use crate::collide::{Collider, collide_domain, collide_solid};
 use crate::error::{Cause, SimError};
 use crate::grid::{Colouring, Grid, SharedMut, cell_of};
-use crate::lanes::{P4, Soa, SoaPtr, chunks, load_slice, sqrt4};
+use crate::lanes::{P4, Soa, SoaPtr, for_chunks, load_slice, sqrt4};
 use crate::params::FluidParams;
 use crate::springs::{Spring, SpringStore, plastic_update};
 
@@ -811,7 +811,7 @@ impl Solver {
                 let p4 = P4::splat(pi);
                 let mut vi = unsafe { vel.get(iu) };
                 let fi = &fluids[fluid[iu] as usize];
-                for (j, valid) in chunks(ranges, i + 1, u32::MAX) {
+                for_chunks!(ranges, i + 1, u32::MAX, |j, valid| {
                     let d = unsafe { pos.load4(j, valid, pi + far) }.sub(p4);
                     let r2 = d.dot(d);
                     let close = r2.cmplt(h2v) & r2.cmpgt(Vec4::ZERO);
@@ -846,7 +846,7 @@ impl Solver {
                     let imp = d.scale(inv * (half_dt * om * (sigma * u + beta * u * u)));
                     unsafe { vel.add4(j, valid, imp) };
                     vi -= imp.sum();
-                }
+                });
                 unsafe { vel.set(iu, vi) };
             }
         });
@@ -990,7 +990,7 @@ impl Solver {
                 let p4 = P4::splat(pb);
                 let (mut rho4, mut rhon4) = (Vec4::ZERO, Vec4::ZERO);
                 let mut nearest = (f32::MAX, 0u16);
-                for (j, valid) in chunks(&ranges[..nr], 0, u32::MAX) {
+                for_chunks!(&ranges[..nr], 0, u32::MAX, |j, valid| {
                     // SAFETY: fluid positions are only read in this phase.
                     let d = unsafe { pos.load4(j, valid, pb + far) }.sub(p4);
                     let r2 = d.dot(d);
@@ -1009,7 +1009,7 @@ impl Solver {
                             }
                         }
                     }
-                }
+                });
                 let rho = bd.static_rho[b] + rho4.element_sum();
                 let rhon = bd.static_rho_near[b] + rhon4.element_sum();
                 let (p, pn) = fluids[nearest.1 as usize].pressures(rho, rhon);
@@ -1092,12 +1092,12 @@ impl Solver {
                 };
                 sc.fluid.clear();
                 sc.boundary.clear();
-                for (j, valid) in chunks(ranges, 0, i) {
+                for_chunks!(ranges, 0, i, |j, valid| {
                     scan(pos, j, valid, &mut sc.fluid);
-                }
-                for (j, valid) in chunks(branges, 0, u32::MAX) {
+                });
+                for_chunks!(branges, 0, u32::MAX, |j, valid| {
                     scan(bpos, j, valid, &mut sc.boundary);
-                }
+                });
                 let rho = rho4.element_sum();
                 let rhon = rhon4.element_sum();
                 let (p, pn) = fluids[fluid[iu] as usize].pressures(rho, rhon);
