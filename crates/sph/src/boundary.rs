@@ -19,6 +19,11 @@ use crate::lanes::{Soa, SoaPtr};
 /// Default boundary lattice spacing as a fraction of the (smallest) fluid spacing.
 pub const DEFAULT_BOUNDARY_SPACING: f32 = 1.0;
 
+/// Boundary particles deeper than this many interaction radii below every surface are dropped
+/// once their neighbours' static densities are known: fluid stays outside the solids (up to a
+/// step's penetration before collisions, far less than the half h of margin).
+pub const KEEP_DEPTH_IN_H: f32 = 1.5;
+
 /// The static boundary particles of a scene, sorted in their own grid.
 #[derive(Debug, Default, Clone)]
 pub(crate) struct Boundary {
@@ -268,6 +273,39 @@ impl Boundary {
                 *rho = d;
                 *rhon = dn;
             });
+        // The layers deeper than KEEP_DEPTH_IN_H·h below every surface only add to the static
+        // densities (done): no fluid particle comes within h of them. Keep the rest, in order.
+        let keep_depth = KEEP_DEPTH_IN_H * h;
+        let keep: Vec<bool> = pos
+            .par_iter()
+            .with_min_len(4096)
+            .map(|&pb| {
+                let pb = Vec3::from(pb);
+                let mut depth = dom.signed_distance(pb);
+                for sh in &lined {
+                    depth = depth.max(-sh.signed_distance(pb));
+                }
+                depth < keep_depth
+            })
+            .collect();
+        let pick = |v: Vec<f32>| -> Vec<f32> {
+            v.into_iter()
+                .zip(&keep)
+                .filter_map(|(x, &k)| k.then_some(x))
+                .collect()
+        };
+        let static_rho = pick(static_rho);
+        let static_rho_near = pick(static_rho_near);
+        let pos: Vec<Vec3A> = pos
+            .into_iter()
+            .zip(&keep)
+            .filter_map(|(x, &k)| k.then_some(x))
+            .collect();
+        let coords: Vec<IVec3> = pos.iter().map(|&p| cell_of(p, inv_h)).collect();
+        grid.build(&coords, None, &mut perm);
+        let pos: Vec<Vec3A> = perm.iter().map(|&i| pos[i as usize]).collect();
+        let static_rho: Vec<f32> = perm.iter().map(|&i| static_rho[i as usize]).collect();
+        let static_rho_near: Vec<f32> = perm.iter().map(|&i| static_rho_near[i as usize]).collect();
         let mut soa = Soa::default();
         soa.fill_from(&pos);
         Ok(Boundary {

@@ -59,29 +59,60 @@ pub(crate) struct Colouring {
     pub blocks: Vec<u32>,
     /// Blocks of class c are `class[c]..class[c + 1]`.
     pub class: [u32; 9],
-    keys: Vec<(u32, i32, i32, i32, u32)>,
+    keys: Vec<(u64, u32)>,
 }
 
 impl Colouring {
     /// Groups the cells of `grid`.
     pub fn build(&mut self, grid: &Grid) {
+        let (lo, hi) = grid
+            .cell_coord
+            .iter()
+            .fold((IVec3::MAX, IVec3::MIN), |(a, b), &c| (a.min(c), b.max(c)));
+        let lo: IVec3 = lo >> 1i32;
+        let span = (hi >> 1i32).as_i64vec3() - lo.as_i64vec3();
         self.keys.clear();
-        self.keys
-            .par_extend(grid.cell_coord.par_iter().enumerate().map(|(k, &c)| {
-                let b: IVec3 = c >> 1i32;
-                (colour_of(c) as u32, b.z, b.y, b.x, k as u32)
-            }));
+        if span.max_element() < 1 << 19 {
+            // Class and block coordinates packed in one integer (the common case).
+            self.keys
+                .extend(grid.cell_coord.iter().enumerate().map(|(k, &c)| {
+                    let b = ((c >> 1i32) - lo).as_u64vec3();
+                    let key = (colour_of(c) as u64) << 57 | b.z << 38 | b.y << 19 | b.x;
+                    (key, k as u32)
+                }));
+        } else {
+            // A huge extent: rank the blocks by full coordinates first.
+            let mut full: Vec<(u32, i32, i32, i32, u32)> = grid
+                .cell_coord
+                .iter()
+                .enumerate()
+                .map(|(k, &c)| {
+                    let b: IVec3 = c >> 1i32;
+                    (colour_of(c) as u32, b.z, b.y, b.x, k as u32)
+                })
+                .collect();
+            full.sort_unstable();
+            let mut rank = 0u64;
+            let mut prev = None;
+            for &(col, z, y, x, k) in &full {
+                if prev.is_some() && prev != Some((col, z, y, x)) {
+                    rank += 1;
+                }
+                prev = Some((col, z, y, x));
+                self.keys.push(((col as u64) << 57 | rank, k));
+            }
+        }
         // Keys are unique (the cell index), so the unstable sort is deterministic.
         self.keys.par_sort_unstable();
         self.cells.clear();
         self.blocks.clear();
         self.class = [0; 9];
         let mut prev = None;
-        for &(col, z, y, x, k) in &self.keys {
-            if prev != Some((col, z, y, x)) {
+        for &(key, k) in &self.keys {
+            if prev != Some(key) {
                 self.blocks.push(self.cells.len() as u32);
-                self.class[col as usize + 1] = self.blocks.len() as u32;
-                prev = Some((col, z, y, x));
+                self.class[(key >> 57) as usize + 1] = self.blocks.len() as u32;
+                prev = Some(key);
             }
             self.cells.push(k);
         }
@@ -94,7 +125,7 @@ impl Colouring {
 
     /// Approximate heap bytes held.
     pub fn heap_bytes(&self) -> usize {
-        self.cells.capacity() * 4 + self.blocks.capacity() * 4 + self.keys.capacity() * 20
+        self.cells.capacity() * 4 + self.blocks.capacity() * 4 + self.keys.capacity() * 16
     }
 }
 
@@ -137,6 +168,18 @@ impl Grid {
         let b = self.bucket(c) as usize;
         let (s, e) = (self.bucket_cells[b], self.bucket_cells[b + 1]);
         (s..e).find(|&k| self.cell_coord[k as usize] == c)
+    }
+
+    /// As [`Grid::find`], trying first the cell after `prev` (the next cell along x when the
+    /// table is dense).
+    #[inline]
+    pub fn find_after(&self, prev: Option<u32>, c: IVec3) -> Option<u32> {
+        if let Some(p) = prev
+            && self.cell_coord.get(p as usize + 1) == Some(&c)
+        {
+            return Some(p + 1);
+        }
+        self.find(c)
     }
 
     /// Range of points of cell `cell` in sorted order.
@@ -207,7 +250,7 @@ impl Grid {
         }
         // Counting sort over a fixed number of chunks (a function of n only; any count would
         // give the same, stable, result).
-        let chunks = (n / 65_536).clamp(1, 4);
+        let chunks = (n / 65_536).clamp(1, 2);
         let chunk_len = n.div_ceil(chunks);
         let mut hist = std::mem::take(&mut self.hist);
         hist.clear();

@@ -6,6 +6,7 @@
 //! store four lanes at once; all lanes lie in the range, which the caller owns.
 
 use glam::{BVec4A, Vec3A, Vec4};
+use rayon::prelude::*;
 
 /// Points of one set as three coordinate arrays (x, y, z).
 #[derive(Debug, Default, Clone)]
@@ -21,18 +22,25 @@ impl Soa {
         for a in [&mut self.x, &mut self.y, &mut self.z] {
             a.resize(v.len(), 0.0);
         }
-        for (k, p) in v.iter().enumerate() {
-            self.x[k] = p.x;
-            self.y[k] = p.y;
-            self.z[k] = p.z;
-        }
+        self.x
+            .par_iter_mut()
+            .zip(self.y.par_iter_mut())
+            .zip(self.z.par_iter_mut())
+            .zip(v.par_iter())
+            .with_min_len(8192)
+            .for_each(|(((x, y), z), p)| {
+                (*x, *y, *z) = (p.x, p.y, p.z);
+            });
     }
 
     /// Writes the points back into `v` (of the same length).
     pub fn write_to(&self, v: &mut [Vec3A]) {
-        for (k, p) in v.iter_mut().enumerate() {
-            *p = Vec3A::new(self.x[k], self.y[k], self.z[k]);
-        }
+        v.par_iter_mut()
+            .zip(self.x.par_iter())
+            .zip(self.y.par_iter())
+            .zip(self.z.par_iter())
+            .with_min_len(8192)
+            .for_each(|(((p, &x), &y), &z)| *p = Vec3A::new(x, y, z));
     }
 
     /// Raw pointers for shared access in the colour sweeps.

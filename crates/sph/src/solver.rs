@@ -715,16 +715,21 @@ impl Solver {
                 let mut nb = 0usize;
                 for dz in -1..=1 {
                     for dy in -1..=1 {
+                        let (mut pf, mut pb) = (None, None);
                         for dx in -1..=1 {
                             let cc = c + IVec3::new(dx, dy, dz);
-                            if let Some(k) = grid.find(cc) {
+                            pf = grid.find_after(pf, cc);
+                            if let Some(k) = pf {
                                 let (s, e) = grid.range(k);
                                 nc.f[nf] = [s, e];
                                 nf += 1;
                             }
-                            if has_boundary && let Some(k) = bgrid.find(cc) {
-                                nc.b[nb] = k;
-                                nb += 1;
+                            if has_boundary {
+                                pb = bgrid.find_after(pb, cc);
+                                if let Some(k) = pb {
+                                    nc.b[nb] = k;
+                                    nb += 1;
+                                }
                             }
                         }
                     }
