@@ -286,8 +286,10 @@ impl Grid {
                 unsafe { *out.at(dst) = i as u32 };
             }
         });
-        // Buckets holding several cells (hash wrap-around): group each cell, keeping id order.
-        let mut s = 0;
+        // Buckets holding several cells (hash wrap-around, only when the extent exceeds the
+        // table): group each cell, keeping id order.
+        let wraps = (0..3).any(|a| (hi[a] as i64 - lo[a] as i64 + 1) as u64 > dims[a]);
+        let mut s = if wraps { 0 } else { n };
         while s < n {
             let b = buckets[perm[s] as usize];
             let mut e = s + 1;
@@ -305,17 +307,26 @@ impl Grid {
             }
             s = e;
         }
+        let sorted = &*perm;
+        self.cell_start.par_extend(
+            (0..n as u32)
+                .into_par_iter()
+                .with_min_len(8192)
+                .filter(|&k| {
+                    k == 0
+                        || coords[sorted[k as usize] as usize]
+                            != coords[sorted[k as usize - 1] as usize]
+                }),
+        );
+        self.cell_coord.par_extend(
+            self.cell_start
+                .par_iter()
+                .map(|&k| coords[sorted[k as usize] as usize]),
+        );
         self.bucket_cells.clear();
         self.bucket_cells.resize(t + 1, 0);
-        let mut prev: Option<IVec3> = None;
-        for (k, &i) in perm.iter().enumerate() {
-            let c = coords[i as usize];
-            if prev != Some(c) {
-                self.cell_coord.push(c);
-                self.cell_start.push(k as u32);
-                self.bucket_cells[buckets[i as usize] as usize + 1] += 1;
-                prev = Some(c);
-            }
+        for &k in &self.cell_start {
+            self.bucket_cells[buckets[sorted[k as usize] as usize] as usize + 1] += 1;
         }
         self.cell_start.push(n as u32);
         for b in 0..t {
