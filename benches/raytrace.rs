@@ -13,35 +13,12 @@ use std::path::Path;
 use std::time::Duration;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use glam::Vec3;
 use liquidsim_raytrace::bvh::Bvh;
-use liquidsim_raytrace::geometry::Ray;
-use liquidsim_raytrace::mesh_gen::uv_sphere;
+use liquidsim_raytrace::mesh_gen::{million_triangle_ball, random_rays_at_ball, triangle_bounds};
 use liquidsim_raytrace::{RenderJob, RenderOutcome, World, render, trace_closest};
-use liquidsim_scene::rng::Rng;
-use liquidsim_scene::{FaceSides, Mesh};
-
-fn million_triangle_sphere() -> Mesh {
-    // 2 · 708 · 707 ≈ 1.0 M triangles.
-    uv_sphere(
-        Vec3::new(0.0, 0.6, 0.0),
-        0.5,
-        708,
-        707,
-        FaceSides::fluid_air(0),
-    )
-}
 
 fn bvh_build(c: &mut Criterion) {
-    let mesh = million_triangle_sphere();
-    let bounds: Vec<(Vec3, Vec3)> = mesh
-        .triangles
-        .iter()
-        .map(|t| {
-            let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
-            (a.min(b).min(c), a.max(b).max(c))
-        })
-        .collect();
+    let bounds = triangle_bounds(&million_triangle_ball());
     let mut g = c.benchmark_group("raytrace/bvh_build");
     g.sample_size(10).measurement_time(Duration::from_secs(8));
     g.throughput(Throughput::Elements(bounds.len() as u64));
@@ -64,7 +41,7 @@ fn mesh_sphere_world() -> World {
     let mut scene = scene_file("glass_sphere.toml");
     scene.solids.truncate(1);
     scene.fluids[0].refractive_index = 1.33;
-    match World::new(&scene, &[million_triangle_sphere()]) {
+    match World::new(&scene, &[million_triangle_ball()]) {
         Ok(w) => w,
         Err(e) => panic!("{e}"),
     }
@@ -92,16 +69,7 @@ fn trace_incoherent(c: &mut Criterion) {
 
     // Random rays from a shell around the ball aimed at random points of its box: a harsher,
     // cache-hostile test of the hierarchy alone (closest hit, no shading).
-    let mut rng = Rng::new(1);
-    let center = Vec3::new(0.0, 0.6, 0.0);
-    let rays: Vec<Ray> = (0..1_000_000)
-        .map(|_| {
-            let mut u = || rng.next_f32() * 2.0 - 1.0;
-            let o = center + Vec3::new(u(), u(), u()).normalize_or(Vec3::X) * 1.5;
-            let target = center + 0.6 * Vec3::new(u(), u(), u());
-            Ray::new(o, (target - o).normalize())
-        })
-        .collect();
+    let rays = random_rays_at_ball(1_000_000, 1);
     let mut g = c.benchmark_group("raytrace/trace/random");
     g.sample_size(10).measurement_time(Duration::from_secs(8));
     g.throughput(Throughput::Elements(rays.len() as u64));

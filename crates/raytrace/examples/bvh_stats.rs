@@ -4,10 +4,8 @@ use std::time::Instant;
 
 use glam::Vec3;
 use liquidsim_raytrace::bvh::Bvh;
-use liquidsim_raytrace::geometry::Ray;
-use liquidsim_raytrace::mesh_gen::uv_sphere;
+use liquidsim_raytrace::mesh_gen::{random_rays_at_ball, triangle_bounds, uv_sphere};
 use liquidsim_scene::FaceSides;
-use liquidsim_scene::rng::Rng;
 
 /// CPU time of this thread in seconds (Linux schedstat), immune to other processes' load.
 fn cpu() -> f64 {
@@ -30,14 +28,7 @@ fn main() {
         stacks,
         FaceSides::fluid_air(0),
     );
-    let bounds: Vec<(Vec3, Vec3)> = mesh
-        .triangles
-        .iter()
-        .map(|t| {
-            let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
-            (a.min(b).min(c), a.max(b).max(c))
-        })
-        .collect();
+    let bounds = triangle_bounds(&mesh);
     let t = Instant::now();
     let bvh = Bvh::build(&bounds);
     println!(
@@ -67,16 +58,7 @@ fn main() {
             liquidsim_raytrace::geometry::TriAccel::new(a, b, c)
         })
         .collect();
-    let mut rng = Rng::new(1);
-    let center = Vec3::new(0.0, 0.6, 0.0);
-    let rays: Vec<Ray> = (0..200_000)
-        .map(|_| {
-            let mut u = || rng.next_f32() * 2.0 - 1.0;
-            let o = center + Vec3::new(u(), u(), u()).normalize_or(Vec3::X) * 1.5;
-            let target = center + 0.6 * Vec3::new(u(), u(), u());
-            Ray::new(o, (target - o).normalize())
-        })
-        .collect();
+    let rays = random_rays_at_ball(200_000, 1);
     let t = Instant::now();
     let c0 = cpu();
     let mut hits = 0;

@@ -4,14 +4,16 @@
 //! first into 32-byte nodes (left child next to its parent). For traversal the tree is collapsed
 //! into 128-byte four-wide nodes (each binary node with its grandchildren) that hold up to four
 //! children's boxes in SIMD lanes, so two cache lines and one pass of four-wide slab arithmetic
-//! decide all four and a ray waits on half as many dependent loads; hit children are visited
-//! nearest first, leaves tested as soon as their box is hit, and the children's nodes are
-//! prefetched.
+//! decide all four and a ray waits on half as many dependent loads; the hit lanes come out of one
+//! compare as a bit mask, leaves are tested as soon as their box is hit, and the hit interior
+//! children are prefetched and visited nearest first.
 //!
-//! The hierarchy knows only primitive bounds; the caller supplies the primitive test, so one tree
-//! serves the liquid's triangles and the scene's analytic solids alike.
+//! The hierarchy knows only primitive bounds; the caller supplies the primitive test, so the same
+//! code serves the liquid's triangles and (in scenes with many) the analytic solids.
 
-use glam::{Vec3, Vec4};
+use std::mem::MaybeUninit;
+
+use glam::{UVec4, Vec3, Vec4};
 
 use crate::geometry::Ray;
 
@@ -235,18 +237,13 @@ impl Bvh {
             Vec4::splat(ray.inv_dir.z),
         );
         let packed = &self.packed[..];
-        let mut stack = [(0u32, 0.0f32); STACK];
+        // Left uninitialised: zeroing it would cost more than a short ray's whole traversal.
+        let mut stack = [MaybeUninit::<(u32, f32)>::uninit(); STACK];
         let mut sp = 0usize;
         let mut index = 0u32;
+        let empty = UVec4::splat(EMPTY);
         loop {
             let n = &packed[index as usize];
-            // Traversal waits on memory: start fetching the interior children now, so the ones
-            // visited later (from the stack) are on their way while the nearest is walked.
-            for k in 0..4 {
-                if n.count[k] == 0 {
-                    prefetch(packed.as_ptr().wrapping_add(n.child[k] as usize));
-                }
-            }
             let (x0, x1) = ((n.min_x - ox) * ix, (n.max_x - ox) * ix);
             let (y0, y1) = ((n.min_y - oy) * iy, (n.max_y - oy) * iy);
             let (z0, z1) = ((n.min_z - oz) * iz, (n.max_z - oz) * iz);
@@ -254,33 +251,29 @@ impl Bvh {
                 .min(x1)
                 .max(y0.min(y1))
                 .max(z0.min(z1))
-                .max(Vec4::splat(t_min))
-                .to_array();
+                .max(Vec4::splat(t_min));
             let far = x0
                 .max(x1)
                 .min(y0.max(y1))
                 .min(z0.max(z1))
-                .min(Vec4::splat(t_max))
-                .to_array();
-            // Hit children, nearest first (insertion sort of at most four).
-            let mut order = [(0usize, 0.0f32); 4];
+                .min(Vec4::splat(t_max));
+            let mut hits =
+                near.cmple(far).bitmask() & UVec4::from_array(n.count).cmpne(empty).bitmask();
+            let near = near.to_array();
+            // Leaf children are tested at once; interior ones are gathered, and their nodes
+            // fetched, to be visited nearest first.
+            let mut inner = [(0u32, 0.0f32); 4];
             let mut m = 0usize;
-            for lane in 0..4 {
-                if n.count[lane] != EMPTY && near[lane] <= far[lane] {
-                    let mut j = m;
-                    while j > 0 && order[j - 1].1 > near[lane] {
-                        order[j] = order[j - 1];
-                        j -= 1;
-                    }
-                    order[j] = (lane, near[lane]);
-                    m += 1;
-                }
-            }
-            // Leaf children are tested at once (nearer first), interior ones visited near first.
-            for &(lane, t_near) in &order[..m] {
+            while hits != 0 {
+                let lane = hits.trailing_zeros() as usize;
+                hits &= hits - 1;
                 let count = n.count[lane];
-                if count > 0 && t_near <= t_max {
-                    let first = n.child[lane];
+                let first = n.child[lane];
+                if count == 0 {
+                    prefetch(packed.as_ptr().wrapping_add(first as usize));
+                    inner[m] = (first, near[lane]);
+                    m += 1;
+                } else if near[lane] <= t_max {
                     for slot in first..first + count {
                         if let Some(t) = prim(slot, t_max) {
                             t_max = t;
@@ -289,10 +282,20 @@ impl Bvh {
                     }
                 }
             }
-            // Interior children onto the stack farthest first; the nearest is popped next.
-            for &(lane, t_near) in order[..m].iter().rev() {
-                if n.count[lane] == 0 && t_near <= t_max && sp < STACK {
-                    stack[sp] = (n.child[lane], t_near);
+            // Farthest first onto the stack (insertion sort of at most four), the nearest
+            // walked next.
+            for i in 1..m {
+                let x = inner[i];
+                let mut j = i;
+                while j > 0 && inner[j - 1].1 < x.1 {
+                    inner[j] = inner[j - 1];
+                    j -= 1;
+                }
+                inner[j] = x;
+            }
+            for &(child, t_near) in &inner[..m] {
+                if t_near <= t_max && sp < STACK {
+                    stack[sp] = MaybeUninit::new((child, t_near));
                     sp += 1;
                 }
             }
@@ -301,7 +304,8 @@ impl Bvh {
                     return best;
                 }
                 sp -= 1;
-                let (cand, t_near) = stack[sp];
+                // SAFETY: every entry below `sp` was written when `sp` moved past it.
+                let (cand, t_near) = unsafe { stack[sp].assume_init() };
                 if t_near <= t_max {
                     index = cand;
                     break;

@@ -314,11 +314,11 @@ impl<R: Recorder> Tracer<'_, R> {
             let Some(h) = world.intersect(ray, t_min, f32::INFINITY, true) else {
                 break None;
             };
-            if let HitKind::Triangle { id: tri, .. } = h.kind
+            if let HitKind::Triangle { slot, .. } = h.kind
                 && rejected < MAX_REJECTIONS
             {
-                let front = ray.dir.dot(world.triangle_normal(tri)) < 0.0;
-                let (f, b) = world.triangle_sides(tri);
+                let front = ray.dir.dot(world.triangle_normal(slot)) < 0.0;
+                let (f, b) = world.triangle_sides(slot);
                 if (if front { f } else { b }) != medium {
                     rejected += 1;
                     t_min = h.t + 1e-5;
@@ -556,6 +556,7 @@ impl<R: Recorder> Tracer<'_, R> {
                     radiance,
                     gx,
                     gy,
+                    ..
                 } => {
                     let n = gx * gy;
                     let scale = radiance * (area / n as f32);

@@ -1,8 +1,46 @@
 //! Tessellated spheres (latitude–longitude grids, welded, outward normals, counter-clockwise from
-//! outside): the 1 M-triangle sphere of the benches and mesh-versus-analytic tests.
+//! outside): the 1 M-triangle sphere of the benches and mesh-versus-analytic tests, and the
+//! benches' random rays at it.
 
 use glam::Vec3;
+use liquidsim_scene::rng::Rng;
 use liquidsim_scene::{FaceSides, Mesh};
+
+use crate::geometry::Ray;
+
+/// Centre of the glass-sphere scene's ball.
+const BALL_CENTER: Vec3 = Vec3::new(0.0, 0.6, 0.0);
+
+/// The benches' ball: the glass-sphere scene's sphere (centre (0, 0.6, 0), radius 0.5) as a
+/// liquid mesh of 2 · 708 · 707 ≈ 1.0 M triangles, fluid 0 inside, air outside.
+pub fn million_triangle_ball() -> Mesh {
+    uv_sphere(BALL_CENTER, 0.5, 708, 707, FaceSides::fluid_air(0))
+}
+
+/// `n` random rays from a shell of radius 1.5 around [`million_triangle_ball`]'s centre, aimed
+/// at random points of a box of half-size 0.6 around it: a cache-hostile test of a hierarchy.
+pub fn random_rays_at_ball(n: usize, seed: u64) -> Vec<Ray> {
+    let mut rng = Rng::new(seed);
+    (0..n)
+        .map(|_| {
+            let mut u = || rng.next_f32() * 2.0 - 1.0;
+            let o = BALL_CENTER + Vec3::new(u(), u(), u()).normalize_or(Vec3::X) * 1.5;
+            let target = BALL_CENTER + 0.6 * Vec3::new(u(), u(), u());
+            Ray::new(o, (target - o).normalize())
+        })
+        .collect()
+}
+
+/// Every triangle's bounding box `(min, max)`, the input of [`crate::bvh::Bvh::build`].
+pub fn triangle_bounds(mesh: &Mesh) -> Vec<(Vec3, Vec3)> {
+    mesh.triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+            (a.min(b).min(c), a.max(b).max(c))
+        })
+        .collect()
+}
 
 /// A UV sphere with `stacks` latitude bands and `slices` longitude segments, every face tagged
 /// with `sides`. It has `2·slices·(stacks − 1)` triangles.

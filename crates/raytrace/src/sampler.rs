@@ -28,14 +28,16 @@ pub fn pixel_rng(seed: u64, x: u32, y: u32, width: u32) -> Rng {
 /// Fills `out` with `n` stratified points in `[0, 1)²`, in a random order when `shuffle`.
 pub fn stratified(rng: &mut Rng, n: usize, shuffle: bool, out: &mut Vec<[f32; 2]>) {
     out.clear();
-    let k = (n as f64).sqrt().round() as usize;
+    let k = n.isqrt();
     if k * k == n {
         let inv = 1.0 / k as f32;
+        out.reserve(n);
         for j in 0..k {
-            for i in 0..k {
+            let y = j as f32;
+            out.extend((0..k).map(|i| {
                 let [a, b] = pair(rng);
-                out.push([(i as f32 + a) * inv, (j as f32 + b) * inv]);
-            }
+                [(i as f32 + a) * inv, (y + b) * inv]
+            }));
         }
         if shuffle {
             shuffle_in_place(rng, out);
@@ -43,12 +45,10 @@ pub fn stratified(rng: &mut Rng, n: usize, shuffle: bool, out: &mut Vec<[f32; 2]
     } else {
         // Latin hypercube: one sample in every row and every column of an n × n grid.
         let inv = 1.0 / n as f32;
-        for i in 0..n {
-            out.push([
-                (i as f32 + rng.next_f32()) * inv,
-                (i as f32 + rng.next_f32()) * inv,
-            ]);
-        }
+        out.extend((0..n).map(|i| {
+            let a = rng.next_f32();
+            [(i as f32 + a) * inv, (i as f32 + rng.next_f32()) * inv]
+        }));
         let mut ys: Vec<f32> = out.iter().map(|p| p[1]).collect();
         shuffle_in_place(rng, &mut ys);
         for (p, y) in out.iter_mut().zip(ys) {

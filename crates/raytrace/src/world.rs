@@ -1,6 +1,7 @@
-//! The scene prepared for tracing: resolved materials and media, the liquid meshes' triangles and
-//! the scene's bounded solids under one BVH, half-spaces as infinite planes beside it, point and
-//! rectangular area lights (SPEC §3).
+//! The scene prepared for tracing: resolved materials and media, the liquid meshes' triangles
+//! under a BVH (stored in its leaf order beside their media), the scene's bounded solids beside it
+//! (tested one by one when few, else under a BVH of their own), half-spaces as infinite planes,
+//! point and rectangular area lights (SPEC §3).
 //!
 //! Media: index 0 is air (n = 1, no absorption); fluid `i` of the scene is medium `1 + i`; each
 //! transparent solid has its own medium from its material. A mesh triangle's [`FaceSides`] name the
@@ -16,7 +17,7 @@ use crate::RenderError;
 use crate::bvh::Bvh;
 use crate::geometry::{Analytic, Plane, Ray, TriAccel};
 
-/// Up to this many analytic objects and no triangles are tested without the BVH.
+/// Up to this many analytic objects are tested one by one; more get their own BVH.
 const SMALL_SCENE: usize = 4;
 
 /// Index of a medium in [`World::media`]; 0 is air.
@@ -174,7 +175,23 @@ pub enum LightSource {
         gx: u32,
         /// Sample grid rows.
         gy: u32,
+        /// `u / |u|²`: a point's offset from the centre dotted with it is its coordinate along
+        /// `u` (±1 at the edges).
+        u_dual: Vec3,
+        /// `v / |v|²`, likewise.
+        v_dual: Vec3,
     },
+}
+
+/// A triangle in BVH slot order, prepared for intersection, with its media.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct SlotPrim {
+    /// The triangle.
+    pub tri: TriAccel,
+    /// Its index in the concatenated meshes.
+    pub id: u32,
+    /// Media on the (front, back) side of the triangle.
+    pub sides: (MediumId, MediumId),
 }
 
 /// What a ray hit.
@@ -184,6 +201,8 @@ pub enum HitKind {
     Triangle {
         /// Triangle index in the concatenated meshes.
         id: u32,
+        /// Its leaf slot in the BVH (index into [`World::slot_prims`]).
+        slot: u32,
         /// Barycentric of vertex 1.
         u: f32,
         /// Barycentric of vertex 2.
@@ -233,10 +252,16 @@ pub struct World {
     pub triangles: Vec<[u32; 3]>,
     /// Media on both sides of each triangle.
     pub sides: Vec<(MediumId, MediumId)>,
-    /// The hierarchy over triangles (ids `0..n`) and objects (ids `n..`).
+    /// The hierarchy over the mesh triangles. The solids stay out of it: a floor's box would
+    /// otherwise enlarge every node on its way to the root, and every ray near the floor would
+    /// walk that whole chain.
     pub bvh: Bvh,
-    /// Triangles in BVH slot order (objects' slots hold a placeholder).
-    pub slot_tris: Vec<TriAccel>,
+    /// The triangles in BVH slot order, with what a hit needs first stored beside each, so a
+    /// leaf's tests and the hit's sides and normal read one stretch of memory.
+    pub slot_prims: Vec<SlotPrim>,
+    /// The hierarchy over the analytic objects when there are more than a handful (else empty,
+    /// and they are tested one by one).
+    pub object_bvh: Bvh,
     tri_count: u32,
     /// A hash of everything that determines the image (for checkpoint validity).
     pub fingerprint: u64,
@@ -391,6 +416,8 @@ impl World {
                         radiance,
                         gx,
                         gy,
+                        u_dual: u / u.length_squared(),
+                        v_dual: v / v.length_squared(),
                     });
                 }
             }
@@ -419,7 +446,7 @@ impl World {
         if triangles.len() + objects.len() >= u32::MAX as usize / 2 {
             return Err(RenderError::Mesh("too many triangles".into()));
         }
-        let mut bounds: Vec<(Vec3, Vec3)> = {
+        let bounds: Vec<(Vec3, Vec3)> = {
             use rayon::prelude::*;
             triangles
                 .par_iter()
@@ -429,21 +456,26 @@ impl World {
                 })
                 .collect()
         };
-        bounds.extend(objects.iter().map(|o| o.shape.bounds()));
         let bvh = Bvh::build(&bounds);
-        let slot_tris: Vec<TriAccel> = {
+        let slot_prims: Vec<SlotPrim> = {
             use rayon::prelude::*;
             bvh.order
                 .par_iter()
                 .map(|&id| {
-                    if id < tri_count {
-                        let [a, b, c] = triangles[id as usize].map(|i| positions[i as usize]);
-                        TriAccel::new(a, b, c)
-                    } else {
-                        TriAccel::default()
+                    let [a, b, c] = triangles[id as usize].map(|i| positions[i as usize]);
+                    SlotPrim {
+                        tri: TriAccel::new(a, b, c),
+                        id,
+                        sides: sides[id as usize],
                     }
                 })
                 .collect()
+        };
+        let object_bvh = if objects.len() > SMALL_SCENE {
+            let bounds: Vec<(Vec3, Vec3)> = objects.iter().map(|o| o.shape.bounds()).collect();
+            Bvh::build(&bounds)
+        } else {
+            Bvh::default()
         };
 
         let mut world = World {
@@ -460,7 +492,8 @@ impl World {
             triangles,
             sides,
             bvh,
-            slot_tris,
+            slot_prims,
+            object_bvh,
             tri_count,
             fingerprint: 0,
         };
@@ -511,51 +544,15 @@ impl World {
     /// Closest hit in `(t_min, t_max)`; area lights count when `lights` is set.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32, lights: bool) -> Option<Hit> {
-        let mut best: Option<Hit> = None;
-        let mut t_max = t_max;
-        let tri_count = self.tri_count;
-        let order = &self.bvh.order[..];
-        let tris = &self.slot_tris[..];
-        let mut uv = (0.0f32, 0.0f32);
-        if tri_count == 0 && self.objects.len() <= SMALL_SCENE {
-            // A handful of solids and no mesh: testing them all beats walking a tree.
-            for (i, o) in self.objects.iter().enumerate() {
-                if let Some(t) = o.shape.intersect(ray, t_min, t_max) {
-                    t_max = t;
-                    best = Some(Hit {
-                        t,
-                        kind: HitKind::Object(i as u32),
-                    });
-                }
-            }
-        } else if let Some((slot, t)) = self.bvh.closest(ray, t_min, t_max, |slot, tmax| {
-            let id = order[slot as usize];
-            if id < tri_count {
-                let (t, u, v) = tris[slot as usize].intersect(ray, t_min, tmax)?;
-                uv = (u, v);
-                Some(t)
-            } else {
-                self.objects[(id - tri_count) as usize]
-                    .shape
-                    .intersect(ray, t_min, tmax)
-            }
-        }) {
-            let id = order[slot as usize];
-            t_max = t;
-            best = Some(Hit {
-                t,
-                kind: if id < tri_count {
-                    // Recompute barycentrics: `uv` holds those of the last accepted primitive,
-                    // which is the closest one because acceptance only ever shrinks t_max.
-                    HitKind::Triangle {
-                        id,
-                        u: uv.0,
-                        v: uv.1,
-                    }
-                } else {
-                    HitKind::Object(id - tri_count)
-                },
-            });
+        // The few solids first: a near hit on them (the floor under the liquid) shortens the
+        // ray before it walks the mesh's hierarchy.
+        let mut best = self.intersect_objects(ray, t_min, t_max);
+        let mut t_max = best.map_or(t_max, |h| h.t);
+        if !self.slot_prims.is_empty()
+            && let Some(h) = self.intersect_triangles(ray, t_min, t_max)
+        {
+            t_max = h.t;
+            best = Some(h);
         }
         for (i, (plane, _)) in self.planes.iter().enumerate() {
             if let Some(t) = plane.intersect(ray, t_min, t_max) {
@@ -570,9 +567,9 @@ impl World {
             for (i, l) in self.lights.iter().enumerate() {
                 if let LightSource::Area {
                     center,
-                    u,
-                    v,
                     normal,
+                    u_dual,
+                    v_dual,
                     ..
                 } = *l
                 {
@@ -585,9 +582,7 @@ impl World {
                         continue;
                     }
                     let d = ray.at(t) - center;
-                    let a = d.dot(u) / u.length_squared();
-                    let b = d.dot(v) / v.length_squared();
-                    if a.abs() <= 1.0 && b.abs() <= 1.0 {
+                    if d.dot(u_dual).abs() <= 1.0 && d.dot(v_dual).abs() <= 1.0 {
                         t_max = t;
                         best = Some(Hit {
                             t,
@@ -600,23 +595,73 @@ impl World {
         best
     }
 
+    /// The nearest analytic object: a handful are tested one by one (cheaper than walking a
+    /// tree), more through their own hierarchy.
+    #[inline]
+    fn intersect_objects(&self, ray: &Ray, t_min: f32, mut t_max: f32) -> Option<Hit> {
+        if !self.object_bvh.nodes.is_empty() {
+            let objects = &self.objects[..];
+            let order = &self.object_bvh.order[..];
+            let (slot, t) = self.object_bvh.closest(ray, t_min, t_max, |slot, tmax| {
+                objects[order[slot as usize] as usize]
+                    .shape
+                    .intersect(ray, t_min, tmax)
+            })?;
+            return Some(Hit {
+                t,
+                kind: HitKind::Object(order[slot as usize]),
+            });
+        }
+        let mut best = None;
+        for (i, o) in self.objects.iter().enumerate() {
+            if let Some(t) = o.shape.intersect(ray, t_min, t_max) {
+                t_max = t;
+                best = Some(Hit {
+                    t,
+                    kind: HitKind::Object(i as u32),
+                });
+            }
+        }
+        best
+    }
+
+    /// The nearest mesh triangle through the BVH (kept out of line: its register-hungry
+    /// traversal would otherwise burden the solids' path at every call).
+    #[inline(never)]
+    fn intersect_triangles(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
+        let prims = &self.slot_prims[..];
+        let mut uv = (0.0f32, 0.0f32);
+        let (slot, t) = self.bvh.closest(ray, t_min, t_max, |slot, tmax| {
+            let (t, u, v) = prims[slot as usize].tri.intersect(ray, t_min, tmax)?;
+            uv = (u, v);
+            Some(t)
+        })?;
+        // `uv` holds the barycentrics of the last accepted triangle, which is the closest one
+        // because acceptance only ever shrinks t_max.
+        Some(Hit {
+            t,
+            kind: HitKind::Triangle {
+                id: prims[slot as usize].id,
+                slot,
+                u: uv.0,
+                v: uv.1,
+            },
+        })
+    }
+
     /// Geometric and shading normals (unit) at a hit point, and the hit surface.
     #[inline]
     pub fn surface_at(&self, hit: &Hit, p: Vec3) -> (Vec3, Vec3, Surface) {
         match hit.kind {
-            HitKind::Triangle { id, u, v } => {
+            HitKind::Triangle { id, slot, u, v } => {
+                let prim = &self.slot_prims[slot as usize];
+                let ng = prim.tri.normal().normalize_or(Vec3::Y);
                 let [i0, i1, i2] = self.triangles[id as usize];
-                let (a, b, c) = (
-                    self.positions[i0 as usize],
-                    self.positions[i1 as usize],
-                    self.positions[i2 as usize],
-                );
-                let ng = (b - a).cross(c - a).normalize_or(Vec3::Y);
                 let ns = ((1.0 - u - v) * self.normals[i0 as usize]
                     + u * self.normals[i1 as usize]
                     + v * self.normals[i2 as usize])
                     .normalize_or(ng);
-                let (front, back) = self.sides[id as usize];
+                let (front, back) = prim.sides;
                 (ng, ns, Surface::Interface { front, back })
             }
             HitKind::Object(i) => {
@@ -638,22 +683,16 @@ impl World {
         }
     }
 
-    /// The media on the (front, back) side of a triangle.
+    /// The media on the (front, back) side of the triangle in BVH slot `slot`.
     #[inline]
-    pub fn triangle_sides(&self, id: u32) -> (MediumId, MediumId) {
-        self.sides[id as usize]
+    pub fn triangle_sides(&self, slot: u32) -> (MediumId, MediumId) {
+        self.slot_prims[slot as usize].sides
     }
 
-    /// Unit geometric normal of a triangle.
+    /// Unnormalised geometric normal of the triangle in BVH slot `slot`.
     #[inline]
-    pub fn triangle_normal(&self, id: u32) -> Vec3 {
-        let [i0, i1, i2] = self.triangles[id as usize];
-        let (a, b, c) = (
-            self.positions[i0 as usize],
-            self.positions[i1 as usize],
-            self.positions[i2 as usize],
-        );
-        (b - a).cross(c - a)
+    pub fn triangle_normal(&self, slot: u32) -> Vec3 {
+        self.slot_prims[slot as usize].tri.normal()
     }
 }
 
