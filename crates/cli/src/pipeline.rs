@@ -72,7 +72,6 @@ pub fn run(args: &RunArgs, globals: Globals) -> Result<(), CliError> {
             output: Some(root.clone()),
             resume,
         },
-        globals,
         &display,
     )?;
 
@@ -111,8 +110,6 @@ pub fn run(args: &RunArgs, globals: Globals) -> Result<(), CliError> {
         globals,
         &display,
     )?;
-    if !globals.quiet {
-        eprintln!("done: images in {}", run.images_dir().display());
-    }
+    eprintln!("done: images in {}", run.images_dir().display());
     Ok(())
 }

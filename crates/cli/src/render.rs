@@ -120,7 +120,7 @@ pub fn run_in(
         let Some(out) = &args.output else {
             return Err(CliError::invalid(anyhow!("--scene needs -o IMAGE")));
         };
-        let (film, _) = render_frame(&world, &job, &scene.name, globals, display)?;
+        let (film, _) = render_frame(&world, &job, &scene.name, display)?;
         let is_exr = out
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("exr"));
@@ -185,9 +185,8 @@ pub fn run_in(
         let world = world_for_frame(&scene, &run, n)?;
         let mut job = job_for(&world, args)?;
         job.checkpoint_dir = Some(run.tiles_dir(n));
-        let (film, frame_rays) =
-            render_frame(&world, &job, &format!("frame {n}"), globals, display)
-                .inspect_err(|_| stage.abandon())?;
+        let (film, frame_rays) = render_frame(&world, &job, &format!("frame {n}"), display)
+            .inspect_err(|_| stage.abandon())?;
         rays += frame_rays;
         for f in &outputs {
             match f {
@@ -228,7 +227,6 @@ fn render_frame(
     world: &World,
     job: &RenderJob,
     label: &str,
-    globals: Globals,
     display: &progress::Display,
 ) -> Result<(Film, u64), CliError> {
     let tiles = job.tiles().map_err(CliError::invalid)?.len() as u64;
@@ -249,21 +247,19 @@ fn render_frame(
             resumed,
         } => {
             let secs = start.elapsed().as_secs_f64();
-            if !globals.quiet {
-                display.println(format!(
-                    "{label}: {}×{} at {} spp in {secs:.2} s, {:.1} M rays ({:.1} Mrays/s){}",
-                    film.width,
-                    film.height,
-                    job.spp,
-                    rays as f64 / 1e6,
-                    rays as f64 / secs.max(1e-9) / 1e6,
-                    if resumed > 0 {
-                        format!(", {resumed} tiles resumed")
-                    } else {
-                        String::new()
-                    }
-                ));
-            }
+            display.println(format!(
+                "{label}: {}×{} at {} spp in {secs:.2} s, {:.1} M rays ({:.1} Mrays/s){}",
+                film.width,
+                film.height,
+                job.spp,
+                rays as f64 / 1e6,
+                rays as f64 / secs.max(1e-9) / 1e6,
+                if resumed > 0 {
+                    format!(", {resumed} tiles resumed")
+                } else {
+                    String::new()
+                }
+            ));
             Ok((film, rays))
         }
         RenderOutcome::Incomplete { done, total } => Err(CliError::runtime(anyhow!(

@@ -140,15 +140,11 @@ pub fn unsupported(scene: &liquidsim_scene::Scene) -> Vec<String> {
 
 /// Runs `liquidsim simulate`.
 pub fn run(args: &SimulateArgs, globals: Globals) -> Result<(), CliError> {
-    run_in(args, globals, &progress::Display::standalone(globals.quiet))
+    run_in(args, &progress::Display::standalone(globals.quiet))
 }
 
 /// Runs `liquidsim simulate`, drawing its progress in `display`.
-pub fn run_in(
-    args: &SimulateArgs,
-    globals: Globals,
-    display: &progress::Display,
-) -> Result<(), CliError> {
+pub fn run_in(args: &SimulateArgs, display: &progress::Display) -> Result<(), CliError> {
     let scene_text = std::fs::read_to_string(&args.scene)
         .with_context(|| format!("cannot read scene file {}", args.scene.display()))
         .map_err(CliError::invalid)?;
@@ -233,17 +229,15 @@ pub fn run_in(
         (solver, stats)
     };
 
-    if !globals.quiet && solver.courant_number() > 1.1 {
+    if solver.courant_number() > 1.1 {
         display.println(format!(
             "warning: c·dt/h = {:.2} exceeds the relaxation's stability limit (about 1.1); \
              lower simulation.time_step or the speed of sound",
             solver.courant_number()
         ));
     }
-    if !globals.quiet {
-        for w in unsupported(&scene) {
-            display.println(format!("warning: {w}"));
-        }
+    for w in unsupported(&scene) {
+        display.println(format!("warning: {w}"));
     }
     let start = solver.frame_index();
     let pb = display.stage("simulate", total);
@@ -303,18 +297,16 @@ pub fn run_in(
             if secs > 0.0 { simulated / secs } else { 0.0 }
         ),
     );
-    if !globals.quiet {
-        display.println(format!(
-            "simulated {} frames ({:.3} s) of {} particles in {:.1} s ({:.4} simulated s per \
-             wall s, worst mean density error {:.2} %) -> {}",
-            total - start,
-            simulated,
-            solver.particle_count(),
-            secs,
-            if secs > 0.0 { simulated / secs } else { 0.0 },
-            worst_error * 100.0,
-            run.root().display()
-        ));
-    }
+    display.println(format!(
+        "simulated {} frames ({:.3} s) of {} particles in {:.1} s ({:.4} simulated s per \
+         wall s, worst mean density error {:.2} %) -> {}",
+        total - start,
+        simulated,
+        solver.particle_count(),
+        secs,
+        if secs > 0.0 { simulated / secs } else { 0.0 },
+        worst_error * 100.0,
+        run.root().display()
+    ));
     Ok(())
 }

@@ -180,3 +180,32 @@ fn convert_rejects_unknown_extension_and_corrupt_input() {
         text(&out.stderr)
     );
 }
+
+#[test]
+fn quiet_run_still_prints_summaries() {
+    let tmp = tempfile::tempdir().expect("tempdir");
+    let dir = tmp.path().join("run");
+    let scene = repo().join("tests/data/tiny_splash.toml");
+    let out = liquidsim(&[
+        "--quiet",
+        "run",
+        scene.to_str().expect("utf-8"),
+        "-o",
+        dir.to_str().expect("utf-8"),
+    ]);
+    let stderr = text(&out.stderr);
+    let stdout = text(&out.stdout);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    // One summary per stage (the solver's rate, the meshes, each frame's rays), no bars.
+    assert!(
+        stderr.contains("simulated 3 frames") && stderr.contains("simulated s per wall s"),
+        "{stderr}"
+    );
+    assert!(stdout.contains("meshed 4 frames"), "{stdout}");
+    assert_eq!(stderr.matches("Mrays/s").count(), 4, "{stderr}");
+    assert!(stderr.contains("done: images in"), "{stderr}");
+    assert!(!stderr.contains("ETA") && !stderr.contains("waiting"), "{stderr}");
+    for n in 0..4 {
+        assert!(dir.join(format!("images/{n:06}.png")).exists());
+    }
+}
