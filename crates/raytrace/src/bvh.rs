@@ -1,7 +1,7 @@
 //! A bounding volume hierarchy: built top-down with the binned surface area heuristic (Wald 2007,
 //! 16 bins along the axis of largest centroid extent), primitive records partitioned in place so
-//! every pass streams through memory, subtrees built in parallel with rayon, then flattened depth
-//! first into 32-byte nodes (left child next to its parent). For traversal the tree is collapsed
+//! every pass streams through memory, subtrees built in parallel with rayon, then written once,
+//! depth first, into one array of 32-byte nodes (left child next to its parent). For traversal the tree is collapsed
 //! into 128-byte four-wide nodes (each binary node with its grandchildren) that hold up to four
 //! children's boxes in SIMD lanes, so two cache lines and one pass of four-wide slab arithmetic
 //! decide all four and a ray waits on half as many dependent loads; the hit lanes come out of one
@@ -188,7 +188,15 @@ impl Bvh {
                 id: i as u32,
             })
             .collect();
-        let nodes = build_subtree(&mut refs, 0);
+        let built = build_parallel(&mut refs, 0);
+        let zero = Node {
+            min: [0.0; 3],
+            index: 0,
+            max: [0.0; 3],
+            count: 0,
+        };
+        let mut nodes = vec![zero; built.len()];
+        built.write(&mut nodes, 0);
         let order = refs.par_iter().map(|r| r.id).collect();
         let packed = pack(&nodes);
         Bvh {
@@ -366,15 +374,75 @@ fn node_of(b: &Bounds, index: u32, count: u32) -> Node {
     }
 }
 
-/// Builds the subtree over `prims` (occupying leaf slots from `offset`), returning its nodes
-/// with indices relative to the subtree's first node.
-fn build_subtree(prims: &mut [PrimRef], offset: usize) -> Vec<Node> {
-    let mut nodes = Vec::with_capacity(2 * prims.len() / 3 + 1);
-    build_into(prims, offset, &mut nodes);
-    nodes
+/// A subtree under construction: built serially into one array (indices relative to its first
+/// node), or a root whose two halves were built on different threads. Written out once at the
+/// end, so no level of the parallel recursion copies its subtrees' nodes into a new array.
+enum Built {
+    Flat(Vec<Node>),
+    Split(Node, Box<(Built, Built)>, usize),
 }
 
-fn build_into(prims: &mut [PrimRef], offset: usize, nodes: &mut Vec<Node>) {
+impl Built {
+    fn len(&self) -> usize {
+        match self {
+            Built::Flat(v) => v.len(),
+            Built::Split(_, _, len) => *len,
+        }
+    }
+
+    /// Writes the subtree into `out` (exactly its length), its first node at index `base`.
+    fn write(&self, out: &mut [Node], base: u32) {
+        match self {
+            Built::Flat(v) => {
+                for (o, n) in out.iter_mut().zip(v) {
+                    *o = *n;
+                    if n.count == 0 {
+                        o.index += base;
+                    }
+                }
+            }
+            Built::Split(node, halves, _) => {
+                let (left, right) = &**halves;
+                let (head, rest) = out.split_at_mut(1);
+                let (lo, ro) = rest.split_at_mut(left.len());
+                let right_base = base + 1 + left.len() as u32;
+                head[0] = Node {
+                    index: right_base,
+                    count: 0,
+                    ..*node
+                };
+                rayon::join(|| left.write(lo, base + 1), || right.write(ro, right_base));
+            }
+        }
+    }
+}
+
+/// Builds the subtree over `prims` (occupying leaf slots from `offset`), splitting the work
+/// between threads while it is large.
+fn build_parallel(prims: &mut [PrimRef], offset: usize) -> Built {
+    let n = prims.len();
+    if n < PARALLEL_THRESHOLD {
+        // A binary tree over n primitives has fewer than 2n nodes: no reallocation.
+        let mut nodes = Vec::with_capacity(2 * n);
+        build_into(prims, offset, &mut nodes);
+        return Built::Flat(nodes);
+    }
+    let (node, mid) = split_node(prims, offset);
+    let Some(mid) = mid else {
+        return Built::Flat(vec![node]);
+    };
+    let (left, right) = prims.split_at_mut(mid);
+    let halves = rayon::join(
+        || build_parallel(left, offset),
+        || build_parallel(right, offset + mid),
+    );
+    let len = 1 + halves.0.len() + halves.1.len();
+    Built::Split(node, Box::new(halves), len)
+}
+
+/// The node over `prims` (occupying leaf slots from `offset`) and, unless it stays a leaf, the
+/// point where its primitives were partitioned into two children.
+fn split_node(prims: &mut [PrimRef], offset: usize) -> (Node, Option<usize>) {
     let mut bounds = Bounds::EMPTY;
     let mut cbounds = Bounds::EMPTY;
     for p in prims.iter() {
@@ -383,15 +451,14 @@ fn build_into(prims: &mut [PrimRef], offset: usize, nodes: &mut Vec<Node>) {
         cbounds.grow_point(p.centroid2());
     }
     let n = prims.len();
-    let me = nodes.len();
-    nodes.push(node_of(&bounds, offset as u32, n as u32));
+    let leaf = node_of(&bounds, offset as u32, n as u32);
     if n <= 2 {
-        return;
+        return (leaf, None);
     }
     let mid = match find_split(prims, &bounds, &cbounds) {
         Some((axis, pos, cost)) => {
             if n <= MAX_LEAF && INTERSECT_COST * n as f32 <= cost {
-                return;
+                return (leaf, None);
             }
             let lo = cbounds.min[axis];
             let scale = BINS as f32 / (cbounds.max[axis] - lo);
@@ -399,40 +466,30 @@ fn build_into(prims: &mut [PrimRef], offset: usize, nodes: &mut Vec<Node>) {
         }
         None => {
             if n <= MAX_LEAF {
-                return;
+                return (leaf, None);
             }
             n / 2
         }
     };
     let mid = if mid == 0 || mid == n { n / 2 } else { mid };
-    let (left, right) = prims.split_at_mut(mid);
-    if n >= PARALLEL_THRESHOLD {
-        let (ln, rn) = rayon::join(
-            || build_subtree(left, offset),
-            || build_subtree(right, offset + mid),
-        );
-        let base = nodes.len() as u32;
-        let right_base = base + ln.len() as u32;
-        append_shifted(nodes, &ln, base);
-        append_shifted(nodes, &rn, right_base);
-        nodes[me].index = right_base;
-    } else {
-        build_into(left, offset, nodes);
-        let right_index = nodes.len() as u32;
-        build_into(right, offset + mid, nodes);
-        nodes[me].index = right_index;
-    }
-    nodes[me].count = 0;
+    (leaf, Some(mid))
 }
 
-fn append_shifted(nodes: &mut Vec<Node>, sub: &[Node], base: u32) {
-    nodes.extend(sub.iter().map(|n| {
-        let mut n = *n;
-        if n.count == 0 {
-            n.index += base;
-        }
-        n
-    }));
+/// Builds the subtree over `prims` serially, appending its nodes (depth first, left child next
+/// to its parent) to `nodes`.
+fn build_into(prims: &mut [PrimRef], offset: usize, nodes: &mut Vec<Node>) {
+    let (node, mid) = split_node(prims, offset);
+    let me = nodes.len();
+    nodes.push(node);
+    let Some(mid) = mid else {
+        return;
+    };
+    let (left, right) = prims.split_at_mut(mid);
+    build_into(left, offset, nodes);
+    let right_index = nodes.len() as u32;
+    build_into(right, offset + mid, nodes);
+    nodes[me].index = right_index;
+    nodes[me].count = 0;
 }
 
 #[inline(always)]
