@@ -827,10 +827,9 @@ impl Solver {
                     let w = P4::splat(vi)
                         .sub(unsafe { vel.load4(j, valid, Vec3A::ZERO) })
                         .dot(d);
+                    // Not branching on `m` again: whether an approaching pair is among the
+                    // close ones is too random to predict; masked lanes add zero.
                     let m = close & w.cmpgt(Vec4::ZERO);
-                    if !m.any() {
-                        continue;
-                    }
                     let rl = sqrt4(r2);
                     let inv = Vec4::select(m, Vec4::ONE / rl, Vec4::ZERO);
                     let u = w * inv;
@@ -1000,13 +999,11 @@ impl Solver {
                     let d = unsafe { pos.load4(j, valid, pb + far) }.sub(p4);
                     let r2 = d.dot(d);
                     let close = r2.cmplt(h2v);
-                    if !close.any() {
-                        continue;
-                    }
+                    // Branch-free, as in the relaxation: chunks without a close lane add zero.
                     let om = Vec4::select(close, Vec4::ONE - sqrt4(r2) * inv_h, Vec4::ZERO);
                     rho4 += om * om;
                     rhon4 += om * om * om;
-                    if !single {
+                    if !single && close.any() {
                         let (bits, r2) = (close.bitmask(), r2.to_array());
                         for k in 0..4 {
                             if bits >> k & 1 != 0 && r2[k] < nearest.0 {
@@ -1064,6 +1061,11 @@ impl Solver {
                 }
             }
             let branges = &branges[..nbr_];
+            let slots = |r: &[[u32; 2]]| r.iter().map(|r| (r[1] - r[0]) as usize / 4 + 1).sum();
+            sc.fluid.clear();
+            sc.fluid.reserve(slots(ranges));
+            sc.boundary.clear();
+            sc.boundary.reserve(slots(branges));
             let (s, e) = grid.range(cell);
             for k in 0..e - s {
                 let i = if rev { e - 1 - k } else { s + k };
@@ -1074,13 +1076,12 @@ impl Solver {
                 let pi = unsafe { pos.get(iu) };
                 let p4 = P4::splat(pi);
                 let (mut rho4, mut rhon4) = (Vec4::ZERO, Vec4::ZERO);
+                // Branch-free: the test whether a chunk has a close lane is too random to
+                // predict, so every chunk is evaluated and kept only if it has one.
                 let mut scan = |src: SoaPtr, j: usize, valid: u32, out: &mut Vec<Found4>| {
                     let d = unsafe { src.load4(j, valid, pi + far) }.sub(p4);
                     let r2 = d.dot(d);
                     let close = r2.cmplt(h2v);
-                    if !close.any() {
-                        return;
-                    }
                     let rl = sqrt4(r2);
                     let om = Vec4::select(close, Vec4::ONE - rl * inv_h, Vec4::ZERO);
                     let om2 = om * om;
@@ -1088,12 +1089,18 @@ impl Solver {
                     rhon4 += om2 * om;
                     let inv =
                         Vec4::select(close & r2.cmpgt(Vec4::ZERO), Vec4::ONE / rl, Vec4::ZERO);
-                    out.push(Found4 {
-                        j: j as u32,
-                        valid,
-                        om,
-                        dir: d.scale(inv),
-                    });
+                    let len = out.len();
+                    debug_assert!(len < out.capacity());
+                    // SAFETY: the cell reserved a slot for every chunk of its ranges.
+                    unsafe {
+                        out.as_mut_ptr().add(len).write(Found4 {
+                            j: j as u32,
+                            valid,
+                            om,
+                            dir: d.scale(inv),
+                        });
+                        out.set_len(len + close.any() as usize);
+                    }
                 };
                 sc.fluid.clear();
                 sc.boundary.clear();
