@@ -5,7 +5,7 @@
 //! Every test returns the nearest parameter `t` in `(t_min, t_max)`, so a ray that starts inside a
 //! transparent solid finds its exit.
 
-use glam::Vec3;
+use glam::{Vec3, Vec3A};
 use liquidsim_scene::Shape;
 use liquidsim_scene::shape::plate_frame;
 
@@ -25,10 +25,11 @@ impl Ray {
     #[inline]
     pub fn new(origin: Vec3, dir: Vec3) -> Self {
         // A zero component gives ±∞, which the slab tests handle (NaNs from 0·∞ lose in min/max).
+        // One four-wide division instead of three scalar ones (same values).
         Ray {
             origin,
             dir,
-            inv_dir: dir.recip(),
+            inv_dir: Vec3::from(Vec3A::from(dir).recip()),
         }
     }
 
@@ -201,9 +202,12 @@ impl Analytic {
     }
 
     /// Outward unit normal at the surface point `p`.
+    #[inline]
     pub fn normal(&self, p: Vec3) -> Vec3 {
         match *self {
-            Analytic::Sphere { center, .. } => (p - center).normalize_or(Vec3::Y),
+            // p lies on the sphere, so dividing by the radius normalises (no square root).
+            Analytic::Sphere { center, radius } if radius > 0.0 => (p - center) * radius.recip(),
+            Analytic::Sphere { .. } => Vec3::Y,
             Analytic::Box { min, max } => box_normal(p - 0.5 * (min + max), 0.5 * (max - min)),
             Analytic::Oriented { center, axes, half } => {
                 let d = p - center;
@@ -247,8 +251,10 @@ impl Plane {
     }
 }
 
+/// Nearest parameter beyond `t_min` where the ray `oc + t·d` (origin relative to the centre, `d`
+/// unit) meets the sphere of `radius` about the origin.
 #[inline(always)]
-fn sphere_hit(oc: Vec3, d: Vec3, radius: f32, t_min: f32) -> Option<f32> {
+pub(crate) fn sphere_hit(oc: Vec3, d: Vec3, radius: f32, t_min: f32) -> Option<f32> {
     let b = oc.dot(d);
     // Distance² from the centre to the line, computed stably (Haines et al., Ray Tracing Gems 7).
     let f = oc - b * d;
@@ -269,8 +275,10 @@ fn sphere_hit(oc: Vec3, d: Vec3, radius: f32, t_min: f32) -> Option<f32> {
     }
 }
 
+/// Nearest parameter beyond `t_min` where the ray from `o` with reciprocal direction `inv`
+/// meets the surface of the box `min`–`max` (its exit when it starts inside).
 #[inline(always)]
-fn slab_hit(o: Vec3, inv: Vec3, min: Vec3, max: Vec3, t_min: f32) -> Option<f32> {
+pub(crate) fn slab_hit(o: Vec3, inv: Vec3, min: Vec3, max: Vec3, t_min: f32) -> Option<f32> {
     let t0 = (min - o) * inv;
     let t1 = (max - o) * inv;
     let near = t0.min(t1).max_element();

@@ -15,7 +15,7 @@ use liquidsim_scene::{
 
 use crate::RenderError;
 use crate::bvh::Bvh;
-use crate::geometry::{Analytic, Plane, Ray, TriAccel};
+use crate::geometry::{Analytic, Plane, Ray, TriAccel, slab_hit, sphere_hit};
 
 /// Up to this many analytic objects are tested one by one; more get their own BVH.
 const SMALL_SCENE: usize = 4;
@@ -147,6 +147,30 @@ pub struct Object {
     pub surface: Surface,
 }
 
+/// A few analytic objects by shape: spheres (centre, radius, object index), axis-aligned boxes
+/// (corners, index) and the indices of the rest.
+#[derive(Debug, Clone, Default)]
+struct Direct {
+    spheres: Vec<(Vec3, f32, u32)>,
+    boxes: Vec<(Vec3, Vec3, u32)>,
+    others: Vec<u32>,
+}
+
+impl Direct {
+    fn new(objects: &[Object]) -> Direct {
+        let mut d = Direct::default();
+        for (i, o) in objects.iter().enumerate() {
+            let i = i as u32;
+            match o.shape {
+                Analytic::Sphere { center, radius } => d.spheres.push((center, radius, i)),
+                Analytic::Box { min, max } => d.boxes.push((min, max, i)),
+                _ => d.others.push(i),
+            }
+        }
+        d
+    }
+}
+
 /// A light prepared for sampling.
 #[derive(Debug, Clone, Copy)]
 pub enum LightSource {
@@ -262,6 +286,9 @@ pub struct World {
     /// The hierarchy over the analytic objects when there are more than a handful (else empty,
     /// and they are tested one by one).
     pub object_bvh: Bvh,
+    /// Without an object hierarchy: the objects sorted by shape, so each kind is tested in a
+    /// tight loop without dispatch.
+    direct: Direct,
     tri_count: u32,
     /// A hash of everything that determines the image (for checkpoint validity).
     pub fingerprint: u64,
@@ -471,11 +498,11 @@ impl World {
                 })
                 .collect()
         };
-        let object_bvh = if objects.len() > SMALL_SCENE {
+        let (object_bvh, direct) = if objects.len() > SMALL_SCENE {
             let bounds: Vec<(Vec3, Vec3)> = objects.iter().map(|o| o.shape.bounds()).collect();
-            Bvh::build(&bounds)
+            (Bvh::build(&bounds), Direct::default())
         } else {
-            Bvh::default()
+            (Bvh::default(), Direct::new(&objects))
         };
 
         let mut world = World {
@@ -494,6 +521,7 @@ impl World {
             bvh,
             slot_prims,
             object_bvh,
+            direct,
             tri_count,
             fingerprint: 0,
         };
@@ -613,14 +641,35 @@ impl World {
             });
         }
         let mut best = None;
-        for (i, o) in self.objects.iter().enumerate() {
-            if let Some(t) = o.shape.intersect(ray, t_min, t_max) {
-                t_max = t;
+        let mut take = |hit: Option<f32>, i: u32, t_max: &mut f32| {
+            if let Some(t) = hit
+                && t < *t_max
+            {
+                *t_max = t;
                 best = Some(Hit {
                     t,
-                    kind: HitKind::Object(i as u32),
+                    kind: HitKind::Object(i),
                 });
             }
+        };
+        let d = &self.direct;
+        for &(center, radius, i) in &d.spheres {
+            take(
+                sphere_hit(ray.origin - center, ray.dir, radius, t_min),
+                i,
+                &mut t_max,
+            );
+        }
+        for &(min, max, i) in &d.boxes {
+            take(
+                slab_hit(ray.origin, ray.inv_dir, min, max, t_min),
+                i,
+                &mut t_max,
+            );
+        }
+        for &i in &d.others {
+            let hit = self.objects[i as usize].shape.intersect(ray, t_min, t_max);
+            take(hit, i, &mut t_max);
         }
         best
     }
