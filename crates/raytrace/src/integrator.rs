@@ -552,15 +552,13 @@ impl<R: Recorder> Tracer<'_, R> {
                     u,
                     v: lv,
                     normal,
-                    area,
-                    radiance,
                     gx,
                     gy,
+                    sample_radiance: scale,
+                    inv_grid: [inv_gx, inv_gy],
                     ..
                 } => {
                     let n = gx * gy;
-                    let scale = radiance * (area / n as f32);
-                    let (inv_gx, inv_gy) = (1.0 / gx as f32, 1.0 / gy as f32);
                     for j in 0..gy {
                         for i in 0..gx {
                             let off = if n == 1 {

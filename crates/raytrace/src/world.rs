@@ -57,6 +57,8 @@ pub struct Mat {
     pub blur: f32,
     /// Optional checker: odd squares' colour and square size.
     pub checker: Option<Checker>,
+    /// `1 / checker.size` (0 without a checker or with a size that is not positive).
+    inv_checker: f32,
 }
 
 impl Mat {
@@ -70,6 +72,10 @@ impl Mat {
             reflectivity: m.reflectivity,
             blur: m.blur,
             checker: m.checker,
+            inv_checker: match m.checker {
+                Some(c) if c.size > 0.0 => 1.0 / c.size,
+                _ => 0.0,
+            },
         }
     }
 
@@ -90,7 +96,8 @@ impl Mat {
         let Some(ch) = self.checker else {
             return self.diffuse;
         };
-        if ch.size <= 0.0 {
+        let inv = self.inv_checker;
+        if inv == 0.0 {
             return self.diffuse;
         }
         let a = ng.abs();
@@ -101,7 +108,6 @@ impl Mat {
         } else {
             (p.x, p.y)
         };
-        let inv = 1.0 / ch.size;
         let parity = (fast_floor(x * inv) + fast_floor(y * inv)) & 1;
         if parity == 0 { self.diffuse } else { ch.color }
     }
@@ -204,6 +210,10 @@ pub enum LightSource {
         u_dual: Vec3,
         /// `v / |v|²`, likewise.
         v_dual: Vec3,
+        /// Radiance times the area of one grid cell (a sample's weight before geometry).
+        sample_radiance: Vec3,
+        /// `1 / gx`, `1 / gy`.
+        inv_grid: [f32; 2],
     },
 }
 
@@ -445,6 +455,8 @@ impl World {
                         gy,
                         u_dual: u / u.length_squared(),
                         v_dual: v / v.length_squared(),
+                        sample_radiance: radiance * (area / (gx * gy) as f32),
+                        inv_grid: [1.0 / gx as f32, 1.0 / gy as f32],
                     });
                 }
             }
