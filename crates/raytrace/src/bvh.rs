@@ -234,6 +234,9 @@ impl Bvh {
             }
             return best;
         }
+        // Most rays of a scene pass far from its liquid: one box test turns them away before the
+        // four-wide root is loaded.
+        box_entry(root, ray.inv_dir, ray.origin * ray.inv_dir, t_min, t_max)?;
         let (ox, oy, oz) = (
             Vec4::splat(ray.origin.x),
             Vec4::splat(ray.origin.y),
