@@ -13,7 +13,7 @@
 
 use std::mem::MaybeUninit;
 
-use glam::{UVec4, Vec3, Vec4};
+use glam::{UVec4, Vec3, Vec3A, Vec4};
 
 use crate::geometry::Ray;
 
@@ -130,14 +130,14 @@ const STACK: usize = 64;
 
 #[derive(Clone, Copy)]
 struct Bounds {
-    min: Vec3,
-    max: Vec3,
+    min: Vec3A,
+    max: Vec3A,
 }
 
 impl Bounds {
     const EMPTY: Bounds = Bounds {
-        min: Vec3::splat(f32::INFINITY),
-        max: Vec3::splat(f32::NEG_INFINITY),
+        min: Vec3A::splat(f32::INFINITY),
+        max: Vec3A::splat(f32::NEG_INFINITY),
     };
     #[inline]
     fn grow(&mut self, o: &Bounds) {
@@ -145,29 +145,30 @@ impl Bounds {
         self.max = self.max.max(o.max);
     }
     #[inline]
-    fn grow_point(&mut self, p: Vec3) {
+    fn grow_point(&mut self, p: Vec3A) {
         self.min = self.min.min(p);
         self.max = self.max.max(p);
     }
     #[inline]
     fn half_area(&self) -> f32 {
-        let d = (self.max - self.min).max(Vec3::ZERO);
+        let d = (self.max - self.min).max(Vec3A::ZERO);
         d.x * d.y + d.y * d.z + d.z * d.x
     }
 }
 
 /// A primitive's box and id, partitioned in place during the build so every pass streams
-/// through memory instead of gathering through an index array.
+/// through memory instead of gathering through an index array. Boxes are held four-wide
+/// (`Vec3A`) so each min, max and centroid is one SIMD operation.
 #[derive(Clone, Copy)]
 struct PrimRef {
-    min: Vec3,
-    max: Vec3,
+    min: Vec3A,
+    max: Vec3A,
     id: u32,
 }
 
 impl PrimRef {
     #[inline(always)]
-    fn centroid2(&self) -> Vec3 {
+    fn centroid2(&self) -> Vec3A {
         self.min + self.max
     }
 }
@@ -183,8 +184,8 @@ impl Bvh {
             .par_iter()
             .enumerate()
             .map(|(i, &(min, max))| PrimRef {
-                min,
-                max,
+                min: min.into(),
+                max: max.into(),
                 id: i as u32,
             })
             .collect();
