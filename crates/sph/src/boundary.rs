@@ -3,7 +3,10 @@
 //! spacing below it (so a fluid lattice resting on the wall continues into the wall), ⌈2h/s_b⌉
 //! layers deep. Each boundary particle has its own density — a static part from the other
 //! boundary particles, precomputed here, plus its fluid neighbours each step — and its own
-//! pressure; a fluid particle receives the symmetric pair displacement (SPEC §4).
+//! pressure; a fluid particle receives the symmetric pair displacement (SPEC §4). Once the
+//! static densities are known, the particles deeper than [`KEEP_DEPTH_IN_H`]·h below every
+//! surface are dropped: they only contributed to those densities (about 45 % of the walls'
+//! particles in the bench dam break, the domain's edges and corners included).
 //!
 //! Lattice spacing, found by experiment (the thesis' test: a resting column, fluid number density
 //! within h of a wall against the interior): the fluid spacing (s_b = s) gave the

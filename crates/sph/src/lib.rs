@@ -14,7 +14,7 @@
 //! - [`springs`]: springs with plasticity (Clavet Algorithms 3–4, thesis eqs. 2.12–2.15) in a
 //!   sparse store;
 //! - `collide`: collisions with zero restitution and wet friction (thesis eqs. 2.16–2.19);
-//! - [`state`](crate::state): checkpoints;
+//! - [`state`] — checkpoints;
 //! - [`error`]: typed failures naming frame, time, particle count and likely cause.
 //!
 //! # Choices and measurements
@@ -44,18 +44,33 @@
 //! - Viscosity between two fluids uses the mean of their σ and β; springs the mean of their
 //!   stiffness, plasticity and yield ratio.
 //! - Friction also scales the step's tangential displacement, so μ = 1 sticks.
-//! - Performance (2-core machine shared with four other builds, load average 5–8, so wall
-//!   times are inflated 2–4× and vary run to run): `sph/step/dam_break/10k` 15.7–29.7 ms,
-//!   `100k` 266–400 ms, `1m` 3.03 s per step (targets 4, 40, 450 ms: not met); 242 B per
-//!   particle at 1 M including the boundary particles (498 B at 10 k, where the walls hold 8×
-//!   more boundary than fluid particles). The SPlisHSPlasH DamBreakModel geometry
-//!   (`scenes/splishsplash_dam_break.toml`, 32 768 particles, 2.5 ms steps) ran at 0.024–0.026
-//!   simulated s per wall s using 22.6 s of CPU per simulated second (≈ 0.088 extrapolated to two
-//!   idle cores with perfect scaling — an estimate, not a measurement), mean density error ≤ 0.84 %; SPlisHSPlasH 2.19 itself, measured in the same session,
-//!   ran at 0.0047 (150 s of CPU). Per particle-step the relaxation and viscosity
-//!   kernels dominate (≈ 55 % and 35 %), their per-neighbour work more than the candidate scan;
-//!   a structure-of-arrays candidate filter and per-cell local copies were tried and measured
-//!   slower (copy cost not amortised over ~8 particles per cell).
+//! - Performance. Each step's neighbour loops run four neighbours at a time over SoA copies of
+//!   positions and velocities (`lanes`), evaluating every chunk of a cell's merged x-rows
+//!   without branching on the distance test (those branches were mispredicted so often that
+//!   35 % fewer instructions first bought only 10 % of wall time), Gauss–Seidel over 8 colour
+//!   classes of 2h blocks (16 sweeps per step instead of 54). Instructions per step (callgrind,
+//!   1 thread, bench scene 10k; before → after): early state 85.2 M → 61.9 M; the evolved state
+//!   criterion mostly sees (400 steps in) 94.1 M → 76 M, and 16.8–18.5 → 11.2–12.0 ms on 1
+//!   thread (more instructions than the branchy version's 66 M, but faster).
+//!   Wall times on the 2-core machine shared with another engineer's builds and benches (load
+//!   average 3.5–4.6, so inflated and varying run to run), the old and new benches run back to
+//!   back: `sph/step/dam_break/10k` 15.7 → 13.5 ms, `100k` 137 → 87 ms, `1m` 1.55 s → 0.68 s
+//!   (targets 4, 40, 450 ms); at load ≈ 2, stepping the evolved states directly: 10k 6.3–6.5 ms,
+//!   100k 46.7 ms, early 1m 517 ms. Per particle-step, 1m costs 1.1× 100k. Memory (the bench's
+//!   figure): 453 / 311 / 247 B per particle at 10k / 100k / 1m (boundary particles deeper than
+//!   1.5 h are dropped once their static densities are known). The 10k target is not met: the
+//!   remaining cost is the candidate scan of the 3×3 rows (≈ 6× the neighbours within h) and
+//!   the relaxation's two passes; halving it needs fewer candidates (e.g. rows cut to the
+//!   particle's x-window, which needs cells sorted by x and a bound on the drift since the
+//!   sort) or 8-lane SIMD. Tried and not kept: one flattened chunk list per cell (no change in
+//!   mispredicts), viscosity with i's velocity fixed over its neighbours (no measurable gain).
+//!   The SPlisHSPlasH DamBreakModel geometry (`scenes/splishsplash_dam_break.toml`, 32 768
+//!   particles, 2.5 ms steps, 1 s simulated by the probe below): 0.084 simulated s per wall s
+//!   at load 2.8 before the branch-free loops (0.133 over the first 6 frames at load 1.6), mean
+//!   density error ≤ 0.95 % in every frame (the largest single particle's compression 11–22 %,
+//!   in the splash); the old solver run back to back with the new one at load 3.5: 0.057 vs
+//!   0.059 (both starved), 1 thread over the first 5 frames 42.2 vs 37.2 ms per step. Before:
+//!   0.024–0.026 under load 5–8 (SPlisHSPlasH 2.19 itself, measured then, 0.0047).
 //! - Run the throughput measurement with
 //!   `cargo run --release -p liquidsim-sph --example probe -- scenes/splishsplash_dam_break.toml 25`.
 //! - Not yet: several interacting fluids' mass/diffusibility/repulsion terms (§1.7), emitters and
