@@ -121,13 +121,25 @@ struct NbrCell {
 }
 
 /// Four neighbours found in the first relaxation pass: the first index, the lanes in range,
-/// 1 − q (0 for lanes at or beyond h) and the unit vectors from i (0 for coincident points).
+/// 1 − q (0 for lanes at or beyond h), the distances and the vectors from i.
 #[derive(Clone, Copy)]
 struct Found4 {
     j: u32,
     valid: u32,
     om: Vec4,
-    dir: P4,
+    r: Vec4,
+    d: P4,
+}
+
+impl Found4 {
+    /// The unit vectors from i (0 where 1 − q is 0 or the points coincide); divided here, in
+    /// the second pass, rather than for every chunk of the first.
+    #[inline(always)]
+    fn dir(&self) -> P4 {
+        let m = self.om.cmpgt(Vec4::ZERO) & self.r.cmpgt(Vec4::ZERO);
+        self.d
+            .scale(Vec4::select(m, Vec4::ONE / self.r, Vec4::ZERO))
+    }
 }
 
 /// Per-worker scratch buffers of the colour sweeps.
@@ -1087,8 +1099,6 @@ impl Solver {
                     let om2 = om * om;
                     rho4 += om2;
                     rhon4 += om2 * om;
-                    let inv =
-                        Vec4::select(close & r2.cmpgt(Vec4::ZERO), Vec4::ONE / rl, Vec4::ZERO);
                     let len = out.len();
                     debug_assert!(len < out.capacity());
                     // SAFETY: the cell reserved a slot for every chunk of its ranges.
@@ -1097,7 +1107,8 @@ impl Solver {
                             j: j as u32,
                             valid,
                             om,
-                            dir: d.scale(inv),
+                            r: rl,
+                            d,
                         });
                         out.set_len(len + close.any() as usize);
                     }
@@ -1117,7 +1128,7 @@ impl Solver {
                 let mut dx = P4::splat(Vec3A::ZERO);
                 if p != 0.0 || pn != 0.0 {
                     for f in &sc.fluid {
-                        let dd = f.dir.scale(half * f.om * (pv + pnv * f.om));
+                        let dd = f.dir().scale(half * f.om * (pv + pnv * f.om));
                         unsafe { pos.add4(f.j as usize, f.valid, dd) };
                         dx += dd;
                     }
@@ -1130,7 +1141,7 @@ impl Solver {
                     // pressures are never negative, so this changes nothing for it.
                     let pb = (pv + load_slice(b_p, j, valid)).max(Vec4::ZERO);
                     let pbn = pnv + load_slice(b_pn, j, valid);
-                    dx += f.dir.scale(half * f.om * (pb + pbn * f.om));
+                    dx += f.dir().scale(half * f.om * (pb + pbn * f.om));
                 }
                 unsafe {
                     pos.set(iu, pi - dx.sum());
