@@ -978,6 +978,8 @@ impl Solver {
         let pos = self.sp.ptr();
         let fluid = &self.fluid;
         let fluids = &self.fluids;
+        // Near density matters only for cohesive fluids (water's near pressure is 0).
+        let near = fluids.iter().any(|f| !f.clamp_pressure);
         let single = fluids.len() == 1;
         let bp = SharedMut(self.b_p.as_mut_ptr());
         let bpn = SharedMut(self.b_pn.as_mut_ptr());
@@ -1014,7 +1016,9 @@ impl Solver {
                     // Branch-free, as in the relaxation: chunks without a close lane add zero.
                     let om = Vec4::select(close, Vec4::ONE - sqrt4(r2) * inv_h, Vec4::ZERO);
                     rho4 += om * om;
-                    rhon4 += om * om * om;
+                    if near {
+                        rhon4 += om * om * om;
+                    }
                     if !single && close.any() {
                         let (bits, r2) = (close.bitmask(), r2.to_array());
                         for k in 0..4 {
@@ -1051,6 +1055,8 @@ impl Solver {
         let nbr = &self.nbr;
         let fluid = &self.fluid;
         let fluids = &self.fluids;
+        // Near density matters only for cohesive fluids (water's near pressure is 0).
+        let near = fluids.iter().any(|f| !f.clamp_pressure);
         let bd = &self.boundary;
         let bpos = bd.soa_ptr();
         let b_p = &self.b_p;
@@ -1098,7 +1104,9 @@ impl Solver {
                     let om = Vec4::select(close, Vec4::ONE - rl * inv_h, Vec4::ZERO);
                     let om2 = om * om;
                     rho4 += om2;
-                    rhon4 += om2 * om;
+                    if near {
+                        rhon4 += om2 * om;
+                    }
                     let len = out.len();
                     debug_assert!(len < out.capacity());
                     // SAFETY: the cell reserved a slot for every chunk of its ranges.
