@@ -54,8 +54,9 @@ pub fn run(args: &RunArgs, globals: Globals) -> Result<(), CliError> {
     let resume = !args.fresh && same_scene && !simulate::checkpoints(&run).is_empty();
     if !globals.quiet {
         eprintln!(
-            "{}: simulate → mesh → render {} frames{} into {}",
+            "{}: simulate → mesh → render {} frames (0..={}){} into {}",
             scene.name,
+            scene.simulation.frame_count() + 1,
             scene.simulation.frame_count(),
             if resume { " (resuming)" } else { "" },
             root.display()
