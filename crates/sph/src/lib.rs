@@ -52,25 +52,25 @@
 //!   1 thread, bench scene 10k; before → after): early state 85.2 M → 61.9 M; the evolved state
 //!   criterion mostly sees (400 steps in) 94.1 M → 76 M, and 16.8–18.5 → 11.2–12.0 ms on 1
 //!   thread (more instructions than the branchy version's 66 M, but faster).
-//!   Wall times on the 2-core machine shared with another engineer's builds and benches (load
-//!   average 3.5–4.6, so inflated and varying run to run), the old and new benches run back to
-//!   back: `sph/step/dam_break/10k` 15.7 → 13.5 ms, `100k` 137 → 87 ms, `1m` 1.55 s → 0.68 s
-//!   (targets 4, 40, 450 ms); at load ≈ 2, stepping the evolved states directly: 10k 6.3–6.5 ms,
-//!   100k 46.7 ms, early 1m 517 ms. Per particle-step, 1m costs 1.1× 100k. Memory (the bench's
-//!   figure): 453 / 311 / 247 B per particle at 10k / 100k / 1m (boundary particles deeper than
-//!   1.5 h are dropped once their static densities are known). The 10k target is not met: the
-//!   remaining cost is the candidate scan of the 3×3 rows (≈ 6× the neighbours within h) and
-//!   the relaxation's two passes; halving it needs fewer candidates (e.g. rows cut to the
-//!   particle's x-window, which needs cells sorted by x and a bound on the drift since the
-//!   sort) or 8-lane SIMD. Tried and not kept: one flattened chunk list per cell (no change in
-//!   mispredicts), viscosity with i's velocity fixed over its neighbours (no measurable gain).
+//!   Criterion on this 2-core machine in quiet windows between the other engineers' jobs
+//!   (load average 1.7–2.1, two of which are the bench's own threads), old solver and new in
+//!   the same quarter hour: `sph/step/dam_break/10k` 8.29 → 4.98–6.27 ms, `100k` 59.5 →
+//!   40.3–52.7 ms, `1m` 699 → 449–500 ms (targets 4, 40, 450 ms: 1m and 100k at the limit in
+//!   the best run, 10k not met); per particle-step 1m costs 1.08× 100k (target ≤ 1.3×). Under
+//!   load 3.5–4.6 the same pair read 15.7 → 13.5 ms, 137 → 87 ms, 1.55 → 0.68 s. Memory (the
+//!   bench's figure): 453 / 311 / 247 B per particle at 10k / 100k / 1m (boundary particles
+//!   deeper than 1.5 h are dropped once their static densities are known). What remains is
+//!   the candidate scan of the 3×3 rows (≈ 6× the neighbours within h) and the relaxation's
+//!   two passes; halving it needs fewer candidates (e.g. rows cut to the particle's x-window,
+//!   which needs cells sorted by x and a bound on the drift since the sort) or 8-lane SIMD.
+//!   Tried and not kept: one flattened chunk list per cell (no change in mispredicts),
+//!   viscosity with i's velocity fixed over its neighbours (no measurable gain).
 //!   The SPlisHSPlasH DamBreakModel geometry (`scenes/splishsplash_dam_break.toml`, 32 768
-//!   particles, 2.5 ms steps, 1 s simulated by the probe below): 0.084 simulated s per wall s
-//!   at load 2.8 before the branch-free loops (0.133 over the first 6 frames at load 1.6), mean
-//!   density error ≤ 0.95 % in every frame (the largest single particle's compression 11–22 %,
-//!   in the splash); the old solver run back to back with the new one at load 3.5: 0.057 vs
-//!   0.059 (both starved), 1 thread over the first 5 frames 42.2 vs 37.2 ms per step. Before:
-//!   0.024–0.026 under load 5–8 (SPlisHSPlasH 2.19 itself, measured then, 0.0047).
+//!   particles, 2.5 ms steps, 1 s simulated by the probe below), in a quiet window: 0.104
+//!   simulated s per wall s (24.0 ms per step; the old solver right after: 0.091, 27.4 ms),
+//!   mean density error ≤ 0.95 % in every frame (the largest single particle's compression
+//!   reaches 22 % in the splash). Under load 3.5–4 it reads 0.06–0.07; earlier notes' 0.024–0.026
+//!   were under load 5–8 (SPlisHSPlasH 2.19 itself, measured then, 0.0047).
 //! - Run the throughput measurement with
 //!   `cargo run --release -p liquidsim-sph --example probe -- scenes/splishsplash_dam_break.toml 25`.
 //! - Not yet: several interacting fluids' mass/diffusibility/repulsion terms (§1.7), emitters and
