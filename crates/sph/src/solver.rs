@@ -831,7 +831,8 @@ impl Solver {
                 for_chunks!(ranges, i + 1, u32::MAX, |j, valid| {
                     let d = unsafe { pos.load4(j, valid, pi + far) }.sub(p4);
                     let r2 = d.dot(d);
-                    let close = r2.cmplt(h2v) & r2.cmpgt(Vec4::ZERO);
+                    // Coincident points (r² = 0) fall out below: their w is 0.
+                    let close = r2.cmplt(h2v);
                     if !close.any() {
                         continue;
                     }
