@@ -55,8 +55,8 @@
 //!   Criterion on this 2-core machine in quiet windows between the other engineers' jobs
 //!   (load average 1.7–2.1, two of which are the bench's own threads), old solver and new in
 //!   the same quarter hour: `sph/step/dam_break/10k` 8.29 → 4.98–6.27 ms, `100k` 59.5 →
-//!   40.3–52.7 ms, `1m` 699 → 449–500 ms (targets 4, 40, 450 ms: 1m and 100k at the limit in
-//!   the best run, 10k not met); per particle-step 1m costs 1.08× 100k (target ≤ 1.3×). Under
+//!   40.3–52.7 ms, `1m` 699 → 449–558 ms over three runs (targets 4, 40, 450 ms: 1m and 100k at
+//!   the limit in the best run only, 10k not met); per particle-step 1m costs 1.08× 100k (target ≤ 1.3×). Under
 //!   load 3.5–4.6 the same pair read 15.7 → 13.5 ms, 137 → 87 ms, 1.55 → 0.68 s. Memory (the
 //!   bench's figure): 453 / 311 / 247 B per particle at 10k / 100k / 1m (boundary particles
 //!   deeper than 1.5 h are dropped once their static densities are known). What remains is
@@ -66,8 +66,8 @@
 //!   Tried and not kept: one flattened chunk list per cell (no change in mispredicts),
 //!   viscosity with i's velocity fixed over its neighbours (no measurable gain).
 //!   The SPlisHSPlasH DamBreakModel geometry (`scenes/splishsplash_dam_break.toml`, 32 768
-//!   particles, 2.5 ms steps, 1 s simulated by the probe below), in a quiet window: 0.104
-//!   simulated s per wall s (24.0 ms per step; the old solver right after: 0.091, 27.4 ms),
+//!   particles, 2.5 ms steps, 1 s simulated by the probe below), in quiet windows: 0.104–0.118
+//!   simulated s per wall s (24.0–21.3 ms per step; the old solver between them: 0.091),
 //!   mean density error ≤ 0.95 % in every frame (the largest single particle's compression
 //!   reaches 22 % in the splash). Under load 3.5–4 it reads 0.06–0.07; earlier notes' 0.024–0.026
 //!   were under load 5–8 (SPlisHSPlasH 2.19 itself, measured then, 0.0047).
