@@ -55,9 +55,10 @@
 //!   Criterion on this 2-core machine in quiet windows between the other engineers' jobs
 //!   (load average 1.7–2.1, two of which are the bench's own threads), old solver and new in
 //!   the same quarter hour: `sph/step/dam_break/10k` 8.29 → 4.98–6.27 ms, `100k` 59.5 →
-//!   40.3–52.7 ms, `1m` 699 → 449–558 ms over three runs (targets 4, 40, 450 ms: 1m and 100k at
-//!   the limit in the best run only, 10k not met); per particle-step 1m costs 1.08× 100k (target ≤ 1.3×). Under
-//!   load 3.5–4.6 the same pair read 15.7 → 13.5 ms, 137 → 87 ms, 1.55 → 0.68 s. Memory (the
+//!   40.3–52.7 ms, `1m` 699 → 449–558 ms over three runs (targets 4, 40, 450 ms: 1m and
+//!   100k at the limit in the best run only, 10k not met); per particle-step 1m costs 1.08×
+//!   100k (target ≤ 1.3×). Under load 3.5–4.6 the same pair read 15.7 → 13.5 ms, 137 → 87 ms,
+//!   1.55 → 0.68 s. Memory (the
 //!   bench's figure): 453 / 311 / 247 B per particle at 10k / 100k / 1m (boundary particles
 //!   deeper than 1.5 h are dropped once their static densities are known). What remains is
 //!   the candidate scan of the 3×3 rows (≈ 6× the neighbours within h) and the relaxation's
