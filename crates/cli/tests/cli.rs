@@ -204,7 +204,10 @@ fn quiet_run_still_prints_summaries() {
     assert!(stdout.contains("meshed 4 frames"), "{stdout}");
     assert_eq!(stderr.matches("Mrays/s").count(), 4, "{stderr}");
     assert!(stderr.contains("done: images in"), "{stderr}");
-    assert!(!stderr.contains("ETA") && !stderr.contains("waiting"), "{stderr}");
+    assert!(
+        !stderr.contains("ETA") && !stderr.contains("waiting"),
+        "{stderr}"
+    );
     for n in 0..4 {
         assert!(dir.join(format!("images/{n:06}.png")).exists());
     }
