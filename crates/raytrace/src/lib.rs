@@ -12,6 +12,22 @@
 //! - [`mesh_gen`]: tessellated spheres for tests and benches.
 //!
 //! Units: metres; point lights in W/sr, area lights in W/(m²·sr); the film holds linear radiance.
+//!
+//! # Performance
+//! Criterion on the 2-core development machine, quiet, with Mitsuba 3 timed in the same run
+//! (`crates/raytrace/tools/mitsuba_time.py`, `llvm_ad_rgb` 1.81 s): `raytrace/bvh_build/1m_tris`
+//! 0.36 s (target ≤ 0.4 s), `raytrace/frame/glass_sphere/512` 1.92 s (target ≤ ½ Mitsuba),
+//! `raytrace/trace/incoherent/1m_tris` 3.8 M rays/s (target ≥ 20 M), `trace/random` 2.6 M rays/s.
+//! Where the time goes (callgrind, `examples/profile.rs`): the analytic frame spends about 1 430
+//! instructions per sample (2.1 rays), ~235 of them intersecting box, sphere and light per primary
+//! ray and ~385 per shadow ray, in chains of scalar divisions and square roots; incoherent rays
+//! against the 1 M-triangle mesh are bound by memory (≈ 6.6 four-wide 128-byte nodes and several
+//! 44-byte triangles per ray over ~90 MB). Next: SIMD vectors through rays, camera and analytic
+//! tests with a lean direct-light path; several samples of a pixel traced interleaved;
+//! compressed 64-byte four-wide nodes with four triangles per leaf tested together; FMA/AVX
+//! paths chosen at run time. Tried and not kept (measured worse): shadow rays skipping their
+//! start solid, a deferred Möller–Trumbore division, larger leaves, child bounds computed during
+//! partitioning.
 
 #![warn(missing_docs)]
 
