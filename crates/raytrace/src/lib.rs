@@ -8,7 +8,7 @@
 //! - [`camera`], [`sampler`]: the pinhole camera and stratified, per-pixel seeded samples;
 //! - [`integrator`]: C = C_D + E_R C_R + E_T C_T (3.11) with radiometric Phong direct light, soft
 //!   shadows through transparent media, and the thesis' robustness rules;
-//! - [`render`]: parallel tiles with atomic checkpoints, resumable; [`film`]: PNG and EXR output;
+//! - [`render`](mod@render): parallel tiles with atomic checkpoints, resumable; [`film`]: PNG and EXR output;
 //! - [`mesh_gen`]: tessellated spheres for tests and benches.
 //!
 //! Units: metres; point lights in W/sr, area lights in W/(m²·sr); the film holds linear radiance.
