@@ -408,27 +408,9 @@ pub fn trace_pixel(
     x: u32,
     y: u32,
 ) -> Result<(Option<Vec3>, Vec<RayRecord>), RenderError> {
-    job.validate()?;
-    if x >= job.width || y >= job.height {
-        return Err(RenderError::Job(format!(
-            "pixel ({x}, {y}) is outside the {}×{} image",
-            job.width, job.height
-        )));
-    }
-    let camera = Camera::new(&world.camera, job.width, job.height)?;
     let mut rec = TreeRecorder::default();
-    let mut rays = 0;
-    let (c, ok) = render_pixel(
-        world,
-        &camera,
-        job,
-        x,
-        y,
-        &mut (Vec::new(), Vec::new()),
-        &mut rays,
-        &mut rec,
-    );
-    Ok((ok.then_some(c), rec.rays))
+    let c = one_pixel(world, job, x, y, &mut rec)?;
+    Ok((c, rec.rays))
 }
 
 /// Renders a single pixel without recording (for tests and tools): mean radiance or `None`.
@@ -438,7 +420,24 @@ pub fn render_single_pixel(
     x: u32,
     y: u32,
 ) -> Result<Option<Vec3>, RenderError> {
+    one_pixel(world, job, x, y, &mut NoRecord)
+}
+
+/// Pixel (`x`, `y`) of `job` exactly as the full render computes it, its rays given to `rec`.
+fn one_pixel<R: Recorder>(
+    world: &World,
+    job: &RenderJob,
+    x: u32,
+    y: u32,
+    rec: &mut R,
+) -> Result<Option<Vec3>, RenderError> {
     job.validate()?;
+    if x >= job.width || y >= job.height {
+        return Err(RenderError::Job(format!(
+            "pixel ({x}, {y}) is outside the {}×{} image",
+            job.width, job.height
+        )));
+    }
     let camera = Camera::new(&world.camera, job.width, job.height)?;
     let mut rays = 0;
     let (c, ok) = render_pixel(
@@ -449,7 +448,7 @@ pub fn render_single_pixel(
         y,
         &mut (Vec::new(), Vec::new()),
         &mut rays,
-        &mut NoRecord,
+        rec,
     );
     Ok(ok.then_some(c))
 }

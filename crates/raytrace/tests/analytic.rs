@@ -66,6 +66,9 @@ supersamples = 4
     let got = render_single_pixel(&world, &job, 0, 0)
         .unwrap()
         .expect("valid");
+    // A pixel outside the 1×1 image is an error, not an extrapolated camera ray.
+    assert!(render_single_pixel(&world, &job, 1, 0).is_err());
+    assert!(trace_pixel(&world, &job, 0, 1).is_err());
     let f = fresnel_dielectric(1.0, 1.0, n);
     assert!((f - 0.04).abs() < 1e-6);
     for c in 0..3 {
