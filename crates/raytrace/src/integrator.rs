@@ -394,18 +394,14 @@ impl<R: Recorder> Tracer<'_, R> {
                 color += self.local(p_out, ns_face, n_face, -ray.dir, mat, stack, Some(id));
                 if mat.reflectivity > 0.0 && max3(w * mat.reflectivity) >= min_energy {
                     let r = self.reflected(ray.dir, ns_face, n_face, mat.blur);
-                    let c = self.radiance(
+                    let c = self.child(
+                        id,
                         &Ray::new(p_out, r),
                         stack,
                         depth + 1,
                         w * mat.reflectivity,
                         RayKind::Reflected,
-                        Some(id),
-                    );
-                    let Some(c) = c else {
-                        self.rec.finish(id, None);
-                        return None;
-                    };
+                    )?;
                     color += mat.reflectivity * c;
                 }
             }
@@ -433,18 +429,14 @@ impl<R: Recorder> Tracer<'_, R> {
                 };
                 if max3(w * f) >= min_energy {
                     let r = self.reflected(ray.dir, ns_face, n_face, blur);
-                    let c = self.radiance(
+                    let c = self.child(
+                        id,
                         &Ray::new(p_out, r),
                         stack,
                         depth + 1,
                         w * f,
                         RayKind::Reflected,
-                        Some(id),
-                    );
-                    let Some(c) = c else {
-                        self.rec.finish(id, None);
-                        return None;
-                    };
+                    )?;
                     color += f * c;
                 }
                 if let Some(t) = t_dir {
@@ -458,18 +450,14 @@ impl<R: Recorder> Tracer<'_, R> {
                                 tg = g;
                             }
                         }
-                        let c = self.radiance(
+                        let c = self.child(
+                            id,
                             &Ray::new(p_in, tg),
                             cr.after,
                             depth + 1,
                             w * e_t,
                             RayKind::Refracted,
-                            Some(id),
-                        );
-                        let Some(c) = c else {
-                            self.rec.finish(id, None);
-                            return None;
-                        };
+                        )?;
                         color += e_t * c;
                     }
                 }
@@ -478,6 +466,25 @@ impl<R: Recorder> Tracer<'_, R> {
         let c = color * atten;
         self.rec.finish(id, Some(c));
         Some(c)
+    }
+
+    /// Radiance of a secondary ray spawned by ray `id`; when that subtree is invalid (it reached
+    /// the maximum depth), ray `id` is finished as invalid too and `None` passes up the tree.
+    #[inline]
+    fn child(
+        &mut self,
+        id: usize,
+        ray: &Ray,
+        stack: MediumStack,
+        depth: u32,
+        weight: Vec3,
+        kind: RayKind,
+    ) -> Option<Vec3> {
+        let c = self.radiance(ray, stack, depth, weight, kind, Some(id));
+        if c.is_none() {
+            self.rec.finish(id, None);
+        }
+        c
     }
 
     /// Mirror direction about the shading normal, blurred by eq. 4.1, kept above the surface.
