@@ -122,6 +122,17 @@ pub fn unsupported(scene: &liquidsim_scene::Scene) -> Vec<String> {
             "bodies inserted later (insert_at > 0) are not simulated yet: {later} of them are left out"
         ));
     }
+    let plates = scene
+        .solids
+        .iter()
+        .filter(|s| matches!(s.shape, liquidsim_scene::Shape::Plate { .. }))
+        .count();
+    if plates > 0 {
+        out.push(format!(
+            "the thin-plate visibility rule (SPEC §1.3) is not applied yet: the {plates} \
+             plate(s) collide, but particles within h on opposite sides still interact through them"
+        ));
+    }
     let first = scene.fluids.first();
     let differ = scene.fluids.iter().any(|f| {
         first.is_some_and(|g| {
