@@ -165,6 +165,8 @@ mod tests {
         assert_eq!(d.stages[1].1.position(), 3);
         d.finish(&mesh, "done".into());
         assert!(d.stages[1].1.is_finished());
+        // A pipeline keeps a finished stage on screen with its totals.
+        assert_eq!(d.stages[1].1.message(), "done");
         // The others are untouched.
         assert_eq!(d.stages[2].1.position(), 0);
         assert!(!d.stages[2].1.is_finished());
@@ -174,9 +176,12 @@ mod tests {
     fn standalone_stage_is_cleared_when_done() {
         let d = Display::standalone(true);
         let pb = d.stage("render", 4);
+        assert_eq!(pb.length(), Some(4));
         pb.inc(4);
-        d.finish(&pb, String::new());
+        d.finish(&pb, "totals".into());
         assert!(pb.is_finished());
-        assert!(d.stages.is_empty());
+        // A lone subcommand clears its bar instead of keeping the totals on it (it prints its
+        // own summary line).
+        assert_eq!(pb.message(), "");
     }
 }
