@@ -656,32 +656,6 @@ impl Default for MeshSettings {
 }
 
 impl Simulation {
-    /// A simulation over `domain` with every other setting at its default.
-    pub fn with_domain(domain: Aabb) -> Self {
-        Simulation {
-            duration: default_duration(),
-            frames: None,
-            fps: default_fps(),
-            time_step: None,
-            substeps: None,
-            adaptive_step: false,
-            cfl: default_cfl(),
-            min_time_step: default_min_time_step(),
-            gravity: default_gravity(),
-            domain,
-            wall_friction: 0.0,
-            wall_boundary_particles: true,
-            springs: false,
-            density_relaxation: true,
-            viscosity: true,
-            boundary_particles: true,
-            boundary_spacing: None,
-            seed: 0,
-            checkpoint_every: default_checkpoint_every(),
-            exports: Vec::new(),
-        }
-    }
-
     /// Number of output frames after frame 0.
     pub fn frame_count(&self) -> u32 {
         match self.frames {

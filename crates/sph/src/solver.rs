@@ -329,11 +329,6 @@ impl Solver {
         self.boundary.len()
     }
 
-    /// Positions of the boundary particles (metres).
-    pub fn boundary_positions(&self) -> Vec<Vec3> {
-        self.boundary.pos.iter().map(|&p| Vec3::from(p)).collect()
-    }
-
     /// Simulated time in seconds.
     pub fn time(&self) -> f64 {
         self.time

@@ -7,7 +7,7 @@
 //! each, fluid ids u16 each, spring-owner count u64, then per owner: id u32, count u32 and
 //! (partner u32, rest f32) per spring; a CRC-32 of all preceding bytes closes the file.
 
-use std::io::{Read, Write};
+use std::io::Read;
 
 use glam::Vec3;
 use liquidsim_scene::{ParticleFrame, Scene};
@@ -66,11 +66,6 @@ impl Reader<'_> {
 }
 
 impl Solver {
-    /// Writes a checkpoint of the full solver state to `w`.
-    pub fn save_state(&self, w: &mut dyn Write) -> std::io::Result<()> {
-        w.write_all(&self.state_bytes())
-    }
-
     /// The checkpoint bytes of the current state (see the module docs for the layout).
     pub fn state_bytes(&self) -> Vec<u8> {
         let v = self.state_parts();
