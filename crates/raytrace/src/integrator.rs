@@ -268,6 +268,28 @@ fn crossing(surface: Surface, front: bool, stack: MediumStack) -> Option<Crossin
     }
 }
 
+/// The unshadowed contribution of an area-light point at offset `l` from the shaded point:
+/// direction, distance and radiance × geometry × BRDF; `None` when either side faces away.
+#[inline(always)]
+fn area_term(
+    l: Vec3,
+    normal: Vec3,
+    ns: Vec3,
+    ng: Vec3,
+    scale: Vec3,
+    brdf: &impl Fn(Vec3) -> Vec3,
+) -> Option<(Vec3, f32, Vec3)> {
+    let d2 = l.length_squared();
+    let d = d2.sqrt();
+    let ldir = l / d;
+    let cos_l = -ldir.dot(normal);
+    let cos_i = ldir.dot(ns);
+    if cos_l <= 0.0 || cos_i <= 0.0 || ldir.dot(ng) <= 0.0 {
+        return None;
+    }
+    Some((ldir, d, scale * (cos_l * cos_i / d2) * brdf(ldir)))
+}
+
 /// Per-sample tracing state.
 pub struct Tracer<'a, R: Recorder> {
     /// The scene.
@@ -535,6 +557,8 @@ impl<R: Recorder> Tracer<'_, R> {
             }
         };
         for light in &world.lights {
+            // Each term's unshadowed value is formed before its shadow ray, so only it (not the
+            // geometry it came from) lives across the shadow ray's traversal.
             match *light {
                 LightSource::Point {
                     position,
@@ -548,11 +572,8 @@ impl<R: Recorder> Tracer<'_, R> {
                     if ldir.dot(ng) <= 0.0 || cos_i <= 0.0 {
                         continue;
                     }
-                    let tr = self.shadow(p, ldir, d, stack, parent);
-                    if tr == Vec3::ZERO {
-                        continue;
-                    }
-                    c += tr * intensity / d2 * cos_i * brdf(ldir);
+                    let term = intensity / d2 * cos_i * brdf(ldir);
+                    c += self.shadow(p, ldir, d, stack, parent) * term;
                 }
                 LightSource::Area {
                     center,
@@ -565,31 +586,27 @@ impl<R: Recorder> Tracer<'_, R> {
                     inv_grid: [inv_gx, inv_gy],
                     ..
                 } => {
-                    let n = gx * gy;
+                    // The unshadowed term of the light point at cell coordinates (s, t) ∈ [0, 1)².
+                    let term = |s: f32, t: f32| {
+                        let q = center + (2.0 * s - 1.0) * u + (2.0 * t - 1.0) * lv;
+                        area_term(q - p, normal, ns, ng, scale, &brdf)
+                    };
+                    if gx * gy == 1 {
+                        // One sample: the stratified offset this pixel sample owns.
+                        let [s, t] = self.light_offset;
+                        if let Some((ldir, d, term)) = term(s, t) {
+                            c += self.shadow(p, ldir, d * (1.0 - 1e-5), stack, parent) * term;
+                        }
+                        continue;
+                    }
                     for j in 0..gy {
                         for i in 0..gx {
-                            let off = if n == 1 {
-                                self.light_offset
-                            } else {
-                                pair(self.rng)
-                            };
+                            let off = pair(self.rng);
                             let s = (i as f32 + off[0]) * inv_gx;
                             let t = (j as f32 + off[1]) * inv_gy;
-                            let q = center + (2.0 * s - 1.0) * u + (2.0 * t - 1.0) * lv;
-                            let l = q - p;
-                            let d2 = l.length_squared();
-                            let d = d2.sqrt();
-                            let ldir = l / d;
-                            let cos_l = -ldir.dot(normal);
-                            let cos_i = ldir.dot(ns);
-                            if cos_l <= 0.0 || cos_i <= 0.0 || ldir.dot(ng) <= 0.0 {
-                                continue;
+                            if let Some((ldir, d, term)) = term(s, t) {
+                                c += self.shadow(p, ldir, d * (1.0 - 1e-5), stack, parent) * term;
                             }
-                            let tr = self.shadow(p, ldir, d * (1.0 - 1e-5), stack, parent);
-                            if tr == Vec3::ZERO {
-                                continue;
-                            }
-                            c += tr * scale * (cos_l * cos_i / d2) * brdf(ldir);
                         }
                     }
                 }
@@ -600,7 +617,7 @@ impl<R: Recorder> Tracer<'_, R> {
 
     /// Transmittance from `origin` along `dir` over `dist`: zero at an opaque surface, reduced by
     /// Fresnel transmission, tint and absorption through transparent ones.
-    fn shadow(
+    pub(crate) fn shadow(
         &mut self,
         origin: Vec3,
         dir: Vec3,

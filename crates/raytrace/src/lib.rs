@@ -38,6 +38,7 @@ pub mod geometry;
 pub mod integrator;
 pub mod mesh_gen;
 pub mod optics;
+mod packet;
 pub mod render;
 pub mod sampler;
 pub mod world;

@@ -14,9 +14,11 @@ use liquidsim_scene::io::atomic_write;
 use crate::RenderError;
 use crate::camera::Camera;
 use crate::film::Film;
+use crate::geometry::Ray;
 use crate::integrator::{
     MediumStack, NoRecord, RayKind, RayRecord, Recorder, Tracer, TreeRecorder,
 };
+use crate::packet;
 use crate::sampler::{MAX_SPP, pixel_rng, stratified};
 use crate::world::{Fnv, World};
 
@@ -240,7 +242,28 @@ fn render_pixel<R: Recorder>(
         rays: 0,
         rec,
     };
-    for s in 0..spp {
+    let mut s = 0;
+    if !R::ON && world.packets {
+        // Four samples at a time (the same values as one by one, see `packet`).
+        while s + 4 <= spp {
+            let rays: [Ray; 4] = std::array::from_fn(|k| {
+                let [jx, jy] = buf.0[s + k];
+                camera.ray(x as f32 + jx, y as f32 + jy)
+            });
+            let offsets: [[f32; 2]; 4] = std::array::from_fn(|k| buf.1[s + k]);
+            for c in packet::primary4(&mut tracer, &rays, &offsets)
+                .into_iter()
+                .flatten()
+            {
+                if c.is_finite() {
+                    sum += c;
+                    n += 1;
+                }
+            }
+            s += 4;
+        }
+    }
+    for s in s..spp {
         let [jx, jy] = buf.0[s];
         let ray = camera.ray(x as f32 + jx, y as f32 + jy);
         tracer.light_offset = buf.1[s];

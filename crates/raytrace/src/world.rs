@@ -156,10 +156,10 @@ pub struct Object {
 /// A few analytic objects by shape: spheres (centre, radius, object index), axis-aligned boxes
 /// (corners, index) and the indices of the rest.
 #[derive(Debug, Clone, Default)]
-struct Direct {
-    spheres: Vec<(Vec3, f32, u32)>,
-    boxes: Vec<(Vec3, Vec3, u32)>,
-    others: Vec<u32>,
+pub(crate) struct Direct {
+    pub(crate) spheres: Vec<(Vec3, f32, u32)>,
+    pub(crate) boxes: Vec<(Vec3, Vec3, u32)>,
+    pub(crate) others: Vec<u32>,
 }
 
 impl Direct {
@@ -298,10 +298,12 @@ pub struct World {
     pub object_bvh: Bvh,
     /// Without an object hierarchy: the objects sorted by shape, so each kind is tested in a
     /// tight loop without dispatch.
-    direct: Direct,
+    pub(crate) direct: Direct,
     tri_count: u32,
     /// A hash of everything that determines the image (for checkpoint validity).
     pub fingerprint: u64,
+    /// Whether primary rays may be traced four at a time (see `packet`).
+    pub(crate) packets: bool,
 }
 
 fn medium_of(m: Medium, fluids: usize) -> Result<MediumId, RenderError> {
@@ -536,8 +538,10 @@ impl World {
             direct,
             tri_count,
             fingerprint: 0,
+            packets: false,
         };
         world.fingerprint = world.compute_fingerprint(scene);
+        world.packets = crate::packet::eligible(&world);
         Ok(world)
     }
 
@@ -640,17 +644,7 @@ impl World {
     #[inline]
     fn intersect_objects(&self, ray: &Ray, t_min: f32, mut t_max: f32) -> Option<Hit> {
         if !self.object_bvh.nodes.is_empty() {
-            let objects = &self.objects[..];
-            let order = &self.object_bvh.order[..];
-            let (slot, t) = self.object_bvh.closest(ray, t_min, t_max, |slot, tmax| {
-                objects[order[slot as usize] as usize]
-                    .shape
-                    .intersect(ray, t_min, tmax)
-            })?;
-            return Some(Hit {
-                t,
-                kind: HitKind::Object(order[slot as usize]),
-            });
+            return self.intersect_object_tree(ray, t_min, t_max);
         }
         let mut best = None;
         let mut take = |hit: Option<f32>, i: u32, t_max: &mut f32| {
@@ -686,10 +680,27 @@ impl World {
         best
     }
 
+    /// The nearest analytic object through the objects' own hierarchy (scenes with many
+    /// solids; kept out of line so that the few-solid path stays small).
+    #[inline(never)]
+    fn intersect_object_tree(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
+        let objects = &self.objects[..];
+        let order = &self.object_bvh.order[..];
+        let (slot, t) = self.object_bvh.closest(ray, t_min, t_max, |slot, tmax| {
+            objects[order[slot as usize] as usize]
+                .shape
+                .intersect(ray, t_min, tmax)
+        })?;
+        Some(Hit {
+            t,
+            kind: HitKind::Object(order[slot as usize]),
+        })
+    }
+
     /// The nearest mesh triangle through the BVH (kept out of line: its register-hungry
     /// traversal would otherwise burden the solids' path at every call).
     #[inline(never)]
-    fn intersect_triangles(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
+    pub(crate) fn intersect_triangles(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
         let prims = &self.slot_prims[..];
         let mut uv = (0.0f32, 0.0f32);
         let (slot, t) = self.bvh.closest(ray, t_min, t_max, |slot, tmax| {

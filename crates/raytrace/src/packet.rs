@@ -1,0 +1,639 @@
+//! Four pixel samples at once: their primary rays, and the direct light of those that end on an
+//! opaque surface lit by single-sample area lights — most of a frame's samples (the floor and
+//! walls around a liquid) — are traced side by side in structure-of-arrays form, four lanes per
+//! SSE instruction. Every lane computes exactly what the scalar integrator computes, operation
+//! for operation (same order, same IEEE results), so the image is the same bytes either way; a
+//! lane whose sample needs more (a transparent or mirror surface, a light seen directly, a shadow
+//! ray meeting glass or liquid, a mesh triangle) is handed to the scalar integrator whole.
+//!
+//! The test `packets_match_scalar` renders scenes both ways and compares every pixel's bits.
+
+use glam::{BVec4A, Vec3, Vec4};
+
+use crate::geometry::Ray;
+use crate::integrator::{MediumStack, RAY_EPSILON, RayKind, Recorder, Tracer};
+use crate::world::{Hit, HitKind, LightSource, Surface, World};
+
+/// Four 3-vectors, one per lane.
+#[derive(Debug, Clone, Copy)]
+struct V3 {
+    x: Vec4,
+    y: Vec4,
+    z: Vec4,
+}
+
+impl V3 {
+    #[inline(always)]
+    fn splat(v: Vec3) -> V3 {
+        V3 {
+            x: Vec4::splat(v.x),
+            y: Vec4::splat(v.y),
+            z: Vec4::splat(v.z),
+        }
+    }
+    #[inline(always)]
+    fn lanes(v: [Vec3; 4]) -> V3 {
+        V3 {
+            x: Vec4::new(v[0].x, v[1].x, v[2].x, v[3].x),
+            y: Vec4::new(v[0].y, v[1].y, v[2].y, v[3].y),
+            z: Vec4::new(v[0].z, v[1].z, v[2].z, v[3].z),
+        }
+    }
+    #[inline(always)]
+    fn lane(&self, i: usize) -> Vec3 {
+        Vec3::new(self.x[i], self.y[i], self.z[i])
+    }
+    /// As `Vec3::dot`: `(x·x') + (y·y') + (z·z')`, left to right.
+    #[inline(always)]
+    fn dot(self, o: V3) -> Vec4 {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+    #[inline(always)]
+    fn add(self, o: V3) -> V3 {
+        V3 {
+            x: self.x + o.x,
+            y: self.y + o.y,
+            z: self.z + o.z,
+        }
+    }
+    #[inline(always)]
+    fn sub(self, o: V3) -> V3 {
+        V3 {
+            x: self.x - o.x,
+            y: self.y - o.y,
+            z: self.z - o.z,
+        }
+    }
+    #[inline(always)]
+    fn mul(self, o: V3) -> V3 {
+        V3 {
+            x: self.x * o.x,
+            y: self.y * o.y,
+            z: self.z * o.z,
+        }
+    }
+    /// As `f32 * Vec3` (and `Vec3 * f32`): every component times the lane's scalar.
+    #[inline(always)]
+    fn scale(self, s: Vec4) -> V3 {
+        V3 {
+            x: self.x * s,
+            y: self.y * s,
+            z: self.z * s,
+        }
+    }
+    /// As `Vec3 / f32`.
+    #[inline(always)]
+    fn div(self, s: Vec4) -> V3 {
+        V3 {
+            x: self.x / s,
+            y: self.y / s,
+            z: self.z / s,
+        }
+    }
+    /// As `Vec3::min` (`a < b ? a : b` per component).
+    #[inline(always)]
+    fn min(self, o: V3) -> V3 {
+        V3 {
+            x: Vec4::select(self.x.cmplt(o.x), self.x, o.x),
+            y: Vec4::select(self.y.cmplt(o.y), self.y, o.y),
+            z: Vec4::select(self.z.cmplt(o.z), self.z, o.z),
+        }
+    }
+    /// As `Vec3::max` (`a > b ? a : b` per component).
+    #[inline(always)]
+    fn max(self, o: V3) -> V3 {
+        V3 {
+            x: Vec4::select(self.x.cmpgt(o.x), self.x, o.x),
+            y: Vec4::select(self.y.cmpgt(o.y), self.y, o.y),
+            z: Vec4::select(self.z.cmpgt(o.z), self.z, o.z),
+        }
+    }
+}
+
+/// Lane-wise square root (IEEE, as `f32::sqrt`).
+#[inline(always)]
+fn sqrt4(v: Vec4) -> Vec4 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{__m128, _mm_sqrt_ps};
+        // SAFETY: SSE is part of the x86-64 baseline.
+        Vec4::from(unsafe { _mm_sqrt_ps(__m128::from(v)) })
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        Vec4::from_array(v.to_array().map(f32::sqrt))
+    }
+}
+
+/// `a > b ? a : b`, the comparison of `Vec3::max_element`.
+#[inline(always)]
+fn gt_max(a: Vec4, b: Vec4) -> Vec4 {
+    Vec4::select(a.cmpgt(b), a, b)
+}
+
+/// `a < b ? a : b`, the comparison of `Vec3::min_element`.
+#[inline(always)]
+fn lt_min(a: Vec4, b: Vec4) -> Vec4 {
+    Vec4::select(a.cmplt(b), a, b)
+}
+
+/// Four rays: origins, unit directions and reciprocal directions (as [`Ray::new`]).
+#[derive(Debug, Clone, Copy)]
+struct Ray4 {
+    o: V3,
+    d: V3,
+    inv: V3,
+}
+
+impl Ray4 {
+    #[inline(always)]
+    fn new(o: V3, d: V3) -> Ray4 {
+        let one = Vec4::ONE;
+        Ray4 {
+            o,
+            d,
+            inv: V3 {
+                x: one / d.x,
+                y: one / d.y,
+                z: one / d.z,
+            },
+        }
+    }
+    #[inline(always)]
+    fn ray(&self, i: usize) -> Ray {
+        Ray {
+            origin: self.o.lane(i),
+            dir: self.d.lane(i),
+            inv_dir: self.inv.lane(i),
+        }
+    }
+}
+
+/// What a lane's ray hit: `kind` is meaningful where `hit` is set.
+struct Hits4 {
+    t: Vec4,
+    hit: BVec4A,
+    kind: [HitKind; 4],
+}
+
+impl Hits4 {
+    #[inline(always)]
+    fn take(&mut self, t: Vec4, mask: BVec4A, kind: HitKind) {
+        // As the scalar `take`: a hit nearer than the best so far replaces it.
+        let better = mask & t.cmplt(self.t);
+        let bits = better.bitmask();
+        if bits != 0 {
+            self.t = Vec4::select(better, t, self.t);
+            self.hit |= better;
+            for (i, k) in self.kind.iter_mut().enumerate() {
+                if bits & (1 << i) != 0 {
+                    *k = kind;
+                }
+            }
+        }
+    }
+    fn get(&self, i: usize) -> Option<Hit> {
+        (self.hit.bitmask() & (1 << i) != 0).then(|| Hit {
+            t: self.t[i],
+            kind: self.kind[i],
+        })
+    }
+}
+
+/// Whether the scene allows the four-lane path: few solids tested one by one, air that does not
+/// absorb (every primary ray starts in it), and lights that are single-sample area lights.
+pub(crate) fn eligible(world: &World) -> bool {
+    world.object_bvh.nodes.is_empty()
+        && world.media.first().is_some_and(|m| m.sigma == Vec3::ZERO)
+        && world.settings.max_depth >= 1
+        && world
+            .lights
+            .iter()
+            .all(|l| matches!(*l, LightSource::Area { gx: 1, gy: 1, .. }))
+}
+
+/// As [`World::intersect`] for four rays in `(t_min, t_max)` per lane, `lanes` masking the
+/// rays that count.
+#[inline(always)]
+fn intersect4(world: &World, r: &Ray4, t_min: Vec4, t_max: Vec4, lights: bool) -> Hits4 {
+    let mut h = Hits4 {
+        t: t_max,
+        hit: BVec4A::splat(false),
+        kind: [HitKind::Object(0); 4],
+    };
+    let d = &world.direct;
+    for &(center, radius, i) in &d.spheres {
+        // As `sphere_hit(origin − centre, dir, radius, t_min)`.
+        let oc = r.o.sub(V3::splat(center));
+        let b = oc.dot(r.d);
+        let f = oc.sub(r.d.scale(b));
+        let r2 = Vec4::splat(radius * radius);
+        let disc = r2 - f.dot(f);
+        let ok = !disc.cmplt(Vec4::ZERO);
+        if !ok.any() {
+            continue;
+        }
+        let c = oc.dot(oc) - r2;
+        let q = -b - sqrt4(disc).copysign(b);
+        let nz = q.cmpne(Vec4::ZERO);
+        let t0 = Vec4::select(nz, c / q, Vec4::ZERO);
+        let t1 = Vec4::select(nz, q, Vec4::ZERO);
+        let le = t0.cmple(t1);
+        let (a, z) = (Vec4::select(le, t0, t1), Vec4::select(le, t1, t0));
+        let a_ok = a.cmpgt(t_min);
+        let t = Vec4::select(a_ok, a, z);
+        h.take(t, ok & (a_ok | z.cmpgt(t_min)), HitKind::Object(i));
+    }
+    for &(min, max, i) in &d.boxes {
+        // As `slab_hit(origin, inv_dir, min, max, t_min)`.
+        let t0 = V3::splat(min).sub(r.o).mul(r.inv);
+        let t1 = V3::splat(max).sub(r.o).mul(r.inv);
+        let lo = t0.min(t1);
+        let hi = t0.max(t1);
+        let near = gt_max(lo.x, gt_max(lo.y, lo.z));
+        let far = lt_min(hi.x, lt_min(hi.y, hi.z));
+        let ok = !near.cmpgt(far);
+        let n_ok = near.cmpgt(t_min);
+        let t = Vec4::select(n_ok, near, far);
+        h.take(t, ok & (n_ok | far.cmpgt(t_min)), HitKind::Object(i));
+    }
+    if !d.others.is_empty() || !world.slot_prims.is_empty() {
+        for lane in 0..4 {
+            let ray = r.ray(lane);
+            let (lo, mut hi) = (t_min[lane], h.t[lane]);
+            for &i in &d.others {
+                if let Some(t) = world.objects[i as usize].shape.intersect(&ray, lo, hi)
+                    && t < hi
+                {
+                    hi = t;
+                    h.take_lane(lane, t, HitKind::Object(i));
+                }
+            }
+            if !world.slot_prims.is_empty()
+                && let Some(hit) = world.intersect_triangles(&ray, lo, hi)
+            {
+                h.take_lane(lane, hit.t, hit.kind);
+            }
+        }
+    }
+    for (i, (plane, _)) in world.planes.iter().enumerate() {
+        let n = V3::splat(plane.normal);
+        let denom = r.d.dot(n);
+        let t = V3::splat(plane.point).sub(r.o).dot(n) / denom;
+        let ok = !denom.abs().cmplt(Vec4::splat(1e-12)) & t.cmpgt(t_min);
+        h.take(t, ok, HitKind::Plane(i as u32));
+    }
+    if lights {
+        for (i, l) in world.lights.iter().enumerate() {
+            if let LightSource::Area {
+                center,
+                normal,
+                u_dual,
+                v_dual,
+                ..
+            } = *l
+            {
+                let n = V3::splat(normal);
+                let denom = r.d.dot(n);
+                let t = V3::splat(center).sub(r.o).dot(n) / denom;
+                let ok = !denom.abs().cmplt(Vec4::splat(1e-12)) & !t.cmple(t_min) & !t.cmpge(h.t);
+                if !ok.any() {
+                    continue;
+                }
+                let dd = r.o.add(r.d.scale(t)).sub(V3::splat(center));
+                let one = Vec4::ONE;
+                let inside = dd.dot(V3::splat(u_dual)).abs().cmple(one)
+                    & dd.dot(V3::splat(v_dual)).abs().cmple(one);
+                h.take(t, ok & inside, HitKind::Light(i as u32));
+            }
+        }
+    }
+    h
+}
+
+impl Hits4 {
+    #[inline(always)]
+    fn take_lane(&mut self, lane: usize, t: f32, kind: HitKind) {
+        self.t[lane] = t;
+        self.kind[lane] = kind;
+        let mut bits = [false; 4];
+        for (i, b) in bits.iter_mut().enumerate() {
+            *b = self.hit.bitmask() & (1 << i) != 0 || i == lane;
+        }
+        self.hit = BVec4A::from_array(bits);
+    }
+}
+
+/// The radiance of four primary rays (sample `k` with area-light offset `offsets[k]`), each
+/// exactly as [`Tracer::radiance`] would return it.
+pub(crate) fn primary4<R: Recorder>(
+    tracer: &mut Tracer<'_, R>,
+    rays: &[Ray; 4],
+    offsets: &[[f32; 2]; 4],
+) -> [Option<Vec3>; 4] {
+    let world = tracer.world;
+    let r4 = Ray4::new(
+        V3::lanes([
+            rays[0].origin,
+            rays[1].origin,
+            rays[2].origin,
+            rays[3].origin,
+        ]),
+        V3::lanes([rays[0].dir, rays[1].dir, rays[2].dir, rays[3].dir]),
+    );
+    let hits = intersect4(world, &r4, Vec4::ZERO, Vec4::splat(f32::INFINITY), true);
+    let mut out = [None; 4];
+    // Per lane: the shaded point and what its direct light needs, or the scalar integrator.
+    let mut simple = [false; 4];
+    let mut p_out = [Vec3::ZERO; 4];
+    let mut ns = [Vec3::ZERO; 4];
+    let mut ng = [Vec3::ZERO; 4];
+    let mut diffuse = [Vec3::ZERO; 4];
+    let mut base = [Vec3::ZERO; 4];
+    let mut spec: [Option<u32>; 4] = [None; 4];
+    for k in 0..4 {
+        let ray = &rays[k];
+        let Some(hit) = hits.get(k) else {
+            // A miss: the background through non-absorbing air.
+            tracer.rays += 1;
+            out[k] = Some(world.settings.background * Vec3::ONE);
+            continue;
+        };
+        let material = match hit.kind {
+            HitKind::Object(i) => match world.objects[i as usize].surface {
+                Surface::Opaque { material } => Some(material),
+                _ => None,
+            },
+            HitKind::Plane(i) => Some(world.planes[i as usize].1),
+            _ => None,
+        };
+        let mat = material.map(|m| &world.materials[m as usize]);
+        let Some(mat) =
+            mat.filter(|m| !(m.reflectivity > 0.0 && m.reflectivity >= world.settings.min_energy))
+        else {
+            tracer.light_offset = offsets[k];
+            out[k] = tracer.radiance(
+                ray,
+                MediumStack::default(),
+                0,
+                Vec3::ONE,
+                RayKind::Primary,
+                None,
+            );
+            continue;
+        };
+        tracer.rays += 1;
+        let p = ray.at(hit.t);
+        let (g, s, _) = world.surface_at(&hit, p);
+        let front = ray.dir.dot(g) < 0.0;
+        let n_face = if front { g } else { -g };
+        let mut ns_face = if front { s } else { -s };
+        if ns_face.dot(ray.dir) >= 0.0 {
+            ns_face = n_face;
+        }
+        let po = p + n_face * RAY_EPSILON;
+        base[k] = mat.ambient * world.settings.ambient_light;
+        let albedo = mat.albedo(po, n_face);
+        let has_spec = mat.specular != Vec3::ZERO;
+        if albedo == Vec3::ZERO && !has_spec {
+            out[k] = Some((Vec3::ZERO + base[k]) * Vec3::ONE);
+            continue;
+        }
+        simple[k] = true;
+        p_out[k] = po;
+        ns[k] = ns_face;
+        ng[k] = n_face;
+        diffuse[k] = albedo * std::f32::consts::FRAC_1_PI;
+        if has_spec {
+            spec[k] = material;
+        }
+    }
+    let mask = BVec4A::from_array(simple);
+    if !mask.any() {
+        return out;
+    }
+    let p4 = V3::lanes(p_out);
+    let ns4 = V3::lanes(ns);
+    let ng4 = V3::lanes(ng);
+    let s4 = Vec4::new(offsets[0][0], offsets[1][0], offsets[2][0], offsets[3][0]);
+    let t4 = Vec4::new(offsets[0][1], offsets[1][1], offsets[2][1], offsets[3][1]);
+    let two = Vec4::splat(2.0);
+    let one = Vec4::ONE;
+    let (a, b) = (two * s4 - one, two * t4 - one);
+    let mut c = base;
+    for light in &world.lights {
+        let LightSource::Area {
+            center,
+            u,
+            v,
+            normal,
+            sample_radiance: scale,
+            ..
+        } = *light
+        else {
+            continue;
+        };
+        // As `area_term`, four lanes at once.
+        let q = V3::splat(center)
+            .add(V3::splat(u).scale(a))
+            .add(V3::splat(v).scale(b));
+        let l = q.sub(p4);
+        let d2 = l.dot(l);
+        let d = sqrt4(d2);
+        let ldir = l.div(d);
+        let cos_l = -ldir.dot(V3::splat(normal));
+        let cos_i = ldir.dot(ns4);
+        let zero = Vec4::ZERO;
+        // `!(x <= 0)` rather than `x > 0`, as the scalar test (a NaN passes both).
+        let lit = mask & !cos_l.cmple(zero) & !cos_i.cmple(zero) & !ldir.dot(ng4).cmple(zero);
+        if !lit.any() {
+            continue;
+        }
+        let geo = cos_l * cos_i / d2;
+        let dist = d * Vec4::splat(1.0 - 1e-5);
+        let sh = intersect4(world, &Ray4::new(p4, ldir), zero, dist, false);
+        let lit_bits = lit.bitmask();
+        for k in 0..4 {
+            if lit_bits & (1 << k) == 0 {
+                continue;
+            }
+            let dir = ldir.lane(k);
+            let mut brdf = diffuse[k];
+            if let Some(m) = spec[k] {
+                let mat = &world.materials[m as usize];
+                let spec_norm = (mat.shininess + 2.0) * 0.5 * std::f32::consts::FRAC_1_PI;
+                let r = crate::optics::reflect(-dir, ns[k]);
+                let cos_a = r.dot(-rays[k].dir).max(0.0);
+                brdf += mat.specular * spec_norm * cos_a.powf(mat.shininess);
+            }
+            let term = scale * geo[k] * brdf;
+            let tr = match sh.get(k) {
+                None => {
+                    tracer.rays += 1;
+                    Vec3::ONE
+                }
+                Some(h) if opaque(world, h.kind) => {
+                    tracer.rays += 1;
+                    Vec3::ZERO
+                }
+                Some(_) => tracer.shadow(p_out[k], dir, dist[k], MediumStack::default(), None),
+            };
+            c[k] += tr * term;
+        }
+    }
+    for k in 0..4 {
+        if simple[k] {
+            out[k] = Some((Vec3::ZERO + c[k]) * Vec3::ONE);
+        }
+    }
+    out
+}
+
+/// Whether a shadow ray stops at this hit (an opaque surface).
+#[inline(always)]
+fn opaque(world: &World, kind: HitKind) -> bool {
+    match kind {
+        HitKind::Object(i) => matches!(world.objects[i as usize].surface, Surface::Opaque { .. }),
+        HitKind::Plane(_) => true,
+        _ => false,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use super::*;
+    use crate::mesh_gen::uv_sphere;
+    use crate::render::{RenderJob, RenderOutcome, render};
+    use liquidsim_scene::{FaceSides, Mesh, Scene};
+
+    /// Renders `world` with and without the four-lane path; every pixel must have the same bits
+    /// and the same rays must be counted.
+    fn same_both_ways(mut world: World, size: u32, spp: u32) {
+        assert!(world.packets, "the scene should take the four-lane path");
+        let mut job = RenderJob::from_world(&world);
+        (job.width, job.height, job.spp) = (size, size, spp);
+        let run = |w: &World| match render(w, &job, None, &|_| {}) {
+            Ok(RenderOutcome::Complete { film, rays, .. }) => (film, rays),
+            _ => panic!("render failed"),
+        };
+        let (fast, fast_rays) = run(&world);
+        world.packets = false;
+        let (slow, slow_rays) = run(&world);
+        assert_eq!(fast_rays, slow_rays, "rays traced");
+        let mut lit = 0;
+        for (i, (a, b)) in fast.pixels.iter().zip(&slow.pixels).enumerate() {
+            let (a, b) = (
+                a.to_array().map(f32::to_bits),
+                b.to_array().map(f32::to_bits),
+            );
+            assert_eq!(a, b, "pixel {i}");
+            lit += usize::from(a != [0; 3]);
+        }
+        assert!(lit > fast.pixels.len() / 2, "too few lit pixels to compare");
+    }
+
+    #[test]
+    fn packets_match_scalar_on_the_glass_sphere() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/glass_sphere.toml");
+        let scene = liquidsim_scene::load_scene(&path).expect("bundled scene loads");
+        // 6 spp: one lane group of four, then two samples one by one.
+        same_both_ways(World::new(&scene, &[]).expect("world"), 48, 6);
+    }
+
+    /// Everything the four-lane path hands back or must reproduce: a checker, a Phong lobe, a
+    /// faint and a strong mirror, ambient light, a capsule (tested lane by lane), a half-space
+    /// wall, glass the shadows pass through, two area lights, a liquid mesh with its triangles.
+    fn busy_scene() -> (Scene, Vec<Mesh>) {
+        let text = r#"
+[simulation]
+frames = 1
+domain = { min = [-3.0, -1.0, -3.0], max = [3.0, 3.0, 3.0] }
+[[fluids]]
+name = "water"
+spacing = 0.05
+[[materials]]
+name = "floor"
+diffuse = [0.3, 0.25, 0.2]
+checker = { color = [0.8, 0.8, 0.7], size = 0.25 }
+reflectivity = 0.005
+[[materials]]
+name = "plastic"
+diffuse = [0.6, 0.1, 0.1]
+specular = [0.4, 0.4, 0.4]
+shininess = 30.0
+ambient = [0.1, 0.1, 0.1]
+[[materials]]
+name = "mirror"
+diffuse = [0.1, 0.1, 0.1]
+reflectivity = 0.6
+[[materials]]
+name = "glass"
+transparent = true
+refractive_index = 1.5
+diffuse = [0.0, 0.0, 0.0]
+[[solids]]
+shape = { kind = "box", min = [-3.0, -0.1, -3.0], max = [3.0, 0.0, 3.0] }
+material = "floor"
+[[solids]]
+shape = { kind = "half_space", point = [0.0, 0.0, -2.0], normal = [0.0, 0.0, 1.0] }
+material = "plastic"
+[[solids]]
+shape = { kind = "capsule", a = [-1.2, 0.3, 0.0], b = [-0.6, 0.3, -0.5], radius = 0.2 }
+material = "plastic"
+[[solids]]
+shape = { kind = "box", min = [0.8, 0.0, -0.8], max = [1.4, 0.6, -0.2] }
+material = "mirror"
+[[solids]]
+shape = { kind = "sphere", center = [0.3, 0.35, 0.6], radius = 0.35 }
+material = "glass"
+[camera]
+position = [0.0, 1.2, 3.5]
+target = [0.0, 0.3, 0.0]
+fov_y = 50.0
+[[lights]]
+kind = "area"
+center = [1.0, 2.5, 0.5]
+u = [0.4, 0.0, 0.0]
+v = [0.0, 0.0, 0.4]
+radiance = [10.0, 10.0, 10.0]
+sample_density = 1.0
+[[lights]]
+kind = "area"
+center = [-1.5, 2.0, 1.0]
+u = [0.3, 0.0, 0.0]
+v = [0.0, 0.0, 0.3]
+radiance = [6.0, 5.0, 4.0]
+sample_density = 1.0
+[render]
+ambient_light = [0.05, 0.05, 0.05]
+background = [0.1, 0.15, 0.2]
+max_depth = 6
+"#;
+        let scene = liquidsim_scene::parse_scene(text, Path::new("busy.toml")).expect("parses");
+        let drop = uv_sphere(
+            Vec3::new(-0.3, 0.25, -0.9),
+            0.25,
+            24,
+            48,
+            FaceSides::fluid_air(0),
+        );
+        (scene, vec![drop])
+    }
+
+    #[test]
+    fn packets_match_scalar_on_a_busy_scene() {
+        let (scene, meshes) = busy_scene();
+        same_both_ways(World::new(&scene, &meshes).expect("world"), 40, 8);
+    }
+
+    #[test]
+    fn scenes_the_lanes_cannot_take_go_one_by_one() {
+        let (mut scene, meshes) = busy_scene();
+        if let liquidsim_scene::Light::Area { sample_density, .. } = &mut scene.lights[0] {
+            *sample_density = 64.0;
+        }
+        assert!(!World::new(&scene, &meshes).expect("world").packets);
+    }
+}
