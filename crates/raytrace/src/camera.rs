@@ -11,14 +11,14 @@ use crate::geometry::Ray;
 /// A pinhole camera prepared for an image of a given size.
 #[derive(Debug, Clone, Copy)]
 pub struct Camera {
-    origin: Vec3,
-    forward: Vec3,
+    pub(crate) origin: Vec3,
+    pub(crate) forward: Vec3,
     /// Image-right vector scaled to half the view plane width at unit distance.
-    right: Vec3,
+    pub(crate) right: Vec3,
     /// Image-up vector scaled to half the view plane height at unit distance.
-    up: Vec3,
-    inv_width: f32,
-    inv_height: f32,
+    pub(crate) up: Vec3,
+    pub(crate) inv_width: f32,
+    pub(crate) inv_height: f32,
 }
 
 impl Camera {

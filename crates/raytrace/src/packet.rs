@@ -10,6 +10,7 @@
 
 use glam::{BVec4A, Vec3, Vec4};
 
+use crate::camera::Camera;
 use crate::geometry::Ray;
 use crate::integrator::{MediumStack, RAY_EPSILON, RayKind, Recorder, Tracer};
 use crate::world::{Hit, HitKind, LightSource, Surface, World};
@@ -324,23 +325,49 @@ impl Hits4 {
     }
 }
 
-/// The radiance of four primary rays (sample `k` with area-light offset `offsets[k]`), each
-/// exactly as [`Tracer::radiance`] would return it.
+/// As [`Camera::ray`] for four image points.
+#[inline(always)]
+fn camera4(camera: &Camera, px: Vec4, py: Vec4) -> Ray4 {
+    let two = Vec4::splat(2.0);
+    let one = Vec4::ONE;
+    let sx = two * px * Vec4::splat(camera.inv_width) - one;
+    let sy = one - two * py * Vec4::splat(camera.inv_height);
+    let d = V3::splat(camera.forward)
+        .add(V3::splat(camera.right).scale(sx))
+        .add(V3::splat(camera.up).scale(sy));
+    // `normalize`: times the reciprocal of the length.
+    let d = d.scale(one / sqrt4(d.dot(d)));
+    Ray4::new(V3::splat(camera.origin), d)
+}
+
+/// The radiance of the primary rays of pixel `(x, y)` through its four sub-pixel points
+/// `pixel_pts` (with area-light offsets `light_pts`), each exactly as [`Tracer::radiance`] would
+/// return it for the ray [`Camera::ray`] gives.
 pub(crate) fn primary4<R: Recorder>(
     tracer: &mut Tracer<'_, R>,
-    rays: &[Ray; 4],
-    offsets: &[[f32; 2]; 4],
+    camera: &Camera,
+    (x, y): (u32, u32),
+    pixel_pts: &[[f32; 2]],
+    offsets: &[[f32; 2]],
 ) -> [Option<Vec3>; 4] {
     let world = tracer.world;
-    let r4 = Ray4::new(
-        V3::lanes([
-            rays[0].origin,
-            rays[1].origin,
-            rays[2].origin,
-            rays[3].origin,
-        ]),
-        V3::lanes([rays[0].dir, rays[1].dir, rays[2].dir, rays[3].dir]),
-    );
+    let (fx, fy) = (Vec4::splat(x as f32), Vec4::splat(y as f32));
+    let px = fx
+        + Vec4::new(
+            pixel_pts[0][0],
+            pixel_pts[1][0],
+            pixel_pts[2][0],
+            pixel_pts[3][0],
+        );
+    let py = fy
+        + Vec4::new(
+            pixel_pts[0][1],
+            pixel_pts[1][1],
+            pixel_pts[2][1],
+            pixel_pts[3][1],
+        );
+    let r4 = camera4(camera, px, py);
+    let rays: [Ray; 4] = std::array::from_fn(|k| r4.ray(k));
     let hits = intersect4(world, &r4, Vec4::ZERO, Vec4::splat(f32::INFINITY), true);
     let mut out = [None; 4];
     // Per lane: the shaded point and what its direct light needs, or the scalar integrator.

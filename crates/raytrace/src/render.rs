@@ -14,12 +14,11 @@ use liquidsim_scene::io::atomic_write;
 use crate::RenderError;
 use crate::camera::Camera;
 use crate::film::Film;
-use crate::geometry::Ray;
 use crate::integrator::{
     MediumStack, NoRecord, RayKind, RayRecord, Recorder, Tracer, TreeRecorder,
 };
 use crate::packet;
-use crate::sampler::{MAX_SPP, pixel_rng, stratified};
+use crate::sampler::{MAX_SPP, pixel_rng, pixel_samples};
 use crate::world::{Fnv, World};
 
 /// What to render: image size, samples, crop window, tiles and checkpoints.
@@ -231,8 +230,7 @@ fn render_pixel<R: Recorder>(
 ) -> (Vec3, bool) {
     let mut rng = pixel_rng(world.settings.seed, x, y, job.width);
     let spp = job.spp as usize;
-    stratified(&mut rng, spp, false, &mut buf.0);
-    stratified(&mut rng, spp, true, &mut buf.1);
+    pixel_samples(&mut rng, spp, &mut buf.0, &mut buf.1);
     let mut sum = Vec3::ZERO;
     let mut n = 0u32;
     let mut tracer = Tracer {
@@ -246,12 +244,8 @@ fn render_pixel<R: Recorder>(
     if !R::ON && world.packets {
         // Four samples at a time (the same values as one by one, see `packet`).
         while s + 4 <= spp {
-            let rays: [Ray; 4] = std::array::from_fn(|k| {
-                let [jx, jy] = buf.0[s + k];
-                camera.ray(x as f32 + jx, y as f32 + jy)
-            });
-            let offsets: [[f32; 2]; 4] = std::array::from_fn(|k| buf.1[s + k]);
-            for c in packet::primary4(&mut tracer, &rays, &offsets)
+            let (pts, offs) = (&buf.0[s..s + 4], &buf.1[s..s + 4]);
+            for c in packet::primary4(&mut tracer, camera, (x, y), pts, offs)
                 .into_iter()
                 .flatten()
             {

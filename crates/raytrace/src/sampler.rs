@@ -25,6 +25,42 @@ pub fn pixel_rng(seed: u64, x: u32, y: u32, width: u32) -> Rng {
     Rng::stream(seed, y as u64 * width as u64 + x as u64)
 }
 
+/// A pixel's `n` sub-pixel points (`pixel`, in stratum order) and area-light offsets (`light`,
+/// an independent random permutation of the strata). For a square `n` both are jittered k × k
+/// grids drawn together: one 64-bit draw gives a stratum's two points, 16 bits per coordinate
+/// (a jitter resolution of 2⁻¹⁶ of a stratum, far below anything an image shows). Otherwise
+/// two Latin hypercubes as [`stratified`].
+pub fn pixel_samples(
+    rng: &mut Rng,
+    n: usize,
+    pixel: &mut Vec<[f32; 2]>,
+    light: &mut Vec<[f32; 2]>,
+) {
+    let k = n.isqrt();
+    if k * k != n {
+        stratified(rng, n, false, pixel);
+        stratified(rng, n, true, light);
+        return;
+    }
+    pixel.clear();
+    light.clear();
+    let inv = 1.0 / k as f32;
+    let unit = 1.0 / 65536.0f32;
+    let mut y = 0.0f32;
+    for _ in 0..k {
+        let mut x = 0.0f32;
+        for _ in 0..k {
+            let r = rng.next_u64();
+            let q = |shift: u32| ((r >> shift) & 0xFFFF) as u32 as f32 * unit;
+            pixel.push([(x + q(48)) * inv, (y + q(32)) * inv]);
+            light.push([(x + q(16)) * inv, (y + q(0)) * inv]);
+            x += 1.0;
+        }
+        y += 1.0;
+    }
+    shuffle_in_place(rng, light);
+}
+
 /// Fills `out` with `n` stratified points in `[0, 1)²`, in a random order when `shuffle`.
 pub fn stratified(rng: &mut Rng, n: usize, shuffle: bool, out: &mut Vec<[f32; 2]>) {
     out.clear();
@@ -68,17 +104,63 @@ pub fn pair(rng: &mut Rng) -> [f32; 2] {
     ]
 }
 
+/// Fisher–Yates, two swaps per 64-bit draw: each index from 32 random bits by Lemire's
+/// multiply-shift (uniform in `0..len` without a division; the bias, len / 2³², is negligible).
 fn shuffle_in_place<T>(rng: &mut Rng, v: &mut [T]) {
-    for i in (1..v.len()).rev() {
-        // Lemire's multiply-shift: a uniform index in 0..=i without a division.
-        let j = (((rng.next_u64() >> 32) * (i as u64 + 1)) >> 32) as usize;
-        v.swap(i, j);
+    let mut len = v.len() as u64;
+    while len > 1 {
+        let r = rng.next_u64();
+        let j = ((r & 0xFFFF_FFFF) * len) >> 32;
+        len -= 1;
+        v.swap(len as usize, j as usize);
+        if len > 1 {
+            let j = ((r >> 32) * len) >> 32;
+            len -= 1;
+            v.swap(len as usize, j as usize);
+        }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn pixel_and_light_points_each_fill_every_stratum() {
+        let mut rng = Rng::new(3);
+        let (mut px, mut lt) = (Vec::new(), Vec::new());
+        for n in [1usize, 4, 16, 64, 256] {
+            pixel_samples(&mut rng, n, &mut px, &mut lt);
+            let k = n.isqrt();
+            for pts in [&px, &lt] {
+                assert_eq!(pts.len(), n);
+                let mut seen = vec![false; n];
+                for p in pts {
+                    assert!((0.0..1.0).contains(&p[0]) && (0.0..1.0).contains(&p[1]));
+                    let c = (p[1] * k as f32) as usize * k + (p[0] * k as f32) as usize;
+                    assert!(!seen[c], "two points in stratum {c} of {n}");
+                    seen[c] = true;
+                }
+            }
+            // The light points are permuted: for n ≥ 16 they do not follow the pixel points'
+            // stratum order.
+            if n >= 16 {
+                let same = (0..n)
+                    .filter(|&i| {
+                        (px[i][0] * k as f32) as usize == (lt[i][0] * k as f32) as usize
+                            && (px[i][1] * k as f32) as usize == (lt[i][1] * k as f32) as usize
+                    })
+                    .count();
+                assert!(
+                    same < n / 4,
+                    "{same} of {n} light points share the pixel stratum"
+                );
+            }
+        }
+        // Non-square counts fall back to Latin hypercubes.
+        pixel_samples(&mut rng, 12, &mut px, &mut lt);
+        assert_eq!((px.len(), lt.len()), (12, 12));
+    }
 
     #[test]
     fn one_point_per_stratum() {
