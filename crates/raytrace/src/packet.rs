@@ -11,7 +11,7 @@
 use glam::{BVec4A, Vec3, Vec4};
 
 use crate::camera::Camera;
-use crate::geometry::Ray;
+use crate::geometry::{Analytic, Ray};
 use crate::integrator::{MediumStack, RAY_EPSILON, RayKind, Recorder, Tracer};
 use crate::world::{Hit, HitKind, LightSource, Surface, World};
 
@@ -90,6 +90,29 @@ impl V3 {
             y: self.y / s,
             z: self.z / s,
         }
+    }
+    #[inline(always)]
+    fn neg(self) -> V3 {
+        V3 {
+            x: -self.x,
+            y: -self.y,
+            z: -self.z,
+        }
+    }
+    /// `self` where `m` is set, else `other`.
+    #[inline(always)]
+    fn select(self, m: BVec4A, other: V3) -> V3 {
+        V3 {
+            x: Vec4::select(m, self.x, other.x),
+            y: Vec4::select(m, self.y, other.y),
+            z: Vec4::select(m, self.z, other.z),
+        }
+    }
+    #[inline(always)]
+    fn set_lane(&mut self, i: usize, v: Vec3) {
+        self.x[i] = v.x;
+        self.y[i] = v.y;
+        self.z[i] = v.z;
     }
     /// As `Vec3::min` (`a < b ? a : b` per component).
     #[inline(always)]
@@ -370,7 +393,267 @@ pub(crate) fn primary4<R: Recorder>(
     let rays: [Ray; 4] = std::array::from_fn(|k| r4.ray(k));
     let hits = intersect4(world, &r4, Vec4::ZERO, Vec4::splat(f32::INFINITY), true);
     let mut out = [None; 4];
-    // Per lane: the shaded point and what its direct light needs, or the scalar integrator.
+    let sh = match uniform(world, &r4, &hits) {
+        Some(sh) => {
+            tracer.rays += 4;
+            // Black lanes return their ambient term at once, as the scalar `local` does.
+            for (k, o) in out.iter_mut().enumerate() {
+                if sh.mask.bitmask() & (1 << k) == 0 {
+                    *o = Some((Vec3::ZERO + sh.base.lane(k)) * Vec3::ONE);
+                }
+            }
+            sh
+        }
+        None => lane_by_lane(tracer, &rays, &hits, offsets, &mut out),
+    };
+    if !sh.mask.any() {
+        return out;
+    }
+    let s4 = Vec4::new(offsets[0][0], offsets[1][0], offsets[2][0], offsets[3][0]);
+    let t4 = Vec4::new(offsets[0][1], offsets[1][1], offsets[2][1], offsets[3][1]);
+    let two = Vec4::splat(2.0);
+    let one = Vec4::ONE;
+    let (a, b) = (two * s4 - one, two * t4 - one);
+    let mut c = sh.base;
+    for light in &world.lights {
+        let LightSource::Area {
+            center,
+            u,
+            v,
+            normal,
+            sample_radiance: scale,
+            ..
+        } = *light
+        else {
+            continue;
+        };
+        // As `area_term`, four lanes at once.
+        let q = V3::splat(center)
+            .add(V3::splat(u).scale(a))
+            .add(V3::splat(v).scale(b));
+        let l = q.sub(sh.p);
+        let d2 = l.dot(l);
+        let d = sqrt4(d2);
+        let ldir = l.div(d);
+        let cos_l = -ldir.dot(V3::splat(normal));
+        let cos_i = ldir.dot(sh.ns);
+        let zero = Vec4::ZERO;
+        // `!(x <= 0)` rather than `x > 0`, as the scalar test (a NaN passes both).
+        let lit = sh.mask & !cos_l.cmple(zero) & !cos_i.cmple(zero) & !ldir.dot(sh.ng).cmple(zero);
+        if !lit.any() {
+            continue;
+        }
+        let geo = cos_l * cos_i / d2;
+        let dist = d * Vec4::splat(1.0 - 1e-5);
+        let shadow = intersect4(world, &Ray4::new(sh.p, ldir), zero, dist, false);
+        let mut brdf = sh.diffuse;
+        if sh.spec.iter().any(Option::is_some) {
+            let mut lanes = [Vec3::ZERO; 4];
+            for (k, lane) in lanes.iter_mut().enumerate() {
+                *lane = brdf.lane(k);
+                if let Some(m) = sh.spec[k] {
+                    let mat = &world.materials[m as usize];
+                    let spec_norm = (mat.shininess + 2.0) * 0.5 * std::f32::consts::FRAC_1_PI;
+                    let r = crate::optics::reflect(-ldir.lane(k), sh.ns.lane(k));
+                    let cos_a = r.dot(-rays[k].dir).max(0.0);
+                    *lane += mat.specular * spec_norm * cos_a.powf(mat.shininess);
+                }
+            }
+            brdf = V3::lanes(lanes);
+        }
+        let term = V3::splat(scale).scale(geo).mul(brdf);
+        // Transmittance: 1 past nothing, 0 at an opaque surface, else the scalar shadow ray.
+        let mut tr = V3::splat(Vec3::ONE);
+        let blocked = shadow.hit.bitmask();
+        let lit_bits = lit.bitmask();
+        for k in 0..4 {
+            if lit_bits & (1 << k) == 0 {
+                continue;
+            }
+            if blocked & (1 << k) == 0 {
+                tracer.rays += 1;
+            } else if opaque(world, shadow.kind[k]) {
+                tracer.rays += 1;
+                tr.set_lane(k, Vec3::ZERO);
+            } else {
+                let stack = MediumStack::default();
+                let t = tracer.shadow(sh.p.lane(k), ldir.lane(k), dist[k], stack, None);
+                tr.set_lane(k, t);
+            }
+        }
+        c = c.add(tr.mul(term)).select(lit, c);
+    }
+    for (k, o) in out.iter_mut().enumerate() {
+        if sh.mask.bitmask() & (1 << k) != 0 {
+            *o = Some((Vec3::ZERO + c.lane(k)) * Vec3::ONE);
+        }
+    }
+    out
+}
+
+/// Four shaded points awaiting their direct light: the lanes in `mask`, their points (already
+/// offset off the surface), shading and geometric normals (facing the ray), Lambert BRDFs
+/// ρ/π, ambient terms, and the materials of those with a Phong lobe.
+struct Shade4 {
+    mask: BVec4A,
+    p: V3,
+    ns: V3,
+    ng: V3,
+    diffuse: V3,
+    base: V3,
+    spec: [Option<u32>; 4],
+}
+
+/// The material of an opaque, non-mirror hit (`None` when the scalar integrator must take it).
+#[inline(always)]
+fn plain_material(world: &World, kind: HitKind) -> Option<u32> {
+    let material = match kind {
+        HitKind::Object(i) => match world.objects[i as usize].surface {
+            Surface::Opaque { material } => material,
+            _ => return None,
+        },
+        HitKind::Plane(i) => world.planes[i as usize].1,
+        _ => return None,
+    };
+    let m = &world.materials[material as usize];
+    // As the scalar test for tracing a mirror ray at weight 1.
+    (!(m.reflectivity > 0.0 && m.reflectivity >= world.settings.min_energy)).then_some(material)
+}
+
+/// All four rays on the same plane or axis-aligned box or sphere with a plain (no mirror, no
+/// lobe) material: the shading inputs in SoA, as the scalar code computes them lane by lane.
+#[inline(always)]
+fn uniform(world: &World, r: &Ray4, hits: &Hits4) -> Option<Shade4> {
+    if !hits.hit.all() || hits.kind.iter().any(|&k| k != hits.kind[0]) {
+        return None;
+    }
+    let material = plain_material(world, hits.kind[0])?;
+    let mat = &world.materials[material as usize];
+    if mat.specular != Vec3::ZERO {
+        return None;
+    }
+    let p = r.o.add(r.d.scale(hits.t));
+    let ng = match hits.kind[0] {
+        HitKind::Plane(i) => V3::splat(world.planes[i as usize].0.normal),
+        HitKind::Object(i) => match world.objects[i as usize].shape {
+            Analytic::Box { min, max } => box_normal4(
+                p.sub(V3::splat(0.5 * (min + max))),
+                V3::splat(0.5 * (max - min)),
+            ),
+            Analytic::Sphere { center, radius } if radius > 0.0 => {
+                p.sub(V3::splat(center)).scale(Vec4::splat(radius.recip()))
+            }
+            _ => return None,
+        },
+        _ => return None,
+    };
+    // Shading normal = geometric normal on solids: both face the ray together.
+    let front = r.d.dot(ng).cmplt(Vec4::ZERO);
+    let n_face = ng.select(front, ng.neg());
+    let p_out = p.add(n_face.scale(Vec4::splat(RAY_EPSILON)));
+    let albedo = albedo4(mat, p_out, n_face)?;
+    let base = V3::splat(mat.ambient * world.settings.ambient_light);
+    // A black material without a lobe is its ambient term alone.
+    let z = Vec4::ZERO;
+    let black = albedo.x.cmpeq(z) & albedo.y.cmpeq(z) & albedo.z.cmpeq(z);
+    Some(Shade4 {
+        mask: !black,
+        p: p_out,
+        ns: n_face,
+        ng: n_face,
+        diffuse: albedo.scale(Vec4::splat(std::f32::consts::FRAC_1_PI)),
+        base,
+        spec: [None; 4],
+    })
+}
+
+/// As `box_normal`: the unit axis of the nearest face, times the sign of the local coordinate.
+#[inline(always)]
+fn box_normal4(local: V3, half: V3) -> V3 {
+    let abs = |v: Vec4| v.abs();
+    let q = V3 {
+        x: -abs(half.x - abs(local.x)),
+        y: -abs(half.y - abs(local.y)),
+        z: -abs(half.z - abs(local.z)),
+    };
+    let ax = q.x.cmpge(q.y) & q.x.cmpge(q.z);
+    let ay = !ax & q.y.cmpge(q.z);
+    let az = !ax & !ay;
+    let sign = signum4(Vec4::select(
+        ax,
+        local.x,
+        Vec4::select(ay, local.y, local.z),
+    ));
+    let unit = |m: BVec4A| Vec4::select(m, Vec4::ONE, Vec4::ZERO) * sign;
+    V3 {
+        x: unit(ax),
+        y: unit(ay),
+        z: unit(az),
+    }
+}
+
+/// As `f32::signum`: ±1 by the sign bit, NaN for NaN.
+#[inline(always)]
+fn signum4(v: Vec4) -> Vec4 {
+    Vec4::select(v.cmpne(v), v, Vec4::ONE.copysign(v))
+}
+
+/// As `Mat::albedo` for four points; `None` when a checker coordinate is too large for the
+/// four-lane floor (the scalar one takes it then).
+#[inline(always)]
+fn albedo4(mat: &crate::world::Mat, p: V3, ng: V3) -> Option<V3> {
+    let (Some(ch), inv) = (mat.checker, mat.inv_checker) else {
+        return Some(V3::splat(mat.diffuse));
+    };
+    if inv == 0.0 {
+        return Some(V3::splat(mat.diffuse));
+    }
+    let a = V3 {
+        x: ng.x.abs(),
+        y: ng.y.abs(),
+        z: ng.z.abs(),
+    };
+    let by_x = a.x.cmpge(a.y) & a.x.cmpge(a.z);
+    let by_y = !by_x & a.y.cmpge(a.z);
+    let x = Vec4::select(by_x, p.y, p.x);
+    let y = Vec4::select(by_x | by_y, p.z, p.y);
+    let inv = Vec4::splat(inv);
+    let odd = odd_sum_of_floors(x * inv, y * inv)?;
+    Some(V3::splat(mat.diffuse).select(!odd, V3::splat(ch.color)))
+}
+
+/// Whether ⌊a⌋ + ⌊b⌋ is odd, per lane (as `fast_floor`); `None` beyond ±2³⁰.
+#[inline(always)]
+fn odd_sum_of_floors(a: Vec4, b: Vec4) -> Option<BVec4A> {
+    let limit = Vec4::splat(1_073_741_824.0);
+    // Also refuses NaN (the comparison fails).
+    if !(a.abs().cmplt(limit) & b.abs().cmplt(limit)).all() {
+        return None;
+    }
+    let fa = a.to_array();
+    let fb = b.to_array();
+    let floor = |x: f32| {
+        let i = x as i32;
+        if (i as f32) > x { i - 1 } else { i }
+    };
+    let mut odd = [false; 4];
+    for k in 0..4 {
+        odd[k] = (floor(fa[k]) + floor(fb[k])) & 1 != 0;
+    }
+    Some(BVec4A::from_array(odd))
+}
+
+/// The per-lane preparation when the lanes differ: each lane as the scalar `radiance` and
+/// `local` would go, the lanes the four-lane path cannot finish traced by the scalar
+/// integrator into `out`.
+fn lane_by_lane<R: Recorder>(
+    tracer: &mut Tracer<'_, R>,
+    rays: &[Ray; 4],
+    hits: &Hits4,
+    offsets: &[[f32; 2]],
+    out: &mut [Option<Vec3>; 4],
+) -> Shade4 {
+    let world = tracer.world;
     let mut simple = [false; 4];
     let mut p_out = [Vec3::ZERO; 4];
     let mut ns = [Vec3::ZERO; 4];
@@ -386,18 +669,7 @@ pub(crate) fn primary4<R: Recorder>(
             out[k] = Some(world.settings.background * Vec3::ONE);
             continue;
         };
-        let material = match hit.kind {
-            HitKind::Object(i) => match world.objects[i as usize].surface {
-                Surface::Opaque { material } => Some(material),
-                _ => None,
-            },
-            HitKind::Plane(i) => Some(world.planes[i as usize].1),
-            _ => None,
-        };
-        let mat = material.map(|m| &world.materials[m as usize]);
-        let Some(mat) =
-            mat.filter(|m| !(m.reflectivity > 0.0 && m.reflectivity >= world.settings.min_energy))
-        else {
+        let Some(material) = plain_material(world, hit.kind) else {
             tracer.light_offset = offsets[k];
             out[k] = tracer.radiance(
                 ray,
@@ -409,6 +681,7 @@ pub(crate) fn primary4<R: Recorder>(
             );
             continue;
         };
+        let mat = &world.materials[material as usize];
         tracer.rays += 1;
         let p = ray.at(hit.t);
         let (g, s, _) = world.surface_at(&hit, p);
@@ -432,88 +705,18 @@ pub(crate) fn primary4<R: Recorder>(
         ng[k] = n_face;
         diffuse[k] = albedo * std::f32::consts::FRAC_1_PI;
         if has_spec {
-            spec[k] = material;
+            spec[k] = Some(material);
         }
     }
-    let mask = BVec4A::from_array(simple);
-    if !mask.any() {
-        return out;
+    Shade4 {
+        mask: BVec4A::from_array(simple),
+        p: V3::lanes(p_out),
+        ns: V3::lanes(ns),
+        ng: V3::lanes(ng),
+        diffuse: V3::lanes(diffuse),
+        base: V3::lanes(base),
+        spec,
     }
-    let p4 = V3::lanes(p_out);
-    let ns4 = V3::lanes(ns);
-    let ng4 = V3::lanes(ng);
-    let s4 = Vec4::new(offsets[0][0], offsets[1][0], offsets[2][0], offsets[3][0]);
-    let t4 = Vec4::new(offsets[0][1], offsets[1][1], offsets[2][1], offsets[3][1]);
-    let two = Vec4::splat(2.0);
-    let one = Vec4::ONE;
-    let (a, b) = (two * s4 - one, two * t4 - one);
-    let mut c = base;
-    for light in &world.lights {
-        let LightSource::Area {
-            center,
-            u,
-            v,
-            normal,
-            sample_radiance: scale,
-            ..
-        } = *light
-        else {
-            continue;
-        };
-        // As `area_term`, four lanes at once.
-        let q = V3::splat(center)
-            .add(V3::splat(u).scale(a))
-            .add(V3::splat(v).scale(b));
-        let l = q.sub(p4);
-        let d2 = l.dot(l);
-        let d = sqrt4(d2);
-        let ldir = l.div(d);
-        let cos_l = -ldir.dot(V3::splat(normal));
-        let cos_i = ldir.dot(ns4);
-        let zero = Vec4::ZERO;
-        // `!(x <= 0)` rather than `x > 0`, as the scalar test (a NaN passes both).
-        let lit = mask & !cos_l.cmple(zero) & !cos_i.cmple(zero) & !ldir.dot(ng4).cmple(zero);
-        if !lit.any() {
-            continue;
-        }
-        let geo = cos_l * cos_i / d2;
-        let dist = d * Vec4::splat(1.0 - 1e-5);
-        let sh = intersect4(world, &Ray4::new(p4, ldir), zero, dist, false);
-        let lit_bits = lit.bitmask();
-        for k in 0..4 {
-            if lit_bits & (1 << k) == 0 {
-                continue;
-            }
-            let dir = ldir.lane(k);
-            let mut brdf = diffuse[k];
-            if let Some(m) = spec[k] {
-                let mat = &world.materials[m as usize];
-                let spec_norm = (mat.shininess + 2.0) * 0.5 * std::f32::consts::FRAC_1_PI;
-                let r = crate::optics::reflect(-dir, ns[k]);
-                let cos_a = r.dot(-rays[k].dir).max(0.0);
-                brdf += mat.specular * spec_norm * cos_a.powf(mat.shininess);
-            }
-            let term = scale * geo[k] * brdf;
-            let tr = match sh.get(k) {
-                None => {
-                    tracer.rays += 1;
-                    Vec3::ONE
-                }
-                Some(h) if opaque(world, h.kind) => {
-                    tracer.rays += 1;
-                    Vec3::ZERO
-                }
-                Some(_) => tracer.shadow(p_out[k], dir, dist[k], MediumStack::default(), None),
-            };
-            c[k] += tr * term;
-        }
-    }
-    for k in 0..4 {
-        if simple[k] {
-            out[k] = Some((Vec3::ZERO + c[k]) * Vec3::ONE);
-        }
-    }
-    out
 }
 
 /// Whether a shadow ray stops at this hit (an opaque surface).
@@ -570,9 +773,10 @@ mod tests {
     }
 
     /// Everything the four-lane path hands back or must reproduce: a checker, a Phong lobe, a
-    /// faint and a strong mirror, ambient light, a capsule (tested lane by lane), a half-space
-    /// wall, glass the shadows pass through, two area lights, a liquid mesh with its triangles.
-    fn busy_scene() -> (Scene, Vec<Mesh>) {
+    /// faint and a strong mirror (a capsule, tested lane by lane), ambient light, a half-space
+    /// wall and a ball (plain chalk or with a lobe), glass the shadows pass through, two area lights, a liquid
+    /// mesh with its triangles.
+    fn busy_scene(wall: &str, ball: &str) -> (Scene, Vec<Mesh>) {
         let text = r#"
 [simulation]
 frames = 1
@@ -592,6 +796,9 @@ specular = [0.4, 0.4, 0.4]
 shininess = 30.0
 ambient = [0.1, 0.1, 0.1]
 [[materials]]
+name = "chalk"
+diffuse = [0.7, 0.7, 0.6]
+[[materials]]
 name = "mirror"
 diffuse = [0.1, 0.1, 0.1]
 reflectivity = 0.6
@@ -605,12 +812,12 @@ shape = { kind = "box", min = [-3.0, -0.1, -3.0], max = [3.0, 0.0, 3.0] }
 material = "floor"
 [[solids]]
 shape = { kind = "half_space", point = [0.0, 0.0, -2.0], normal = [0.0, 0.0, 1.0] }
-material = "plastic"
+material = "WALL"
+[[solids]]
+shape = { kind = "sphere", center = [1.1, 0.4, -0.6], radius = 0.4 }
+material = "BALL"
 [[solids]]
 shape = { kind = "capsule", a = [-1.2, 0.3, 0.0], b = [-0.6, 0.3, -0.5], radius = 0.2 }
-material = "plastic"
-[[solids]]
-shape = { kind = "box", min = [0.8, 0.0, -0.8], max = [1.4, 0.6, -0.2] }
 material = "mirror"
 [[solids]]
 shape = { kind = "sphere", center = [0.3, 0.35, 0.6], radius = 0.35 }
@@ -638,7 +845,8 @@ ambient_light = [0.05, 0.05, 0.05]
 background = [0.1, 0.15, 0.2]
 max_depth = 6
 "#;
-        let scene = liquidsim_scene::parse_scene(text, Path::new("busy.toml")).expect("parses");
+        let text = text.replace("WALL", wall).replace("BALL", ball);
+        let scene = liquidsim_scene::parse_scene(&text, Path::new("busy.toml")).expect("parses");
         let drop = uv_sphere(
             Vec3::new(-0.3, 0.25, -0.9),
             0.25,
@@ -651,13 +859,15 @@ max_depth = 6
 
     #[test]
     fn packets_match_scalar_on_a_busy_scene() {
-        let (scene, meshes) = busy_scene();
-        same_both_ways(World::new(&scene, &meshes).expect("world"), 40, 8);
+        for (wall, ball) in [("chalk", "plastic"), ("plastic", "chalk")] {
+            let (scene, meshes) = busy_scene(wall, ball);
+            same_both_ways(World::new(&scene, &meshes).expect("world"), 40, 8);
+        }
     }
 
     #[test]
     fn scenes_the_lanes_cannot_take_go_one_by_one() {
-        let (mut scene, meshes) = busy_scene();
+        let (mut scene, meshes) = busy_scene("chalk", "chalk");
         if let liquidsim_scene::Light::Area { sample_density, .. } = &mut scene.lights[0] {
             *sample_density = 64.0;
         }

@@ -58,7 +58,7 @@ pub struct Mat {
     /// Optional checker: odd squares' colour and square size.
     pub checker: Option<Checker>,
     /// `1 / checker.size` (0 without a checker or with a size that is not positive).
-    inv_checker: f32,
+    pub(crate) inv_checker: f32,
 }
 
 impl Mat {
