@@ -23,7 +23,7 @@ use liquidsim_scene::rng::Rng;
 use crate::geometry::Ray;
 use crate::optics::{fresnel_dielectric, glossy, reflect, refract, transmittance};
 use crate::sampler::pair;
-use crate::world::{HitKind, LightSource, Mat, MediumId, Surface, World};
+use crate::world::{Hit, HitKind, LightSource, Mat, MediumId, Surface, World};
 
 /// Offset of secondary ray origins from the surface, in metres.
 pub const RAY_EPSILON: f32 = 1e-4;
@@ -326,14 +326,29 @@ impl<R: Recorder> Tracer<'_, R> {
             self.rec.finish(id, None);
             return None;
         }
+        let first = self.world.intersect(ray, 0.0, f32::INFINITY, true);
+        self.radiance_after(id, ray, first, stack, depth, weight)
+    }
+
+    /// The rest of [`Tracer::radiance`] for ray `id` (already begun, below the maximum depth)
+    /// once its first hit `first` is known (the four-lane path finds it four rays at a time).
+    pub(crate) fn radiance_after(
+        &mut self,
+        id: usize,
+        ray: &Ray,
+        first: Option<Hit>,
+        stack: MediumStack,
+        depth: u32,
+        weight: Vec3,
+    ) -> Option<Vec3> {
         let world = self.world;
         self.rays += 1;
         let medium = stack.top();
         let sigma = world.media[medium as usize].sigma;
-        let mut t_min = 0.0f32;
         let mut rejected = 0u32;
+        let mut next = first;
         let hit = loop {
-            let Some(h) = world.intersect(ray, t_min, f32::INFINITY, true) else {
+            let Some(h) = next else {
                 break None;
             };
             if let HitKind::Triangle { slot, .. } = h.kind
@@ -343,7 +358,7 @@ impl<R: Recorder> Tracer<'_, R> {
                 let (f, b) = world.triangle_sides(slot);
                 if (if front { f } else { b }) != medium {
                     rejected += 1;
-                    t_min = h.t + 1e-5;
+                    next = world.intersect(ray, h.t + 1e-5, f32::INFINITY, true);
                     continue;
                 }
             }
@@ -622,18 +637,37 @@ impl<R: Recorder> Tracer<'_, R> {
         origin: Vec3,
         dir: Vec3,
         dist: f32,
-        mut stack: MediumStack,
+        stack: MediumStack,
         parent: Option<usize>,
     ) -> Vec3 {
-        let world = self.world;
         let ray = Ray::new(origin, dir);
-        let id = self.rec.begin(parent, RayKind::Shadow, 0, &ray, Vec3::ONE);
+        let first = self.world.intersect(&ray, 0.0, dist, false);
+        self.shadow_after(&ray, dist, stack, parent, first)
+    }
+
+    /// [`Tracer::shadow`] along `ray` once its first hit `first` is known.
+    pub(crate) fn shadow_after(
+        &mut self,
+        ray: &Ray,
+        dist: f32,
+        mut stack: MediumStack,
+        parent: Option<usize>,
+        first: Option<Hit>,
+    ) -> Vec3 {
+        let world = self.world;
+        let dir = ray.dir;
+        let id = self.rec.begin(parent, RayKind::Shadow, 0, ray, Vec3::ONE);
         let mut tr = Vec3::ONE;
         let mut t0 = 0.0f32;
+        let mut first = Some(first);
         for _ in 0..MAX_SHADOW_CROSSINGS {
             self.rays += 1;
             let sigma = world.media[stack.top() as usize].sigma;
-            let Some(h) = world.intersect(&ray, t0, dist, false) else {
+            let hit = match first.take() {
+                Some(h) => h,
+                None => world.intersect(ray, t0, dist, false),
+            };
+            let Some(h) = hit else {
                 tr *= transmittance(sigma, dist - t0);
                 self.rec.finish(id, Some(tr));
                 return tr;

@@ -445,7 +445,8 @@ pub(crate) fn primary4<R: Recorder>(
         }
         let geo = cos_l * cos_i / d2;
         let dist = d * Vec4::splat(1.0 - 1e-5);
-        let shadow = intersect4(world, &Ray4::new(sh.p, ldir), zero, dist, false);
+        let shadow_ray = Ray4::new(sh.p, ldir);
+        let shadow = intersect4(world, &shadow_ray, zero, dist, false);
         let mut brdf = sh.diffuse;
         if sh.spec.iter().any(Option::is_some) {
             let mut lanes = [Vec3::ZERO; 4];
@@ -476,8 +477,10 @@ pub(crate) fn primary4<R: Recorder>(
                 tracer.rays += 1;
                 tr.set_lane(k, Vec3::ZERO);
             } else {
+                // Glass or liquid on the way: the scalar shadow ray from the hit found here.
+                let (ray, first) = (shadow_ray.ray(k), shadow.get(k));
                 let stack = MediumStack::default();
-                let t = tracer.shadow(sh.p.lane(k), ldir.lane(k), dist[k], stack, None);
+                let t = tracer.shadow_after(&ray, dist[k], stack, None, first);
                 tr.set_lane(k, t);
             }
         }
@@ -670,15 +673,11 @@ fn lane_by_lane<R: Recorder>(
             continue;
         };
         let Some(material) = plain_material(world, hit.kind) else {
+            // The scalar integrator from the hit found here (as `radiance` would find it).
             tracer.light_offset = offsets[k];
-            out[k] = tracer.radiance(
-                ray,
-                MediumStack::default(),
-                0,
-                Vec3::ONE,
-                RayKind::Primary,
-                None,
-            );
+            let id = tracer.rec.begin(None, RayKind::Primary, 0, ray, Vec3::ONE);
+            let stack = MediumStack::default();
+            out[k] = tracer.radiance_after(id, ray, Some(hit), stack, 0, Vec3::ONE);
             continue;
         };
         let mat = &world.materials[material as usize];
