@@ -42,18 +42,19 @@ pub fn pixel_samples(
         stratified(rng, n, true, light);
         return;
     }
-    pixel.clear();
-    light.clear();
+    pixel.resize(n, [0.0; 2]);
+    light.resize(n, [0.0; 2]);
     let inv = 1.0 / k as f32;
     let unit = 1.0 / 65536.0f32;
+    let rows = pixel.chunks_exact_mut(k).zip(light.chunks_exact_mut(k));
     let mut y = 0.0f32;
-    for _ in 0..k {
+    for (prow, lrow) in rows {
         let mut x = 0.0f32;
-        for _ in 0..k {
+        for (pp, lp) in prow.iter_mut().zip(lrow.iter_mut()) {
             let r = rng.next_u64();
             let q = |shift: u32| ((r >> shift) & 0xFFFF) as u32 as f32 * unit;
-            pixel.push([(x + q(48)) * inv, (y + q(32)) * inv]);
-            light.push([(x + q(16)) * inv, (y + q(0)) * inv]);
+            *pp = [(x + q(48)) * inv, (y + q(32)) * inv];
+            *lp = [(x + q(16)) * inv, (y + q(0)) * inv];
             x += 1.0;
         }
         y += 1.0;
