@@ -390,7 +390,6 @@ pub(crate) fn primary4<R: Recorder>(
             pixel_pts[3][1],
         );
     let r4 = camera4(camera, px, py);
-    let rays: [Ray; 4] = std::array::from_fn(|k| r4.ray(k));
     let hits = intersect4(world, &r4, Vec4::ZERO, Vec4::splat(f32::INFINITY), true);
     let mut out = [None; 4];
     let sh = match uniform(world, &r4, &hits) {
@@ -404,7 +403,7 @@ pub(crate) fn primary4<R: Recorder>(
             }
             sh
         }
-        None => lane_by_lane(tracer, &rays, &hits, offsets, &mut out),
+        None => lane_by_lane(tracer, &r4, &hits, offsets, &mut out),
     };
     if !sh.mask.any() {
         return out;
@@ -449,40 +448,28 @@ pub(crate) fn primary4<R: Recorder>(
         let shadow = intersect4(world, &shadow_ray, zero, dist, false);
         let mut brdf = sh.diffuse;
         if sh.spec.iter().any(Option::is_some) {
-            let mut lanes = [Vec3::ZERO; 4];
-            for (k, lane) in lanes.iter_mut().enumerate() {
-                *lane = brdf.lane(k);
-                if let Some(m) = sh.spec[k] {
-                    let mat = &world.materials[m as usize];
-                    let spec_norm = (mat.shininess + 2.0) * 0.5 * std::f32::consts::FRAC_1_PI;
-                    let r = crate::optics::reflect(-ldir.lane(k), sh.ns.lane(k));
-                    let cos_a = r.dot(-rays[k].dir).max(0.0);
-                    *lane += mat.specular * spec_norm * cos_a.powf(mat.shininess);
-                }
-            }
-            brdf = V3::lanes(lanes);
+            brdf = with_lobes(world, &sh, &ldir, &r4, brdf);
         }
         let term = V3::splat(scale).scale(geo).mul(brdf);
         // Transmittance: 1 past nothing, 0 at an opaque surface, else the scalar shadow ray.
-        let mut tr = V3::splat(Vec3::ONE);
-        let blocked = shadow.hit.bitmask();
         let lit_bits = lit.bitmask();
-        for k in 0..4 {
-            if lit_bits & (1 << k) == 0 {
-                continue;
+        let blocked = shadow.hit.bitmask() & lit_bits;
+        let (mut dark, mut glass) = ([false; 4], 0u32);
+        for (k, d) in dark.iter_mut().enumerate() {
+            if blocked & (1 << k) != 0 {
+                if opaque(world, shadow.kind[k]) {
+                    *d = true;
+                } else {
+                    glass |= 1 << k;
+                }
             }
-            if blocked & (1 << k) == 0 {
-                tracer.rays += 1;
-            } else if opaque(world, shadow.kind[k]) {
-                tracer.rays += 1;
-                tr.set_lane(k, Vec3::ZERO);
-            } else {
-                // Glass or liquid on the way: the scalar shadow ray from the hit found here.
-                let (ray, first) = (shadow_ray.ray(k), shadow.get(k));
-                let stack = MediumStack::default();
-                let t = tracer.shadow_after(&ray, dist[k], stack, None, first);
-                tr.set_lane(k, t);
-            }
+        }
+        tracer.rays += u64::from((lit_bits & !glass).count_ones());
+        let dark = BVec4A::from_array(dark);
+        let t = Vec4::select(dark, Vec4::ZERO, Vec4::ONE);
+        let mut tr = V3 { x: t, y: t, z: t };
+        if glass != 0 {
+            through_glass(tracer, glass, &shadow_ray, &shadow, dist, &mut tr);
         }
         c = c.add(tr.mul(term)).select(lit, c);
     }
@@ -492,6 +479,45 @@ pub(crate) fn primary4<R: Recorder>(
         }
     }
     out
+}
+
+/// The diffuse BRDFs `brdf` plus the Phong lobes of the lanes that have one, towards `ldir`
+/// (kept out of line: most surfaces have none).
+#[inline(never)]
+fn with_lobes(world: &World, sh: &Shade4, ldir: &V3, r4: &Ray4, brdf: V3) -> V3 {
+    let mut lanes = [Vec3::ZERO; 4];
+    for (k, lane) in lanes.iter_mut().enumerate() {
+        *lane = brdf.lane(k);
+        if let Some(m) = sh.spec[k] {
+            let mat = &world.materials[m as usize];
+            let spec_norm = (mat.shininess + 2.0) * 0.5 * std::f32::consts::FRAC_1_PI;
+            let r = crate::optics::reflect(-ldir.lane(k), sh.ns.lane(k));
+            let cos_a = r.dot(-r4.d.lane(k)).max(0.0);
+            *lane += mat.specular * spec_norm * cos_a.powf(mat.shininess);
+        }
+    }
+    V3::lanes(lanes)
+}
+
+/// The shadow rays of the lanes in `glass` that met a transparent surface: the scalar shadow
+/// ray from the hit found (kept out of line: the lanes' rare path).
+#[inline(never)]
+fn through_glass<R: Recorder>(
+    tracer: &mut Tracer<'_, R>,
+    glass: u32,
+    shadow_ray: &Ray4,
+    shadow: &Hits4,
+    dist: Vec4,
+    tr: &mut V3,
+) {
+    for k in 0..4 {
+        if glass & (1 << k) != 0 {
+            let (ray, first) = (shadow_ray.ray(k), shadow.get(k));
+            let stack = MediumStack::default();
+            let t = tracer.shadow_after(&ray, dist[k], stack, None, first);
+            tr.set_lane(k, t);
+        }
+    }
 }
 
 /// Four shaded points awaiting their direct light: the lanes in `mask`, their points (already
@@ -651,7 +677,7 @@ fn odd_sum_of_floors(a: Vec4, b: Vec4) -> Option<BVec4A> {
 /// integrator into `out`.
 fn lane_by_lane<R: Recorder>(
     tracer: &mut Tracer<'_, R>,
-    rays: &[Ray; 4],
+    r4: &Ray4,
     hits: &Hits4,
     offsets: &[[f32; 2]],
     out: &mut [Option<Vec3>; 4],
@@ -665,7 +691,7 @@ fn lane_by_lane<R: Recorder>(
     let mut base = [Vec3::ZERO; 4];
     let mut spec: [Option<u32>; 4] = [None; 4];
     for k in 0..4 {
-        let ray = &rays[k];
+        let ray = &r4.ray(k);
         let Some(hit) = hits.get(k) else {
             // A miss: the background through non-absorbing air.
             tracer.rays += 1;
