@@ -1,9 +1,12 @@
 //! BVH statistics and single-thread timings on a tessellated sphere (profiling aid):
-//! `cargo run --release -p liquidsim-raytrace --example bvh_stats -- [stacks]`.
+//! `cargo run --release -p liquidsim-raytrace --example bvh_stats -- [stacks] [check rays]`.
+//! With a second argument that many random rays are also checked against a brute-force loop
+//! over every triangle (nearest triangle and its `t`, `u`, `v` bit for bit).
 use std::time::Instant;
 
 use glam::Vec3;
-use liquidsim_raytrace::bvh::Bvh;
+use liquidsim_raytrace::bvh::{Bvh, PAD};
+use liquidsim_raytrace::geometry::TriAccel;
 use liquidsim_raytrace::mesh_gen::{random_rays_at_ball, triangle_bounds, uv_sphere};
 use liquidsim_scene::FaceSides;
 
@@ -17,10 +20,9 @@ fn cpu() -> f64 {
 }
 
 fn main() {
-    let stacks: u32 = std::env::args()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(708);
+    let arg = |i: usize| std::env::args().nth(i).and_then(|s| s.parse::<u32>().ok());
+    let stacks = arg(1).unwrap_or(708);
+    let check = arg(2).unwrap_or(0) as usize;
     let mesh = uv_sphere(
         Vec3::new(0.0, 0.6, 0.0),
         0.5,
@@ -43,23 +45,35 @@ fn main() {
         .map(|n| n.count)
         .collect();
     println!(
-        "nodes {}, leaves {}, mean leaf {:.2}, max leaf {}, depth {}",
+        "binary nodes {}, leaves {}, mean leaf {:.2}, max leaf {}, depth {}; four-wide nodes {} ({:.1} MB), leaf slots {}",
         bvh.nodes.len(),
         leaves.len(),
         leaves.iter().sum::<u32>() as f64 / leaves.len() as f64,
         leaves.iter().max().unwrap_or(&0),
-        bvh.depth()
+        bvh.depth(),
+        bvh.packed.len(),
+        (bvh.packed.len() * size_of::<liquidsim_raytrace::bvh::PackedNode>()) as f64 / 1e6,
+        bvh.order.len(),
     );
-    let tris: Vec<liquidsim_raytrace::geometry::TriAccel> = bvh
+    let tri_of = |id: u32| {
+        let [a, b, c] = mesh.triangles[id as usize].map(|i| mesh.positions[i as usize]);
+        TriAccel::new(a, b, c)
+    };
+    let tris: Vec<TriAccel> = bvh
         .order
         .iter()
         .map(|&id| {
-            let [a, b, c] = mesh.triangles[id as usize].map(|i| mesh.positions[i as usize]);
-            liquidsim_raytrace::geometry::TriAccel::new(a, b, c)
+            if id == PAD {
+                TriAccel::default()
+            } else {
+                tri_of(id)
+            }
         })
         .collect();
+    let bvh = bvh.with_triangles(|_, id| tri_of(id));
     let rays = random_rays_at_ball(200_000, 1);
-    let t = Instant::now();
+
+    // One by one through the generic closure (scalar tests in slot order).
     let c0 = cpu();
     let mut hits = 0;
     let mut tests = 0u64;
@@ -74,13 +88,53 @@ fn main() {
             hits += 1;
         }
     }
-    let s = t.elapsed().as_secs_f64();
     let c = cpu() - c0;
     println!(
-        "{} rays, {hits} hits, {:.1} tri tests/ray, {:.2} Mrays/s single thread wall, {:.2} per CPU second",
+        "{} rays, {hits} hits, {:.1} tri tests/ray; scalar leaves {:.2} Mrays per CPU second",
         rays.len(),
         tests as f64 / rays.len() as f64,
-        rays.len() as f64 / s / 1e6,
         rays.len() as f64 / c / 1e6
     );
+
+    // Four triangles at a time.
+    let c0 = cpu();
+    let mut sum = 0u64;
+    for r in &rays {
+        if let Some((slot, t, ..)) = bvh.closest_triangle(r, 0.0, f32::INFINITY) {
+            sum = sum
+                .wrapping_mul(31)
+                .wrapping_add(bvh.order[slot as usize] as u64 ^ ((t.to_bits() as u64) << 20));
+        }
+    }
+    let c = cpu() - c0;
+    println!(
+        "four-wide leaves {:.2} Mrays per CPU second, hit checksum {sum:016x}",
+        rays.len() as f64 / c / 1e6
+    );
+
+    let all: Vec<TriAccel> = (0..mesh.triangles.len() as u32).map(tri_of).collect();
+    let mut bad = 0;
+    for r in rays.iter().take(check) {
+        let brute = all
+            .iter()
+            .enumerate()
+            .filter_map(|(i, t)| t.intersect(r, 0.0, f32::INFINITY).map(|h| (i as u32, h)))
+            .min_by(|a, b| a.1.0.total_cmp(&b.1.0));
+        let fast = bvh
+            .closest_triangle(r, 0.0, f32::INFINITY)
+            .map(|(slot, t, u, v)| (bvh.order[slot as usize], (t, u, v)));
+        let same = match (brute, fast) {
+            (None, None) => true,
+            (Some((i, h)), Some((j, g))) => {
+                (i == j && h.0.to_bits() == g.0.to_bits() && h.1 == g.1 && h.2 == g.2)
+                    // A tie: another triangle at exactly the same distance.
+                    || h.0 == g.0
+            }
+            _ => false,
+        };
+        bad += usize::from(!same);
+    }
+    if check > 0 {
+        println!("brute-force check of {check} rays: {bad} mismatches");
+    }
 }

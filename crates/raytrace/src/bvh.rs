@@ -1,27 +1,38 @@
 //! A bounding volume hierarchy: built top-down with the binned surface area heuristic (Wald 2007,
-//! 16 bins along the axis of largest centroid extent), primitive records partitioned in place so
-//! every pass streams through memory, subtrees built in parallel with rayon, then written once,
-//! depth first, into one array of 32-byte nodes (left child next to its parent). For traversal the tree is collapsed
-//! into 128-byte four-wide nodes (each binary node with its grandchildren) that hold up to four
-//! children's boxes in SIMD lanes, so two cache lines and one pass of four-wide slab arithmetic
-//! decide all four and a ray waits on half as many dependent loads; the hit lanes come out of one
-//! compare as a bit mask, leaves are tested as soon as their box is hit, and the hit interior
-//! children are prefetched and visited nearest first.
+//! 16 bins along the axis of largest centroid extent) down to leaves of at most four primitives,
+//! primitive records partitioned in place so every pass streams through memory, subtrees built
+//! in parallel with rayon. For traversal the binary tree is collapsed into four-wide nodes: each
+//! node opens its largest interior child until it has four (Wald et al. 2008's greedy collapse),
+//! so a ray decides four boxes in one pass of four-wide slab arithmetic and waits on half as
+//! many dependent loads. Wide nodes are laid out depth first with each node's children adjacent
+//! (one 128-byte node pair for the line-pair prefetcher), leaves numbered in the same order.
+//! Traversal walks hit children nearest first, leaves included, so the nearest leaf shrinks the
+//! ray before farther subtrees are touched.
 //!
 //! The hierarchy knows only primitive bounds; the caller supplies the primitive test, so the same
-//! code serves the liquid's triangles and (in scenes with many) the analytic solids.
+//! code serves the scene's analytic solids. Triangles can be attached ([`Bvh::with_triangles`]):
+//! each leaf's up to four then sit in one [`Tri4`] block in leaf order and are tested together,
+//! lane by lane with the same arithmetic as [`TriAccel::intersect`], so hits are bit for bit
+//! those of the scalar test.
+//!
+//! Leaf slots: leaf `b` owns slots `4b..4b + 4`; its primitives fill the first ones and the rest
+//! are padding (`order` holds [`PAD`] there).
 
 use std::mem::MaybeUninit;
 
-use glam::{UVec4, Vec3, Vec3A, Vec4};
+use glam::{Vec3, Vec3A, Vec4};
 
-use crate::geometry::Ray;
+use crate::geometry::{Ray, TriAccel};
 
-/// An interior node repacked for traversal: the boxes of up to four children (the binary tree's
-/// grandchildren, collapsed), lane-wise per axis, and what each child is. Halving the depth halves
-/// the dependent memory loads a ray waits on.
+/// `order` entry of a leaf slot that holds no primitive.
+pub const PAD: u32 = u32::MAX;
+
+/// Tags a child reference as a leaf (the rest is the leaf's number).
+const LEAF: u32 = 1 << 31;
+
+/// A four-wide node: the boxes of up to four children, lane-wise per axis, and what each is.
 #[derive(Debug, Clone, Copy)]
-#[repr(C, align(64))]
+#[repr(C, align(128))]
 pub struct PackedNode {
     min_x: Vec4,
     min_y: Vec4,
@@ -29,73 +40,115 @@ pub struct PackedNode {
     max_x: Vec4,
     max_y: Vec4,
     max_z: Vec4,
-    /// Per child: first primitive slot (leaf) or packed node index (interior).
+    /// Per child: packed node index (interior) or [`LEAF`] | leaf number.
     child: [u32; 4],
-    /// Per child: number of primitives (leaf), 0 (interior) or [`EMPTY`] (no child).
-    count: [u32; 4],
+    /// Bit `i` set when lane `i` holds a child.
+    valid: u32,
 }
 
-/// Marks an unused child lane of a [`PackedNode`].
-const EMPTY: u32 = u32::MAX;
+/// Up to four triangles of one leaf, lane-wise, for one four-wide Möller–Trumbore test. Unused
+/// lanes have zero edges, so their determinant is 0 and they never hit.
+#[derive(Debug, Clone, Copy, Default)]
+#[repr(C, align(16))]
+pub struct Tri4 {
+    v0: [Vec4; 3],
+    e1: [Vec4; 3],
+    e2: [Vec4; 3],
+}
 
-/// One flattened node.
+/// One flattened node of the binary tree.
 #[derive(Debug, Clone, Copy)]
 #[repr(C, align(32))]
 pub struct Node {
     /// Lower corner of the node's box.
     pub min: [f32; 3],
-    /// Leaf: index of the first primitive slot; interior: index of the right child.
+    /// Leaf: index of its first primitive in build order; interior: index of the right child.
     pub index: u32,
     /// Upper corner.
     pub max: [f32; 3],
-    /// Leaf: number of primitives (> 0); interior: 0.
+    /// Leaf: number of primitives (1 to [`LEAF_SIZE`]); interior: 0.
     pub count: u32,
 }
 
-/// A built hierarchy: nodes and the primitive order of the leaves.
+/// A built hierarchy: the binary tree, the primitive order of the leaf slots and the four-wide
+/// nodes that traversal walks.
 #[derive(Debug, Clone, Default)]
 pub struct Bvh {
-    /// Nodes, root first.
+    /// Binary nodes, root first (empty when there are no primitives).
     pub nodes: Vec<Node>,
-    /// Primitive ids in leaf order: leaf slot `i` holds primitive `order[i]`.
+    /// Primitive ids by leaf slot: slot `i` holds primitive `order[i]`, or [`PAD`].
     pub order: Vec<u32>,
-    /// The interior nodes repacked for traversal (empty when the root is a leaf).
+    /// The four-wide nodes, root first (empty when there are no primitives).
     pub packed: Vec<PackedNode>,
+    /// Per leaf, its triangles (empty unless attached with [`Bvh::with_triangles`]).
+    pub tris: Vec<Tri4>,
 }
 
-fn pack(nodes: &[Node]) -> Vec<PackedNode> {
-    let mut out = Vec::with_capacity(nodes.len() / 3 + 1);
-    if nodes.first().is_none_or(|n| n.count > 0) {
-        return out;
+/// The children of binary node `i` after opening the interior child of largest area until there
+/// are four (or only leaves): node indices, in the binary tree's left-to-right order.
+fn collapse(nodes: &[Node], i: usize) -> ([usize; 4], usize) {
+    let mut kids = [i, 0, 0, 0];
+    let mut k = 1;
+    if nodes[i].count == 0 {
+        kids = [i + 1, nodes[i].index as usize, 0, 0];
+        k = 2;
     }
-    fn rec(nodes: &[Node], i: usize, out: &mut Vec<PackedNode>) -> u32 {
-        let me = out.len();
-        let n = &nodes[i];
-        // The children, interior ones replaced by their own two children (left before right,
-        // so the lanes keep the binary tree's order).
-        let mut kids = [0usize; 4];
-        let mut k = 0;
-        for c in [i + 1, n.index as usize] {
-            if nodes[c].count > 0 {
-                kids[k] = c;
-                k += 1;
-            } else {
-                kids[k] = c + 1;
-                kids[k + 1] = nodes[c].index as usize;
-                k += 2;
+    while k < 4 {
+        let mut open = None;
+        let mut best = -1.0f32;
+        for (j, &c) in kids[..k].iter().enumerate() {
+            let n = &nodes[c];
+            if n.count == 0 {
+                let d = Vec3::from_array(n.max) - Vec3::from_array(n.min);
+                let area = d.x * d.y + d.y * d.z + d.z * d.x;
+                if area > best {
+                    best = area;
+                    open = Some(j);
+                }
             }
         }
-        let inf = f32::INFINITY;
-        let mut p = PackedNode {
-            min_x: Vec4::splat(inf),
-            min_y: Vec4::splat(inf),
-            min_z: Vec4::splat(inf),
-            max_x: Vec4::splat(-inf),
-            max_y: Vec4::splat(-inf),
-            max_z: Vec4::splat(-inf),
-            child: [0; 4],
-            count: [EMPTY; 4],
-        };
+        let Some(j) = open else { break };
+        let c = kids[j];
+        kids.copy_within(j + 1..k, j + 2);
+        kids[j] = c + 1;
+        kids[j + 1] = nodes[c].index as usize;
+        k += 1;
+    }
+    (kids, k)
+}
+
+/// Collapses the binary tree into four-wide nodes, depth first with each node's children
+/// adjacent, and numbers the leaves in the same order: the wide nodes, and per leaf its binary
+/// node.
+fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
+    let mut out = Vec::with_capacity(nodes.len() / 6 + 1);
+    let mut leaves = Vec::with_capacity(nodes.len() / 2 + 1);
+    if nodes.is_empty() {
+        return (out, leaves);
+    }
+    let inf = f32::INFINITY;
+    let blank = PackedNode {
+        min_x: Vec4::splat(inf),
+        min_y: Vec4::splat(inf),
+        min_z: Vec4::splat(inf),
+        max_x: Vec4::splat(inf),
+        max_y: Vec4::splat(inf),
+        max_z: Vec4::splat(inf),
+        child: [0; 4],
+        valid: 0,
+    };
+    fn rec(
+        nodes: &[Node],
+        i: usize,
+        me: usize,
+        blank: &PackedNode,
+        out: &mut Vec<PackedNode>,
+        leaves: &mut Vec<u32>,
+    ) {
+        let (kids, k) = collapse(nodes, i);
+        let mut p = *blank;
+        let base = out.len();
+        let mut inner = 0;
         for (lane, &c) in kids[..k].iter().enumerate() {
             let b = &nodes[c];
             p.min_x[lane] = b.min[0];
@@ -104,29 +157,382 @@ fn pack(nodes: &[Node]) -> Vec<PackedNode> {
             p.max_x[lane] = b.max[0];
             p.max_y[lane] = b.max[1];
             p.max_z[lane] = b.max[2];
-            p.count[lane] = b.count;
-        }
-        out.push(p);
-        for (lane, &c) in kids[..k].iter().enumerate() {
-            let child = if nodes[c].count > 0 {
-                nodes[c].index
+            p.valid |= 1 << lane;
+            if b.count > 0 {
+                p.child[lane] = LEAF | leaves.len() as u32;
+                leaves.push(c as u32);
             } else {
-                rec(nodes, c, out)
-            };
-            out[me].child[lane] = child;
+                p.child[lane] = (base + inner) as u32;
+                inner += 1;
+            }
         }
-        me as u32
+        out.resize(base + inner, *blank);
+        out[me] = p;
+        for (lane, &c) in kids[..k].iter().enumerate() {
+            if p.child[lane] & LEAF == 0 {
+                rec(nodes, c, p.child[lane] as usize, blank, out, leaves);
+            }
+        }
     }
-    rec(nodes, 0, &mut out);
-    out
+    out.push(blank);
+    rec(nodes, 0, 0, &blank, &mut out, &mut leaves);
+    (out, leaves)
+}
+
+impl Bvh {
+    /// Builds the hierarchy over primitives given by their box corners `(min, max)` (fewer than
+    /// 2³¹ of them).
+    pub fn build(prim_bounds: &[(Vec3, Vec3)]) -> Bvh {
+        if prim_bounds.is_empty() {
+            return Bvh::default();
+        }
+        use rayon::prelude::*;
+        let mut refs: Vec<PrimRef> = prim_bounds
+            .par_iter()
+            .enumerate()
+            .map(|(i, &(min, max))| PrimRef {
+                min: min.into(),
+                max: max.into(),
+                id: i as u32,
+            })
+            .collect();
+        let built = build_parallel(&mut refs, 0);
+        let zero = Node {
+            min: [0.0; 3],
+            index: 0,
+            max: [0.0; 3],
+            count: 0,
+        };
+        let mut nodes = vec![zero; built.len()];
+        built.write(&mut nodes, 0);
+        let (packed, leaves) = pack(&nodes);
+        let mut order = vec![PAD; 4 * leaves.len()];
+        order
+            .par_chunks_mut(4)
+            .zip(leaves.par_iter())
+            .for_each(|(slots, &leaf)| {
+                let n = &nodes[leaf as usize];
+                let first = n.index as usize;
+                for (s, r) in slots.iter_mut().zip(&refs[first..first + n.count as usize]) {
+                    *s = r.id;
+                }
+            });
+        Bvh {
+            nodes,
+            order,
+            packed,
+            tris: Vec::new(),
+        }
+    }
+
+    /// Attaches the triangles: `tri(slot, id)` is the triangle of leaf slot `slot`, primitive
+    /// `id` (called for every slot that holds a primitive). Afterwards
+    /// [`Bvh::closest_triangle`] can be used.
+    pub fn with_triangles(mut self, tri: impl Fn(u32, u32) -> TriAccel + Sync) -> Bvh {
+        use rayon::prelude::*;
+        self.tris = self
+            .order
+            .par_chunks(4)
+            .enumerate()
+            .map(|(leaf, ids)| {
+                let mut b = Tri4::default();
+                for (lane, &id) in ids.iter().enumerate() {
+                    if id == PAD {
+                        continue;
+                    }
+                    let t = tri(4 * leaf as u32 + lane as u32, id);
+                    for (axis, (v0, (e1, e2))) in
+                        b.v0.iter_mut()
+                            .zip(b.e1.iter_mut().zip(b.e2.iter_mut()))
+                            .enumerate()
+                    {
+                        v0[lane] = t.v0[axis];
+                        e1[lane] = t.e1[axis];
+                        e2[lane] = t.e2[axis];
+                    }
+                }
+                b
+            })
+            .collect();
+        self
+    }
+
+    /// Closest hit along `ray` in `(t_min, t_max)`: `prim(slot, t_max)` tests the primitive in leaf
+    /// slot `slot` and returns its hit parameter if nearer than `t_max`; the nearest is kept.
+    /// Returns the slot and parameter.
+    #[inline]
+    pub fn closest<F>(&self, ray: &Ray, t_min: f32, t_max: f32, mut prim: F) -> Option<(u32, f32)>
+    where
+        F: FnMut(u32, f32) -> Option<f32>,
+    {
+        let order = &self.order[..];
+        let mut best = None;
+        self.traverse(ray, t_min, t_max, |leaf, t_max| {
+            let first = 4 * leaf;
+            for slot in first..first + 4 {
+                if order[slot as usize] == PAD {
+                    break;
+                }
+                if let Some(t) = prim(slot, *t_max) {
+                    *t_max = t;
+                    best = Some((slot, t));
+                }
+            }
+        });
+        best
+    }
+
+    /// The nearest attached triangle ([`Bvh::with_triangles`]) along `ray` in `(t_min, t_max)`:
+    /// its slot, the parameter and the barycentrics of its second and third vertex, exactly as
+    /// [`TriAccel::intersect`] gives them. Among equally near triangles of one leaf the lowest
+    /// slot wins, as it would tested one by one in slot order.
+    #[inline]
+    pub fn closest_triangle(
+        &self,
+        ray: &Ray,
+        t_min: f32,
+        t_max: f32,
+    ) -> Option<(u32, f32, f32, f32)> {
+        let tris = &self.tris[..];
+        let r = Ray4::new(ray);
+        let mut best = None;
+        self.traverse(ray, t_min, t_max, |leaf, t_max| {
+            if let Some(b) = tris.get(leaf as usize)
+                && let Some((lane, t, u, v)) = b.intersect(&r, t_min, *t_max)
+            {
+                *t_max = t;
+                best = Some((4 * leaf + lane, t, u, v));
+            }
+        });
+        best
+    }
+
+    /// Walks the four-wide nodes hit by `ray` in `(t_min, t_max)` nearest first; `leaf(number,
+    /// t_max)` tests a hit leaf and shrinks `t_max` on a hit.
+    #[inline(always)]
+    fn traverse(&self, ray: &Ray, t_min: f32, mut t_max: f32, mut leaf: impl FnMut(u32, &mut f32)) {
+        let Some(root) = self.nodes.first() else {
+            return;
+        };
+        // Most rays of a scene pass far from its liquid: one box test turns them away before the
+        // four-wide root is loaded.
+        if box_entry(root, ray.inv_dir, ray.origin * ray.inv_dir, t_min, t_max).is_none() {
+            return;
+        }
+        let (ox, oy, oz) = (
+            Vec4::splat(ray.origin.x),
+            Vec4::splat(ray.origin.y),
+            Vec4::splat(ray.origin.z),
+        );
+        let (ix, iy, iz) = (
+            Vec4::splat(ray.inv_dir.x),
+            Vec4::splat(ray.inv_dir.y),
+            Vec4::splat(ray.inv_dir.z),
+        );
+        let t_lo = Vec4::splat(t_min);
+        let packed = &self.packed[..];
+        // Left uninitialised: zeroing it would cost more than a short ray's whole traversal.
+        let mut stack = [MaybeUninit::<(u32, f32)>::uninit(); STACK];
+        let mut sp = 0usize;
+        let mut cur = 0u32;
+        loop {
+            if cur & LEAF != 0 {
+                leaf(cur & !LEAF, &mut t_max);
+            } else if let Some(n) = packed.get(cur as usize) {
+                let (x0, x1) = ((n.min_x - ox) * ix, (n.max_x - ox) * ix);
+                let (y0, y1) = ((n.min_y - oy) * iy, (n.max_y - oy) * iy);
+                let (z0, z1) = ((n.min_z - oz) * iz, (n.max_z - oz) * iz);
+                let near = x0.min(x1).max(y0.min(y1)).max(z0.min(z1)).max(t_lo);
+                let far = x0
+                    .max(x1)
+                    .min(y0.max(y1))
+                    .min(z0.max(z1))
+                    .min(Vec4::splat(t_max));
+                let mut hits = near.cmple(far).bitmask() & n.valid;
+                if hits != 0 {
+                    let lane = hits.trailing_zeros() as usize;
+                    hits &= hits - 1;
+                    if hits == 0 {
+                        // One child: walk straight on (the common case near the leaves).
+                        cur = n.child[lane];
+                        continue;
+                    }
+                    let near = near.to_array();
+                    let mut kids = [(0u32, 0.0f32); 4];
+                    kids[0] = (n.child[lane], near[lane]);
+                    let mut m = 1;
+                    while hits != 0 {
+                        let lane = hits.trailing_zeros() as usize;
+                        hits &= hits - 1;
+                        let c = n.child[lane];
+                        if c & LEAF == 0 {
+                            prefetch(packed.as_ptr().wrapping_add(c as usize));
+                        }
+                        kids[m] = (c, near[lane]);
+                        m += 1;
+                    }
+                    if n.child[lane] & LEAF == 0 {
+                        prefetch(packed.as_ptr().wrapping_add(n.child[lane] as usize));
+                    }
+                    // Farthest first (insertion sort of at most four); the nearest is walked
+                    // next, the others go onto the stack.
+                    for i in 1..m {
+                        let x = kids[i];
+                        let mut j = i;
+                        while j > 0 && kids[j - 1].1 < x.1 {
+                            kids[j] = kids[j - 1];
+                            j -= 1;
+                        }
+                        kids[j] = x;
+                    }
+                    for &k in &kids[..m - 1] {
+                        if sp < STACK {
+                            stack[sp] = MaybeUninit::new(k);
+                            sp += 1;
+                        }
+                    }
+                    cur = kids[m - 1].0;
+                    continue;
+                }
+            }
+            loop {
+                if sp == 0 {
+                    return;
+                }
+                sp -= 1;
+                // SAFETY: every entry below `sp` was written when `sp` moved past it.
+                let (c, t_near) = unsafe { stack[sp].assume_init() };
+                if t_near <= t_max {
+                    cur = c;
+                    break;
+                }
+            }
+        }
+    }
+
+    /// Depth of the binary tree (1 for a single leaf); for tests and statistics.
+    pub fn depth(&self) -> usize {
+        fn rec(nodes: &[Node], i: usize) -> usize {
+            let n = &nodes[i];
+            if n.count > 0 {
+                1
+            } else {
+                1 + rec(nodes, i + 1).max(rec(nodes, n.index as usize))
+            }
+        }
+        if self.nodes.is_empty() {
+            0
+        } else {
+            rec(&self.nodes, 0)
+        }
+    }
+}
+
+/// A ray's origin and direction splatted for [`Tri4::intersect`].
+struct Ray4 {
+    o: [Vec4; 3],
+    d: [Vec4; 3],
+}
+
+impl Ray4 {
+    #[inline(always)]
+    fn new(r: &Ray) -> Ray4 {
+        Ray4 {
+            o: [
+                Vec4::splat(r.origin.x),
+                Vec4::splat(r.origin.y),
+                Vec4::splat(r.origin.z),
+            ],
+            d: [
+                Vec4::splat(r.dir.x),
+                Vec4::splat(r.dir.y),
+                Vec4::splat(r.dir.z),
+            ],
+        }
+    }
+}
+
+impl Tri4 {
+    /// [`TriAccel::intersect`] in four lanes, operation for operation (so bit for bit): the
+    /// nearest hit lane in `(t_min, t_max)` (the lowest of equally near ones) with `(t, u, v)`.
+    #[inline(always)]
+    fn intersect(&self, r: &Ray4, t_min: f32, t_max: f32) -> Option<(u32, f32, f32, f32)> {
+        const SLACK: f32 = 1e-7;
+        let [dx, dy, dz] = r.d;
+        let [e1x, e1y, e1z] = self.e1;
+        let [e2x, e2y, e2z] = self.e2;
+        // p = dir × e2, det = e1 · p
+        let px = dy * e2z - e2y * dz;
+        let py = dz * e2x - e2z * dx;
+        let pz = dx * e2y - e2x * dy;
+        let det = e1x * px + e1y * py + e1z * pz;
+        let flat = det.abs().cmplt(Vec4::splat(1e-20)).bitmask();
+        let inv = Vec4::ONE / det;
+        let sx = r.o[0] - self.v0[0];
+        let sy = r.o[1] - self.v0[1];
+        let sz = r.o[2] - self.v0[2];
+        let u = (sx * px + sy * py + sz * pz) * inv;
+        let u_in = u.cmpge(Vec4::splat(-SLACK)) & u.cmple(Vec4::splat(1.0 + SLACK));
+        // q = s × e1
+        let qx = sy * e1z - e1y * sz;
+        let qy = sz * e1x - e1z * sx;
+        let qz = sx * e1y - e1x * sy;
+        let v = (dx * qx + dy * qy + dz * qz) * inv;
+        let v_out = v.cmplt(Vec4::splat(-SLACK)) | (u + v).cmpgt(Vec4::splat(1.0 + SLACK));
+        let t = (e2x * qx + e2y * qy + e2z * qz) * inv;
+        let t_in = t.cmpgt(Vec4::splat(t_min)) & t.cmplt(Vec4::splat(t_max));
+        let mut hits = (u_in & t_in).bitmask() & !v_out.bitmask() & !flat;
+        if hits == 0 {
+            return None;
+        }
+        let ts = t.to_array();
+        let mut lane = hits.trailing_zeros();
+        hits &= hits - 1;
+        while hits != 0 {
+            let l = hits.trailing_zeros();
+            hits &= hits - 1;
+            if ts[l as usize] < ts[lane as usize] {
+                lane = l;
+            }
+        }
+        let l = lane as usize;
+        Some((lane, ts[l], u.to_array()[l], v.to_array()[l]))
+    }
+}
+
+/// Hints the cache to load the line at `p` (no effect where there is no prefetch instruction).
+#[inline(always)]
+fn prefetch<T>(p: *const T) {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: a prefetch never faults and changes no state visible to the program, whatever the
+    // address.
+    unsafe {
+        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+        _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>());
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = p;
+}
+
+#[inline(always)]
+fn box_entry(node: &Node, inv: Vec3, oinv: Vec3, t_min: f32, t_max: f32) -> Option<f32> {
+    let min = Vec3::from_array(node.min);
+    let max = Vec3::from_array(node.max);
+    let t0 = min * inv - oinv;
+    let t1 = max * inv - oinv;
+    let near = t0.min(t1).max_element().max(t_min);
+    let far = t0.max(t1).min_element().min(t_max);
+    (near <= far).then_some(near)
 }
 
 const BINS: usize = 16;
-const MAX_LEAF: usize = 8;
+/// Primitives per leaf at most: a leaf's triangles are tested together in the lanes of one
+/// [`Tri4`], so a leaf of four costs about what a leaf of one does.
+pub const LEAF_SIZE: usize = 4;
 const TRAVERSAL_COST: f32 = 1.0;
 const INTERSECT_COST: f32 = 1.0;
 const PARALLEL_THRESHOLD: usize = 8192;
-const STACK: usize = 64;
+const STACK: usize = 256;
 
 #[derive(Clone, Copy)]
 struct Bounds {
@@ -171,202 +577,6 @@ impl PrimRef {
     fn centroid2(&self) -> Vec3A {
         self.min + self.max
     }
-}
-
-impl Bvh {
-    /// Builds the hierarchy over primitives given by their box corners `(min, max)`.
-    pub fn build(prim_bounds: &[(Vec3, Vec3)]) -> Bvh {
-        if prim_bounds.is_empty() {
-            return Bvh::default();
-        }
-        use rayon::prelude::*;
-        let mut refs: Vec<PrimRef> = prim_bounds
-            .par_iter()
-            .enumerate()
-            .map(|(i, &(min, max))| PrimRef {
-                min: min.into(),
-                max: max.into(),
-                id: i as u32,
-            })
-            .collect();
-        let built = build_parallel(&mut refs, 0);
-        let zero = Node {
-            min: [0.0; 3],
-            index: 0,
-            max: [0.0; 3],
-            count: 0,
-        };
-        let mut nodes = vec![zero; built.len()];
-        built.write(&mut nodes, 0);
-        let order = refs.par_iter().map(|r| r.id).collect();
-        let packed = pack(&nodes);
-        Bvh {
-            nodes,
-            order,
-            packed,
-        }
-    }
-
-    /// Closest hit along `ray` in `(t_min, t_max)`: `prim(slot, t_max)` tests the primitive in leaf
-    /// slot `slot` and returns its hit parameter if nearer than `t_max`; the nearest is kept.
-    /// Returns the slot and parameter.
-    #[inline]
-    pub fn closest<F>(
-        &self,
-        ray: &Ray,
-        t_min: f32,
-        mut t_max: f32,
-        mut prim: F,
-    ) -> Option<(u32, f32)>
-    where
-        F: FnMut(u32, f32) -> Option<f32>,
-    {
-        let root = self.nodes.first()?;
-        let mut best: Option<(u32, f32)> = None;
-        if self.packed.is_empty() {
-            // The root is a leaf.
-            let inv = ray.inv_dir;
-            box_entry(root, inv, ray.origin * inv, t_min, t_max)?;
-            for slot in root.index..root.index + root.count {
-                if let Some(t) = prim(slot, t_max) {
-                    t_max = t;
-                    best = Some((slot, t));
-                }
-            }
-            return best;
-        }
-        // Most rays of a scene pass far from its liquid: one box test turns them away before the
-        // four-wide root is loaded.
-        box_entry(root, ray.inv_dir, ray.origin * ray.inv_dir, t_min, t_max)?;
-        let (ox, oy, oz) = (
-            Vec4::splat(ray.origin.x),
-            Vec4::splat(ray.origin.y),
-            Vec4::splat(ray.origin.z),
-        );
-        let (ix, iy, iz) = (
-            Vec4::splat(ray.inv_dir.x),
-            Vec4::splat(ray.inv_dir.y),
-            Vec4::splat(ray.inv_dir.z),
-        );
-        let packed = &self.packed[..];
-        // Left uninitialised: zeroing it would cost more than a short ray's whole traversal.
-        let mut stack = [MaybeUninit::<(u32, f32)>::uninit(); STACK];
-        let mut sp = 0usize;
-        let mut index = 0u32;
-        let empty = UVec4::splat(EMPTY);
-        loop {
-            let n = &packed[index as usize];
-            let (x0, x1) = ((n.min_x - ox) * ix, (n.max_x - ox) * ix);
-            let (y0, y1) = ((n.min_y - oy) * iy, (n.max_y - oy) * iy);
-            let (z0, z1) = ((n.min_z - oz) * iz, (n.max_z - oz) * iz);
-            let near = x0
-                .min(x1)
-                .max(y0.min(y1))
-                .max(z0.min(z1))
-                .max(Vec4::splat(t_min));
-            let far = x0
-                .max(x1)
-                .min(y0.max(y1))
-                .min(z0.max(z1))
-                .min(Vec4::splat(t_max));
-            let mut hits =
-                near.cmple(far).bitmask() & UVec4::from_array(n.count).cmpne(empty).bitmask();
-            let near = near.to_array();
-            // Leaf children are tested at once; interior ones are gathered, and their nodes
-            // fetched, to be visited nearest first.
-            let mut inner = [(0u32, 0.0f32); 4];
-            let mut m = 0usize;
-            while hits != 0 {
-                let lane = hits.trailing_zeros() as usize;
-                hits &= hits - 1;
-                let count = n.count[lane];
-                let first = n.child[lane];
-                if count == 0 {
-                    prefetch(packed.as_ptr().wrapping_add(first as usize));
-                    inner[m] = (first, near[lane]);
-                    m += 1;
-                } else if near[lane] <= t_max {
-                    for slot in first..first + count {
-                        if let Some(t) = prim(slot, t_max) {
-                            t_max = t;
-                            best = Some((slot, t));
-                        }
-                    }
-                }
-            }
-            // Farthest first onto the stack (insertion sort of at most four), the nearest
-            // walked next.
-            for i in 1..m {
-                let x = inner[i];
-                let mut j = i;
-                while j > 0 && inner[j - 1].1 < x.1 {
-                    inner[j] = inner[j - 1];
-                    j -= 1;
-                }
-                inner[j] = x;
-            }
-            for &(child, t_near) in &inner[..m] {
-                if t_near <= t_max && sp < STACK {
-                    stack[sp] = MaybeUninit::new((child, t_near));
-                    sp += 1;
-                }
-            }
-            loop {
-                if sp == 0 {
-                    return best;
-                }
-                sp -= 1;
-                // SAFETY: every entry below `sp` was written when `sp` moved past it.
-                let (cand, t_near) = unsafe { stack[sp].assume_init() };
-                if t_near <= t_max {
-                    index = cand;
-                    break;
-                }
-            }
-        }
-    }
-
-    /// Depth of the tree (1 for a single leaf); for tests and statistics.
-    pub fn depth(&self) -> usize {
-        fn rec(nodes: &[Node], i: usize) -> usize {
-            let n = &nodes[i];
-            if n.count > 0 {
-                1
-            } else {
-                1 + rec(nodes, i + 1).max(rec(nodes, n.index as usize))
-            }
-        }
-        if self.nodes.is_empty() {
-            0
-        } else {
-            rec(&self.nodes, 0)
-        }
-    }
-}
-
-/// Hints the cache to load the line at `p` (no effect where there is no prefetch instruction).
-#[inline(always)]
-fn prefetch<T>(p: *const T) {
-    #[cfg(target_arch = "x86_64")]
-    // SAFETY: a prefetch never faults and changes no state visible to the program, whatever the
-    // address.
-    unsafe {
-        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
-        _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>());
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    let _ = p;
-}
-
-#[inline(always)]
-fn box_entry(node: &Node, inv: Vec3, oinv: Vec3, t_min: f32, t_max: f32) -> Option<f32> {
-    let min = Vec3::from_array(node.min);
-    let max = Vec3::from_array(node.max);
-    let t0 = min * inv - oinv;
-    let t1 = max * inv - oinv;
-    let near = t0.min(t1).max_element().max(t_min);
-    let far = t0.max(t1).min_element().min(t_max);
-    (near <= far).then_some(near)
 }
 
 fn node_of(b: &Bounds, index: u32, count: u32) -> Node {
@@ -456,24 +666,16 @@ fn split_node(prims: &mut [PrimRef], offset: usize) -> (Node, Option<usize>) {
     }
     let n = prims.len();
     let leaf = node_of(&bounds, offset as u32, n as u32);
-    if n <= 2 {
+    if n <= LEAF_SIZE {
         return (leaf, None);
     }
     let mid = match find_split(prims, &bounds, &cbounds) {
-        Some((axis, pos, cost)) => {
-            if n <= MAX_LEAF && INTERSECT_COST * n as f32 <= cost {
-                return (leaf, None);
-            }
+        Some((axis, pos, _)) => {
             let lo = cbounds.min[axis];
             let scale = BINS as f32 / (cbounds.max[axis] - lo);
             partition(prims, |p| bin_of(p.centroid2()[axis], lo, scale) < pos)
         }
-        None => {
-            if n <= MAX_LEAF {
-                return (leaf, None);
-            }
-            n / 2
-        }
+        None => n / 2,
     };
     let mid = if mid == 0 || mid == n { n / 2 } else { mid };
     (leaf, Some(mid))
@@ -597,10 +799,11 @@ mod tests {
             })
             .collect();
         let bvh = Bvh::build(&bounds);
-        let mut sorted = bvh.order.clone();
+        let mut sorted: Vec<u32> = bvh.order.iter().copied().filter(|&p| p != PAD).collect();
         sorted.sort_unstable();
         assert!(sorted.iter().enumerate().all(|(i, &p)| i as u32 == p));
         assert!(bvh.depth() < 40);
+        let bvh = bvh.with_triangles(|_, id| tris[id as usize]);
         for _ in 0..2000 {
             let o = Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32()) * 6.0 - 1.0;
             let d = (Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32()) - 0.5).normalize();
@@ -618,6 +821,63 @@ mod tests {
                 })
                 .map(|(slot, t)| (bvh.order[slot as usize], t));
             assert_eq!(brute.map(|b| b.0), fast.map(|f| f.0));
+            // The four-wide triangle test gives the scalar test's hit bit for bit.
+            let wide = bvh.closest_triangle(&ray, 0.0, 100.0);
+            let scalar = wide.map(|(slot, ..)| {
+                let id = bvh.order[slot as usize];
+                (id, tris[id as usize].intersect(&ray, 0.0, 100.0))
+            });
+            assert_eq!(brute.map(|b| b.0), scalar.map(|s| s.0));
+            if let (Some((_, t, u, v)), Some((_, Some(h)))) = (wide, scalar) {
+                assert_eq!(
+                    (t.to_bits(), u.to_bits(), v.to_bits()),
+                    (h.0.to_bits(), h.1.to_bits(), h.2.to_bits())
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn small_trees_find_every_primitive() {
+        for n in 1..12u32 {
+            let tris: Vec<TriAccel> = (0..n)
+                .map(|i| {
+                    let x = i as f32;
+                    TriAccel::new(
+                        Vec3::new(x, 0.0, 0.0),
+                        Vec3::new(x + 0.5, 0.0, 0.0),
+                        Vec3::new(x, 0.5, 0.0),
+                    )
+                })
+                .collect();
+            let bounds: Vec<(Vec3, Vec3)> = tris
+                .iter()
+                .map(|t| {
+                    (
+                        t.v0.min(t.v0 + t.e1).min(t.v0 + t.e2),
+                        t.v0.max(t.v0 + t.e1).max(t.v0 + t.e2),
+                    )
+                })
+                .collect();
+            let bvh = Bvh::build(&bounds);
+            let bvh = bvh.with_triangles(|_, id| tris[id as usize]);
+            for i in 0..n {
+                let ray = Ray::new(Vec3::new(i as f32 + 0.1, 0.1, 1.0), Vec3::NEG_Z);
+                let hit = bvh.closest_triangle(&ray, 0.0, f32::INFINITY);
+                assert_eq!(
+                    hit.map(|h| bvh.order[h.0 as usize]),
+                    Some(i),
+                    "n {n}, triangle {i}"
+                );
+                let generic = bvh.closest(&ray, 0.0, f32::INFINITY, |slot, tmax| {
+                    tris[bvh.order[slot as usize] as usize]
+                        .intersect(&ray, 0.0, tmax)
+                        .map(|h| h.0)
+                });
+                assert_eq!(generic.map(|h| bvh.order[h.0 as usize]), Some(i));
+            }
+            let miss = Ray::new(Vec3::new(-1.0, 0.1, 1.0), Vec3::NEG_Z);
+            assert!(bvh.closest_triangle(&miss, 0.0, f32::INFINITY).is_none());
         }
     }
 }
