@@ -1,9 +1,15 @@
-//! Four-lane neighbour loops (glam `Vec4`, SSE2 on x86-64) over a structure of arrays.
+//! Eight-lane neighbour loops over a structure of arrays, in two implementations that give the
+//! same bits: [`Avx`] (one 256-bit register, chosen at run time when the CPU has AVX2) and
+//! [`Pair`] (two glam `Vec4`, SSE2 on x86-64, portable elsewhere).
 //!
-//! A neighbour range `[s, e)` of a cell is walked in chunks of four consecutive points. Lanes
-//! outside the range (the tail) or excluded (the particle itself) are never read or written:
-//! they are filled with a point 2h away, so the distance test drops them. Full chunks load and
-//! store four lanes at once; all lanes lie in the range, which the caller owns.
+//! A neighbour range `[s, e)` of a cell is walked in chunks of eight consecutive points
+//! ([`for_chunks`]); a chunk's lanes outside the range (its tail) or excluded (the particle
+//! itself) are masked: never read, never written, zero in loads. Both implementations do the
+//! same IEEE operations lane by lane (no fused multiply-add) and reduce lanes in the same fixed
+//! order ([`Wide::sum`]), so a kernel written once over [`Wide`] gives identical results with
+//! either, and the wide path is a pure speed-up.
+
+use std::ops::{Add, AddAssign, BitAnd, Div, Mul, Sub};
 
 use glam::{BVec4A, Vec3A, Vec4};
 use rayon::prelude::*;
@@ -80,137 +86,6 @@ pub(crate) struct SoaPtr {
 unsafe impl Send for SoaPtr {}
 unsafe impl Sync for SoaPtr {}
 
-/// Four points as three lane vectors.
-#[derive(Clone, Copy)]
-pub(crate) struct P4 {
-    pub x: Vec4,
-    pub y: Vec4,
-    pub z: Vec4,
-}
-
-impl P4 {
-    /// `v` in every lane.
-    #[inline(always)]
-    pub fn splat(v: Vec3A) -> P4 {
-        P4 {
-            x: Vec4::splat(v.x),
-            y: Vec4::splat(v.y),
-            z: Vec4::splat(v.z),
-        }
-    }
-
-    /// Lane-wise difference.
-    #[inline(always)]
-    pub fn sub(self, o: P4) -> P4 {
-        P4 {
-            x: self.x - o.x,
-            y: self.y - o.y,
-            z: self.z - o.z,
-        }
-    }
-
-    /// Lane-wise dot product.
-    #[inline(always)]
-    pub fn dot(self, o: P4) -> Vec4 {
-        self.x * o.x + self.y * o.y + self.z * o.z
-    }
-
-    /// Every lane scaled by `s`.
-    #[inline(always)]
-    pub fn scale(self, s: Vec4) -> P4 {
-        P4 {
-            x: self.x * s,
-            y: self.y * s,
-            z: self.z * s,
-        }
-    }
-
-    /// Sum of the four lanes (fixed order).
-    #[inline(always)]
-    pub fn sum(self) -> Vec3A {
-        Vec3A::new(
-            self.x.element_sum(),
-            self.y.element_sum(),
-            self.z.element_sum(),
-        )
-    }
-}
-
-impl std::ops::AddAssign for P4 {
-    #[inline(always)]
-    fn add_assign(&mut self, o: P4) {
-        self.x += o.x;
-        self.y += o.y;
-        self.z += o.z;
-    }
-}
-
-/// Lanes with every bit of `valid`: the chunk lies wholly in its range.
-pub(crate) const FULL: u32 = 0b1111;
-
-/// Lanes `j..j + 4` of `p` where bit k of `valid` is set, `fill` elsewhere; the slow path of
-/// [`SoaPtr::load4`] for chunks at a range's end or holding the caller's own point.
-///
-/// # Safety
-/// Lanes `0..n` (n the highest lane of `valid` + 1) must be in bounds and not written by another
-/// thread during the call; a lane below n outside `valid` is the caller's own point, read and
-/// replaced.
-#[inline(always)]
-unsafe fn load_part(p: SoaPtr, j: usize, valid: u32, fill: Vec3A) -> P4 {
-    let lanes = |a: *const f32, f: f32| {
-        // SAFETY: forwarded to the caller.
-        unsafe {
-            let a = a.add(j);
-            match 32 - valid.leading_zeros() {
-                4 => Vec4::from_array((a as *const [f32; 4]).read_unaligned()),
-                3 => Vec4::new(*a, *a.add(1), *a.add(2), f),
-                2 => Vec4::new(*a, *a.add(1), f, f),
-                _ => Vec4::new(*a, f, f, f),
-            }
-        }
-    };
-    let m = BVec4A::new(
-        valid & 1 != 0,
-        valid & 2 != 0,
-        valid & 4 != 0,
-        valid & 8 != 0,
-    );
-    P4 {
-        x: Vec4::select(m, lanes(p.x, fill.x), Vec4::splat(fill.x)),
-        y: Vec4::select(m, lanes(p.y, fill.y), Vec4::splat(fill.y)),
-        z: Vec4::select(m, lanes(p.z, fill.z), Vec4::splat(fill.z)),
-    }
-}
-
-/// Adds `d` to lanes `j..j + 4` of `p` up to the highest lane of `valid`; lanes outside `valid`
-/// must have `d` = 0.
-///
-/// # Safety
-/// Those lanes must be in bounds and touched by no other thread during the call.
-#[inline(always)]
-unsafe fn add(p: *mut f32, j: usize, valid: u32, d: Vec4) {
-    // SAFETY: forwarded to the caller.
-    unsafe {
-        let p = p.add(j);
-        match 32 - valid.leading_zeros() {
-            4 => {
-                let q = p as *mut [f32; 4];
-                q.write_unaligned((Vec4::from_array(q.read_unaligned()) + d).to_array());
-            }
-            3 => {
-                *p += d.x;
-                *p.add(1) += d.y;
-                *p.add(2) += d.z;
-            }
-            2 => {
-                *p += d.x;
-                *p.add(1) += d.y;
-            }
-            _ => *p += d.x,
-        }
-    }
-}
-
 impl SoaPtr {
     /// The point at `j`.
     ///
@@ -236,102 +111,442 @@ impl SoaPtr {
         }
     }
 
-    /// The four points at `j..j + 4` (lanes of `valid`; `fill` elsewhere).
+    /// The eight points at `j..j + 8` (lanes of `m`, zero elsewhere).
     ///
     /// # Safety
-    /// As [`load_part`].
+    /// The lanes of `m` must be in bounds and not written by another thread during the call.
     #[inline(always)]
-    pub unsafe fn load4(self, j: usize, valid: u32, fill: Vec3A) -> P4 {
+    pub unsafe fn load<W: Wide>(self, j: usize, m: W::Mask) -> P8<W> {
         // SAFETY: forwarded to the caller.
         unsafe {
-            if valid == FULL {
-                let l = |a: *const f32| {
-                    Vec4::from_array((a.add(j) as *const [f32; 4]).read_unaligned())
-                };
-                P4 {
-                    x: l(self.x),
-                    y: l(self.y),
-                    z: l(self.z),
-                }
+            P8 {
+                x: W::load(self.x.add(j), m),
+                y: W::load(self.y.add(j), m),
+                z: W::load(self.z.add(j), m),
+            }
+        }
+    }
+
+    /// Stores `v` into the points at `j..j + 8` (lanes of `m` only).
+    ///
+    /// # Safety
+    /// The lanes of `m` must be in bounds and touched by no other thread during the call.
+    #[inline(always)]
+    pub unsafe fn store<W: Wide>(self, j: usize, m: W::Mask, v: P8<W>) {
+        // SAFETY: forwarded to the caller.
+        unsafe {
+            W::store(self.x.add(j), m, v.x);
+            W::store(self.y.add(j), m, v.y);
+            W::store(self.z.add(j), m, v.z);
+        }
+    }
+}
+
+/// Eight f32 lanes. Every operation is the IEEE single-precision one, lane by lane, so the
+/// implementations agree bit for bit.
+pub(crate) trait Wide:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + AddAssign
+{
+    /// A lane mask.
+    type Mask: Copy + BitAnd<Output = Self::Mask>;
+    /// `v` in every lane.
+    fn splat(v: f32) -> Self;
+    /// Lane-wise correctly rounded square root.
+    fn sqrt(self) -> Self;
+    /// Lane-wise maximum (x86 `maxps` semantics: `o` where equal or unordered).
+    fn max(self, o: Self) -> Self;
+    /// Lanes where `self < o`.
+    fn lt(self, o: Self) -> Self::Mask;
+    /// Lanes where `self > o`.
+    fn gt(self, o: Self) -> Self::Mask;
+    /// `a` in the lanes of `m`, `b` elsewhere.
+    fn select(m: Self::Mask, a: Self, b: Self) -> Self;
+    /// The mask of lanes k with bit k of `bits` set.
+    fn mask(bits: u32) -> Self::Mask;
+    /// Bit k set where lane k of `m` is.
+    fn bits(m: Self::Mask) -> u32;
+    /// Whether any lane of `m` is set.
+    #[inline(always)]
+    fn any(m: Self::Mask) -> bool {
+        Self::bits(m) != 0
+    }
+    /// Lanes `p[0..8]` of `m`, zero elsewhere.
+    ///
+    /// # Safety
+    /// The lanes of `m` must be readable; the others are not touched.
+    unsafe fn load(p: *const f32, m: Self::Mask) -> Self;
+    /// Writes the lanes of `m` to `p[0..8]`; the others are not touched.
+    ///
+    /// # Safety
+    /// The lanes of `m` must be writable.
+    unsafe fn store(p: *mut f32, m: Self::Mask, v: Self);
+    /// The lanes as an array.
+    fn to_array(self) -> [f32; 8];
+    /// Lanes from an array.
+    fn from_array(a: [f32; 8]) -> Self;
+    /// Sum of the lanes in a fixed order: with a_k = l_k + l_(k+4), (a0 + a2) + (a1 + a3).
+    fn sum(self) -> f32;
+}
+
+/// Eight lanes as two glam `Vec4` (the portable implementation).
+#[derive(Clone, Copy)]
+pub(crate) struct Pair(Vec4, Vec4);
+
+/// Mask of a [`Pair`].
+#[derive(Clone, Copy)]
+pub(crate) struct PairMask(BVec4A, BVec4A);
+
+impl BitAnd for PairMask {
+    type Output = PairMask;
+    #[inline(always)]
+    fn bitand(self, o: PairMask) -> PairMask {
+        PairMask(self.0 & o.0, self.1 & o.1)
+    }
+}
+
+macro_rules! pair_op {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl $tr for Pair {
+            type Output = Pair;
+            #[inline(always)]
+            fn $f(self, o: Pair) -> Pair {
+                Pair(self.0 $op o.0, self.1 $op o.1)
+            }
+        }
+    };
+}
+pair_op!(Add, add, +);
+pair_op!(Sub, sub, -);
+pair_op!(Mul, mul, *);
+pair_op!(Div, div, /);
+
+impl AddAssign for Pair {
+    #[inline(always)]
+    fn add_assign(&mut self, o: Pair) {
+        *self = *self + o;
+    }
+}
+
+impl Wide for Pair {
+    type Mask = PairMask;
+    #[inline(always)]
+    fn splat(v: f32) -> Pair {
+        Pair(Vec4::splat(v), Vec4::splat(v))
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Pair {
+        Pair(
+            Vec4::from_array(self.0.to_array().map(f32::sqrt)),
+            Vec4::from_array(self.1.to_array().map(f32::sqrt)),
+        )
+    }
+    #[inline(always)]
+    fn max(self, o: Pair) -> Pair {
+        Pair(self.0.max(o.0), self.1.max(o.1))
+    }
+    #[inline(always)]
+    fn lt(self, o: Pair) -> PairMask {
+        PairMask(self.0.cmplt(o.0), self.1.cmplt(o.1))
+    }
+    #[inline(always)]
+    fn gt(self, o: Pair) -> PairMask {
+        PairMask(self.0.cmpgt(o.0), self.1.cmpgt(o.1))
+    }
+    #[inline(always)]
+    fn select(m: PairMask, a: Pair, b: Pair) -> Pair {
+        Pair(Vec4::select(m.0, a.0, b.0), Vec4::select(m.1, a.1, b.1))
+    }
+    #[inline(always)]
+    fn mask(bits: u32) -> PairMask {
+        let b = |k: u32| bits >> k & 1 != 0;
+        PairMask(
+            BVec4A::new(b(0), b(1), b(2), b(3)),
+            BVec4A::new(b(4), b(5), b(6), b(7)),
+        )
+    }
+    #[inline(always)]
+    fn bits(m: PairMask) -> u32 {
+        m.0.bitmask() | m.1.bitmask() << 4
+    }
+    #[inline(always)]
+    unsafe fn load(p: *const f32, m: PairMask) -> Pair {
+        let bits = Self::bits(m);
+        let mut a = [0f32; 8];
+        // SAFETY: only the lanes of `m` are read (the caller's contract).
+        unsafe {
+            if bits == 0xff {
+                a = (p as *const [f32; 8]).read_unaligned();
             } else {
-                load_part(self, j, valid, fill)
+                for (k, x) in a.iter_mut().enumerate() {
+                    if bits >> k & 1 != 0 {
+                        *x = *p.add(k);
+                    }
+                }
             }
         }
+        Self::from_array(a)
     }
-
-    /// Adds `d` to the points at `j..j + 4` (lanes of `valid`).
-    ///
-    /// # Safety
-    /// As [`add`].
     #[inline(always)]
-    pub unsafe fn add4(self, j: usize, valid: u32, d: P4) {
-        // SAFETY: forwarded to the caller.
+    unsafe fn store(p: *mut f32, m: PairMask, v: Pair) {
+        let bits = Self::bits(m);
+        let a = v.to_array();
+        // SAFETY: only the lanes of `m` are written (the caller's contract).
         unsafe {
-            add(self.x, j, valid, d.x);
-            add(self.y, j, valid, d.y);
-            add(self.z, j, valid, d.z);
-        }
-    }
-}
-
-/// Loads lanes `j..j + 4` of a plain array (lanes of `valid`, 0 elsewhere).
-#[inline(always)]
-pub(crate) fn load_slice(a: &[f32], j: usize, valid: u32) -> Vec4 {
-    let mut v = [0f32; 4];
-    if valid == FULL
-        && let Some(s) = a.get(j..j + 4)
-    {
-        v.copy_from_slice(s);
-    } else {
-        for (k, x) in v.iter_mut().enumerate() {
-            if valid >> k & 1 != 0 {
-                *x = a.get(j + k).copied().unwrap_or(0.0);
+            if bits == 0xff {
+                (p as *mut [f32; 8]).write_unaligned(a);
+            } else {
+                for (k, &x) in a.iter().enumerate() {
+                    if bits >> k & 1 != 0 {
+                        *p.add(k) = x;
+                    }
+                }
             }
         }
     }
-    Vec4::from_array(v)
+    #[inline(always)]
+    fn to_array(self) -> [f32; 8] {
+        let (a, b) = (self.0.to_array(), self.1.to_array());
+        [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]]
+    }
+    #[inline(always)]
+    fn from_array(a: [f32; 8]) -> Pair {
+        Pair(
+            Vec4::new(a[0], a[1], a[2], a[3]),
+            Vec4::new(a[4], a[5], a[6], a[7]),
+        )
+    }
+    #[inline(always)]
+    fn sum(self) -> f32 {
+        let a = (self.0 + self.1).to_array();
+        (a[0] + a[2]) + (a[1] + a[3])
+    }
 }
 
-/// Lane-wise square root (correctly rounded, as the scalar one).
-#[inline(always)]
-pub(crate) fn sqrt4(v: Vec4) -> Vec4 {
-    Vec4::from_array(v.to_array().map(f32::sqrt))
+#[cfg(target_arch = "x86_64")]
+pub(crate) use avx::Avx;
+
+#[cfg(target_arch = "x86_64")]
+mod avx {
+    //! The AVX2 lanes. Their methods execute AVX2 instructions: they may only run inside
+    //! functions compiled with `#[target_feature(enable = "avx2")]`, called after
+    //! `is_x86_feature_detected!("avx2")` (the kernels' dispatch does both). They are
+    //! `#[inline(always)]` so that they, and the intrinsics they call, inline into such a
+    //! function.
+    use std::arch::x86_64::*;
+    use std::ops::{Add, AddAssign, BitAnd, Div, Mul, Sub};
+
+    use super::Wide;
+
+    /// Eight lanes in one AVX register.
+    #[derive(Clone, Copy)]
+    pub(crate) struct Avx(__m256);
+
+    /// Mask of an [`Avx`] (all bits set in the lanes that are).
+    #[derive(Clone, Copy)]
+    pub(crate) struct AvxMask(__m256);
+
+    impl BitAnd for AvxMask {
+        type Output = AvxMask;
+        #[inline(always)]
+        fn bitand(self, o: AvxMask) -> AvxMask {
+            // SAFETY: AVX is enabled where this runs (module docs).
+            AvxMask(unsafe { _mm256_and_ps(self.0, o.0) })
+        }
+    }
+
+    macro_rules! avx_op {
+        ($tr:ident, $f:ident, $intr:ident) => {
+            impl $tr for Avx {
+                type Output = Avx;
+                #[inline(always)]
+                fn $f(self, o: Avx) -> Avx {
+                    // SAFETY: AVX is enabled where this runs (module docs).
+                    Avx(unsafe { $intr(self.0, o.0) })
+                }
+            }
+        };
+    }
+    avx_op!(Add, add, _mm256_add_ps);
+    avx_op!(Sub, sub, _mm256_sub_ps);
+    avx_op!(Mul, mul, _mm256_mul_ps);
+    avx_op!(Div, div, _mm256_div_ps);
+
+    impl AddAssign for Avx {
+        #[inline(always)]
+        fn add_assign(&mut self, o: Avx) {
+            *self = *self + o;
+        }
+    }
+
+    // SAFETY (every block below): AVX2 is enabled where these run (module docs); loads and
+    // stores touch only the lanes of their mask, which the caller vouches for.
+    impl Wide for Avx {
+        type Mask = AvxMask;
+        #[inline(always)]
+        fn splat(v: f32) -> Avx {
+            Avx(unsafe { _mm256_set1_ps(v) })
+        }
+        #[inline(always)]
+        fn sqrt(self) -> Avx {
+            Avx(unsafe { _mm256_sqrt_ps(self.0) })
+        }
+        #[inline(always)]
+        fn max(self, o: Avx) -> Avx {
+            Avx(unsafe { _mm256_max_ps(self.0, o.0) })
+        }
+        #[inline(always)]
+        fn lt(self, o: Avx) -> AvxMask {
+            AvxMask(unsafe { _mm256_cmp_ps::<_CMP_LT_OQ>(self.0, o.0) })
+        }
+        #[inline(always)]
+        fn gt(self, o: Avx) -> AvxMask {
+            AvxMask(unsafe { _mm256_cmp_ps::<_CMP_GT_OQ>(self.0, o.0) })
+        }
+        #[inline(always)]
+        fn select(m: AvxMask, a: Avx, b: Avx) -> Avx {
+            Avx(unsafe { _mm256_blendv_ps(b.0, a.0, m.0) })
+        }
+        #[inline(always)]
+        fn mask(bits: u32) -> AvxMask {
+            unsafe {
+                let lanes = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+                let b = _mm256_and_si256(_mm256_set1_epi32(bits as i32), lanes);
+                AvxMask(_mm256_castsi256_ps(_mm256_cmpeq_epi32(b, lanes)))
+            }
+        }
+        #[inline(always)]
+        fn bits(m: AvxMask) -> u32 {
+            unsafe { _mm256_movemask_ps(m.0) as u32 }
+        }
+        #[inline(always)]
+        unsafe fn load(p: *const f32, m: AvxMask) -> Avx {
+            Avx(unsafe { _mm256_maskload_ps(p, _mm256_castps_si256(m.0)) })
+        }
+        #[inline(always)]
+        unsafe fn store(p: *mut f32, m: AvxMask, v: Avx) {
+            unsafe { _mm256_maskstore_ps(p, _mm256_castps_si256(m.0), v.0) }
+        }
+        #[inline(always)]
+        fn to_array(self) -> [f32; 8] {
+            let mut a = [0f32; 8];
+            unsafe { _mm256_storeu_ps(a.as_mut_ptr(), self.0) };
+            a
+        }
+        #[inline(always)]
+        fn from_array(a: [f32; 8]) -> Avx {
+            Avx(unsafe { _mm256_loadu_ps(a.as_ptr()) })
+        }
+        #[inline(always)]
+        fn sum(self) -> f32 {
+            unsafe {
+                let a = _mm_add_ps(
+                    _mm256_castps256_ps128(self.0),
+                    _mm256_extractf128_ps::<1>(self.0),
+                );
+                // (a0 + a2, a1 + a3), then their sum.
+                let b = _mm_add_ps(a, _mm_movehl_ps(a, a));
+                _mm_cvtss_f32(_mm_add_ss(b, _mm_shuffle_ps::<0b01>(b, b)))
+            }
+        }
+    }
 }
 
-/// Runs `body` with `$j` (first index, usize) and `$valid` (lanes in range) bound, for the
-/// chunks of four of a cell's neighbour ranges `$ranges`: each range starts no lower than
-/// `$from`, and `$skip` (if in a range) is left out of its chunk. A macro, so that the body is
-/// inlined into the loops over full chunks and tails (`continue` skips to the next chunk).
+/// Eight points as three lane vectors.
+#[derive(Clone, Copy)]
+pub(crate) struct P8<W> {
+    pub x: W,
+    pub y: W,
+    pub z: W,
+}
+
+impl<W: Wide> P8<W> {
+    /// `v` in every lane.
+    #[inline(always)]
+    pub fn splat(v: Vec3A) -> P8<W> {
+        P8 {
+            x: W::splat(v.x),
+            y: W::splat(v.y),
+            z: W::splat(v.z),
+        }
+    }
+
+    /// Lane-wise dot product.
+    #[inline(always)]
+    pub fn dot(self, o: P8<W>) -> W {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+
+    /// Every lane scaled by `s`.
+    #[inline(always)]
+    pub fn scale(self, s: W) -> P8<W> {
+        P8 {
+            x: self.x * s,
+            y: self.y * s,
+            z: self.z * s,
+        }
+    }
+
+    /// Sum of the eight lanes ([`Wide::sum`] per coordinate).
+    #[inline(always)]
+    pub fn sum(self) -> Vec3A {
+        Vec3A::new(self.x.sum(), self.y.sum(), self.z.sum())
+    }
+}
+
+impl<W: Wide> Sub for P8<W> {
+    type Output = P8<W>;
+    #[inline(always)]
+    fn sub(self, o: P8<W>) -> P8<W> {
+        P8 {
+            x: self.x - o.x,
+            y: self.y - o.y,
+            z: self.z - o.z,
+        }
+    }
+}
+
+impl<W: Wide> Add for P8<W> {
+    type Output = P8<W>;
+    #[inline(always)]
+    fn add(self, o: P8<W>) -> P8<W> {
+        P8 {
+            x: self.x + o.x,
+            y: self.y + o.y,
+            z: self.z + o.z,
+        }
+    }
+}
+
+impl<W: Wide> AddAssign for P8<W> {
+    #[inline(always)]
+    fn add_assign(&mut self, o: P8<W>) {
+        *self = *self + o;
+    }
+}
+
+/// Lanes with every bit of a chunk's `valid`: the chunk lies wholly in its range.
+pub(crate) const FULL: u32 = 0xff;
+
+/// Runs `body` with `$j` (first index, usize) and `$valid` (lanes in range, bit k for point
+/// `$j + k`) bound, for the chunks of eight of a cell's neighbour ranges `$ranges`: each range
+/// starts no lower than `$from`, and `$skip` (if in a range) is left out of its chunk. A macro,
+/// so that the body is inlined (`continue` skips to the next chunk).
 macro_rules! for_chunks {
     ($ranges:expr, $from:expr, $skip:expr, |$j:ident, $valid:ident| $body:block) => {{
         let (from, skip): (u32, u32) = ($from, $skip);
         for r in $ranges {
             let mut jj = r[0].max(from);
             let end = r[1];
-            while jj + 4 <= end {
-                let $j = jj as usize;
-                let $valid = if skip.wrapping_sub(jj) < 4 {
-                    $crate::lanes::FULL & !(1 << (skip - jj))
-                } else {
-                    $crate::lanes::FULL
-                };
-                jj += 4;
-                $body
-            }
-            if jj < end {
-                let mut v: u32 = (1 << (end - jj)) - 1;
-                if skip.wrapping_sub(jj) < 4 {
+            while jj < end {
+                let n = (end - jj).min(8);
+                let mut v: u32 = $crate::lanes::FULL >> (8 - n);
+                if skip.wrapping_sub(jj) < n {
                     v &= !(1 << (skip - jj));
                 }
-                if v != 0 {
-                    let $j = jj as usize;
-                    let $valid = v;
-                    let mut once = true;
-                    while once {
-                        once = false;
-                        $body
-                    }
-                }
+                let $j = jj as usize;
+                let $valid = v;
+                jj += 8;
+                if v != 0 $body
             }
         }
     }};

@@ -4,8 +4,9 @@
 //!
 //! - [`solver`]: the prediction–relaxation step (Clavet Algorithm 1), viscosity (Clavet
 //!   Algorithm 5, thesis eqs. 2.10–2.11), double density relaxation (Clavet Algorithm 2, thesis
-//!   eqs. 2.5–2.9), parallel Gauss–Seidel over 8 colour classes of 2h blocks of cells, four
-//!   neighbours at a time over a structure of arrays;
+//!   eqs. 2.5–2.9), parallel Gauss–Seidel over 8 colour classes of 2h blocks of cells, eight
+//!   neighbours at a time over a structure of arrays (`kernels`, `lanes`: AVX2 chosen at run
+//!   time, a portable path with the same results);
 //! - [`params`]: per-fluid parameters, stiffness from a speed of sound (SPEC §4), the two
 //!   pressure regimes (`water`: P ≥ 0 and no near pressure; `cohesive`: Clavet's);
 //! - `grid`: spatial hash with a parallel counting sort (SPEC §1.8);
@@ -83,6 +84,7 @@ pub mod boundary;
 mod collide;
 pub mod error;
 mod grid;
+mod kernels;
 mod lanes;
 pub mod params;
 pub mod solver;

@@ -20,15 +20,15 @@
 //! Gauss–Seidel, so the order of the in-place updates does not push the fluid one way). Results
 //! are therefore byte-identical for any thread count.
 //!
-//! The neighbour loops run over positions (and velocities) copied into a structure of arrays,
-//! four neighbours at a time (`lanes`): a cell's neighbour ranges are its 3×3 rows of x-adjacent
-//! cells, contiguous in memory; within a chunk of four the updates are Jacobi, between chunks
-//! Gauss–Seidel.
+//! The neighbour loops (`kernels`) run over positions (and velocities) copied into a structure
+//! of arrays, eight neighbours at a time (`lanes`; AVX2 where the CPU has it, the same bits
+//! portably): a cell's neighbour ranges are its 3×3 rows of x-adjacent cells, contiguous in
+//! memory; within a chunk of eight the updates are Jacobi, between chunks Gauss–Seidel.
 
 use std::sync::Mutex;
 use std::time::Instant;
 
-use glam::{IVec3, Vec3, Vec3A, Vec4};
+use glam::{IVec3, Vec3, Vec3A};
 use liquidsim_scene::{Aabb, ParticleFrame, Scene, populate};
 use rayon::prelude::*;
 
@@ -36,7 +36,8 @@ use crate::boundary::{Boundary, DEFAULT_BOUNDARY_SPACING};
 use crate::collide::{Collider, collide_domain, collide_solid};
 use crate::error::{Cause, SimError};
 use crate::grid::{Colouring, Grid, SharedMut, cell_of};
-use crate::lanes::{P4, Soa, SoaPtr, for_chunks, load_slice, sqrt4};
+use crate::kernels::{BoundaryCtx, NbrCell, RelaxCtx, Scratch, ViscosityCtx, wide_available};
+use crate::lanes::Soa;
 use crate::params::FluidParams;
 use crate::springs::{Spring, SpringStore, plastic_update};
 
@@ -110,45 +111,6 @@ pub struct FrameStats {
     pub leading_edge_x: f64,
 }
 
-/// Up to 27 neighbour ranges of one fluid cell: fluid point ranges (merged where contiguous)
-/// and boundary cells.
-#[derive(Clone, Copy, Default)]
-struct NbrCell {
-    nf: u8,
-    nb: u8,
-    f: [[u32; 2]; 27],
-    b: [u32; 27],
-}
-
-/// Four neighbours found in the first relaxation pass: the first index, the lanes in range,
-/// 1 − q (0 for lanes at or beyond h), the distances and the vectors from i.
-#[derive(Clone, Copy)]
-struct Found4 {
-    j: u32,
-    valid: u32,
-    om: Vec4,
-    r: Vec4,
-    d: P4,
-}
-
-impl Found4 {
-    /// The unit vectors from i (0 where 1 − q is 0 or the points coincide); divided here, in
-    /// the second pass, rather than for every chunk of the first.
-    #[inline(always)]
-    fn dir(&self) -> P4 {
-        let m = self.om.cmpgt(Vec4::ZERO) & self.r.cmpgt(Vec4::ZERO);
-        self.d
-            .scale(Vec4::select(m, Vec4::ONE / self.r, Vec4::ZERO))
-    }
-}
-
-/// Per-worker scratch buffers of the colour sweeps.
-#[derive(Default)]
-struct Scratch {
-    fluid: Vec<Found4>,
-    boundary: Vec<Found4>,
-}
-
 /// The viscoelastic SPH solver for one scene.
 pub struct Solver {
     fluids: Vec<FluidParams>,
@@ -200,6 +162,8 @@ pub struct Solver {
     scratch_u32: Vec<u32>,
     scratch_u16: Vec<u16>,
     times: PhaseTimes,
+    /// Whether the neighbour kernels run on AVX2 (same results as the portable ones).
+    wide: bool,
 }
 
 impl Solver {
@@ -316,12 +280,20 @@ impl Solver {
             scratch_u32: Vec::new(),
             scratch_u16: Vec::new(),
             times: PhaseTimes::default(),
+            wide: wide_available(),
         })
     }
 
     /// Number of fluid particles.
     pub fn particle_count(&self) -> usize {
         self.pos.len()
+    }
+
+    /// Chooses the neighbour kernels: the wide ones (`true`, the default; AVX2, where the CPU
+    /// has it) or the portable ones. Both give the same bits; for tests and measurements.
+    #[doc(hidden)]
+    pub fn set_wide_kernels(&mut self, on: bool) {
+        self.wide = on && wide_available();
     }
 
     /// Number of boundary particles.
@@ -795,72 +767,25 @@ impl Solver {
     }
 
     /// Viscosity impulses (thesis eqs. 2.10–2.11), each pair once, Gauss–Seidel by colour class
-    /// (Jacobi within a chunk of four neighbours). Reads and writes `sp`/`sv`.
+    /// (Jacobi within a chunk of eight neighbours). Reads and writes `sp`/`sv`.
     fn viscosity(&mut self, dt: f32) {
-        let h2v = Vec4::splat(self.h * self.h);
-        let inv_h = self.inv_h;
-        let half_dt = 0.5 * dt;
-        let far = Vec3A::new(2.0 * self.h, 0.0, 0.0);
-        let fluid = &self.fluid;
-        let fluids = &self.fluids;
-        let grid = &self.grid;
-        let nbr = &self.nbr;
-        let pos = self.sp.ptr();
-        let vel = self.sv.ptr();
-        let single = fluids.len() == 1;
-        let rev = self.steps % 2 == 1;
-        Self::sweep(&self.colours, &mut self.pool, rev, |cell, _| {
-            let nc = &nbr[cell as usize];
-            let ranges = &nc.f[..nc.nf as usize];
-            let (s, e) = grid.range(cell);
-            for k in 0..e - s {
-                let i = if rev { e - 1 - k } else { s + k };
-                let iu = i as usize;
-                // SAFETY (all accesses below): positions are only read during this sweep; the
-                // colour classes make this cell's 3×3×3 block (i and every j) exclusive to this
-                // task for velocities.
-                let pi = unsafe { pos.get(iu) };
-                let p4 = P4::splat(pi);
-                let mut vi = unsafe { vel.get(iu) };
-                let fi = &fluids[fluid[iu] as usize];
-                for_chunks!(ranges, i + 1, u32::MAX, |j, valid| {
-                    let d = unsafe { pos.load4(j, valid, pi + far) }.sub(p4);
-                    let r2 = d.dot(d);
-                    // Coincident points (r² = 0) fall out below: their w is 0.
-                    let close = r2.cmplt(h2v);
-                    if !close.any() {
-                        continue;
-                    }
-                    // Approaching pairs only; the sign test needs no square root.
-                    let w = P4::splat(vi)
-                        .sub(unsafe { vel.load4(j, valid, Vec3A::ZERO) })
-                        .dot(d);
-                    // Not branching on `m` again: whether an approaching pair is among the
-                    // close ones is too random to predict; masked lanes add zero.
-                    let m = close & w.cmpgt(Vec4::ZERO);
-                    let rl = sqrt4(r2);
-                    let inv = Vec4::select(m, Vec4::ONE / rl, Vec4::ZERO);
-                    let u = w * inv;
-                    let (sigma, beta) = if single {
-                        (Vec4::splat(fi.sigma), Vec4::splat(fi.beta))
-                    } else {
-                        let (mut sg, mut bt) = ([fi.sigma; 4], [fi.beta; 4]);
-                        for k in 0..4 {
-                            if valid >> k & 1 != 0 {
-                                let fj = &fluids[fluid[j + k] as usize];
-                                sg[k] = 0.5 * (fi.sigma + fj.sigma);
-                                bt[k] = 0.5 * (fi.beta + fj.beta);
-                            }
-                        }
-                        (Vec4::from_array(sg), Vec4::from_array(bt))
-                    };
-                    let om = Vec4::ONE - rl * inv_h;
-                    let imp = d.scale(inv * (half_dt * om * (sigma * u + beta * u * u)));
-                    unsafe { vel.add4(j, valid, imp) };
-                    vi -= imp.sum();
-                });
-                unsafe { vel.set(iu, vi) };
-            }
+        let ctx = ViscosityCtx {
+            h2: self.h * self.h,
+            inv_h: self.inv_h,
+            half_dt: 0.5 * dt,
+            grid: &self.grid,
+            nbr: &self.nbr,
+            fluid: &self.fluid,
+            fluids: &self.fluids,
+            pos: self.sp.ptr(),
+            vel: self.sv.ptr(),
+            rev: self.steps % 2 == 1,
+            wide: self.wide,
+        };
+        // SAFETY: the sweep gives each task an exclusive 3×3×3 neighbourhood; positions are
+        // only read.
+        Self::sweep(&self.colours, &mut self.pool, ctx.rev, |cell, _| unsafe {
+            ctx.cell(cell)
         });
     }
 
@@ -966,75 +891,26 @@ impl Solver {
             }
         }
         self.b_active.sort_unstable();
-        let h2v = Vec4::splat(self.h * self.h);
-        let inv_h = self.inv_h;
-        let far = Vec3A::new(2.0 * self.h, 0.0, 0.0);
-        let bd = &self.boundary;
-        let grid = &self.grid;
-        let pos = self.sp.ptr();
-        let fluid = &self.fluid;
-        let fluids = &self.fluids;
-        // Near density matters only for cohesive fluids (water's near pressure is 0).
-        let near = fluids.iter().any(|f| !f.clamp_pressure);
-        let single = fluids.len() == 1;
-        let bp = SharedMut(self.b_p.as_mut_ptr());
-        let bpn = SharedMut(self.b_pn.as_mut_ptr());
-        self.b_active.par_iter().with_min_len(16).for_each(|&bc| {
-            let c = bd.grid.cell_coord[bc as usize];
-            let mut ranges = [[0u32; 2]; 27];
-            let mut nr = 0;
-            for dz in -1..=1 {
-                for dy in -1..=1 {
-                    for dx in -1..=1 {
-                        if let Some(k) = grid.find(c + IVec3::new(dx, dy, dz)) {
-                            let (s, e) = grid.range(k);
-                            if nr > 0 && ranges[nr - 1][1] == s {
-                                ranges[nr - 1][1] = e;
-                            } else {
-                                ranges[nr] = [s, e];
-                                nr += 1;
-                            }
-                        }
-                    }
-                }
-            }
-            let (s, e) = bd.grid.range(bc);
-            for b in s as usize..e as usize {
-                let pb = bd.pos[b];
-                let p4 = P4::splat(pb);
-                let (mut rho4, mut rhon4) = (Vec4::ZERO, Vec4::ZERO);
-                let mut nearest = (f32::MAX, 0u16);
-                for_chunks!(&ranges[..nr], 0, u32::MAX, |j, valid| {
-                    // SAFETY: fluid positions are only read in this phase.
-                    let d = unsafe { pos.load4(j, valid, pb + far) }.sub(p4);
-                    let r2 = d.dot(d);
-                    let close = r2.cmplt(h2v);
-                    // Branch-free, as in the relaxation: chunks without a close lane add zero.
-                    let om = Vec4::select(close, Vec4::ONE - sqrt4(r2) * inv_h, Vec4::ZERO);
-                    rho4 += om * om;
-                    if near {
-                        rhon4 += om * om * om;
-                    }
-                    if !single && close.any() {
-                        let (bits, r2) = (close.bitmask(), r2.to_array());
-                        for k in 0..4 {
-                            if bits >> k & 1 != 0 && r2[k] < nearest.0 {
-                                nearest = (r2[k], fluid[j + k]);
-                            }
-                        }
-                    }
-                });
-                let rho = bd.static_rho[b] + rho4.element_sum();
-                let rhon = bd.static_rho_near[b] + rhon4.element_sum();
-                let (p, pn) = fluids[nearest.1 as usize].pressures(rho, rhon);
-                // SAFETY: boundary cells in `b_active` are distinct, so their point ranges
-                // are disjoint.
-                unsafe {
-                    *bp.at(b) = p;
-                    *bpn.at(b) = pn;
-                }
-            }
-        });
+        let ctx = BoundaryCtx {
+            h2: self.h * self.h,
+            inv_h: self.inv_h,
+            // Near density matters only for cohesive fluids (water's near pressure is 0).
+            near: self.fluids.iter().any(|f| !f.clamp_pressure),
+            bd: &self.boundary,
+            grid: &self.grid,
+            pos: self.sp.ptr(),
+            fluid: &self.fluid,
+            fluids: &self.fluids,
+            bp: SharedMut(self.b_p.as_mut_ptr()),
+            bpn: SharedMut(self.b_pn.as_mut_ptr()),
+            wide: self.wide,
+        };
+        self.b_active
+            .par_iter()
+            .with_min_len(16)
+            // SAFETY: boundary cells in `b_active` are distinct; fluid positions are only
+            // read in this phase.
+            .for_each(|&bc| unsafe { ctx.cell(bc) });
         for &b in &self.b_active {
             self.b_flag[b as usize] = false;
         }
@@ -1043,115 +919,29 @@ impl Solver {
     /// Double density relaxation (Clavet Algorithm 2, thesis eqs. 2.5–2.9) with boundary
     /// particles, Gauss–Seidel by colour class, on `sp`.
     fn relax(&mut self, dt: f32) {
-        let h2v = Vec4::splat(self.h * self.h);
-        let inv_h = self.inv_h;
-        let half = Vec4::splat(0.5 * dt * dt);
-        let far = Vec3A::new(2.0 * self.h, 0.0, 0.0);
-        let grid = &self.grid;
-        let nbr = &self.nbr;
-        let fluid = &self.fluid;
-        let fluids = &self.fluids;
-        // Near density matters only for cohesive fluids (water's near pressure is 0).
-        let near = fluids.iter().any(|f| !f.clamp_pressure);
         let bd = &self.boundary;
-        let bpos = bd.soa_ptr();
-        let b_p = &self.b_p;
-        let b_pn = &self.b_pn;
-        let pos = self.sp.ptr();
-        let rho_out = SharedMut(self.rho.as_mut_ptr());
-        let rev = self.steps % 2 == 1;
-        Self::sweep(&self.colours, &mut self.pool, rev, |cell, sc| {
-            let nc = &nbr[cell as usize];
-            let ranges = &nc.f[..nc.nf as usize];
-            let mut branges = [[0u32; 2]; 27];
-            let mut nbr_ = 0;
-            for &bc in &nc.b[..nc.nb as usize] {
-                let (s, e) = bd.grid.range(bc);
-                if nbr_ > 0 && branges[nbr_ - 1][1] == s {
-                    branges[nbr_ - 1][1] = e;
-                } else {
-                    branges[nbr_] = [s, e];
-                    nbr_ += 1;
-                }
-            }
-            let branges = &branges[..nbr_];
-            let slots = |r: &[[u32; 2]]| r.iter().map(|r| (r[1] - r[0]) as usize / 4 + 1).sum();
-            sc.fluid.clear();
-            sc.fluid.reserve(slots(ranges));
-            sc.boundary.clear();
-            sc.boundary.reserve(slots(branges));
-            let (s, e) = grid.range(cell);
-            for k in 0..e - s {
-                let i = if rev { e - 1 - k } else { s + k };
-                let iu = i as usize;
-                // SAFETY (all fluid accesses below): the colour classes make this cell's 3×3×3
-                // block, which holds i and every j, exclusive to this task; boundary positions
-                // are never written.
-                let pi = unsafe { pos.get(iu) };
-                let p4 = P4::splat(pi);
-                let (mut rho4, mut rhon4) = (Vec4::ZERO, Vec4::ZERO);
-                // Branch-free: the test whether a chunk has a close lane is too random to
-                // predict, so every chunk is evaluated and kept only if it has one.
-                let mut scan = |src: SoaPtr, j: usize, valid: u32, out: &mut Vec<Found4>| {
-                    let d = unsafe { src.load4(j, valid, pi + far) }.sub(p4);
-                    let r2 = d.dot(d);
-                    let close = r2.cmplt(h2v);
-                    let rl = sqrt4(r2);
-                    let om = Vec4::select(close, Vec4::ONE - rl * inv_h, Vec4::ZERO);
-                    let om2 = om * om;
-                    rho4 += om2;
-                    if near {
-                        rhon4 += om2 * om;
-                    }
-                    let len = out.len();
-                    debug_assert!(len < out.capacity());
-                    // SAFETY: the cell reserved a slot for every chunk of its ranges.
-                    unsafe {
-                        out.as_mut_ptr().add(len).write(Found4 {
-                            j: j as u32,
-                            valid,
-                            om,
-                            r: rl,
-                            d,
-                        });
-                        out.set_len(len + close.any() as usize);
-                    }
-                };
-                sc.fluid.clear();
-                sc.boundary.clear();
-                for_chunks!(ranges, 0, i, |j, valid| {
-                    scan(pos, j, valid, &mut sc.fluid);
-                });
-                for_chunks!(branges, 0, u32::MAX, |j, valid| {
-                    scan(bpos, j, valid, &mut sc.boundary);
-                });
-                let rho = rho4.element_sum();
-                let rhon = rhon4.element_sum();
-                let (p, pn) = fluids[fluid[iu] as usize].pressures(rho, rhon);
-                let (pv, pnv) = (Vec4::splat(p), Vec4::splat(pn));
-                let mut dx = P4::splat(Vec3A::ZERO);
-                if p != 0.0 || pn != 0.0 {
-                    for f in &sc.fluid {
-                        let dd = f.dir().scale(half * f.om * (pv + pnv * f.om));
-                        unsafe { pos.add4(f.j as usize, f.valid, dd) };
-                        dx += dd;
-                    }
-                }
-                for f in &sc.boundary {
-                    let (j, valid) = (f.j as usize, f.valid);
-                    // Walls push and never pull: a cohesive fluid's negative pressure is its
-                    // surface tension, and letting it act on boundary particles glues the
-                    // fluid to every wall (a falling blob spreads into a film). Water's
-                    // pressures are never negative, so this changes nothing for it.
-                    let pb = (pv + load_slice(b_p, j, valid)).max(Vec4::ZERO);
-                    let pbn = pnv + load_slice(b_pn, j, valid);
-                    dx += f.dir().scale(half * f.om * (pb + pbn * f.om));
-                }
-                unsafe {
-                    pos.set(iu, pi - dx.sum());
-                    *rho_out.at(iu) = rho;
-                }
-            }
+        let ctx = RelaxCtx {
+            h2: self.h * self.h,
+            inv_h: self.inv_h,
+            half: 0.5 * dt * dt,
+            // Near density matters only for cohesive fluids (water's near pressure is 0).
+            near: self.fluids.iter().any(|f| !f.clamp_pressure),
+            grid: &self.grid,
+            nbr: &self.nbr,
+            fluid: &self.fluid,
+            fluids: &self.fluids,
+            bd,
+            bpos: bd.soa_ptr(),
+            b_p: &self.b_p,
+            b_pn: &self.b_pn,
+            pos: self.sp.ptr(),
+            rho_out: SharedMut(self.rho.as_mut_ptr()),
+            rev: self.steps % 2 == 1,
+            wide: self.wide,
+        };
+        // SAFETY: the sweep gives each task an exclusive 3×3×3 neighbourhood.
+        Self::sweep(&self.colours, &mut self.pool, ctx.rev, |cell, sc| unsafe {
+            ctx.cell(cell, sc)
         });
     }
 

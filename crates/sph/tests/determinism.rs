@@ -66,3 +66,65 @@ fn corrupt_checkpoints_are_refused() {
     assert!(Solver::from_state_bytes(&scene, &bytes).is_err());
     assert!(Solver::from_state_bytes(&scene, b"not a checkpoint").is_err());
 }
+
+/// Two fluids side by side (different viscosities and pressure regimes), so the kernels' per-lane
+/// fluid lookups run too.
+fn two_fluids() -> liquidsim_scene::Scene {
+    common::scene(
+        r#"
+[simulation]
+time_step = 0.0005
+fps = 50
+domain = { min = [0, 0, 0], max = [0.3, 0.3, 0.1] }
+
+[[fluids]]
+name = "water"
+spacing = 0.01
+pressure = "water"
+speed_of_sound = 20.0
+quadratic_viscosity = 0.5
+
+[[fluids]]
+name = "syrup"
+spacing = 0.01
+pressure = "cohesive"
+stiffness = 400.0
+near_stiffness = 400.0
+linear_viscosity = 5.0
+quadratic_viscosity = 1.0
+
+[[bodies]]
+fluid = "water"
+shape = { kind = "box", min = [0, 0, 0], max = [0.08, 0.15, 0.1] }
+
+[[bodies]]
+fluid = "syrup"
+shape = { kind = "box", min = [0.08, 0, 0], max = [0.16, 0.15, 0.1] }
+
+[[solids]]
+shape = { kind = "sphere", center = [0.22, 0.0, 0.05], radius = 0.04 }
+"#,
+    )
+}
+
+#[test]
+fn wide_and_portable_kernels_agree() {
+    let run = |scene: &liquidsim_scene::Scene, wide: bool| {
+        let mut s = Solver::new(scene).expect("solver");
+        s.set_wide_kernels(wide);
+        for _ in 0..3 {
+            s.advance_frame().expect("step");
+        }
+        s.state_bytes()
+    };
+    for (name, scene) in [
+        ("water", common::small_dam(false)),
+        ("cohesive with springs", common::small_dam(true)),
+        ("two fluids", two_fluids()),
+    ] {
+        assert!(
+            run(&scene, true) == run(&scene, false),
+            "{name}: wide and portable kernels differ"
+        );
+    }
+}

@@ -1,0 +1,90 @@
+//! Step probe on the bench scene (`benches/sph.rs`, the dam break): `step N WARM STEPS`
+//! builds the scene for N particles, takes WARM steps, then times STEPS steps and prints the
+//! time per step, the phase split and a checksum of the state (to compare code changes and
+//! thread counts). `step N WARM STEPS FILE` loads the warmed state from the checkpoint FILE if
+//! it exists, else writes it there after the warm steps (so callgrind need not run them).
+use std::path::Path;
+
+use liquidsim_sph::Solver;
+
+fn dam_break(particles: f64) -> Result<liquidsim_scene::Scene, String> {
+    let s = (0.025 / particles).cbrt();
+    let dt = 0.8 * 2.0 * s / 33.0;
+    let text = format!(
+        r#"
+name = "dam_break_bench"
+[simulation]
+time_step = {dt}
+fps = 30
+domain = {{ min = [0, 0, 0], max = [1.0, 0.7, 0.2] }}
+
+[[fluids]]
+name = "water"
+spacing = {s}
+pressure = "water"
+speed_of_sound = 33.0
+quadratic_viscosity = 0.5
+
+[[bodies]]
+fluid = "water"
+shape = {{ kind = "box", min = [0, 0, 0], max = [0.25, 0.5, 0.2] }}
+"#
+    );
+    liquidsim_scene::parse_scene(&text, Path::new("bench.toml")).map_err(|e| e.to_string())
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let arg = |k: usize, d: f64| args.get(k).and_then(|s| s.parse().ok()).unwrap_or(d);
+    let (n, warm, steps) = (arg(1, 1e4), arg(2, 400.0) as u64, arg(3, 50.0) as u64);
+    let run = || -> Result<(), String> {
+        let scene = dam_break(n)?;
+        let file = args.get(4).map(Path::new);
+        let mut s = match file.map(std::fs::read) {
+            Some(Ok(bytes)) => {
+                Solver::from_state_bytes(&scene, &bytes).map_err(|e| e.to_string())?
+            }
+            _ => {
+                let mut s = Solver::new(&scene).map_err(|e| e.to_string())?;
+                for _ in 0..warm {
+                    s.step().map_err(|e| e.to_string())?;
+                }
+                if let Some(f) = file {
+                    std::fs::write(f, s.state_bytes()).map_err(|e| e.to_string())?;
+                }
+                s
+            }
+        };
+        // SPH_PORTABLE=1 runs the portable kernels instead of the wide ones.
+        s.set_wide_kernels(std::env::var_os("SPH_PORTABLE").is_none());
+        let p0 = s.phase_times();
+        let t = std::time::Instant::now();
+        for _ in 0..steps {
+            s.step().map_err(|e| e.to_string())?;
+        }
+        let w = t.elapsed().as_secs_f64();
+        let ph = s.phase_times().since(&p0);
+        let bytes = s.state_bytes();
+        let sum = bytes.iter().fold(0xcbf29ce484222325u64, |h, &b| {
+            (h ^ b as u64).wrapping_mul(0x100000001b3)
+        });
+        let per = |x: f64| x * 1e3 / steps.max(1) as f64;
+        println!(
+            "particles {} boundary {} steps {} per step {:.3} ms (nbr {:.3} ext {:.3} visc {:.3} relax {:.3} coll {:.3}) state {sum:016x}",
+            s.particle_count(),
+            s.boundary_count(),
+            steps,
+            per(w),
+            per(ph.neighbours),
+            per(ph.external),
+            per(ph.viscosity),
+            per(ph.relaxation),
+            per(ph.collisions)
+        );
+        Ok(())
+    };
+    if let Err(e) = run() {
+        eprintln!("{e}");
+        std::process::exit(1);
+    }
+}

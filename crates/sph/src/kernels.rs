@@ -1,0 +1,480 @@
+//! The per-cell neighbour kernels of the colour sweeps — viscosity impulses (thesis eqs.
+//! 2.10–2.11), boundary densities and pressures, double density relaxation (eqs. 2.5–2.9 with
+//! SPEC §4's symmetric boundary rule) — written once over eight lanes ([`Wide`]) and compiled
+//! twice: with AVX2 (chosen at run time) and portably. Both give the same bits (see `lanes`).
+
+use glam::{IVec3, Vec3A};
+
+use crate::boundary::Boundary;
+use crate::grid::{Grid, SharedMut};
+use crate::lanes::{P8, SoaPtr, Wide, for_chunks};
+use crate::params::FluidParams;
+
+/// Up to 27 neighbour ranges of one fluid cell: fluid point ranges (merged where contiguous)
+/// and boundary cells.
+#[derive(Clone, Copy, Default)]
+pub(crate) struct NbrCell {
+    pub nf: u8,
+    pub nb: u8,
+    pub f: [[u32; 2]; 27],
+    pub b: [u32; 27],
+}
+
+/// Eight neighbours found in the first relaxation pass: the first index, the lanes in range,
+/// 1 − q (0 for lanes at or beyond h) and the distances.
+#[derive(Clone, Copy)]
+pub(crate) struct Found8 {
+    j: u32,
+    valid: u32,
+    om: [f32; 8],
+    r: [f32; 8],
+}
+
+/// Per-worker scratch buffers of the colour sweeps.
+#[derive(Default)]
+pub(crate) struct Scratch {
+    fluid: Vec<Found8>,
+    boundary: Vec<Found8>,
+}
+
+/// Whether this CPU runs the AVX2 kernels.
+pub(crate) fn wide_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// Runs `$generic::<lanes>($args)` with the AVX2 lanes inside an AVX2 function when `$wide`,
+/// else with the portable ones.
+macro_rules! dispatch {
+    ($wide:expr, $avx_fn:ident, $generic:ident, ($($arg:expr),*)) => {{
+        #[cfg(target_arch = "x86_64")]
+        {
+            // SAFETY: `wide` is only set when the CPU has AVX2 (`wide_available`); the rest is
+            // the caller's contract.
+            if $wide {
+                unsafe { $avx_fn($($arg),*) }
+            } else {
+                unsafe { $generic::<crate::lanes::Pair>($($arg),*) }
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            // SAFETY: the caller's contract.
+            unsafe { $generic::<crate::lanes::Pair>($($arg),*) }
+        }
+    }};
+}
+
+/// Shared inputs of the viscosity sweep.
+pub(crate) struct ViscosityCtx<'a> {
+    pub h2: f32,
+    pub inv_h: f32,
+    pub half_dt: f32,
+    pub grid: &'a Grid,
+    pub nbr: &'a [NbrCell],
+    pub fluid: &'a [u16],
+    pub fluids: &'a [FluidParams],
+    pub pos: SoaPtr,
+    pub vel: SoaPtr,
+    pub rev: bool,
+    pub wide: bool,
+}
+
+impl ViscosityCtx<'_> {
+    /// Viscosity impulses of the particles of `cell` with their later neighbours.
+    ///
+    /// # Safety
+    /// The cell's 3×3×3 neighbourhood must be exclusive to the caller for velocities, and
+    /// positions unwritten during the sweep.
+    pub unsafe fn cell(&self, cell: u32) {
+        dispatch!(self.wide, viscosity_avx2, viscosity_cell, (self, cell))
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn viscosity_avx2(c: &ViscosityCtx, cell: u32) {
+    // SAFETY: forwarded.
+    unsafe { viscosity_cell::<crate::lanes::Avx>(c, cell) }
+}
+
+/// Viscosity impulses (thesis eqs. 2.10–2.11) of the particles of `cell`, each pair once
+/// (partners later in the arrays), Jacobi within a chunk of eight, Gauss–Seidel between.
+#[inline(always)]
+unsafe fn viscosity_cell<W: Wide>(c: &ViscosityCtx, cell: u32) {
+    let (pos, vel) = (c.pos, c.vel);
+    let h2 = W::splat(c.h2);
+    let inv_h = W::splat(c.inv_h);
+    let half_dt = W::splat(c.half_dt);
+    let zero = W::splat(0.0);
+    let one = W::splat(1.0);
+    let single = c.fluids.len() == 1;
+    let nc = &c.nbr[cell as usize];
+    let ranges = &nc.f[..nc.nf as usize];
+    let (s, e) = c.grid.range(cell);
+    for k in 0..e - s {
+        let i = if c.rev { e - 1 - k } else { s + k };
+        let iu = i as usize;
+        // SAFETY (all accesses below): the caller's contract; every lane read or written is
+        // in a range of this cell's neighbourhood.
+        let pi = unsafe { pos.get(iu) };
+        let p8 = P8::<W>::splat(pi);
+        let mut vi = unsafe { vel.get(iu) };
+        let fi = &c.fluids[c.fluid[iu] as usize];
+        for_chunks!(ranges, i + 1, u32::MAX, |j, valid| {
+            let m = W::mask(valid);
+            let d = unsafe { pos.load::<W>(j, m) } - p8;
+            let r2 = d.dot(d);
+            // Coincident points (r² = 0) fall out below: their w is 0.
+            let close = r2.lt(h2) & m;
+            if !W::any(close) {
+                continue;
+            }
+            let vj = unsafe { vel.load::<W>(j, m) };
+            // Approaching pairs only; the sign test needs no square root.
+            let w = (P8::splat(vi) - vj).dot(d);
+            // Not branching on `mm` again: whether an approaching pair is among the close
+            // ones is too random to predict; masked lanes add zero.
+            let mm = close & w.gt(zero);
+            let rl = r2.sqrt();
+            let inv = W::select(mm, one / rl, zero);
+            let u = w * inv;
+            let (sigma, beta) = if single {
+                (W::splat(fi.sigma), W::splat(fi.beta))
+            } else {
+                let (mut sg, mut bt) = ([fi.sigma; 8], [fi.beta; 8]);
+                for k in 0..8 {
+                    if valid >> k & 1 != 0 {
+                        let fj = &c.fluids[c.fluid[j + k] as usize];
+                        sg[k] = 0.5 * (fi.sigma + fj.sigma);
+                        bt[k] = 0.5 * (fi.beta + fj.beta);
+                    }
+                }
+                (W::from_array(sg), W::from_array(bt))
+            };
+            let om = one - rl * inv_h;
+            let imp = d.scale(inv * (half_dt * om * (sigma * u + beta * u * u)));
+            unsafe { vel.store(j, m, vj + imp) };
+            vi -= imp.sum();
+        });
+        unsafe { vel.set(iu, vi) };
+    }
+}
+
+/// Merges the point ranges of boundary cells `cells` where contiguous; returns the count.
+#[inline(always)]
+fn boundary_ranges(bd: &Boundary, cells: &[u32], out: &mut [[u32; 2]; 27]) -> usize {
+    let mut n = 0;
+    for &bc in cells {
+        let (s, e) = bd.grid.range(bc);
+        if n > 0 && out[n - 1][1] == s {
+            out[n - 1][1] = e;
+        } else {
+            out[n] = [s, e];
+            n += 1;
+        }
+    }
+    n
+}
+
+/// Shared inputs of the boundary-pressure pass.
+pub(crate) struct BoundaryCtx<'a> {
+    pub h2: f32,
+    pub inv_h: f32,
+    pub near: bool,
+    pub bd: &'a Boundary,
+    pub grid: &'a Grid,
+    pub pos: SoaPtr,
+    pub fluid: &'a [u16],
+    pub fluids: &'a [FluidParams],
+    pub bp: SharedMut<f32>,
+    pub bpn: SharedMut<f32>,
+    pub wide: bool,
+}
+
+impl BoundaryCtx<'_> {
+    /// Density and pressure of the boundary particles of boundary cell `bc`.
+    ///
+    /// # Safety
+    /// Fluid positions must be unwritten during the pass, and `bc` handled by this call only.
+    pub unsafe fn cell(&self, bc: u32) {
+        dispatch!(self.wide, boundary_avx2, boundary_cell, (self, bc))
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn boundary_avx2(c: &BoundaryCtx, bc: u32) {
+    // SAFETY: forwarded.
+    unsafe { boundary_cell::<crate::lanes::Avx>(c, bc) }
+}
+
+/// Static part plus fluid part of each boundary particle's density, and its pressures from the
+/// fluid of its nearest fluid neighbour.
+#[inline(always)]
+unsafe fn boundary_cell<W: Wide>(c: &BoundaryCtx, bc: u32) {
+    let bd = c.bd;
+    let h2 = W::splat(c.h2);
+    let inv_h = W::splat(c.inv_h);
+    let (zero, one) = (W::splat(0.0), W::splat(1.0));
+    let single = c.fluids.len() == 1;
+    let cc = bd.grid.cell_coord[bc as usize];
+    let mut ranges = [[0u32; 2]; 27];
+    let mut nr = 0;
+    for dz in -1..=1 {
+        for dy in -1..=1 {
+            for dx in -1..=1 {
+                if let Some(k) = c.grid.find(cc + IVec3::new(dx, dy, dz)) {
+                    let (s, e) = c.grid.range(k);
+                    if nr > 0 && ranges[nr - 1][1] == s {
+                        ranges[nr - 1][1] = e;
+                    } else {
+                        ranges[nr] = [s, e];
+                        nr += 1;
+                    }
+                }
+            }
+        }
+    }
+    let (s, e) = bd.grid.range(bc);
+    for b in s as usize..e as usize {
+        let pb = bd.pos[b];
+        let p8 = P8::<W>::splat(pb);
+        let (mut rho8, mut rhon8) = (zero, zero);
+        let mut nearest = (f32::MAX, 0u16);
+        for_chunks!(&ranges[..nr], 0, u32::MAX, |j, valid| {
+            let m = W::mask(valid);
+            // SAFETY: fluid positions are only read in this phase; lanes are in range.
+            let d = unsafe { c.pos.load::<W>(j, m) } - p8;
+            let r2 = d.dot(d);
+            let close = r2.lt(h2) & m;
+            // Branch-free, as in the relaxation: chunks without a close lane add zero.
+            let om = W::select(close, one - r2.sqrt() * inv_h, zero);
+            let om2 = om * om;
+            rho8 += om2;
+            if c.near {
+                rhon8 += om2 * om;
+            }
+            if !single && W::any(close) {
+                let (bits, r2) = (W::bits(close), r2.to_array());
+                for (k, &r2k) in r2.iter().enumerate() {
+                    if bits >> k & 1 != 0 && r2k < nearest.0 {
+                        nearest = (r2k, c.fluid[j + k]);
+                    }
+                }
+            }
+        });
+        let rho = bd.static_rho[b] + rho8.sum();
+        let rhon = bd.static_rho_near[b] + rhon8.sum();
+        let (p, pn) = c.fluids[nearest.1 as usize].pressures(rho, rhon);
+        // SAFETY: boundary cells are handled once each, so their point ranges are disjoint.
+        unsafe {
+            *c.bp.at(b) = p;
+            *c.bpn.at(b) = pn;
+        }
+    }
+}
+
+/// Shared inputs of the relaxation sweep.
+pub(crate) struct RelaxCtx<'a> {
+    pub h2: f32,
+    pub inv_h: f32,
+    /// dt²/2.
+    pub half: f32,
+    pub near: bool,
+    pub grid: &'a Grid,
+    pub nbr: &'a [NbrCell],
+    pub fluid: &'a [u16],
+    pub fluids: &'a [FluidParams],
+    pub bd: &'a Boundary,
+    pub bpos: SoaPtr,
+    pub b_p: &'a [f32],
+    pub b_pn: &'a [f32],
+    pub pos: SoaPtr,
+    pub rho_out: SharedMut<f32>,
+    pub rev: bool,
+    pub wide: bool,
+}
+
+impl RelaxCtx<'_> {
+    /// Double density relaxation of the particles of `cell`.
+    ///
+    /// # Safety
+    /// The cell's 3×3×3 neighbourhood must be exclusive to the caller.
+    pub unsafe fn cell(&self, cell: u32, sc: &mut Scratch) {
+        dispatch!(self.wide, relax_avx2, relax_cell, (self, cell, sc))
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn relax_avx2(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
+    // SAFETY: forwarded.
+    unsafe { relax_cell::<crate::lanes::Avx>(c, cell, sc) }
+}
+
+/// First relaxation pass over one chunk: adds its (near) density terms and records it in `out`
+/// if it has a lane within h. Branch-free: whether a chunk has a close lane is too random to
+/// predict, so every chunk is evaluated and kept only if it has one.
+///
+/// # Safety
+/// The lanes of `valid` must be readable; `out` must have spare capacity for one more.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+unsafe fn scan<W: Wide>(
+    src: SoaPtr,
+    j: usize,
+    valid: u32,
+    p8: P8<W>,
+    h2: W,
+    inv_h: W,
+    near: bool,
+    rho: &mut W,
+    rhon: &mut W,
+    out: &mut Vec<Found8>,
+) {
+    let (zero, one) = (W::splat(0.0), W::splat(1.0));
+    let m = W::mask(valid);
+    // SAFETY: the caller's contract.
+    let d = unsafe { src.load::<W>(j, m) } - p8;
+    let r2 = d.dot(d);
+    let close = r2.lt(h2) & m;
+    let rl = r2.sqrt();
+    let om = W::select(close, one - rl * inv_h, zero);
+    let om2 = om * om;
+    *rho += om2;
+    if near {
+        *rhon += om2 * om;
+    }
+    let len = out.len();
+    debug_assert!(len < out.capacity());
+    // SAFETY: the caller reserved the slot.
+    unsafe {
+        out.as_mut_ptr().add(len).write(Found8 {
+            j: j as u32,
+            valid,
+            om: om.to_array(),
+            r: rl.to_array(),
+        });
+        out.set_len(len + W::any(close) as usize);
+    }
+}
+
+/// 1/r where 1 − q > 0 and r > 0, else 0: the unit vectors from i are divided in the second
+/// pass, for kept chunks only.
+#[inline(always)]
+fn inv_r<W: Wide>(om: W, r: W) -> W {
+    let zero = W::splat(0.0);
+    W::select(om.gt(zero) & r.gt(zero), W::splat(1.0) / r, zero)
+}
+
+/// Double density relaxation (Clavet Algorithm 2, thesis eqs. 2.5–2.9) of the particles of
+/// `cell`, with the boundary particles' own pressures (SPEC §4).
+#[inline(always)]
+unsafe fn relax_cell<W: Wide>(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
+    let pos = c.pos;
+    let h2 = W::splat(c.h2);
+    let inv_h = W::splat(c.inv_h);
+    let half = W::splat(c.half);
+    let zero = W::splat(0.0);
+    let nc = &c.nbr[cell as usize];
+    let ranges = &nc.f[..nc.nf as usize];
+    let mut branges = [[0u32; 2]; 27];
+    let nbr_ = boundary_ranges(c.bd, &nc.b[..nc.nb as usize], &mut branges);
+    let branges = &branges[..nbr_];
+    let slots = |r: &[[u32; 2]]| r.iter().map(|r| (r[1] - r[0]) as usize / 8 + 1).sum();
+    sc.fluid.clear();
+    sc.fluid.reserve(slots(ranges));
+    sc.boundary.clear();
+    sc.boundary.reserve(slots(branges));
+    let (s, e) = c.grid.range(cell);
+    for k in 0..e - s {
+        let i = if c.rev { e - 1 - k } else { s + k };
+        let iu = i as usize;
+        // SAFETY (all fluid accesses below): the caller's contract (the colour classes make
+        // this cell's 3×3×3 block, which holds i and every j, exclusive to this task);
+        // boundary positions are never written; every lane is in a range.
+        let pi = unsafe { pos.get(iu) };
+        let p8 = P8::<W>::splat(pi);
+        let (mut rho8, mut rhon8) = (zero, zero);
+        sc.fluid.clear();
+        sc.boundary.clear();
+        for_chunks!(ranges, 0, i, |j, valid| {
+            unsafe {
+                scan(
+                    pos,
+                    j,
+                    valid,
+                    p8,
+                    h2,
+                    inv_h,
+                    c.near,
+                    &mut rho8,
+                    &mut rhon8,
+                    &mut sc.fluid,
+                )
+            };
+        });
+        for_chunks!(branges, 0, u32::MAX, |j, valid| {
+            unsafe {
+                scan(
+                    c.bpos,
+                    j,
+                    valid,
+                    p8,
+                    h2,
+                    inv_h,
+                    c.near,
+                    &mut rho8,
+                    &mut rhon8,
+                    &mut sc.boundary,
+                )
+            };
+        });
+        let rho = rho8.sum();
+        let rhon = rhon8.sum();
+        let (p, pn) = c.fluids[c.fluid[iu] as usize].pressures(rho, rhon);
+        let (pv, pnv) = (W::splat(p), W::splat(pn));
+        let mut dx = P8::<W>::splat(Vec3A::ZERO);
+        if p != 0.0 || pn != 0.0 {
+            for f in &sc.fluid {
+                let (j, m) = (f.j as usize, W::mask(f.valid));
+                let (om, r) = (W::from_array(f.om), W::from_array(f.r));
+                let pj = unsafe { pos.load::<W>(j, m) };
+                let dd = (pj - p8)
+                    .scale(inv_r(om, r))
+                    .scale(half * om * (pv + pnv * om));
+                unsafe { pos.store(j, m, pj + dd) };
+                dx += dd;
+            }
+        }
+        for f in &sc.boundary {
+            let (j, m) = (f.j as usize, W::mask(f.valid));
+            let (om, r) = (W::from_array(f.om), W::from_array(f.r));
+            let d = unsafe { c.bpos.load::<W>(j, m) } - p8;
+            // Walls push and never pull: a cohesive fluid's negative pressure is its surface
+            // tension, and letting it act on boundary particles glues the fluid to every wall
+            // (a falling blob spreads into a film). Water's pressures are never negative, so
+            // this changes nothing for it.
+            let (pb, pbn) = unsafe {
+                (
+                    W::load(c.b_p.as_ptr().add(j), m),
+                    W::load(c.b_pn.as_ptr().add(j), m),
+                )
+            };
+            let pb = (pv + pb).max(zero);
+            let pbn = pnv + pbn;
+            dx += d.scale(inv_r(om, r)).scale(half * om * (pb + pbn * om));
+        }
+        unsafe {
+            pos.set(iu, pi - dx.sum());
+            *c.rho_out.at(iu) = rho;
+        }
+    }
+}
