@@ -123,28 +123,25 @@ unsafe fn viscosity_cell<W: Wide>(c: &ViscosityCtx, cell: u32) {
         let iu = i as usize;
         // SAFETY (all accesses below): the caller's contract; every lane read or written is
         // in a range of this cell's neighbourhood.
-        let pi = unsafe { pos.get(iu) };
-        let p8 = P8::<W>::splat(pi);
-        let mut vi = unsafe { vel.get(iu) };
+        let p8 = P8::<W>::splat(unsafe { pos.get(iu) });
+        // i's velocity in every lane: updated chunk by chunk without leaving the registers,
+        // since that update is the loop's one serial dependency.
+        let mut vi = P8::<W>::splat(unsafe { vel.get(iu) });
         let fi = &c.fluids[c.fluid[iu] as usize];
         for_chunks!(ranges, i + 1, u32::MAX, |j, valid| {
             let m = W::mask(valid);
             let d = unsafe { pos.load::<W>(j, m) } - p8;
             let r2 = d.dot(d);
-            // Coincident points (r² = 0) fall out below: their w is 0.
             let close = r2.lt(h2) & m;
             if !W::any(close) {
                 continue;
             }
             let vj = unsafe { vel.load::<W>(j, m) };
-            // Approaching pairs only; the sign test needs no square root.
-            let w = (P8::splat(vi) - vj).dot(d);
-            // Not branching on `mm` again: whether an approaching pair is among the close
-            // ones is too random to predict; masked lanes add zero.
-            let mm = close & w.gt(zero);
+            // Everything that does not depend on vi first, off the serial path: 1/r (0 where
+            // not within h or coincident) and dt/2·(1 − q)/r.
             let rl = r2.sqrt();
-            let inv = W::select(mm, one / rl, zero);
-            let u = w * inv;
+            let inv = W::select(close & r2.gt(zero), one / rl, zero);
+            let k = half_dt * (one - rl * inv_h) * inv;
             let (sigma, beta) = if single {
                 (W::splat(fi.sigma), W::splat(fi.beta))
             } else {
@@ -158,12 +155,14 @@ unsafe fn viscosity_cell<W: Wide>(c: &ViscosityCtx, cell: u32) {
                 }
                 (W::from_array(sg), W::from_array(bt))
             };
-            let om = one - rl * inv_h;
-            let imp = d.scale(inv * (half_dt * om * (sigma * u + beta * u * u)));
+            // Approaching pairs only (u > 0); masked lanes add zero. Not branching on it:
+            // whether an approaching pair is among the close ones is too random to predict.
+            let u = ((vi - vj).dot(d) * inv).max(zero);
+            let imp = d.scale(k * u * (sigma + beta * u));
             unsafe { vel.store(j, m, vj + imp) };
-            vi -= imp.sum();
+            vi = vi - imp.sum_splat();
         });
-        unsafe { vel.set(iu, vi) };
+        unsafe { vel.set(iu, vi.first()) };
     }
 }
 

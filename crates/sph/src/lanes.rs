@@ -186,6 +186,13 @@ pub(crate) trait Wide:
     fn from_array(a: [f32; 8]) -> Self;
     /// Sum of the lanes in a fixed order: with a_k = l_k + l_(k+4), (a0 + a2) + (a1 + a3).
     fn sum(self) -> f32;
+    /// [`Wide::sum`] in every lane (all lanes hold the same value: float addition commutes).
+    fn sum_splat(self) -> Self;
+    /// Lane 0.
+    #[inline(always)]
+    fn first(self) -> f32 {
+        self.to_array()[0]
+    }
 }
 
 /// Eight lanes as two glam `Vec4` (the portable implementation).
@@ -320,6 +327,10 @@ impl Wide for Pair {
         let a = (self.0 + self.1).to_array();
         (a[0] + a[2]) + (a[1] + a[3])
     }
+    #[inline(always)]
+    fn sum_splat(self) -> Pair {
+        Self::splat(self.sum())
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -448,6 +459,21 @@ mod avx {
                 _mm_cvtss_f32(_mm_add_ss(b, _mm_shuffle_ps::<0b01>(b, b)))
             }
         }
+        #[inline(always)]
+        fn sum_splat(self) -> Avx {
+            unsafe {
+                // Lane k and k + 4: a_k; then (a0 + a2, a1 + a3) in lanes 0 and 1 (their
+                // mirror images in 2 and 3); then their sum everywhere.
+                let v = self.0;
+                let a = _mm256_add_ps(v, _mm256_permute2f128_ps::<0x01>(v, v));
+                let b = _mm256_add_ps(a, _mm256_permute_ps::<0b01_00_11_10>(a));
+                Avx(_mm256_add_ps(b, _mm256_permute_ps::<0b10_11_00_01>(b)))
+            }
+        }
+        #[inline(always)]
+        fn first(self) -> f32 {
+            unsafe { _mm256_cvtss_f32(self.0) }
+        }
     }
 }
 
@@ -484,6 +510,22 @@ impl<W: Wide> P8<W> {
             y: self.y * s,
             z: self.z * s,
         }
+    }
+
+    /// [`Wide::sum_splat`] per coordinate.
+    #[inline(always)]
+    pub fn sum_splat(self) -> P8<W> {
+        P8 {
+            x: self.x.sum_splat(),
+            y: self.y.sum_splat(),
+            z: self.z.sum_splat(),
+        }
+    }
+
+    /// Lane 0 as a point.
+    #[inline(always)]
+    pub fn first(self) -> Vec3A {
+        Vec3A::new(self.x.first(), self.y.first(), self.z.first())
     }
 
     /// Sum of the eight lanes ([`Wide::sum`] per coordinate).
