@@ -56,6 +56,25 @@ pub struct Tri4 {
     e2: [Vec4; 3],
 }
 
+/// A triangle's geometric normal `e1 × e2` (unnormalised, counter-clockwise front), computed
+/// once: what shading needs of a hit triangle, in 12 bytes instead of its [`TriAccel`]'s 36
+/// (the hierarchy tests its own four-wide copy).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct FaceNormal(Vec3);
+
+impl FaceNormal {
+    /// The normal of `tri`, as [`TriAccel::normal`] gives it.
+    pub fn new(tri: &TriAccel) -> FaceNormal {
+        FaceNormal(tri.normal())
+    }
+
+    /// Unnormalised geometric normal.
+    #[inline]
+    pub fn normal(&self) -> Vec3 {
+        self.0
+    }
+}
+
 /// One flattened node of the binary tree.
 #[derive(Debug, Clone, Copy)]
 #[repr(C, align(32))]
@@ -330,60 +349,67 @@ impl Bvh {
             Vec4::splat(ray.inv_dir.z),
         );
         let t_lo = Vec4::splat(t_min);
+        let mut t_hi = Vec4::splat(t_max);
         let packed = &self.packed[..];
         // Left uninitialised: zeroing it would cost more than a short ray's whole traversal.
         let mut stack = [MaybeUninit::<(u32, f32)>::uninit(); STACK];
         let mut sp = 0usize;
         let mut cur = 0u32;
-        loop {
+        'walk: loop {
             if cur & LEAF != 0 {
+                let before = t_max;
                 leaf(cur & !LEAF, &mut t_max);
+                if t_max != before {
+                    t_hi = Vec4::splat(t_max);
+                }
             } else if let Some(n) = packed.get(cur as usize) {
                 let (x0, x1) = ((n.min_x - ox) * ix, (n.max_x - ox) * ix);
                 let (y0, y1) = ((n.min_y - oy) * iy, (n.max_y - oy) * iy);
                 let (z0, z1) = ((n.min_z - oz) * iz, (n.max_z - oz) * iz);
                 let near = x0.min(x1).max(y0.min(y1)).max(z0.min(z1)).max(t_lo);
-                let far = x0
-                    .max(x1)
-                    .min(y0.max(y1))
-                    .min(z0.max(z1))
-                    .min(Vec4::splat(t_max));
+                let far = x0.max(x1).min(y0.max(y1)).min(z0.max(z1)).min(t_hi);
                 let mut hits = near.cmple(far).bitmask() & n.valid;
                 if hits != 0 {
-                    let lane = hits.trailing_zeros() as usize;
+                    let a = hits.trailing_zeros() as usize;
                     hits &= hits - 1;
                     if hits == 0 {
                         // One child: walk straight on (the common case near the leaves).
-                        cur = n.child[lane];
+                        cur = n.child[a];
                         continue;
                     }
                     let near = near.to_array();
-                    let mut kids = [(0u32, 0.0f32); 4];
-                    kids[0] = (n.child[lane], near[lane]);
-                    let mut m = 1;
+                    let b = hits.trailing_zeros() as usize;
+                    hits &= hits - 1;
+                    let (ca, cb) = (n.child[a], n.child[b]);
+                    self.prefetch_child(ca);
+                    self.prefetch_child(cb);
+                    // Two children (most of the rest): the farther onto the stack, the nearer
+                    // walked next.
+                    let (na, nb) = ((ca, near[a]), (cb, near[b]));
+                    let (first, second) = if nb.1 < na.1 { (nb, na) } else { (na, nb) };
+                    if hits == 0 {
+                        if sp < STACK {
+                            stack[sp] = MaybeUninit::new(second);
+                            sp += 1;
+                        }
+                        cur = first.0;
+                        continue;
+                    }
+                    // Three or four: insertion sort, farthest first; the nearest walked next.
+                    let mut kids = [second, first, (0, 0.0), (0, 0.0)];
+                    let mut m = 2;
                     while hits != 0 {
                         let lane = hits.trailing_zeros() as usize;
                         hits &= hits - 1;
-                        let c = n.child[lane];
-                        if c & LEAF == 0 {
-                            prefetch(packed.as_ptr().wrapping_add(c as usize));
-                        }
-                        kids[m] = (c, near[lane]);
-                        m += 1;
-                    }
-                    if n.child[lane] & LEAF == 0 {
-                        prefetch(packed.as_ptr().wrapping_add(n.child[lane] as usize));
-                    }
-                    // Farthest first (insertion sort of at most four); the nearest is walked
-                    // next, the others go onto the stack.
-                    for i in 1..m {
-                        let x = kids[i];
-                        let mut j = i;
+                        let x = (n.child[lane], near[lane]);
+                        self.prefetch_child(x.0);
+                        let mut j = m;
                         while j > 0 && kids[j - 1].1 < x.1 {
                             kids[j] = kids[j - 1];
                             j -= 1;
                         }
                         kids[j] = x;
+                        m += 1;
                     }
                     for &k in &kids[..m - 1] {
                         if sp < STACK {
@@ -395,18 +421,36 @@ impl Bvh {
                     continue;
                 }
             }
-            loop {
-                if sp == 0 {
-                    return;
-                }
+            while sp > 0 {
                 sp -= 1;
                 // SAFETY: every entry below `sp` was written when `sp` moved past it.
                 let (c, t_near) = unsafe { stack[sp].assume_init() };
                 if t_near <= t_max {
                     cur = c;
-                    break;
+                    continue 'walk;
                 }
             }
+            return;
+        }
+    }
+
+    /// Starts loading child `c` (every line of its node or triangle block), so the misses of
+    /// all the children a ray hits overlap instead of following one another.
+    #[inline(always)]
+    fn prefetch_child(&self, c: u32) {
+        if c & LEAF == 0 {
+            let p = self.packed.as_ptr().wrapping_add(c as usize).cast::<u8>();
+            prefetch(p);
+            prefetch(p.wrapping_add(64));
+        } else if !self.tris.is_empty() {
+            let p = self
+                .tris
+                .as_ptr()
+                .wrapping_add((c & !LEAF) as usize)
+                .cast::<u8>();
+            prefetch(p);
+            prefetch(p.wrapping_add(64));
+            prefetch(p.wrapping_add(128));
         }
     }
 
