@@ -7,7 +7,7 @@ use glam::{IVec3, Vec3A};
 
 use crate::boundary::Boundary;
 use crate::grid::{Grid, SharedMut};
-use crate::lanes::{P8, SoaPtr, Wide, for_chunks};
+use crate::lanes::{FULL, P8, SoaPtr, Wide};
 use crate::params::FluidParams;
 
 /// Up to 27 neighbour ranges of one fluid cell: fluid point ranges (merged where contiguous)
@@ -20,12 +20,58 @@ pub(crate) struct NbrCell {
     pub b: [u32; 27],
 }
 
-/// Eight neighbours found in the first relaxation pass: the first index, the lanes in range,
-/// 1 − q (0 for lanes at or beyond h) and the distances.
+/// One chunk of up to eight consecutive neighbour candidates: the first index, the lanes in
+/// range as bits and as a stored mask.
+#[derive(Clone, Copy)]
+pub(crate) struct Chunk {
+    j: u32,
+    bits: u32,
+    mask: [u32; 8],
+}
+
+/// The chunks of `ranges` in order (each range from its start, eight at a time) appended to
+/// `out`; returns, if `own` lies in a range, the index of its first chunk and that range's
+/// start (so `own + k` is lane (k + own − start) % 8 of chunk first + (k + own − start) / 8).
+/// The chunks are the same for every particle of a cell, so each cell lists them once.
+fn chunks_of(ranges: &[[u32; 2]], own: u32, out: &mut Vec<Chunk>) -> Option<(usize, u32)> {
+    /// The stored masks of the first n lanes.
+    const TAIL: [[u32; 8]; 9] = {
+        let mut t = [[0u32; 8]; 9];
+        let mut n = 0;
+        while n <= 8 {
+            let mut k = 0;
+            while k < n {
+                t[n][k] = u32::MAX;
+                k += 1;
+            }
+            n += 1;
+        }
+        t
+    };
+    let mut at = None;
+    for r in ranges {
+        if (r[0]..r[1]).contains(&own) {
+            at = Some((out.len(), r[0]));
+        }
+        let mut j = r[0];
+        while j < r[1] {
+            let n = (r[1] - j).min(8);
+            out.push(Chunk {
+                j,
+                bits: FULL >> (8 - n),
+                mask: TAIL[n as usize],
+            });
+            j += 8;
+        }
+    }
+    at
+}
+
+/// Eight neighbours found in the first relaxation pass: the chunk (an index into the cell's
+/// list), 1 − q (0 for lanes at or beyond h) and the distances.
 #[derive(Clone, Copy)]
 pub(crate) struct Found8 {
-    j: u32,
-    valid: u32,
+    chunk: u32,
     om: [f32; 8],
     r: [f32; 8],
 }
@@ -33,6 +79,8 @@ pub(crate) struct Found8 {
 /// Per-worker scratch buffers of the colour sweeps.
 #[derive(Default)]
 pub(crate) struct Scratch {
+    fluid_chunks: Vec<Chunk>,
+    boundary_chunks: Vec<Chunk>,
     fluid: Vec<Found8>,
     boundary: Vec<Found8>,
 }
@@ -92,22 +140,22 @@ impl ViscosityCtx<'_> {
     /// # Safety
     /// The cell's 3×3×3 neighbourhood must be exclusive to the caller for velocities, and
     /// positions unwritten during the sweep.
-    pub unsafe fn cell(&self, cell: u32) {
-        dispatch!(self.wide, viscosity_avx2, viscosity_cell, (self, cell))
+    pub unsafe fn cell(&self, cell: u32, sc: &mut Scratch) {
+        dispatch!(self.wide, viscosity_avx2, viscosity_cell, (self, cell, sc))
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn viscosity_avx2(c: &ViscosityCtx, cell: u32) {
+unsafe fn viscosity_avx2(c: &ViscosityCtx, cell: u32, sc: &mut Scratch) {
     // SAFETY: forwarded.
-    unsafe { viscosity_cell::<crate::lanes::Avx>(c, cell) }
+    unsafe { viscosity_cell::<crate::lanes::Avx>(c, cell, sc) }
 }
 
 /// Viscosity impulses (thesis eqs. 2.10–2.11) of the particles of `cell`, each pair once
 /// (partners later in the arrays), Jacobi within a chunk of eight, Gauss–Seidel between.
 #[inline(always)]
-unsafe fn viscosity_cell<W: Wide>(c: &ViscosityCtx, cell: u32) {
+unsafe fn viscosity_cell<W: Wide>(c: &ViscosityCtx, cell: u32, sc: &mut Scratch) {
     let (pos, vel) = (c.pos, c.vel);
     let h2 = W::splat(c.h2);
     let inv_h = W::splat(c.inv_h);
@@ -116,7 +164,9 @@ unsafe fn viscosity_cell<W: Wide>(c: &ViscosityCtx, cell: u32) {
     let one = W::splat(1.0);
     let single = c.fluids.len() == 1;
     let nc = &c.nbr[cell as usize];
-    let ranges = &nc.f[..nc.nf as usize];
+    let chunks = &mut sc.fluid_chunks;
+    chunks.clear();
+    chunks_of(&nc.f[..nc.nf as usize], u32::MAX, chunks);
     let (s, e) = c.grid.range(cell);
     for k in 0..e - s {
         let i = if c.rev { e - 1 - k } else { s + k };
@@ -128,8 +178,17 @@ unsafe fn viscosity_cell<W: Wide>(c: &ViscosityCtx, cell: u32) {
         // since that update is the loop's one serial dependency.
         let mut vi = P8::<W>::splat(unsafe { vel.get(iu) });
         let fi = &c.fluids[c.fluid[iu] as usize];
-        for_chunks!(ranges, i + 1, u32::MAX, |j, valid| {
-            let m = W::mask(valid);
+        // Partners after i only: chunks start in increasing order, so those wholly at or
+        // before i are a prefix, and the few that hold i or start just before it are cut.
+        let first = chunks.partition_point(|ch| ch.j + 7 <= i);
+        for ch in &chunks[first..] {
+            let j = ch.j as usize;
+            let (valid, m) = if ch.j > i {
+                (ch.bits, W::load_mask(&ch.mask))
+            } else {
+                let v = ch.bits & (FULL << (i + 1 - ch.j));
+                (v, W::mask(v))
+            };
             let d = unsafe { pos.load::<W>(j, m) } - p8;
             let r2 = d.dot(d);
             let close = r2.lt(h2) & m;
@@ -161,7 +220,7 @@ unsafe fn viscosity_cell<W: Wide>(c: &ViscosityCtx, cell: u32) {
             let imp = d.scale(k * u * (sigma + beta * u));
             unsafe { vel.store(j, m, vj + imp) };
             vi = vi - imp.sum_splat();
-        });
+        }
         unsafe { vel.set(iu, vi.first()) };
     }
 }
@@ -198,26 +257,27 @@ pub(crate) struct BoundaryCtx<'a> {
 }
 
 impl BoundaryCtx<'_> {
-    /// Density and pressure of the boundary particles of boundary cell `bc`.
+    /// Density and pressure of the boundary particles of boundary cell `bc` (`chunks` is
+    /// scratch).
     ///
     /// # Safety
     /// Fluid positions must be unwritten during the pass, and `bc` handled by this call only.
-    pub unsafe fn cell(&self, bc: u32) {
-        dispatch!(self.wide, boundary_avx2, boundary_cell, (self, bc))
+    pub unsafe fn cell(&self, bc: u32, chunks: &mut Vec<Chunk>) {
+        dispatch!(self.wide, boundary_avx2, boundary_cell, (self, bc, chunks))
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn boundary_avx2(c: &BoundaryCtx, bc: u32) {
+unsafe fn boundary_avx2(c: &BoundaryCtx, bc: u32, chunks: &mut Vec<Chunk>) {
     // SAFETY: forwarded.
-    unsafe { boundary_cell::<crate::lanes::Avx>(c, bc) }
+    unsafe { boundary_cell::<crate::lanes::Avx>(c, bc, chunks) }
 }
 
 /// Static part plus fluid part of each boundary particle's density, and its pressures from the
 /// fluid of its nearest fluid neighbour.
 #[inline(always)]
-unsafe fn boundary_cell<W: Wide>(c: &BoundaryCtx, bc: u32) {
+unsafe fn boundary_cell<W: Wide>(c: &BoundaryCtx, bc: u32, chunks: &mut Vec<Chunk>) {
     let bd = c.bd;
     let h2 = W::splat(c.h2);
     let inv_h = W::splat(c.inv_h);
@@ -241,16 +301,18 @@ unsafe fn boundary_cell<W: Wide>(c: &BoundaryCtx, bc: u32) {
             }
         }
     }
+    chunks.clear();
+    chunks_of(&ranges[..nr], u32::MAX, chunks);
     let (s, e) = bd.grid.range(bc);
     for b in s as usize..e as usize {
         let pb = bd.pos[b];
         let p8 = P8::<W>::splat(pb);
         let (mut rho8, mut rhon8) = (zero, zero);
         let mut nearest = (f32::MAX, 0u16);
-        for_chunks!(&ranges[..nr], 0, u32::MAX, |j, valid| {
-            let m = W::mask(valid);
+        for ch in chunks.iter() {
+            let m = W::load_mask(&ch.mask);
             // SAFETY: fluid positions are only read in this phase; lanes are in range.
-            let d = unsafe { c.pos.load::<W>(j, m) } - p8;
+            let d = unsafe { c.pos.load::<W>(ch.j as usize, m) } - p8;
             let r2 = d.dot(d);
             let close = r2.lt(h2) & m;
             // Branch-free, as in the relaxation: chunks without a close lane add zero.
@@ -264,11 +326,11 @@ unsafe fn boundary_cell<W: Wide>(c: &BoundaryCtx, bc: u32) {
                 let (bits, r2) = (W::bits(close), r2.to_array());
                 for (k, &r2k) in r2.iter().enumerate() {
                     if bits >> k & 1 != 0 && r2k < nearest.0 {
-                        nearest = (r2k, c.fluid[j + k]);
+                        nearest = (r2k, c.fluid[ch.j as usize + k]);
                     }
                 }
             }
-        });
+        }
         let rho = bd.static_rho[b] + rho8.sum();
         let rhon = bd.static_rho_near[b] + rhon8.sum();
         let (p, pn) = c.fluids[nearest.1 as usize].pressures(rho, rhon);
@@ -318,18 +380,18 @@ unsafe fn relax_avx2(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
     unsafe { relax_cell::<crate::lanes::Avx>(c, cell, sc) }
 }
 
-/// First relaxation pass over one chunk: adds its (near) density terms and records it in `out`
-/// if it has a lane within h. Branch-free: whether a chunk has a close lane is too random to
-/// predict, so every chunk is evaluated and kept only if it has one.
+/// First relaxation pass over one chunk (number `k` of its list): adds its (near) density
+/// terms and records it in `out` if it has a lane within h. Branch-free: whether a chunk has a
+/// close lane is too random to predict, so every chunk is evaluated and kept only if it has one.
 ///
 /// # Safety
-/// The lanes of `valid` must be readable; `out` must have spare capacity for one more.
+/// The chunk's lanes must be readable; `out` must have spare capacity for one more.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 unsafe fn scan<W: Wide>(
     src: SoaPtr,
-    j: usize,
-    valid: u32,
+    k: usize,
+    ch: &Chunk,
     p8: P8<W>,
     h2: W,
     inv_h: W,
@@ -339,9 +401,9 @@ unsafe fn scan<W: Wide>(
     out: &mut Vec<Found8>,
 ) {
     let (zero, one) = (W::splat(0.0), W::splat(1.0));
-    let m = W::mask(valid);
+    let m = W::load_mask(&ch.mask);
     // SAFETY: the caller's contract.
-    let d = unsafe { src.load::<W>(j, m) } - p8;
+    let d = unsafe { src.load::<W>(ch.j as usize, m) } - p8;
     let r2 = d.dot(d);
     let close = r2.lt(h2) & m;
     let rl = r2.sqrt();
@@ -356,8 +418,7 @@ unsafe fn scan<W: Wide>(
     // SAFETY: the caller reserved the slot.
     unsafe {
         out.as_mut_ptr().add(len).write(Found8 {
-            j: j as u32,
-            valid,
+            chunk: k as u32,
             om: om.to_array(),
             r: rl.to_array(),
         });
@@ -383,67 +444,68 @@ unsafe fn relax_cell<W: Wide>(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
     let half = W::splat(c.half);
     let zero = W::splat(0.0);
     let nc = &c.nbr[cell as usize];
-    let ranges = &nc.f[..nc.nf as usize];
     let mut branges = [[0u32; 2]; 27];
     let nbr_ = boundary_ranges(c.bd, &nc.b[..nc.nb as usize], &mut branges);
-    let branges = &branges[..nbr_];
-    let slots = |r: &[[u32; 2]]| r.iter().map(|r| (r[1] - r[0]) as usize / 8 + 1).sum();
-    sc.fluid.clear();
-    sc.fluid.reserve(slots(ranges));
-    sc.boundary.clear();
-    sc.boundary.reserve(slots(branges));
     let (s, e) = c.grid.range(cell);
+    sc.fluid_chunks.clear();
+    let own = chunks_of(&nc.f[..nc.nf as usize], s, &mut sc.fluid_chunks);
+    sc.boundary_chunks.clear();
+    chunks_of(&branges[..nbr_], u32::MAX, &mut sc.boundary_chunks);
+    let Scratch {
+        fluid_chunks: fch,
+        boundary_chunks: bch,
+        fluid,
+        boundary,
+    } = sc;
+    fluid.clear();
+    fluid.reserve(fch.len());
+    boundary.clear();
+    boundary.reserve(bch.len());
+    let Some((own_chunk, own_start)) = own else {
+        return;
+    };
     for k in 0..e - s {
         let i = if c.rev { e - 1 - k } else { s + k };
         let iu = i as usize;
+        // i itself is left out of its chunk for the two passes.
+        let (ik, lane) = (
+            own_chunk + ((i - own_start) / 8) as usize,
+            ((i - own_start) % 8) as usize,
+        );
+        let saved = fch[ik];
+        fch[ik].bits &= !(1 << lane);
+        fch[ik].mask[lane] = 0;
         // SAFETY (all fluid accesses below): the caller's contract (the colour classes make
         // this cell's 3×3×3 block, which holds i and every j, exclusive to this task);
         // boundary positions are never written; every lane is in a range.
         let pi = unsafe { pos.get(iu) };
         let p8 = P8::<W>::splat(pi);
         let (mut rho8, mut rhon8) = (zero, zero);
-        sc.fluid.clear();
-        sc.boundary.clear();
-        for_chunks!(ranges, 0, i, |j, valid| {
+        fluid.clear();
+        boundary.clear();
+        for (k, ch) in fch.iter().enumerate() {
             unsafe {
                 scan(
-                    pos,
-                    j,
-                    valid,
-                    p8,
-                    h2,
-                    inv_h,
-                    c.near,
-                    &mut rho8,
-                    &mut rhon8,
-                    &mut sc.fluid,
+                    pos, k, ch, p8, h2, inv_h, c.near, &mut rho8, &mut rhon8, fluid,
                 )
             };
-        });
-        for_chunks!(branges, 0, u32::MAX, |j, valid| {
+        }
+        for (k, ch) in bch.iter().enumerate() {
             unsafe {
                 scan(
-                    c.bpos,
-                    j,
-                    valid,
-                    p8,
-                    h2,
-                    inv_h,
-                    c.near,
-                    &mut rho8,
-                    &mut rhon8,
-                    &mut sc.boundary,
+                    c.bpos, k, ch, p8, h2, inv_h, c.near, &mut rho8, &mut rhon8, boundary,
                 )
             };
-        });
+        }
         let rho = rho8.sum();
         let rhon = rhon8.sum();
         let (p, pn) = c.fluids[c.fluid[iu] as usize].pressures(rho, rhon);
         let (pv, pnv) = (W::splat(p), W::splat(pn));
         let mut dx = P8::<W>::splat(Vec3A::ZERO);
         if p != 0.0 || pn != 0.0 {
-            for f in &sc.fluid {
-                let (j, m) = (f.j as usize, W::mask(f.valid));
+            for f in fluid.iter() {
+                let ch = &fch[f.chunk as usize];
+                let (j, m) = (ch.j as usize, W::load_mask(&ch.mask));
                 let (om, r) = (W::from_array(f.om), W::from_array(f.r));
                 let pj = unsafe { pos.load::<W>(j, m) };
                 let dd = (pj - p8)
@@ -453,8 +515,9 @@ unsafe fn relax_cell<W: Wide>(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
                 dx += dd;
             }
         }
-        for f in &sc.boundary {
-            let (j, m) = (f.j as usize, W::mask(f.valid));
+        for f in boundary.iter() {
+            let ch = &bch[f.chunk as usize];
+            let (j, m) = (ch.j as usize, W::load_mask(&ch.mask));
             let (om, r) = (W::from_array(f.om), W::from_array(f.r));
             let d = unsafe { c.bpos.load::<W>(j, m) } - p8;
             // Walls push and never pull: a cohesive fluid's negative pressure is its surface
@@ -471,6 +534,7 @@ unsafe fn relax_cell<W: Wide>(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
             let pbn = pnv + pbn;
             dx += d.scale(inv_r(om, r)).scale(half * om * (pb + pbn * om));
         }
+        fch[ik] = saved;
         unsafe {
             pos.set(iu, pi - dx.sum());
             *c.rho_out.at(iu) = rho;

@@ -2,9 +2,9 @@
 //! same bits: [`Avx`] (one 256-bit register, chosen at run time when the CPU has AVX2) and
 //! [`Pair`] (two glam `Vec4`, SSE2 on x86-64, portable elsewhere).
 //!
-//! A neighbour range `[s, e)` of a cell is walked in chunks of eight consecutive points
-//! ([`for_chunks`]); a chunk's lanes outside the range (its tail) or excluded (the particle
-//! itself) are masked: never read, never written, zero in loads. Both implementations do the
+//! A neighbour range `[s, e)` of a cell is walked in chunks of eight consecutive points from
+//! its start; a chunk's lanes outside the range (its tail) or excluded (the particle itself)
+//! are masked: never read, never written, zero in loads. Both implementations do the
 //! same IEEE operations lane by lane (no fused multiply-add) and reduce lanes in the same fixed
 //! order ([`Wide::sum`]), so a kernel written once over [`Wide`] gives identical results with
 //! either, and the wide path is a pure speed-up.
@@ -163,6 +163,8 @@ pub(crate) trait Wide:
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
     /// The mask of lanes k with bit k of `bits` set.
     fn mask(bits: u32) -> Self::Mask;
+    /// The mask stored as eight lanes (each all bits set or clear).
+    fn load_mask(lanes: &[u32; 8]) -> Self::Mask;
     /// Bit k set where lane k of `m` is.
     fn bits(m: Self::Mask) -> u32;
     /// Whether any lane of `m` is set.
@@ -269,6 +271,13 @@ impl Wide for Pair {
         PairMask(
             BVec4A::new(b(0), b(1), b(2), b(3)),
             BVec4A::new(b(4), b(5), b(6), b(7)),
+        )
+    }
+    #[inline(always)]
+    fn load_mask(l: &[u32; 8]) -> PairMask {
+        PairMask(
+            BVec4A::new(l[0] != 0, l[1] != 0, l[2] != 0, l[3] != 0),
+            BVec4A::new(l[4] != 0, l[5] != 0, l[6] != 0, l[7] != 0),
         )
     }
     #[inline(always)]
@@ -426,6 +435,10 @@ mod avx {
             }
         }
         #[inline(always)]
+        fn load_mask(l: &[u32; 8]) -> AvxMask {
+            AvxMask(unsafe { _mm256_loadu_ps(l.as_ptr() as *const f32) })
+        }
+        #[inline(always)]
         fn bits(m: AvxMask) -> u32 {
             unsafe { _mm256_movemask_ps(m.0) as u32 }
         }
@@ -568,29 +581,3 @@ impl<W: Wide> AddAssign for P8<W> {
 
 /// Lanes with every bit of a chunk's `valid`: the chunk lies wholly in its range.
 pub(crate) const FULL: u32 = 0xff;
-
-/// Runs `body` with `$j` (first index, usize) and `$valid` (lanes in range, bit k for point
-/// `$j + k`) bound, for the chunks of eight of a cell's neighbour ranges `$ranges`: each range
-/// starts no lower than `$from`, and `$skip` (if in a range) is left out of its chunk. A macro,
-/// so that the body is inlined (`continue` skips to the next chunk).
-macro_rules! for_chunks {
-    ($ranges:expr, $from:expr, $skip:expr, |$j:ident, $valid:ident| $body:block) => {{
-        let (from, skip): (u32, u32) = ($from, $skip);
-        for r in $ranges {
-            let mut jj = r[0].max(from);
-            let end = r[1];
-            while jj < end {
-                let n = (end - jj).min(8);
-                let mut v: u32 = $crate::lanes::FULL >> (8 - n);
-                if skip.wrapping_sub(jj) < n {
-                    v &= !(1 << (skip - jj));
-                }
-                let $j = jj as usize;
-                let $valid = v;
-                jj += 8;
-                if v != 0 $body
-            }
-        }
-    }};
-}
-pub(crate) use for_chunks;

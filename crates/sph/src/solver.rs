@@ -784,8 +784,8 @@ impl Solver {
         };
         // SAFETY: the sweep gives each task an exclusive 3×3×3 neighbourhood; positions are
         // only read.
-        Self::sweep(&self.colours, &mut self.pool, ctx.rev, |cell, _| unsafe {
-            ctx.cell(cell)
+        Self::sweep(&self.colours, &mut self.pool, ctx.rev, |cell, sc| unsafe {
+            ctx.cell(cell, sc)
         });
     }
 
@@ -910,7 +910,7 @@ impl Solver {
             .with_min_len(16)
             // SAFETY: boundary cells in `b_active` are distinct; fluid positions are only
             // read in this phase.
-            .for_each(|&bc| unsafe { ctx.cell(bc) });
+            .for_each_init(Vec::new, |chunks, &bc| unsafe { ctx.cell(bc, chunks) });
         for &b in &self.b_active {
             self.b_flag[b as usize] = false;
         }
