@@ -55,6 +55,8 @@ fn main() {
         (bvh.packed.len() * size_of::<liquidsim_raytrace::bvh::PackedNode>()) as f64 / 1e6,
         bvh.order.len(),
     );
+    let (mean_depth, max_depth) = bvh.wide_leaf_depth();
+    println!("four-wide leaf depth: mean {mean_depth:.2}, max {max_depth}");
     let tri_of = |id: u32| {
         let [a, b, c] = mesh.triangles[id as usize].map(|i| mesh.positions[i as usize]);
         TriAccel::new(a, b, c)

@@ -40,11 +40,20 @@ pub struct PackedNode {
     max_x: Vec4,
     max_y: Vec4,
     max_z: Vec4,
-    /// Per child: packed node index (interior) or [`LEAF`] | leaf number.
+    /// Per child: packed node index (interior), [`LEAF`] | leaf number, or [`EMPTY`].
     child: [u32; 4],
-    /// Bit `i` set when lane `i` holds a child.
-    valid: u32,
+    /// Per interior child: where its own children start (their first packed node, or
+    /// [`LEAF`] | the first of its leaves when it has only leaves), so a ray that hits the child
+    /// can start loading the level below while the child itself is still on its way.
+    ahead: [u32; 4],
 }
+
+/// A [`PackedNode`] lane without a child.
+const EMPTY: u32 = u32::MAX;
+
+/// Grandchildren prefetched when a ray hits an interior child: the first this many of them
+/// (all four measured best: 1, 2 and 4 gave 0.27, 0.25 and 0.23 s for 500 k random rays).
+const AHEAD: usize = 4;
 
 /// Up to four triangles of one leaf, lane-wise, for one four-wide Möller–Trumbore test. Unused
 /// lanes have zero edges, so their determinant is 0 and they never hit.
@@ -153,8 +162,8 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
         max_x: Vec4::splat(inf),
         max_y: Vec4::splat(inf),
         max_z: Vec4::splat(inf),
-        child: [0; 4],
-        valid: 0,
+        child: [EMPTY; 4],
+        ahead: [0; 4],
     };
     fn rec(
         nodes: &[Node],
@@ -176,7 +185,6 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
             p.max_x[lane] = b.max[0];
             p.max_y[lane] = b.max[1];
             p.max_z[lane] = b.max[2];
-            p.valid |= 1 << lane;
             if b.count > 0 {
                 p.child[lane] = LEAF | leaves.len() as u32;
                 leaves.push(c as u32);
@@ -195,6 +203,20 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
     }
     out.push(blank);
     rec(nodes, 0, 0, &blank, &mut out, &mut leaves);
+    // Where each interior child's own children start: its first interior child (they are
+    // adjacent), else its first leaf (so are those).
+    for i in 0..out.len() {
+        for lane in 0..4 {
+            let c = out[i].child[lane];
+            if c == EMPTY || c & LEAF != 0 {
+                continue;
+            }
+            let kids = out[c as usize].child;
+            let first_inner = kids.iter().find(|&&k| k != EMPTY && k & LEAF == 0);
+            let first_leaf = kids.iter().find(|&&k| k != EMPTY && k & LEAF != 0);
+            out[i].ahead[lane] = *first_inner.or(first_leaf).unwrap_or(&EMPTY);
+        }
+    }
     (out, leaves)
 }
 
@@ -368,21 +390,25 @@ impl Bvh {
                 let (z0, z1) = ((n.min_z - oz) * iz, (n.max_z - oz) * iz);
                 let near = x0.min(x1).max(y0.min(y1)).max(z0.min(z1)).max(t_lo);
                 let far = x0.max(x1).min(y0.max(y1)).min(z0.max(z1)).min(t_hi);
-                let mut hits = near.cmple(far).bitmask() & n.valid;
+                let mut hits = near.cmple(far).bitmask() & valid_lanes(&n.child);
                 if hits != 0 {
                     let a = hits.trailing_zeros() as usize;
                     hits &= hits - 1;
                     if hits == 0 {
-                        // One child: walk straight on (the common case near the leaves).
+                        // One child: walk straight on (the common case near the leaves), its
+                        // children already on their way.
                         cur = n.child[a];
+                        if cur & LEAF == 0 {
+                            self.prefetch_ahead(n.ahead[a]);
+                        }
                         continue;
                     }
                     let near = near.to_array();
                     let b = hits.trailing_zeros() as usize;
                     hits &= hits - 1;
                     let (ca, cb) = (n.child[a], n.child[b]);
-                    self.prefetch_child(ca);
-                    self.prefetch_child(cb);
+                    self.prefetch_child(ca, n.ahead[a]);
+                    self.prefetch_child(cb, n.ahead[b]);
                     // Two children (most of the rest): the farther onto the stack, the nearer
                     // walked next.
                     let (na, nb) = ((ca, near[a]), (cb, near[b]));
@@ -402,7 +428,7 @@ impl Bvh {
                         let lane = hits.trailing_zeros() as usize;
                         hits &= hits - 1;
                         let x = (n.child[lane], near[lane]);
-                        self.prefetch_child(x.0);
+                        self.prefetch_child(x.0, n.ahead[lane]);
                         let mut j = m;
                         while j > 0 && kids[j - 1].1 < x.1 {
                             kids[j] = kids[j - 1];
@@ -434,24 +460,74 @@ impl Bvh {
         }
     }
 
-    /// Starts loading child `c` (every line of its node or triangle block), so the misses of
-    /// all the children a ray hits overlap instead of following one another.
+    /// Starts loading child `c` (every line of its node or triangle block) and, for an
+    /// interior child, the first of its own children (`ahead`), so the misses of all the
+    /// children a ray hits, and of the level below, overlap instead of following one another.
     #[inline(always)]
-    fn prefetch_child(&self, c: u32) {
+    fn prefetch_child(&self, c: u32, ahead: u32) {
         if c & LEAF == 0 {
             let p = self.packed.as_ptr().wrapping_add(c as usize).cast::<u8>();
             prefetch(p);
             prefetch(p.wrapping_add(64));
-        } else if !self.tris.is_empty() {
+            self.prefetch_ahead(ahead);
+        } else {
+            self.prefetch_leaf(c & !LEAF);
+        }
+    }
+
+    /// Starts loading the first [`AHEAD`] children named by an `ahead` entry.
+    #[inline(always)]
+    fn prefetch_ahead(&self, ahead: u32) {
+        if ahead & LEAF == 0 {
             let p = self
-                .tris
+                .packed
                 .as_ptr()
-                .wrapping_add((c & !LEAF) as usize)
+                .wrapping_add(ahead as usize)
                 .cast::<u8>();
+            for line in 0..2 * AHEAD {
+                prefetch(p.wrapping_add(64 * line));
+            }
+        } else {
+            for k in 0..AHEAD as u32 {
+                self.prefetch_leaf((ahead & !LEAF) + k);
+            }
+        }
+    }
+
+    /// Starts loading the three lines of leaf `leaf`'s triangle block.
+    #[inline(always)]
+    fn prefetch_leaf(&self, leaf: u32) {
+        if !self.tris.is_empty() {
+            let p = self.tris.as_ptr().wrapping_add(leaf as usize).cast::<u8>();
             prefetch(p);
             prefetch(p.wrapping_add(64));
             prefetch(p.wrapping_add(128));
         }
+    }
+
+    /// Mean and greatest depth of the leaves in the four-wide tree (a leaf under the root at
+    /// depth 1); for statistics.
+    pub fn wide_leaf_depth(&self) -> (f64, usize) {
+        let (mut sum, mut count, mut max) = (0usize, 0usize, 0usize);
+        let mut stack = vec![(0u32, 1usize)];
+        while let Some((i, d)) = stack.pop() {
+            let Some(n) = self.packed.get(i as usize) else {
+                continue;
+            };
+            for &c in &n.child {
+                if c == EMPTY {
+                    continue;
+                }
+                if c & LEAF != 0 {
+                    sum += d;
+                    count += 1;
+                    max = max.max(d);
+                } else {
+                    stack.push((c, d + 1));
+                }
+            }
+        }
+        (sum as f64 / count.max(1) as f64, max)
     }
 
     /// Depth of the binary tree (1 for a single leaf); for tests and statistics.
@@ -542,6 +618,27 @@ impl Tri4 {
         let l = lane as usize;
         Some((lane, ts[l], u.to_array()[l], v.to_array()[l]))
     }
+}
+
+/// Bit `i` set when lane `i` of a node holds a child.
+#[inline(always)]
+fn valid_lanes(child: &[u32; 4]) -> u32 {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: an unaligned 16-byte load of the four words of `child`; SSE2 is part of x86_64.
+    unsafe {
+        use std::arch::x86_64::{
+            __m128i, _mm_castsi128_ps, _mm_cmpeq_epi32, _mm_loadu_si128, _mm_movemask_ps,
+            _mm_set1_epi32,
+        };
+        let c = _mm_loadu_si128(child.as_ptr().cast::<__m128i>());
+        let empty = _mm_cmpeq_epi32(c, _mm_set1_epi32(EMPTY as i32));
+        !(_mm_movemask_ps(_mm_castsi128_ps(empty)) as u32) & 0xF
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    child
+        .iter()
+        .enumerate()
+        .fold(0, |m, (i, &c)| m | (u32::from(c != EMPTY) << i))
 }
 
 /// Hints the cache to load the line at `p` (no effect where there is no prefetch instruction).
