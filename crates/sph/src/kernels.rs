@@ -1,0 +1,543 @@
+//! The per-cell neighbour kernels of the colour sweeps — viscosity impulses (thesis eqs.
+//! 2.10–2.11), boundary densities and pressures, double density relaxation (eqs. 2.5–2.9 with
+//! SPEC §4's symmetric boundary rule) — written once over eight lanes ([`Wide`]) and compiled
+//! twice: with AVX2 (chosen at run time) and portably. Both give the same bits (see `lanes`).
+
+use glam::{IVec3, Vec3A};
+
+use crate::boundary::Boundary;
+use crate::grid::{Grid, SharedMut};
+use crate::lanes::{FULL, P8, SoaPtr, Wide};
+use crate::params::FluidParams;
+
+/// Up to 27 neighbour ranges of one fluid cell: fluid point ranges (merged where contiguous)
+/// and boundary cells.
+#[derive(Clone, Copy, Default)]
+pub(crate) struct NbrCell {
+    pub nf: u8,
+    pub nb: u8,
+    pub f: [[u32; 2]; 27],
+    pub b: [u32; 27],
+}
+
+/// One chunk of up to eight consecutive neighbour candidates: the first index, the lanes in
+/// range as bits and as a stored mask.
+#[derive(Clone, Copy)]
+pub(crate) struct Chunk {
+    j: u32,
+    bits: u32,
+    mask: [u32; 8],
+}
+
+/// The chunks of `ranges` in order (each range from its start, eight at a time) appended to
+/// `out`; returns, if `own` lies in a range, the index of its first chunk and that range's
+/// start (so `own + k` is lane (k + own − start) % 8 of chunk first + (k + own − start) / 8).
+/// The chunks are the same for every particle of a cell, so each cell lists them once.
+fn chunks_of(ranges: &[[u32; 2]], own: u32, out: &mut Vec<Chunk>) -> Option<(usize, u32)> {
+    /// The stored masks of the first n lanes.
+    const TAIL: [[u32; 8]; 9] = {
+        let mut t = [[0u32; 8]; 9];
+        let mut n = 0;
+        while n <= 8 {
+            let mut k = 0;
+            while k < n {
+                t[n][k] = u32::MAX;
+                k += 1;
+            }
+            n += 1;
+        }
+        t
+    };
+    let mut at = None;
+    for r in ranges {
+        if (r[0]..r[1]).contains(&own) {
+            at = Some((out.len(), r[0]));
+        }
+        let mut j = r[0];
+        while j < r[1] {
+            let n = (r[1] - j).min(8);
+            out.push(Chunk {
+                j,
+                bits: FULL >> (8 - n),
+                mask: TAIL[n as usize],
+            });
+            j += 8;
+        }
+    }
+    at
+}
+
+/// Eight neighbours found in the first relaxation pass: the chunk (an index into the cell's
+/// list), 1 − q (0 for lanes at or beyond h) and the distances.
+#[derive(Clone, Copy)]
+pub(crate) struct Found8 {
+    chunk: u32,
+    om: [f32; 8],
+    r: [f32; 8],
+}
+
+/// Per-worker scratch buffers of the colour sweeps.
+#[derive(Default)]
+pub(crate) struct Scratch {
+    fluid_chunks: Vec<Chunk>,
+    boundary_chunks: Vec<Chunk>,
+    fluid: Vec<Found8>,
+    boundary: Vec<Found8>,
+}
+
+/// Whether this CPU runs the AVX2 kernels.
+pub(crate) fn wide_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// Runs `$generic::<lanes>($args)` with the AVX2 lanes inside an AVX2 function when `$wide`,
+/// else with the portable ones.
+macro_rules! dispatch {
+    ($wide:expr, $avx_fn:ident, $generic:ident, ($($arg:expr),*)) => {{
+        #[cfg(target_arch = "x86_64")]
+        {
+            // SAFETY: `wide` is only set when the CPU has AVX2 (`wide_available`); the rest is
+            // the caller's contract.
+            if $wide {
+                unsafe { $avx_fn($($arg),*) }
+            } else {
+                unsafe { $generic::<crate::lanes::Pair>($($arg),*) }
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            // SAFETY: the caller's contract.
+            unsafe { $generic::<crate::lanes::Pair>($($arg),*) }
+        }
+    }};
+}
+
+/// Shared inputs of the viscosity sweep.
+pub(crate) struct ViscosityCtx<'a> {
+    pub h2: f32,
+    pub inv_h: f32,
+    pub half_dt: f32,
+    pub grid: &'a Grid,
+    pub nbr: &'a [NbrCell],
+    pub fluid: &'a [u16],
+    pub fluids: &'a [FluidParams],
+    pub pos: SoaPtr,
+    pub vel: SoaPtr,
+    pub rev: bool,
+    pub wide: bool,
+}
+
+impl ViscosityCtx<'_> {
+    /// Viscosity impulses of the particles of `cell` with their later neighbours.
+    ///
+    /// # Safety
+    /// The cell's 3×3×3 neighbourhood must be exclusive to the caller for velocities, and
+    /// positions unwritten during the sweep.
+    pub unsafe fn cell(&self, cell: u32, sc: &mut Scratch) {
+        dispatch!(self.wide, viscosity_avx2, viscosity_cell, (self, cell, sc))
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn viscosity_avx2(c: &ViscosityCtx, cell: u32, sc: &mut Scratch) {
+    // SAFETY: forwarded.
+    unsafe { viscosity_cell::<crate::lanes::Avx>(c, cell, sc) }
+}
+
+/// Viscosity impulses (thesis eqs. 2.10–2.11) of the particles of `cell`, each pair once
+/// (partners later in the arrays), Jacobi within a chunk of eight, Gauss–Seidel between.
+#[inline(always)]
+unsafe fn viscosity_cell<W: Wide>(c: &ViscosityCtx, cell: u32, sc: &mut Scratch) {
+    let (pos, vel) = (c.pos, c.vel);
+    let h2 = W::splat(c.h2);
+    let inv_h = W::splat(c.inv_h);
+    let half_dt = W::splat(c.half_dt);
+    let zero = W::splat(0.0);
+    let one = W::splat(1.0);
+    let single = c.fluids.len() == 1;
+    let nc = &c.nbr[cell as usize];
+    let chunks = &mut sc.fluid_chunks;
+    chunks.clear();
+    chunks_of(&nc.f[..nc.nf as usize], u32::MAX, chunks);
+    let (s, e) = c.grid.range(cell);
+    for k in 0..e - s {
+        let i = if c.rev { e - 1 - k } else { s + k };
+        let iu = i as usize;
+        // SAFETY (all accesses below): the caller's contract; every lane read or written is
+        // in a range of this cell's neighbourhood.
+        let p8 = P8::<W>::splat(unsafe { pos.get(iu) });
+        // i's velocity in every lane: updated chunk by chunk without leaving the registers,
+        // since that update is the loop's one serial dependency.
+        let mut vi = P8::<W>::splat(unsafe { vel.get(iu) });
+        let fi = &c.fluids[c.fluid[iu] as usize];
+        // Partners after i only: chunks start in increasing order, so those wholly at or
+        // before i are a prefix, and the few that hold i or start just before it are cut.
+        let first = chunks.partition_point(|ch| ch.j + 7 <= i);
+        for ch in &chunks[first..] {
+            let j = ch.j as usize;
+            let (valid, m) = if ch.j > i {
+                (ch.bits, W::load_mask(&ch.mask))
+            } else {
+                let v = ch.bits & (FULL << (i + 1 - ch.j));
+                (v, W::mask(v))
+            };
+            let d = unsafe { pos.load::<W>(j, m) } - p8;
+            let r2 = d.dot(d);
+            let close = r2.lt(h2) & m;
+            if !W::any(close) {
+                continue;
+            }
+            let vj = unsafe { vel.load::<W>(j, m) };
+            // Everything that does not depend on vi first, off the serial path: 1/r (0 where
+            // not within h or coincident) and dt/2·(1 − q)/r.
+            let rl = r2.sqrt();
+            let inv = W::select(close & r2.gt(zero), one / rl, zero);
+            let k = half_dt * (one - rl * inv_h) * inv;
+            let (sigma, beta) = if single {
+                (W::splat(fi.sigma), W::splat(fi.beta))
+            } else {
+                let (mut sg, mut bt) = ([fi.sigma; 8], [fi.beta; 8]);
+                for k in 0..8 {
+                    if valid >> k & 1 != 0 {
+                        let fj = &c.fluids[c.fluid[j + k] as usize];
+                        sg[k] = 0.5 * (fi.sigma + fj.sigma);
+                        bt[k] = 0.5 * (fi.beta + fj.beta);
+                    }
+                }
+                (W::from_array(sg), W::from_array(bt))
+            };
+            // Approaching pairs only (u > 0); masked lanes add zero. Not branching on it:
+            // whether an approaching pair is among the close ones is too random to predict.
+            let u = ((vi - vj).dot(d) * inv).max(zero);
+            let imp = d.scale(k * u * (sigma + beta * u));
+            unsafe { vel.store(j, m, vj + imp) };
+            vi = vi - imp.sum_splat();
+        }
+        unsafe { vel.set(iu, vi.first()) };
+    }
+}
+
+/// Merges the point ranges of boundary cells `cells` where contiguous; returns the count.
+#[inline(always)]
+fn boundary_ranges(bd: &Boundary, cells: &[u32], out: &mut [[u32; 2]; 27]) -> usize {
+    let mut n = 0;
+    for &bc in cells {
+        let (s, e) = bd.grid.range(bc);
+        if n > 0 && out[n - 1][1] == s {
+            out[n - 1][1] = e;
+        } else {
+            out[n] = [s, e];
+            n += 1;
+        }
+    }
+    n
+}
+
+/// Shared inputs of the boundary-pressure pass.
+pub(crate) struct BoundaryCtx<'a> {
+    pub h2: f32,
+    pub inv_h: f32,
+    pub near: bool,
+    pub bd: &'a Boundary,
+    pub grid: &'a Grid,
+    pub pos: SoaPtr,
+    pub fluid: &'a [u16],
+    pub fluids: &'a [FluidParams],
+    pub bp: SharedMut<f32>,
+    pub bpn: SharedMut<f32>,
+    pub wide: bool,
+}
+
+impl BoundaryCtx<'_> {
+    /// Density and pressure of the boundary particles of boundary cell `bc` (`chunks` is
+    /// scratch).
+    ///
+    /// # Safety
+    /// Fluid positions must be unwritten during the pass, and `bc` handled by this call only.
+    pub unsafe fn cell(&self, bc: u32, chunks: &mut Vec<Chunk>) {
+        dispatch!(self.wide, boundary_avx2, boundary_cell, (self, bc, chunks))
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn boundary_avx2(c: &BoundaryCtx, bc: u32, chunks: &mut Vec<Chunk>) {
+    // SAFETY: forwarded.
+    unsafe { boundary_cell::<crate::lanes::Avx>(c, bc, chunks) }
+}
+
+/// Static part plus fluid part of each boundary particle's density, and its pressures from the
+/// fluid of its nearest fluid neighbour.
+#[inline(always)]
+unsafe fn boundary_cell<W: Wide>(c: &BoundaryCtx, bc: u32, chunks: &mut Vec<Chunk>) {
+    let bd = c.bd;
+    let h2 = W::splat(c.h2);
+    let inv_h = W::splat(c.inv_h);
+    let (zero, one) = (W::splat(0.0), W::splat(1.0));
+    let single = c.fluids.len() == 1;
+    let cc = bd.grid.cell_coord[bc as usize];
+    let mut ranges = [[0u32; 2]; 27];
+    let mut nr = 0;
+    for dz in -1..=1 {
+        for dy in -1..=1 {
+            for dx in -1..=1 {
+                if let Some(k) = c.grid.find(cc + IVec3::new(dx, dy, dz)) {
+                    let (s, e) = c.grid.range(k);
+                    if nr > 0 && ranges[nr - 1][1] == s {
+                        ranges[nr - 1][1] = e;
+                    } else {
+                        ranges[nr] = [s, e];
+                        nr += 1;
+                    }
+                }
+            }
+        }
+    }
+    chunks.clear();
+    chunks_of(&ranges[..nr], u32::MAX, chunks);
+    let (s, e) = bd.grid.range(bc);
+    for b in s as usize..e as usize {
+        let pb = bd.pos[b];
+        let p8 = P8::<W>::splat(pb);
+        let (mut rho8, mut rhon8) = (zero, zero);
+        let mut nearest = (f32::MAX, 0u16);
+        for ch in chunks.iter() {
+            let m = W::load_mask(&ch.mask);
+            // SAFETY: fluid positions are only read in this phase; lanes are in range.
+            let d = unsafe { c.pos.load::<W>(ch.j as usize, m) } - p8;
+            let r2 = d.dot(d);
+            let close = r2.lt(h2) & m;
+            // Branch-free, as in the relaxation: chunks without a close lane add zero.
+            let om = W::select(close, one - r2.sqrt() * inv_h, zero);
+            let om2 = om * om;
+            rho8 += om2;
+            if c.near {
+                rhon8 += om2 * om;
+            }
+            if !single && W::any(close) {
+                let (bits, r2) = (W::bits(close), r2.to_array());
+                for (k, &r2k) in r2.iter().enumerate() {
+                    if bits >> k & 1 != 0 && r2k < nearest.0 {
+                        nearest = (r2k, c.fluid[ch.j as usize + k]);
+                    }
+                }
+            }
+        }
+        let rho = bd.static_rho[b] + rho8.sum();
+        let rhon = bd.static_rho_near[b] + rhon8.sum();
+        let (p, pn) = c.fluids[nearest.1 as usize].pressures(rho, rhon);
+        // SAFETY: boundary cells are handled once each, so their point ranges are disjoint.
+        unsafe {
+            *c.bp.at(b) = p;
+            *c.bpn.at(b) = pn;
+        }
+    }
+}
+
+/// Shared inputs of the relaxation sweep.
+pub(crate) struct RelaxCtx<'a> {
+    pub h2: f32,
+    pub inv_h: f32,
+    /// dt²/2.
+    pub half: f32,
+    pub near: bool,
+    pub grid: &'a Grid,
+    pub nbr: &'a [NbrCell],
+    pub fluid: &'a [u16],
+    pub fluids: &'a [FluidParams],
+    pub bd: &'a Boundary,
+    pub bpos: SoaPtr,
+    pub b_p: &'a [f32],
+    pub b_pn: &'a [f32],
+    pub pos: SoaPtr,
+    pub rho_out: SharedMut<f32>,
+    pub rev: bool,
+    pub wide: bool,
+}
+
+impl RelaxCtx<'_> {
+    /// Double density relaxation of the particles of `cell`.
+    ///
+    /// # Safety
+    /// The cell's 3×3×3 neighbourhood must be exclusive to the caller.
+    pub unsafe fn cell(&self, cell: u32, sc: &mut Scratch) {
+        dispatch!(self.wide, relax_avx2, relax_cell, (self, cell, sc))
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn relax_avx2(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
+    // SAFETY: forwarded.
+    unsafe { relax_cell::<crate::lanes::Avx>(c, cell, sc) }
+}
+
+/// First relaxation pass over one chunk (number `k` of its list): adds its (near) density
+/// terms and records it in `out` if it has a lane within h. Branch-free: whether a chunk has a
+/// close lane is too random to predict, so every chunk is evaluated and kept only if it has one.
+///
+/// # Safety
+/// The chunk's lanes must be readable; `out` must have spare capacity for one more.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+unsafe fn scan<W: Wide>(
+    src: SoaPtr,
+    k: usize,
+    ch: &Chunk,
+    p8: P8<W>,
+    h2: W,
+    inv_h: W,
+    near: bool,
+    rho: &mut W,
+    rhon: &mut W,
+    out: &mut Vec<Found8>,
+) {
+    let (zero, one) = (W::splat(0.0), W::splat(1.0));
+    let m = W::load_mask(&ch.mask);
+    // SAFETY: the caller's contract.
+    let d = unsafe { src.load::<W>(ch.j as usize, m) } - p8;
+    let r2 = d.dot(d);
+    let close = r2.lt(h2) & m;
+    let rl = r2.sqrt();
+    let om = W::select(close, one - rl * inv_h, zero);
+    let om2 = om * om;
+    *rho += om2;
+    if near {
+        *rhon += om2 * om;
+    }
+    let len = out.len();
+    debug_assert!(len < out.capacity());
+    // SAFETY: the caller reserved the slot.
+    unsafe {
+        out.as_mut_ptr().add(len).write(Found8 {
+            chunk: k as u32,
+            om: om.to_array(),
+            r: rl.to_array(),
+        });
+        out.set_len(len + W::any(close) as usize);
+    }
+}
+
+/// 1/r where 1 − q > 0 and r > 0, else 0: the unit vectors from i are divided in the second
+/// pass, for kept chunks only.
+#[inline(always)]
+fn inv_r<W: Wide>(om: W, r: W) -> W {
+    let zero = W::splat(0.0);
+    W::select(om.gt(zero) & r.gt(zero), W::splat(1.0) / r, zero)
+}
+
+/// Double density relaxation (Clavet Algorithm 2, thesis eqs. 2.5–2.9) of the particles of
+/// `cell`, with the boundary particles' own pressures (SPEC §4).
+#[inline(always)]
+unsafe fn relax_cell<W: Wide>(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
+    let pos = c.pos;
+    let h2 = W::splat(c.h2);
+    let inv_h = W::splat(c.inv_h);
+    let half = W::splat(c.half);
+    let zero = W::splat(0.0);
+    let nc = &c.nbr[cell as usize];
+    let mut branges = [[0u32; 2]; 27];
+    let nbr_ = boundary_ranges(c.bd, &nc.b[..nc.nb as usize], &mut branges);
+    let (s, e) = c.grid.range(cell);
+    sc.fluid_chunks.clear();
+    let own = chunks_of(&nc.f[..nc.nf as usize], s, &mut sc.fluid_chunks);
+    sc.boundary_chunks.clear();
+    chunks_of(&branges[..nbr_], u32::MAX, &mut sc.boundary_chunks);
+    let Scratch {
+        fluid_chunks: fch,
+        boundary_chunks: bch,
+        fluid,
+        boundary,
+    } = sc;
+    fluid.clear();
+    fluid.reserve(fch.len());
+    boundary.clear();
+    boundary.reserve(bch.len());
+    let Some((own_chunk, own_start)) = own else {
+        return;
+    };
+    for k in 0..e - s {
+        let i = if c.rev { e - 1 - k } else { s + k };
+        let iu = i as usize;
+        // i itself is left out of its chunk for the two passes.
+        let (ik, lane) = (
+            own_chunk + ((i - own_start) / 8) as usize,
+            ((i - own_start) % 8) as usize,
+        );
+        let saved = fch[ik];
+        fch[ik].bits &= !(1 << lane);
+        fch[ik].mask[lane] = 0;
+        // SAFETY (all fluid accesses below): the caller's contract (the colour classes make
+        // this cell's 3×3×3 block, which holds i and every j, exclusive to this task);
+        // boundary positions are never written; every lane is in a range.
+        let pi = unsafe { pos.get(iu) };
+        let p8 = P8::<W>::splat(pi);
+        let (mut rho8, mut rhon8) = (zero, zero);
+        fluid.clear();
+        boundary.clear();
+        for (k, ch) in fch.iter().enumerate() {
+            unsafe {
+                scan(
+                    pos, k, ch, p8, h2, inv_h, c.near, &mut rho8, &mut rhon8, fluid,
+                )
+            };
+        }
+        for (k, ch) in bch.iter().enumerate() {
+            unsafe {
+                scan(
+                    c.bpos, k, ch, p8, h2, inv_h, c.near, &mut rho8, &mut rhon8, boundary,
+                )
+            };
+        }
+        let rho = rho8.sum();
+        let rhon = rhon8.sum();
+        let (p, pn) = c.fluids[c.fluid[iu] as usize].pressures(rho, rhon);
+        let (pv, pnv) = (W::splat(p), W::splat(pn));
+        let mut dx = P8::<W>::splat(Vec3A::ZERO);
+        if p != 0.0 || pn != 0.0 {
+            for f in fluid.iter() {
+                let ch = &fch[f.chunk as usize];
+                let (j, m) = (ch.j as usize, W::load_mask(&ch.mask));
+                let (om, r) = (W::from_array(f.om), W::from_array(f.r));
+                let pj = unsafe { pos.load::<W>(j, m) };
+                let dd = (pj - p8)
+                    .scale(inv_r(om, r))
+                    .scale(half * om * (pv + pnv * om));
+                unsafe { pos.store(j, m, pj + dd) };
+                dx += dd;
+            }
+        }
+        for f in boundary.iter() {
+            let ch = &bch[f.chunk as usize];
+            let (j, m) = (ch.j as usize, W::load_mask(&ch.mask));
+            let (om, r) = (W::from_array(f.om), W::from_array(f.r));
+            let d = unsafe { c.bpos.load::<W>(j, m) } - p8;
+            // Walls push and never pull: a cohesive fluid's negative pressure is its surface
+            // tension, and letting it act on boundary particles glues the fluid to every wall
+            // (a falling blob spreads into a film). Water's pressures are never negative, so
+            // this changes nothing for it.
+            let (pb, pbn) = unsafe {
+                (
+                    W::load(c.b_p.as_ptr().add(j), m),
+                    W::load(c.b_pn.as_ptr().add(j), m),
+                )
+            };
+            let pb = (pv + pb).max(zero);
+            let pbn = pnv + pbn;
+            dx += d.scale(inv_r(om, r)).scale(half * om * (pb + pbn * om));
+        }
+        fch[ik] = saved;
+        unsafe {
+            pos.set(iu, pi - dx.sum());
+            *c.rho_out.at(iu) = rho;
+        }
+    }
+}
