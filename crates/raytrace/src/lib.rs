@@ -14,20 +14,27 @@
 //! Units: metres; point lights in W/sr, area lights in W/(m²·sr); the film holds linear radiance.
 //!
 //! # Performance
-//! Criterion on the 2-core development machine, quiet, with Mitsuba 3 timed in the same run
-//! (`crates/raytrace/tools/mitsuba_time.py`, `llvm_ad_rgb` 1.81 s): `raytrace/bvh_build/1m_tris`
-//! 0.36 s (target ≤ 0.4 s), `raytrace/frame/glass_sphere/512` 1.92 s (target ≤ ½ Mitsuba),
-//! `raytrace/trace/incoherent/1m_tris` 3.8 M rays/s (target ≥ 20 M), `trace/random` 2.6 M rays/s.
-//! Where the time goes (callgrind, `examples/profile.rs`): the analytic frame spends about 1 430
-//! instructions per sample (2.1 rays), ~235 of them intersecting box, sphere and light per primary
-//! ray and ~385 per shadow ray, in chains of scalar divisions and square roots; incoherent rays
-//! against the 1 M-triangle mesh are bound by memory (≈ 6.6 four-wide 128-byte nodes and several
-//! 44-byte triangles per ray over ~90 MB). Next: SIMD vectors through rays, camera and analytic
-//! tests with a lean direct-light path; several samples of a pixel traced interleaved;
-//! compressed 64-byte four-wide nodes with four triangles per leaf tested together; FMA/AVX
-//! paths chosen at run time. Tried and not kept (measured worse): shadow rays skipping their
-//! start solid, a deferred Möller–Trumbore division, larger leaves, child bounds computed during
-//! partitioning.
+//! Primary rays go four samples of a pixel at a time (`packet`, structure of arrays over SSE
+//! lanes): their camera rays, their first hits on the solids and lights, and, for lanes ending on
+//! an opaque surface lit by single-sample area lights, the direct light with its shadow rays —
+//! the floor and walls around a liquid, most of a frame's samples. Every lane performs the
+//! scalar integrator's operations in the same order, so the image has the same bits either way
+//! (tested on the glass sphere and on scenes with checkers, lobes, mirrors, capsules,
+//! half-spaces, glass, two lights and a liquid mesh); a lane needing more (glass, a mirror, a
+//! light seen directly, a mesh triangle, a shadow ray through glass) continues in the scalar
+//! integrator from the hit the lanes found.
+//!
+//! Figures (criterion on the shared 2-core machine, with Mitsuba 3 timed in the same run) are in
+//! the README's table. Instruction counts (callgrind, `examples/profile.rs frame 64 64`, one
+//! thread): the glass-sphere frame went from 375.5 M to 228.5 M (1 430 → 870 per sample; the
+//! floor-only scene 966 → 404). What remains: samples that meet the glass ball (7 % of them)
+//! take 44 % of the instructions in the scalar integrator — about five secondary rays and two
+//! shadow rays each at ~830 instructions a ray; tracing whole ray trees four lanes in lockstep
+//! was tried and cost more than it saved (few lanes stay together below the first hit).
+//! Incoherent rays against the 1 M-triangle mesh are bound by memory. Tried and not kept
+//! (measured worse): lockstep trees, the two children of a glass hit intersected as two lanes,
+//! shadow rays skipping their start solid, a deferred
+//! Möller–Trumbore division, larger leaves, child bounds computed during partitioning.
 
 #![warn(missing_docs)]
 

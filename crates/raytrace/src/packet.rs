@@ -891,6 +891,43 @@ max_depth = 6
     }
 
     #[test]
+    fn four_lane_hits_are_the_scalar_hits() {
+        // Random rays through the busy scene (every kind of solid, a plane, two lights and a
+        // mesh): each lane's first hit equals `World::intersect` to the bit.
+        let (scene, meshes) = busy_scene("chalk", "plastic");
+        let world = World::new(&scene, &meshes).expect("world");
+        let mut rng = liquidsim_scene::rng::Rng::new(11);
+        let mut u = || rng.next_f32() * 2.0 - 1.0;
+        let (mut hit, mut kinds) = (0, std::collections::BTreeSet::new());
+        for i in 0..2000 {
+            let rays: [Ray; 4] = std::array::from_fn(|_| {
+                let o = Vec3::new(2.0 * u(), 1.0 + u(), 2.0 * u());
+                Ray::new(o, Vec3::new(u(), u(), u()).normalize_or(Vec3::Y))
+            });
+            let r4 = Ray4::new(
+                V3::lanes(rays.map(|r| r.origin)),
+                V3::lanes(rays.map(|r| r.dir)),
+            );
+            let (lo, hi, lights) = (0.01 * (i % 3) as f32, 1.0 + (i % 5) as f32, i % 2 == 0);
+            let h4 = intersect4(&world, &r4, Vec4::splat(lo), Vec4::splat(hi), lights);
+            for (k, ray) in rays.iter().enumerate() {
+                let scalar = world.intersect(ray, lo, hi, lights);
+                let lane = h4.get(k);
+                assert_eq!(
+                    scalar.map(|h| (h.t.to_bits(), h.kind)),
+                    lane.map(|h| (h.t.to_bits(), h.kind))
+                );
+                if let Some(h) = scalar {
+                    hit += 1;
+                    kinds.insert(format!("{:?}", std::mem::discriminant(&h.kind)));
+                }
+            }
+        }
+        assert!(hit > 2000, "only {hit} hits");
+        assert_eq!(kinds.len(), 4, "every kind of hit: {kinds:?}");
+    }
+
+    #[test]
     fn scenes_the_lanes_cannot_take_go_one_by_one() {
         let (mut scene, meshes) = busy_scene("chalk", "chalk");
         if let liquidsim_scene::Light::Area { sample_density, .. } = &mut scene.lights[0] {
