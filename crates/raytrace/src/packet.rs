@@ -4,9 +4,13 @@
 //! SSE instruction. Every lane computes exactly what the scalar integrator computes, operation
 //! for operation (same order, same IEEE results), so the image is the same bytes either way; a
 //! lane whose sample needs more (a transparent or mirror surface, a light seen directly, a shadow
-//! ray meeting glass or liquid, a mesh triangle) is handed to the scalar integrator whole.
+//! ray meeting glass or liquid, a mesh triangle) continues in the scalar integrator from the hit
+//! found here. Four lanes on one plane, box or ball with a plain material are shaded together;
+//! mixed lanes are prepared one by one and lit together. Scenes with point lights, multi-sample
+//! area lights, an absorbing atmosphere or more than a handful of solids take the scalar path.
 //!
-//! The test `packets_match_scalar` renders scenes both ways and compares every pixel's bits.
+//! The tests `packets_match_scalar_*` render scenes both ways and compare every pixel's bits;
+//! `four_lane_hits_are_the_scalar_hits` compares the intersection lane by lane.
 
 use glam::{BVec4A, Vec3, Vec4};
 
@@ -236,8 +240,7 @@ pub(crate) fn eligible(world: &World) -> bool {
             .all(|l| matches!(*l, LightSource::Area { gx: 1, gy: 1, .. }))
 }
 
-/// As [`World::intersect`] for four rays in `(t_min, t_max)` per lane, `lanes` masking the
-/// rays that count.
+/// As [`World::intersect`] for four rays, each in its lane's `(t_min, t_max)`.
 #[inline(always)]
 fn intersect4(world: &World, r: &Ray4, t_min: Vec4, t_max: Vec4, lights: bool) -> Hits4 {
     let mut h = Hits4 {
