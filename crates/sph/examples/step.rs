@@ -33,6 +33,20 @@ shape = {{ kind = "box", min = [0, 0, 0], max = [0.25, 0.5, 0.2] }}
     liquidsim_scene::parse_scene(&text, Path::new("bench.toml")).map_err(|e| e.to_string())
 }
 
+/// CPU time of all threads of this process in seconds (Linux `schedstat`; 0 elsewhere): unlike
+/// wall time, it does not count the time other jobs on a shared machine hold the cores.
+fn cpu_seconds() -> f64 {
+    let Ok(tasks) = std::fs::read_dir("/proc/self/task") else {
+        return 0.0;
+    };
+    tasks
+        .flatten()
+        .filter_map(|t| std::fs::read_to_string(t.path().join("schedstat")).ok())
+        .filter_map(|s| s.split_whitespace().next()?.parse::<f64>().ok())
+        .sum::<f64>()
+        * 1e-9
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let arg = |k: usize, d: f64| args.get(k).and_then(|s| s.parse().ok()).unwrap_or(d);
@@ -58,11 +72,13 @@ fn main() {
         // SPH_PORTABLE=1 runs the portable kernels instead of the wide ones.
         s.set_wide_kernels(std::env::var_os("SPH_PORTABLE").is_none());
         let p0 = s.phase_times();
+        let c0 = cpu_seconds();
         let t = std::time::Instant::now();
         for _ in 0..steps {
             s.step().map_err(|e| e.to_string())?;
         }
         let w = t.elapsed().as_secs_f64();
+        let cpu = cpu_seconds() - c0;
         let ph = s.phase_times().since(&p0);
         let bytes = s.state_bytes();
         let sum = bytes.iter().fold(0xcbf29ce484222325u64, |h, &b| {
@@ -70,11 +86,12 @@ fn main() {
         });
         let per = |x: f64| x * 1e3 / steps.max(1) as f64;
         println!(
-            "particles {} boundary {} steps {} per step {:.3} ms (nbr {:.3} ext {:.3} visc {:.3} relax {:.3} coll {:.3}) state {sum:016x}",
+            "particles {} boundary {} steps {} per step {:.3} ms, cpu {:.3} ms (nbr {:.3} ext {:.3} visc {:.3} relax {:.3} coll {:.3}) state {sum:016x}",
             s.particle_count(),
             s.boundary_count(),
             steps,
             per(w),
+            per(cpu),
             per(ph.neighbours),
             per(ph.external),
             per(ph.viscosity),

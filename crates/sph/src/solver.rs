@@ -487,16 +487,18 @@ impl Solver {
     /// Advances to simulated time `t` seconds in steps no longer than [`Self::next_time_step`],
     /// the last ones shortened evenly so that `t` is hit exactly.
     pub fn advance_to(&mut self, t: f64) -> Result<(), SimError> {
-        while self.time < t - 1e-12 {
-            let dt = self.next_time_step()?;
-            let remaining = t - self.time;
-            let n = (remaining / dt - 1e-9).ceil().max(1.0);
-            self.step_dt(remaining / n)?;
-        }
-        if self.time < t {
-            self.time = t;
-        }
-        Ok(())
+        in_pool(|| {
+            while self.time < t - 1e-12 {
+                let dt = self.next_time_step()?;
+                let remaining = t - self.time;
+                let n = (remaining / dt - 1e-9).ceil().max(1.0);
+                self.step_dt(remaining / n)?;
+            }
+            if self.time < t {
+                self.time = t;
+            }
+            Ok(())
+        })
     }
 
     /// Advances to the next output frame (time (frame + 1)/fps) and returns its index.
@@ -509,13 +511,20 @@ impl Solver {
 
     /// One step of length [`Self::next_time_step`]; returns it.
     pub fn step(&mut self) -> Result<f64, SimError> {
-        let dt = self.next_time_step()?;
-        self.step_dt(dt)?;
-        Ok(dt)
+        in_pool(|| {
+            let dt = self.next_time_step()?;
+            self.step_dt(dt)?;
+            Ok(dt)
+        })
     }
 
     /// One prediction–relaxation step of `dt` seconds.
     pub fn step_dt(&mut self, dt: f64) -> Result<(), SimError> {
+        in_pool(|| self.step_dt_here(dt))
+    }
+
+    /// [`Self::step_dt`] on the calling thread.
+    fn step_dt_here(&mut self, dt: f64) -> Result<(), SimError> {
         if self.pos.is_empty() {
             self.time += dt;
             self.steps += 1;
@@ -1034,6 +1043,18 @@ pub(crate) struct StateView<'a> {
     pub steps: u64,
     pub rng: u64,
     pub solver: &'a Solver,
+}
+
+/// Runs `f` on a worker of the current rayon pool (directly if already on one). A step starts
+/// some forty parallel loops; started from a worker, each queues its tasks locally, while from
+/// an outside thread each would hand its work to the pool and sleep until woken (a futex round
+/// trip per loop, which at 10 000 particles cost more than many of the loops themselves).
+fn in_pool<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    if rayon::current_thread_index().is_some() {
+        f()
+    } else {
+        rayon::join(f, || ()).0
+    }
 }
 
 /// Reorders `v` so that `v[k] = old v[perm[k]]`.
