@@ -149,7 +149,10 @@ fn collapse(nodes: &[Node], i: usize) -> ([usize; 4], usize) {
 /// adjacent, and numbers the leaves in the same order: the wide nodes, and per leaf its binary
 /// node.
 fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
-    let mut out = Vec::with_capacity(nodes.len() / 6 + 1);
+    // Every four-wide node takes at least one interior binary node: no reallocation, and the
+    // memory can be advised before it is first touched.
+    let mut out = Vec::with_capacity(nodes.len() / 2 + 1);
+    advise_huge_pages(&out);
     let mut leaves = Vec::with_capacity(nodes.len() / 2 + 1);
     if nodes.is_empty() {
         return (out, leaves);
@@ -271,30 +274,28 @@ impl Bvh {
     /// [`Bvh::closest_triangle`] can be used.
     pub fn with_triangles(mut self, tri: impl Fn(u32, u32) -> TriAccel + Sync) -> Bvh {
         use rayon::prelude::*;
-        self.tris = self
-            .order
-            .par_chunks(4)
-            .enumerate()
-            .map(|(leaf, ids)| {
-                let mut b = Tri4::default();
-                for (lane, &id) in ids.iter().enumerate() {
-                    if id == PAD {
-                        continue;
-                    }
-                    let t = tri(4 * leaf as u32 + lane as u32, id);
-                    for (axis, (v0, (e1, e2))) in
-                        b.v0.iter_mut()
-                            .zip(b.e1.iter_mut().zip(b.e2.iter_mut()))
-                            .enumerate()
-                    {
-                        v0[lane] = t.v0[axis];
-                        e1[lane] = t.e1[axis];
-                        e2[lane] = t.e2[axis];
-                    }
+        let mut tris = Vec::with_capacity(self.order.len() / 4);
+        advise_huge_pages(&tris);
+        tris.par_extend(self.order.par_chunks(4).enumerate().map(|(leaf, ids)| {
+            let mut b = Tri4::default();
+            for (lane, &id) in ids.iter().enumerate() {
+                if id == PAD {
+                    continue;
                 }
-                b
-            })
-            .collect();
+                let t = tri(4 * leaf as u32 + lane as u32, id);
+                for (axis, (v0, (e1, e2))) in
+                    b.v0.iter_mut()
+                        .zip(b.e1.iter_mut().zip(b.e2.iter_mut()))
+                        .enumerate()
+                {
+                    v0[lane] = t.v0[axis];
+                    e1[lane] = t.e1[axis];
+                    e2[lane] = t.e2[axis];
+                }
+            }
+            b
+        }));
+        self.tris = tris;
         self
     }
 
@@ -618,6 +619,42 @@ impl Tri4 {
         let l = lane as usize;
         Some((lane, ts[l], u.to_array()[l], v.to_array()[l]))
     }
+}
+
+/// Asks the kernel to back `v`'s allocation with 2 MB pages where it can (Linux transparent
+/// huge pages in `madvise` mode), before it is first touched. Rays walk the hierarchy's tens of
+/// megabytes at random, and with 4 KB pages nearly every miss is also a TLB miss, whose page walk
+/// costs about a third of the miss again on this virtual machine (a pointer chase through 64 MB:
+/// 160–190 ns a load with huge pages, 220–280 ns without). A hint only: errors are ignored.
+pub(crate) fn advise_huge_pages<T>(v: &Vec<T>) {
+    #[cfg(all(target_os = "linux", target_arch = "x86_64"))]
+    {
+        const HUGE: usize = 2 << 20;
+        const MADV_HUGEPAGE: usize = 14;
+        const SYS_MADVISE: usize = 28;
+        let start = v.as_ptr() as usize;
+        let end = start + v.capacity() * size_of::<T>();
+        let (lo, hi) = (start.next_multiple_of(HUGE), end / HUGE * HUGE);
+        if hi > lo {
+            // SAFETY: madvise(2) with MADV_HUGEPAGE changes only how the kernel backs pages of
+            // this process's own mapping (never its contents or validity); the range lies
+            // inside `v`'s allocation. The syscall clobbers rcx and r11 and returns in rax.
+            unsafe {
+                std::arch::asm!(
+                    "syscall",
+                    inlateout("rax") SYS_MADVISE => _,
+                    in("rdi") lo,
+                    in("rsi") hi - lo,
+                    in("rdx") MADV_HUGEPAGE,
+                    lateout("rcx") _,
+                    lateout("r11") _,
+                    options(nostack),
+                );
+            }
+        }
+    }
+    #[cfg(not(all(target_os = "linux", target_arch = "x86_64")))]
+    let _ = v;
 }
 
 /// Bit `i` set when lane `i` of a node holds a child.
