@@ -97,10 +97,10 @@ pub(crate) fn wide_available() -> bool {
     }
 }
 
-/// Runs `$generic::<lanes>($args)` with the AVX2 lanes inside an AVX2 function when `$wide`,
-/// else with the portable ones.
+/// Runs `$avx_fn($args)` (the kernel with the AVX2 lanes inside an AVX2 function) when `$wide`,
+/// else `$portable_fn($args)` (the kernel with the portable lanes).
 macro_rules! dispatch {
-    ($wide:expr, $avx_fn:ident, $generic:ident, ($($arg:expr),*)) => {{
+    ($wide:expr, $avx_fn:expr, $portable_fn:expr, ($($arg:expr),*)) => {{
         #[cfg(target_arch = "x86_64")]
         {
             // SAFETY: `wide` is only set when the CPU has AVX2 (`wide_available`); the rest is
@@ -108,13 +108,13 @@ macro_rules! dispatch {
             if $wide {
                 unsafe { $avx_fn($($arg),*) }
             } else {
-                unsafe { $generic::<crate::lanes::Pair>($($arg),*) }
+                unsafe { $portable_fn($($arg),*) }
             }
         }
         #[cfg(not(target_arch = "x86_64"))]
         {
             // SAFETY: the caller's contract.
-            unsafe { $generic::<crate::lanes::Pair>($($arg),*) }
+            unsafe { $portable_fn($($arg),*) }
         }
     }};
 }
@@ -141,28 +141,48 @@ impl ViscosityCtx<'_> {
     /// The cell's 3×3×3 neighbourhood must be exclusive to the caller for velocities, and
     /// positions unwritten during the sweep.
     pub unsafe fn cell(&self, cell: u32, sc: &mut Scratch) {
-        dispatch!(self.wide, viscosity_avx2, viscosity_cell, (self, cell, sc))
+        // One fluid (the common case) gets its own copy of the loop, free of the per-lane
+        // parameter lookups that otherwise spill its registers.
+        use crate::lanes::Pair;
+        if self.fluids.len() == 1 {
+            dispatch!(
+                self.wide,
+                viscosity_avx2::<true>,
+                viscosity_cell::<Pair, true>,
+                (self, cell, sc)
+            )
+        } else {
+            dispatch!(
+                self.wide,
+                viscosity_avx2::<false>,
+                viscosity_cell::<Pair, false>,
+                (self, cell, sc)
+            )
+        }
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn viscosity_avx2(c: &ViscosityCtx, cell: u32, sc: &mut Scratch) {
+unsafe fn viscosity_avx2<const SINGLE: bool>(c: &ViscosityCtx, cell: u32, sc: &mut Scratch) {
     // SAFETY: forwarded.
-    unsafe { viscosity_cell::<crate::lanes::Avx>(c, cell, sc) }
+    unsafe { viscosity_cell::<crate::lanes::Avx, SINGLE>(c, cell, sc) }
 }
 
 /// Viscosity impulses (thesis eqs. 2.10–2.11) of the particles of `cell`, each pair once
 /// (partners later in the arrays), Jacobi within a chunk of eight, Gauss–Seidel between.
 #[inline(always)]
-unsafe fn viscosity_cell<W: Wide>(c: &ViscosityCtx, cell: u32, sc: &mut Scratch) {
+unsafe fn viscosity_cell<W: Wide, const SINGLE: bool>(
+    c: &ViscosityCtx,
+    cell: u32,
+    sc: &mut Scratch,
+) {
     let (pos, vel) = (c.pos, c.vel);
     let h2 = W::splat(c.h2);
     let inv_h = W::splat(c.inv_h);
     let half_dt = W::splat(c.half_dt);
     let zero = W::splat(0.0);
     let one = W::splat(1.0);
-    let single = c.fluids.len() == 1;
     let nc = &c.nbr[cell as usize];
     let chunks = &mut sc.fluid_chunks;
     chunks.clear();
@@ -201,7 +221,7 @@ unsafe fn viscosity_cell<W: Wide>(c: &ViscosityCtx, cell: u32, sc: &mut Scratch)
             let rl = r2.sqrt();
             let inv = W::select(close & r2.gt(zero), one / rl, zero);
             let k = half_dt * (one - rl * inv_h) * inv;
-            let (sigma, beta) = if single {
+            let (sigma, beta) = if SINGLE {
                 (W::splat(fi.sigma), W::splat(fi.beta))
             } else {
                 let (mut sg, mut bt) = ([fi.sigma; 8], [fi.beta; 8]);
@@ -263,7 +283,13 @@ impl BoundaryCtx<'_> {
     /// # Safety
     /// Fluid positions must be unwritten during the pass, and `bc` handled by this call only.
     pub unsafe fn cell(&self, bc: u32, chunks: &mut Vec<Chunk>) {
-        dispatch!(self.wide, boundary_avx2, boundary_cell, (self, bc, chunks))
+        use crate::lanes::Pair;
+        dispatch!(
+            self.wide,
+            boundary_avx2,
+            boundary_cell::<Pair>,
+            (self, bc, chunks)
+        )
     }
 }
 
@@ -369,7 +395,8 @@ impl RelaxCtx<'_> {
     /// # Safety
     /// The cell's 3×3×3 neighbourhood must be exclusive to the caller.
     pub unsafe fn cell(&self, cell: u32, sc: &mut Scratch) {
-        dispatch!(self.wide, relax_avx2, relax_cell, (self, cell, sc))
+        use crate::lanes::Pair;
+        dispatch!(self.wide, relax_avx2, relax_cell::<Pair>, (self, cell, sc))
     }
 }
 
