@@ -4,8 +4,12 @@
 //! in parallel with rayon. For traversal the binary tree is collapsed into four-wide nodes: each
 //! node opens its largest interior child until it has four (Wald et al. 2008's greedy collapse),
 //! so a ray decides four boxes in one pass of four-wide slab arithmetic and waits on half as
-//! many dependent loads. Wide nodes are laid out depth first with each node's children adjacent
-//! (one 128-byte node pair for the line-pair prefetcher), leaves numbered in the same order.
+//! many dependent loads. Wide nodes are laid out depth first with each node's children adjacent,
+//! leaves numbered in the same order, and every node names where each interior child's own
+//! children start: a ray that hits a child prefetches them while the child itself loads, so
+//! one memory latency brings two levels (the walk is bound by misses: a 1 M-triangle mesh is
+//! ~60 MB of nodes and triangles, and a load from it costs ~200 ns here). The big arrays ask for
+//! transparent huge pages, since with 4 KB pages nearly every miss is also a TLB miss.
 //! Traversal walks hit children nearest first, leaves included, so the nearest leaf shrinks the
 //! ray before farther subtrees are touched.
 //!
@@ -225,7 +229,7 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
 
 impl Bvh {
     /// Builds the hierarchy over primitives given by their box corners `(min, max)` (fewer than
-    /// 2³¹ of them).
+    /// 2³⁰ of them, so that four slots per leaf stay numbered in 32 bits).
     pub fn build(prim_bounds: &[(Vec3, Vec3)]) -> Bvh {
         if prim_bounds.is_empty() {
             return Bvh::default();
