@@ -283,27 +283,41 @@ impl BoundaryCtx<'_> {
     /// # Safety
     /// Fluid positions must be unwritten during the pass, and `bc` handled by this call only.
     pub unsafe fn cell(&self, bc: u32, chunks: &mut Vec<Chunk>) {
+        // One water-like fluid (no near density, no nearest-fluid search) gets its own copy.
         use crate::lanes::Pair;
-        dispatch!(
-            self.wide,
-            boundary_avx2,
-            boundary_cell::<Pair>,
-            (self, bc, chunks)
-        )
+        if !self.near && self.fluids.len() == 1 {
+            dispatch!(
+                self.wide,
+                boundary_avx2::<true>,
+                boundary_cell::<Pair, true>,
+                (self, bc, chunks)
+            )
+        } else {
+            dispatch!(
+                self.wide,
+                boundary_avx2::<false>,
+                boundary_cell::<Pair, false>,
+                (self, bc, chunks)
+            )
+        }
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn boundary_avx2(c: &BoundaryCtx, bc: u32, chunks: &mut Vec<Chunk>) {
+unsafe fn boundary_avx2<const PLAIN: bool>(c: &BoundaryCtx, bc: u32, chunks: &mut Vec<Chunk>) {
     // SAFETY: forwarded.
-    unsafe { boundary_cell::<crate::lanes::Avx>(c, bc, chunks) }
+    unsafe { boundary_cell::<crate::lanes::Avx, PLAIN>(c, bc, chunks) }
 }
 
 /// Static part plus fluid part of each boundary particle's density, and its pressures from the
 /// fluid of its nearest fluid neighbour.
 #[inline(always)]
-unsafe fn boundary_cell<W: Wide>(c: &BoundaryCtx, bc: u32, chunks: &mut Vec<Chunk>) {
+unsafe fn boundary_cell<W: Wide, const PLAIN: bool>(
+    c: &BoundaryCtx,
+    bc: u32,
+    chunks: &mut Vec<Chunk>,
+) {
     let bd = c.bd;
     let h2 = W::splat(c.h2);
     let inv_h = W::splat(c.inv_h);
@@ -345,10 +359,10 @@ unsafe fn boundary_cell<W: Wide>(c: &BoundaryCtx, bc: u32, chunks: &mut Vec<Chun
             let om = W::select(close, one - r2.sqrt() * inv_h, zero);
             let om2 = om * om;
             rho8 += om2;
-            if c.near {
+            if !PLAIN && c.near {
                 rhon8 += om2 * om;
             }
-            if !single && W::any(close) {
+            if !PLAIN && !single && W::any(close) {
                 let (bits, r2) = (W::bits(close), r2.to_array());
                 for (k, &r2k) in r2.iter().enumerate() {
                     if bits >> k & 1 != 0 && r2k < nearest.0 {
@@ -395,16 +409,32 @@ impl RelaxCtx<'_> {
     /// # Safety
     /// The cell's 3×3×3 neighbourhood must be exclusive to the caller.
     pub unsafe fn cell(&self, cell: u32, sc: &mut Scratch) {
+        // Water (no near pressure anywhere) gets its own copy, without the near terms, which
+        // would all be zero: the same bytes, fewer instructions.
         use crate::lanes::Pair;
-        dispatch!(self.wide, relax_avx2, relax_cell::<Pair>, (self, cell, sc))
+        if self.near {
+            dispatch!(
+                self.wide,
+                relax_avx2::<true>,
+                relax_cell::<Pair, true>,
+                (self, cell, sc)
+            )
+        } else {
+            dispatch!(
+                self.wide,
+                relax_avx2::<false>,
+                relax_cell::<Pair, false>,
+                (self, cell, sc)
+            )
+        }
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn relax_avx2(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
+unsafe fn relax_avx2<const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
     // SAFETY: forwarded.
-    unsafe { relax_cell::<crate::lanes::Avx>(c, cell, sc) }
+    unsafe { relax_cell::<crate::lanes::Avx, NEAR>(c, cell, sc) }
 }
 
 /// First relaxation pass over one chunk (number `k` of its list): adds its (near) density
@@ -415,14 +445,13 @@ unsafe fn relax_avx2(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
 /// The chunk's lanes must be readable; `out` must have spare capacity for one more.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-unsafe fn scan<W: Wide>(
+unsafe fn scan<W: Wide, const NEAR: bool>(
     src: SoaPtr,
     k: usize,
     ch: &Chunk,
     p8: P8<W>,
     h2: W,
     inv_h: W,
-    near: bool,
     rho: &mut W,
     rhon: &mut W,
     out: &mut Vec<Found8>,
@@ -437,7 +466,7 @@ unsafe fn scan<W: Wide>(
     let om = W::select(close, one - rl * inv_h, zero);
     let om2 = om * om;
     *rho += om2;
-    if near {
+    if NEAR {
         *rhon += om2 * om;
     }
     let len = out.len();
@@ -464,7 +493,7 @@ fn inv_r<W: Wide>(om: W, r: W) -> W {
 /// Double density relaxation (Clavet Algorithm 2, thesis eqs. 2.5–2.9) of the particles of
 /// `cell`, with the boundary particles' own pressures (SPEC §4).
 #[inline(always)]
-unsafe fn relax_cell<W: Wide>(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
+unsafe fn relax_cell<W: Wide, const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
     let pos = c.pos;
     let h2 = W::splat(c.h2);
     let inv_h = W::splat(c.inv_h);
@@ -511,16 +540,12 @@ unsafe fn relax_cell<W: Wide>(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
         fluid.clear();
         boundary.clear();
         for (k, ch) in fch.iter().enumerate() {
-            unsafe {
-                scan(
-                    pos, k, ch, p8, h2, inv_h, c.near, &mut rho8, &mut rhon8, fluid,
-                )
-            };
+            unsafe { scan::<W, NEAR>(pos, k, ch, p8, h2, inv_h, &mut rho8, &mut rhon8, fluid) };
         }
         for (k, ch) in bch.iter().enumerate() {
             unsafe {
-                scan(
-                    c.bpos, k, ch, p8, h2, inv_h, c.near, &mut rho8, &mut rhon8, boundary,
+                scan::<W, NEAR>(
+                    c.bpos, k, ch, p8, h2, inv_h, &mut rho8, &mut rhon8, boundary,
                 )
             };
         }
@@ -535,9 +560,8 @@ unsafe fn relax_cell<W: Wide>(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
                 let (j, m) = (ch.j as usize, W::load_mask(&ch.mask));
                 let (om, r) = (W::from_array(f.om), W::from_array(f.r));
                 let pj = unsafe { pos.load::<W>(j, m) };
-                let dd = (pj - p8)
-                    .scale(inv_r(om, r))
-                    .scale(half * om * (pv + pnv * om));
+                let p = if NEAR { pv + pnv * om } else { pv };
+                let dd = (pj - p8).scale(inv_r(om, r)).scale(half * om * p);
                 unsafe { pos.store(j, m, pj + dd) };
                 dx += dd;
             }
@@ -551,15 +575,14 @@ unsafe fn relax_cell<W: Wide>(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
             // tension, and letting it act on boundary particles glues the fluid to every wall
             // (a falling blob spreads into a film). Water's pressures are never negative, so
             // this changes nothing for it.
-            let (pb, pbn) = unsafe {
-                (
-                    W::load(c.b_p.as_ptr().add(j), m),
-                    W::load(c.b_pn.as_ptr().add(j), m),
-                )
+            let pb = (pv + unsafe { W::load(c.b_p.as_ptr().add(j), m) }).max(zero);
+            let p = if NEAR {
+                let pbn = pnv + unsafe { W::load(c.b_pn.as_ptr().add(j), m) };
+                pb + pbn * om
+            } else {
+                pb
             };
-            let pb = (pv + pb).max(zero);
-            let pbn = pnv + pbn;
-            dx += d.scale(inv_r(om, r)).scale(half * om * (pb + pbn * om));
+            dx += d.scale(inv_r(om, r)).scale(half * om * p);
         }
         fch[ik] = saved;
         unsafe {
