@@ -693,49 +693,69 @@ impl Solver {
         let grid = &self.grid;
         let bgrid = &self.boundary.grid;
         let has_boundary = self.boundary.len() > 0;
+        // Cells in runs of 64; within a run, a cell that follows its x-neighbour takes two
+        // thirds of its 3×3 rows of cells from it and looks up only the new column.
+        const RUN: usize = 64;
         self.nbr
-            .par_iter_mut()
+            .par_chunks_mut(RUN)
             .enumerate()
-            .with_min_len(64)
-            .for_each(|(cell, nc)| {
-                let c = grid.cell_coord[cell];
-                let mut nf = 0usize;
-                let mut nb = 0usize;
-                for dz in -1..=1 {
-                    for dy in -1..=1 {
-                        let (mut pf, mut pb) = (None, None);
-                        for dx in -1..=1 {
-                            let cc = c + IVec3::new(dx, dy, dz);
-                            pf = grid.find_after(pf, cc);
-                            if let Some(k) = pf {
-                                let (s, e) = grid.range(k);
-                                nc.f[nf] = [s, e];
-                                nf += 1;
-                            }
+            .for_each(|(run, ncs)| {
+                let mut rows_f = [[None::<u32>; 3]; 9];
+                let mut rows_b = [[None::<u32>; 3]; 9];
+                let mut prev: Option<IVec3> = None;
+                for (o, nc) in ncs.iter_mut().enumerate() {
+                    let c = grid.cell_coord[run * RUN + o];
+                    let shift = prev == Some(c - IVec3::X);
+                    prev = Some(c);
+                    for (r, (rf, rb)) in rows_f.iter_mut().zip(rows_b.iter_mut()).enumerate() {
+                        let (dy, dz) = (r as i32 % 3 - 1, r as i32 / 3 - 1);
+                        if shift {
+                            let cc = c + IVec3::new(1, dy, dz);
+                            *rf = [rf[1], rf[2], grid.find_after(rf[2], cc)];
                             if has_boundary {
-                                pb = bgrid.find_after(pb, cc);
-                                if let Some(k) = pb {
-                                    nc.b[nb] = k;
-                                    nb += 1;
+                                *rb = [rb[1], rb[2], bgrid.find_after(rb[2], cc)];
+                            }
+                        } else {
+                            let (mut pf, mut pb) = (None, None);
+                            for dx in -1..=1 {
+                                let cc = c + IVec3::new(dx, dy, dz);
+                                pf = grid.find_after(pf, cc);
+                                rf[(dx + 1) as usize] = pf;
+                                if has_boundary {
+                                    pb = bgrid.find_after(pb, cc);
+                                    rb[(dx + 1) as usize] = pb;
                                 }
                             }
                         }
                     }
-                }
-                // Merge contiguous ranges (x-neighbours are adjacent in the dense case).
-                let f = &mut nc.f[..nf];
-                f.sort_unstable_by_key(|r| r[0]);
-                let mut m = 0usize;
-                for k in 1..nf {
-                    if f[k][0] == f[m][1] {
-                        f[m][1] = f[k][1];
-                    } else {
-                        m += 1;
-                        f[m] = f[k];
+                    let mut nf = 0usize;
+                    let mut nb = 0usize;
+                    for (rf, rb) in rows_f.iter().zip(&rows_b) {
+                        for &k in rf.iter().flatten() {
+                            let (s, e) = grid.range(k);
+                            nc.f[nf] = [s, e];
+                            nf += 1;
+                        }
+                        for &k in rb.iter().flatten() {
+                            nc.b[nb] = k;
+                            nb += 1;
+                        }
                     }
+                    // Merge contiguous ranges (x-neighbours are adjacent in the dense case).
+                    let f = &mut nc.f[..nf];
+                    f.sort_unstable_by_key(|r| r[0]);
+                    let mut m = 0usize;
+                    for k in 1..nf {
+                        if f[k][0] == f[m][1] {
+                            f[m][1] = f[k][1];
+                        } else {
+                            m += 1;
+                            f[m] = f[k];
+                        }
+                    }
+                    nc.nf = if nf == 0 { 0 } else { (m + 1) as u8 };
+                    nc.nb = nb as u8;
                 }
-                nc.nf = if nf == 0 { 0 } else { (m + 1) as u8 };
-                nc.nb = nb as u8;
             });
     }
 
