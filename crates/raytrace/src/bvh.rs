@@ -47,7 +47,7 @@ pub struct PackedNode {
     /// Per child: packed node index (interior), [`LEAF`] | leaf number, or [`EMPTY`].
     child: [u32; 4],
     /// Per interior child: where its own children start (their first packed node, or
-    /// [`LEAF`] | the first of its leaves when it has only leaves), so a ray that hits the child
+    /// [`LEAF`] | the first of its leaves when most are leaves), so a ray that hits the child
     /// can start loading the level below while the child itself is still on its way.
     ahead: [u32; 4],
 }
@@ -210,8 +210,8 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
     }
     out.push(blank);
     rec(nodes, 0, 0, &blank, &mut out, &mut leaves);
-    // Where each interior child's own children start: its first interior child (they are
-    // adjacent), else its first leaf (so are those).
+    // Where each interior child's own children start: its first leaf when most of its
+    // children are leaves, else its first interior child (each kind is stored adjacent).
     for i in 0..out.len() {
         for lane in 0..4 {
             let c = out[i].child[lane];
@@ -221,7 +221,16 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
             let kids = out[c as usize].child;
             let first_inner = kids.iter().find(|&&k| k != EMPTY && k & LEAF == 0);
             let first_leaf = kids.iter().find(|&&k| k != EMPTY && k & LEAF != 0);
-            out[i].ahead[lane] = *first_inner.or(first_leaf).unwrap_or(&EMPTY);
+            let leaves = kids
+                .iter()
+                .filter(|&&k| k != EMPTY && k & LEAF != 0)
+                .count();
+            let pick = if 2 * leaves > kids.iter().filter(|&&k| k != EMPTY).count() {
+                first_leaf.or(first_inner)
+            } else {
+                first_inner.or(first_leaf)
+            };
+            out[i].ahead[lane] = *pick.unwrap_or(&EMPTY);
         }
     }
     (out, leaves)
