@@ -4,8 +4,12 @@
 //! in parallel with rayon. For traversal the binary tree is collapsed into four-wide nodes: each
 //! node opens its largest interior child until it has four (Wald et al. 2008's greedy collapse),
 //! so a ray decides four boxes in one pass of four-wide slab arithmetic and waits on half as
-//! many dependent loads. Wide nodes are laid out depth first with each node's children adjacent
-//! (one 128-byte node pair for the line-pair prefetcher), leaves numbered in the same order.
+//! many dependent loads. Wide nodes are laid out depth first with each node's children adjacent,
+//! leaves numbered in the same order, and every node names where each interior child's own
+//! children start: a ray that hits a child prefetches them while the child itself loads, so
+//! one memory latency brings two levels (the walk is bound by misses: a 1 M-triangle mesh is
+//! ~60 MB of nodes and triangles, and a load from it costs ~200 ns here). The big arrays ask for
+//! transparent huge pages, since with 4 KB pages nearly every miss is also a TLB miss.
 //! Traversal walks hit children nearest first, leaves included, so the nearest leaf shrinks the
 //! ray before farther subtrees are touched.
 //!
@@ -43,7 +47,7 @@ pub struct PackedNode {
     /// Per child: packed node index (interior), [`LEAF`] | leaf number, or [`EMPTY`].
     child: [u32; 4],
     /// Per interior child: where its own children start (their first packed node, or
-    /// [`LEAF`] | the first of its leaves when it has only leaves), so a ray that hits the child
+    /// [`LEAF`] | the first of its leaves when most are leaves), so a ray that hits the child
     /// can start loading the level below while the child itself is still on its way.
     ahead: [u32; 4],
 }
@@ -149,7 +153,10 @@ fn collapse(nodes: &[Node], i: usize) -> ([usize; 4], usize) {
 /// adjacent, and numbers the leaves in the same order: the wide nodes, and per leaf its binary
 /// node.
 fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
-    let mut out = Vec::with_capacity(nodes.len() / 6 + 1);
+    // Every four-wide node takes at least one interior binary node: no reallocation, and the
+    // memory can be advised before it is first touched.
+    let mut out = Vec::with_capacity(nodes.len() / 2 + 1);
+    advise_huge_pages(&out);
     let mut leaves = Vec::with_capacity(nodes.len() / 2 + 1);
     if nodes.is_empty() {
         return (out, leaves);
@@ -203,8 +210,8 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
     }
     out.push(blank);
     rec(nodes, 0, 0, &blank, &mut out, &mut leaves);
-    // Where each interior child's own children start: its first interior child (they are
-    // adjacent), else its first leaf (so are those).
+    // Where each interior child's own children start: its first leaf when most of its
+    // children are leaves, else its first interior child (each kind is stored adjacent).
     for i in 0..out.len() {
         for lane in 0..4 {
             let c = out[i].child[lane];
@@ -214,7 +221,16 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
             let kids = out[c as usize].child;
             let first_inner = kids.iter().find(|&&k| k != EMPTY && k & LEAF == 0);
             let first_leaf = kids.iter().find(|&&k| k != EMPTY && k & LEAF != 0);
-            out[i].ahead[lane] = *first_inner.or(first_leaf).unwrap_or(&EMPTY);
+            let leaves = kids
+                .iter()
+                .filter(|&&k| k != EMPTY && k & LEAF != 0)
+                .count();
+            let pick = if 2 * leaves > kids.iter().filter(|&&k| k != EMPTY).count() {
+                first_leaf.or(first_inner)
+            } else {
+                first_inner.or(first_leaf)
+            };
+            out[i].ahead[lane] = *pick.unwrap_or(&EMPTY);
         }
     }
     (out, leaves)
@@ -222,7 +238,7 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
 
 impl Bvh {
     /// Builds the hierarchy over primitives given by their box corners `(min, max)` (fewer than
-    /// 2³¹ of them).
+    /// 2³⁰ of them, so that four slots per leaf stay numbered in 32 bits).
     pub fn build(prim_bounds: &[(Vec3, Vec3)]) -> Bvh {
         if prim_bounds.is_empty() {
             return Bvh::default();
@@ -271,30 +287,28 @@ impl Bvh {
     /// [`Bvh::closest_triangle`] can be used.
     pub fn with_triangles(mut self, tri: impl Fn(u32, u32) -> TriAccel + Sync) -> Bvh {
         use rayon::prelude::*;
-        self.tris = self
-            .order
-            .par_chunks(4)
-            .enumerate()
-            .map(|(leaf, ids)| {
-                let mut b = Tri4::default();
-                for (lane, &id) in ids.iter().enumerate() {
-                    if id == PAD {
-                        continue;
-                    }
-                    let t = tri(4 * leaf as u32 + lane as u32, id);
-                    for (axis, (v0, (e1, e2))) in
-                        b.v0.iter_mut()
-                            .zip(b.e1.iter_mut().zip(b.e2.iter_mut()))
-                            .enumerate()
-                    {
-                        v0[lane] = t.v0[axis];
-                        e1[lane] = t.e1[axis];
-                        e2[lane] = t.e2[axis];
-                    }
+        let mut tris = Vec::with_capacity(self.order.len() / 4);
+        advise_huge_pages(&tris);
+        tris.par_extend(self.order.par_chunks(4).enumerate().map(|(leaf, ids)| {
+            let mut b = Tri4::default();
+            for (lane, &id) in ids.iter().enumerate() {
+                if id == PAD {
+                    continue;
                 }
-                b
-            })
-            .collect();
+                let t = tri(4 * leaf as u32 + lane as u32, id);
+                for (axis, (v0, (e1, e2))) in
+                    b.v0.iter_mut()
+                        .zip(b.e1.iter_mut().zip(b.e2.iter_mut()))
+                        .enumerate()
+                {
+                    v0[lane] = t.v0[axis];
+                    e1[lane] = t.e1[axis];
+                    e2[lane] = t.e2[axis];
+                }
+            }
+            b
+        }));
+        self.tris = tris;
         self
     }
 
@@ -618,6 +632,42 @@ impl Tri4 {
         let l = lane as usize;
         Some((lane, ts[l], u.to_array()[l], v.to_array()[l]))
     }
+}
+
+/// Asks the kernel to back `v`'s allocation with 2 MB pages where it can (Linux transparent
+/// huge pages in `madvise` mode), before it is first touched. Rays walk the hierarchy's tens of
+/// megabytes at random, and with 4 KB pages nearly every miss is also a TLB miss, whose page walk
+/// costs about a third of the miss again on this virtual machine (a pointer chase through 64 MB:
+/// 160–190 ns a load with huge pages, 220–280 ns without). A hint only: errors are ignored.
+pub(crate) fn advise_huge_pages<T>(v: &Vec<T>) {
+    #[cfg(all(target_os = "linux", target_arch = "x86_64"))]
+    {
+        const HUGE: usize = 2 << 20;
+        const MADV_HUGEPAGE: usize = 14;
+        const SYS_MADVISE: usize = 28;
+        let start = v.as_ptr() as usize;
+        let end = start + v.capacity() * size_of::<T>();
+        let (lo, hi) = (start.next_multiple_of(HUGE), end / HUGE * HUGE);
+        if hi > lo {
+            // SAFETY: madvise(2) with MADV_HUGEPAGE changes only how the kernel backs pages of
+            // this process's own mapping (never its contents or validity); the range lies
+            // inside `v`'s allocation. The syscall clobbers rcx and r11 and returns in rax.
+            unsafe {
+                std::arch::asm!(
+                    "syscall",
+                    inlateout("rax") SYS_MADVISE => _,
+                    in("rdi") lo,
+                    in("rsi") hi - lo,
+                    in("rdx") MADV_HUGEPAGE,
+                    lateout("rcx") _,
+                    lateout("r11") _,
+                    options(nostack),
+                );
+            }
+        }
+    }
+    #[cfg(not(all(target_os = "linux", target_arch = "x86_64")))]
+    let _ = v;
 }
 
 /// Bit `i` set when lane `i` of a node holds a child.
