@@ -45,36 +45,51 @@
 //! - Viscosity between two fluids uses the mean of their σ and β; springs the mean of their
 //!   stiffness, plasticity and yield ratio.
 //! - Friction also scales the step's tangential displacement, so μ = 1 sticks.
-//! - Performance. Each step's neighbour loops run four neighbours at a time over SoA copies of
-//!   positions and velocities (`lanes`), evaluating every chunk of a cell's merged x-rows
-//!   without branching on the distance test (those branches were mispredicted so often that
-//!   35 % fewer instructions first bought only 10 % of wall time), Gauss–Seidel over 8 colour
-//!   classes of 2h blocks (16 sweeps per step instead of 54). Instructions per step (callgrind,
-//!   1 thread, bench scene 10k; before → after): early state 85.2 M → 61.9 M; the evolved state
-//!   criterion mostly sees (400 steps in) 94.1 M → 76 M, and 16.8–18.5 → 11.2–12.0 ms on 1
-//!   thread (more instructions than the branchy version's 66 M, but faster).
-//!   Criterion on this 2-core machine in quiet windows between the other engineers' jobs
-//!   (load average 1.7–2.1, two of which are the bench's own threads), old solver and new in
-//!   the same quarter hour: `sph/step/dam_break/10k` 8.29 → 4.98–6.27 ms, `100k` 59.5 →
-//!   40.3–52.7 ms, `1m` 699 → 449–558 ms over three runs (targets 4, 40, 450 ms: 1m and
-//!   100k at the limit in the best run only, 10k not met); per particle-step 1m costs 1.08×
-//!   100k (target ≤ 1.3×). Under load 3.5–4.6 the same pair read 15.7 → 13.5 ms, 137 → 87 ms,
-//!   1.55 → 0.68 s. Memory (the
-//!   bench's figure): 453 / 311 / 247 B per particle at 10k / 100k / 1m (boundary particles
-//!   deeper than 1.5 h are dropped once their static densities are known). What remains is
-//!   the candidate scan of the 3×3 rows (≈ 6× the neighbours within h) and the relaxation's
-//!   two passes; halving it needs fewer candidates (e.g. rows cut to the particle's x-window,
-//!   which needs cells sorted by x and a bound on the drift since the sort) or 8-lane SIMD.
-//!   Tried and not kept: one flattened chunk list per cell (no change in mispredicts),
-//!   viscosity with i's velocity fixed over its neighbours (no measurable gain).
+//! - Performance. Each step's neighbour loops (`kernels`) run eight neighbours at a time over
+//!   SoA copies of positions and velocities (`lanes`): AVX2 chosen at run time, and a portable
+//!   path (two glam `Vec4`) doing the same IEEE operations in the same order, so both give the
+//!   same bytes (`tests/determinism.rs`). A cell's chunks of eight (start, lane mask) are
+//!   listed once for all its particles; tail lanes are masked loads and stores, not filled.
+//!   Every chunk of a cell's merged x-rows is evaluated without branching on the distance test
+//!   in the relaxation and the boundary pass (the viscosity keeps its branch: branch-free was
+//!   slower there). Gauss–Seidel over 8 colour classes of 2h blocks (16 sweeps per step). A
+//!   step runs on a rayon worker, so its ~40 parallel loops queue tasks locally instead of
+//!   each waking the pool from the caller's thread. Water (no near pressure) and one fluid get
+//!   their own copies of the loops without the near and per-lane fluid terms.
+//!   Instructions per step (callgrind, 1 thread, `examples/step.rs` on the bench scene 400
+//!   steps in): 10k 72.8 M → 34.5 M; 100k (100 steps in, about where criterion sees it)
+//!   623 M → 303 M. At 10k a fluid particle scans 24 chunks of fluid candidates (165 lanes, 30
+//!   within h) and 5 of boundary ones per relaxation; the boundary pass (39 k boundary
+//!   particles against 9 k fluid) is 8 % of the step, the grid, sort and cell lists 14 %.
+//!   Why 10k lags: 23 % more instructions per particle than 100k before (20 % now; the
+//!   boundary's larger share), and per-step costs that do not shrink with N: the forty loops'
+//!   hand-offs from the caller's thread (removing them took 15–25 % off a 10k step on 2
+//!   threads under load) and the 16 colour barriers with few blocks per class. Criterion (this session, the machine loaded by other jobs,
+//!   load average 3.7–7.5; the old solver's binary run in the same minutes): 10k 13.0–22.9 →
+//!   7.8–11.7 ms, 100k 141–172 → 64–112 ms, 1m 0.80–1.60 → 1.17–1.30 s with 2 threads; with
+//!   1 thread 19.5 → 10.5 ms, 165 → 56 ms, 1.53 → 0.69 s. Under that load one thread beat
+//!   two (a descheduled thread stalls every colour barrier), so these figures say little
+//!   about the targets (4, 40, 450 ms); the quiet-window figures of the previous solver were
+//!   6.8 / 49 / 508 ms. Memory is unchanged (453 / 311 / 247 B per particle).
+//!   Tried and not kept: full (unmasked) loads and stores for full chunks (a branch per
+//!   chunk: slower), the viscosity branch-free (slower), i's velocity fixed over its
+//!   neighbours (no gain: the viscosity is not bound by that dependency). Not tried yet:
+//!   cells sorted by x with rows cut to the particle's x-window (≈ a third fewer chunks; the
+//!   relaxation needs a drift bound and a fallback), fewer barriers at small N (one sweep of
+//!   the 8 classes per task when the grid is small), a cheaper portable path (its tails are
+//!   scalar: about twice the AVX2 time).
 //!   The SPlisHSPlasH DamBreakModel geometry (`scenes/splishsplash_dam_break.toml`, 32 768
-//!   particles, 2.5 ms steps, 1 s simulated by the probe below), in quiet windows: 0.104–0.118
+//!   particles, 2.5 ms steps, 1 s simulated by the probe below), with the previous
+//!   (four-lane) solver in quiet windows: 0.104–0.118
 //!   simulated s per wall s (24.0–21.3 ms per step; the old solver between them: 0.091),
 //!   mean density error ≤ 0.95 % in every frame (the largest single particle's compression
 //!   reaches 22 % in the splash). Under load 3.5–4 it reads 0.06–0.07; earlier notes' 0.024–0.026
 //!   were under load 5–8 (SPlisHSPlasH 2.19 itself, measured then, 0.0047).
 //! - Run the throughput measurement with
-//!   `cargo run --release -p liquidsim-sph --example probe -- scenes/splishsplash_dam_break.toml 25`.
+//!   `cargo run --release -p liquidsim-sph --example probe -- scenes/splishsplash_dam_break.toml 25`,
+//!   and one bench step with `--example step -- 1e4 400 50 /tmp/warm.state` (wall and CPU
+//!   time per step, phase split and a checksum of the state; `SPH_PORTABLE=1` for the
+//!   portable kernels; the checkpoint file spares callgrind the warm-up steps).
 //! - Not yet: several interacting fluids' mass/diffusibility/repulsion terms (§1.7), emitters and
 //!   insertion (§1.9), the plate's visibility rule for thin obstacles (§1.3).
 
