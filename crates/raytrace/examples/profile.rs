@@ -29,7 +29,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mode = args.get(1).map_or("frame", String::as_str);
     let size: u32 = args.get(2).map_or(Ok(128), |s| s.parse())?;
     let spp: u32 = args.get(3).map_or(Ok(16), |s| s.parse())?;
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/glass_sphere.toml");
+    // `LIQUIDSIM_PROFILE_SCENE=path.toml` profiles another scene in the `frame` mode.
+    let path = std::env::var_os("LIQUIDSIM_PROFILE_SCENE").map_or_else(
+        || Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/glass_sphere.toml"),
+        std::path::PathBuf::from,
+    );
     let mut scene = liquidsim_scene::load_scene(&path)?;
     let world = match mode {
         "frame" => World::new(&scene, &[])?,

@@ -217,11 +217,12 @@ pub enum LightSource {
     },
 }
 
-/// A triangle in BVH slot order, prepared for intersection, with its media.
+/// A triangle in BVH slot order: what shading needs of a hit on it (the hierarchy holds the
+/// triangle itself for intersection).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct SlotPrim {
-    /// The triangle.
-    pub tri: TriAccel,
+    /// The triangle's geometric normal (the hierarchy holds the triangle itself).
+    pub tri: crate::bvh::FaceNormal,
     /// Its index in the concatenated meshes.
     pub id: u32,
     /// Media on the (front, back) side of the triangle.
@@ -496,20 +497,28 @@ impl World {
                 .collect()
         };
         let bvh = Bvh::build(&bounds);
+        let tri_accel = |id: u32| {
+            let [a, b, c] = triangles[id as usize].map(|i| positions[i as usize]);
+            TriAccel::new(a, b, c)
+        };
+        // Leaf slots the hierarchy pads (a leaf owns four) hold a default record no ray hits.
         let slot_prims: Vec<SlotPrim> = {
             use rayon::prelude::*;
-            bvh.order
-                .par_iter()
-                .map(|&id| {
-                    let [a, b, c] = triangles[id as usize].map(|i| positions[i as usize]);
-                    SlotPrim {
-                        tri: TriAccel::new(a, b, c),
-                        id,
-                        sides: sides[id as usize],
-                    }
-                })
-                .collect()
+            let mut v = Vec::with_capacity(bvh.order.len());
+            crate::bvh::advise_huge_pages(&v);
+            v.par_extend(bvh.order.par_iter().map(|&id| {
+                if id == crate::bvh::PAD {
+                    return SlotPrim::default();
+                }
+                SlotPrim {
+                    tri: crate::bvh::FaceNormal::new(&tri_accel(id)),
+                    id,
+                    sides: sides[id as usize],
+                }
+            }));
+            v
         };
+        let bvh = bvh.with_triangles(|_, id| tri_accel(id));
         let (object_bvh, direct) = if objects.len() > SMALL_SCENE {
             let bounds: Vec<(Vec3, Vec3)> = objects.iter().map(|o| o.shape.bounds()).collect();
             (Bvh::build(&bounds), Direct::default())
@@ -690,22 +699,14 @@ impl World {
     /// traversal would otherwise burden the solids' path at every call).
     #[inline(never)]
     fn intersect_triangles(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
-        let prims = &self.slot_prims[..];
-        let mut uv = (0.0f32, 0.0f32);
-        let (slot, t) = self.bvh.closest(ray, t_min, t_max, |slot, tmax| {
-            let (t, u, v) = prims[slot as usize].tri.intersect(ray, t_min, tmax)?;
-            uv = (u, v);
-            Some(t)
-        })?;
-        // `uv` holds the barycentrics of the last accepted triangle, which is the closest one
-        // because acceptance only ever shrinks t_max.
+        let (slot, t, u, v) = self.bvh.closest_triangle(ray, t_min, t_max)?;
         Some(Hit {
             t,
             kind: HitKind::Triangle {
-                id: prims[slot as usize].id,
+                id: self.slot_prims[slot as usize].id,
                 slot,
-                u: uv.0,
-                v: uv.1,
+                u,
+                v,
             },
         })
     }
