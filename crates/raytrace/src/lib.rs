@@ -31,10 +31,19 @@
 //! take 44 % of the instructions in the scalar integrator — about five secondary rays and two
 //! shadow rays each at ~830 instructions a ray; tracing whole ray trees four lanes in lockstep
 //! was tried and cost more than it saved (few lanes stay together below the first hit).
-//! Incoherent rays against the 1 M-triangle mesh are bound by memory. Tried and not kept
+//! Rays against the 1 M-triangle mesh are bound by memory latency (150–280 ns a load on this
+//! machine, 18 MB of four-wide nodes and 43 MB of triangles against a 4 MB L2). The hierarchy
+//! answers with leaves of up to four triangles tested together (bit-exact lanes of
+//! Möller–Trumbore), four-wide nodes built by opening the largest child first and laid out depth
+//! first, a nearest-first walk, prefetches two levels ahead (each node records where its
+//! children's children start) and huge pages: random rays 1 195 → 795 instructions each and
+//! 2.4× faster, the mesh frame about 1.3×. Still open: 64-byte quantised nodes, eight-wide
+//! nodes, shadow rays that cross the ball restarting from the root. Tried and not kept
 //! (measured worse): lockstep trees, the two children of a glass hit intersected as two lanes,
-//! shadow rays skipping their start solid, a deferred
-//! Möller–Trumbore division, larger leaves, child bounds computed during partitioning.
+//! single rays through the four-lane tests, shadow rays skipping their start solid, a deferred
+//! Möller–Trumbore division, leaves larger than four, child bounds computed during
+//! partitioning, builds for AVX2 (`target-cpu=x86-64-v3`: 6 % less time, not worth a binary
+//! that stops on older processors).
 
 #![warn(missing_docs)]
 

@@ -291,8 +291,8 @@ pub struct World {
     /// otherwise enlarge every node on its way to the root, and every ray near the floor would
     /// walk that whole chain.
     pub bvh: Bvh,
-    /// The triangles in BVH slot order, with what a hit needs first stored beside each, so a
-    /// leaf's tests and the hit's sides and normal read one stretch of memory.
+    /// What shading needs of a hit on each triangle (index, sides, geometric normal), in BVH
+    /// slot order; the hierarchy itself holds the triangles, four to a leaf.
     pub slot_prims: Vec<SlotPrim>,
     /// The hierarchy over the analytic objects when there are more than a handful (else empty,
     /// and they are tested one by one).
@@ -485,8 +485,13 @@ impl World {
             }
         }
         let tri_count = triangles.len() as u32;
-        if triangles.len() + objects.len() >= u32::MAX as usize / 2 {
-            return Err(RenderError::Mesh("too many triangles".into()));
+        // The hierarchy pads every leaf to four slots numbered in 32 bits: fewer than 2³⁰.
+        if triangles.len() + objects.len() >= 1 << 30 {
+            return Err(RenderError::Mesh(format!(
+                "too many triangles: {} with {} solids (at most 2^30 in all)",
+                triangles.len(),
+                objects.len()
+            )));
         }
         let bounds: Vec<(Vec3, Vec3)> = {
             use rayon::prelude::*;
