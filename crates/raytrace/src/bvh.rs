@@ -640,33 +640,22 @@ impl Tri4 {
 /// costs about a third of the miss again on this virtual machine (a pointer chase through 64 MB:
 /// 160–190 ns a load with huge pages, 220–280 ns without). A hint only: errors are ignored.
 pub(crate) fn advise_huge_pages<T>(v: &Vec<T>) {
-    #[cfg(all(target_os = "linux", target_arch = "x86_64"))]
+    #[cfg(target_os = "linux")]
     {
         const HUGE: usize = 2 << 20;
-        const MADV_HUGEPAGE: usize = 14;
-        const SYS_MADVISE: usize = 28;
         let start = v.as_ptr() as usize;
         let end = start + v.capacity() * size_of::<T>();
         let (lo, hi) = (start.next_multiple_of(HUGE), end / HUGE * HUGE);
         if hi > lo {
             // SAFETY: madvise(2) with MADV_HUGEPAGE changes only how the kernel backs pages of
             // this process's own mapping (never its contents or validity); the range lies
-            // inside `v`'s allocation. The syscall clobbers rcx and r11 and returns in rax.
+            // inside `v`'s allocation and is aligned to a page. The result is a hint's: ignored.
             unsafe {
-                std::arch::asm!(
-                    "syscall",
-                    inlateout("rax") SYS_MADVISE => _,
-                    in("rdi") lo,
-                    in("rsi") hi - lo,
-                    in("rdx") MADV_HUGEPAGE,
-                    lateout("rcx") _,
-                    lateout("r11") _,
-                    options(nostack),
-                );
+                libc::madvise(lo as *mut libc::c_void, hi - lo, libc::MADV_HUGEPAGE);
             }
         }
     }
-    #[cfg(not(all(target_os = "linux", target_arch = "x86_64")))]
+    #[cfg(not(target_os = "linux"))]
     let _ = v;
 }
 
