@@ -240,9 +240,11 @@ pub(crate) fn eligible(world: &World) -> bool {
             .all(|l| matches!(*l, LightSource::Area { gx: 1, gy: 1, .. }))
 }
 
-/// As [`World::intersect`] for four rays, each in its lane's `(t_min, t_max)`.
+/// As [`World::intersect`] for four rays, each in its lane's `(t_min, t_max)`. The parts tested
+/// lane by lane (capsules and plates, the mesh) are walked only for the lanes in `live` (bit k
+/// for lane k): the others' hits are not wanted, and may then miss those parts.
 #[inline(always)]
-fn intersect4(world: &World, r: &Ray4, t_min: Vec4, t_max: Vec4, lights: bool) -> Hits4 {
+fn intersect4(world: &World, r: &Ray4, t_min: Vec4, t_max: Vec4, lights: bool, live: u32) -> Hits4 {
     let mut h = Hits4 {
         t: t_max,
         hit: BVec4A::splat(false),
@@ -285,7 +287,7 @@ fn intersect4(world: &World, r: &Ray4, t_min: Vec4, t_max: Vec4, lights: bool) -
         h.take(t, ok & (n_ok | far.cmpgt(t_min)), HitKind::Object(i));
     }
     if !d.others.is_empty() || !world.slot_prims.is_empty() {
-        for lane in 0..4 {
+        for lane in (0..4).filter(|k| live & (1 << k) != 0) {
             let ray = r.ray(lane);
             let (lo, mut hi) = (t_min[lane], h.t[lane]);
             for &i in &d.others {
@@ -343,11 +345,8 @@ impl Hits4 {
     fn take_lane(&mut self, lane: usize, t: f32, kind: HitKind) {
         self.t[lane] = t;
         self.kind[lane] = kind;
-        let mut bits = [false; 4];
-        for (i, b) in bits.iter_mut().enumerate() {
-            *b = self.hit.bitmask() & (1 << i) != 0 || i == lane;
-        }
-        self.hit = BVec4A::from_array(bits);
+        let bits = self.hit.bitmask() | 1 << lane;
+        self.hit = BVec4A::from_array(std::array::from_fn(|i| bits & (1 << i) != 0));
     }
 }
 
@@ -393,7 +392,14 @@ pub(crate) fn primary4<R: Recorder>(
             pixel_pts[3][1],
         );
     let r4 = camera4(camera, px, py);
-    let hits = intersect4(world, &r4, Vec4::ZERO, Vec4::splat(f32::INFINITY), true);
+    let hits = intersect4(
+        world,
+        &r4,
+        Vec4::ZERO,
+        Vec4::splat(f32::INFINITY),
+        true,
+        0b1111,
+    );
     let mut out = [None; 4];
     let sh = match uniform(world, &r4, &hits) {
         Some(sh) => {
@@ -448,14 +454,14 @@ pub(crate) fn primary4<R: Recorder>(
         let geo = cos_l * cos_i / d2;
         let dist = d * Vec4::splat(1.0 - 1e-5);
         let shadow_ray = Ray4::new(sh.p, ldir);
-        let shadow = intersect4(world, &shadow_ray, zero, dist, false);
+        let lit_bits = lit.bitmask();
+        let shadow = intersect4(world, &shadow_ray, zero, dist, false, lit_bits);
         let mut brdf = sh.diffuse;
         if sh.spec.iter().any(Option::is_some) {
             brdf = with_lobes(world, &sh, &ldir, &r4, brdf);
         }
         let term = V3::splat(scale).scale(geo).mul(brdf);
         // Transmittance: 1 past nothing, 0 at an opaque surface, else the scalar shadow ray.
-        let lit_bits = lit.bitmask();
         let blocked = shadow.hit.bitmask() & lit_bits;
         let (mut dark, mut glass) = ([false; 4], 0u32);
         for (k, d) in dark.iter_mut().enumerate() {
@@ -912,7 +918,14 @@ max_depth = 6
                 V3::lanes(rays.map(|r| r.dir)),
             );
             let (lo, hi, lights) = (0.01 * (i % 3) as f32, 1.0 + (i % 5) as f32, i % 2 == 0);
-            let h4 = intersect4(&world, &r4, Vec4::splat(lo), Vec4::splat(hi), lights);
+            let h4 = intersect4(
+                &world,
+                &r4,
+                Vec4::splat(lo),
+                Vec4::splat(hi),
+                lights,
+                0b1111,
+            );
             for (k, ray) in rays.iter().enumerate() {
                 let scalar = world.intersect(ray, lo, hi, lights);
                 let lane = h4.get(k);
