@@ -7,29 +7,11 @@ use std::path::Path;
 
 use liquidsim_sph::Solver;
 
+#[path = "../../../benches/scenes/dam_break.rs"]
+mod scenes;
+
 fn dam_break(particles: f64) -> Result<liquidsim_scene::Scene, String> {
-    let s = (0.025 / particles).cbrt();
-    let dt = 0.8 * 2.0 * s / 33.0;
-    let text = format!(
-        r#"
-name = "dam_break_bench"
-[simulation]
-time_step = {dt}
-fps = 30
-domain = {{ min = [0, 0, 0], max = [1.0, 0.7, 0.2] }}
-
-[[fluids]]
-name = "water"
-spacing = {s}
-pressure = "water"
-speed_of_sound = 33.0
-quadratic_viscosity = 0.5
-
-[[bodies]]
-fluid = "water"
-shape = {{ kind = "box", min = [0, 0, 0], max = [0.25, 0.5, 0.2] }}
-"#
-    );
+    let text = scenes::dam_break_toml(particles);
     liquidsim_scene::parse_scene(&text, Path::new("bench.toml")).map_err(|e| e.to_string())
 }
 
