@@ -588,7 +588,11 @@ impl<R: Recorder> Tracer<'_, R> {
                         continue;
                     }
                     let term = intensity / d2 * cos_i * brdf(ldir);
-                    c += self.shadow(p, ldir, d, stack, parent) * term;
+                    let tr = self.shadow(p, ldir, d, stack, parent);
+                    // A dark shadow adds nothing (not even a NaN from a degenerate term).
+                    if tr != Vec3::ZERO {
+                        c += tr * term;
+                    }
                 }
                 LightSource::Area {
                     center,
@@ -610,7 +614,10 @@ impl<R: Recorder> Tracer<'_, R> {
                         // One sample: the stratified offset this pixel sample owns.
                         let [s, t] = self.light_offset;
                         if let Some((ldir, d, term)) = term(s, t) {
-                            c += self.shadow(p, ldir, d * (1.0 - 1e-5), stack, parent) * term;
+                            let tr = self.shadow(p, ldir, d * (1.0 - 1e-5), stack, parent);
+                            if tr != Vec3::ZERO {
+                                c += tr * term;
+                            }
                         }
                         continue;
                     }
@@ -620,7 +627,10 @@ impl<R: Recorder> Tracer<'_, R> {
                             let s = (i as f32 + off[0]) * inv_gx;
                             let t = (j as f32 + off[1]) * inv_gy;
                             if let Some((ldir, d, term)) = term(s, t) {
-                                c += self.shadow(p, ldir, d * (1.0 - 1e-5), stack, parent) * term;
+                                let tr = self.shadow(p, ldir, d * (1.0 - 1e-5), stack, parent);
+                                if tr != Vec3::ZERO {
+                                    c += tr * term;
+                                }
                             }
                         }
                     }

@@ -480,7 +480,10 @@ pub(crate) fn primary4<R: Recorder>(
         if glass != 0 {
             through_glass(tracer, glass, &shadow_ray, &shadow, dist, &mut tr);
         }
-        c = c.add(tr.mul(term)).select(lit, c);
+        // As the scalar `local`: a dark shadow adds nothing.
+        let z = Vec4::ZERO;
+        let dark = tr.x.cmpeq(z) & tr.y.cmpeq(z) & tr.z.cmpeq(z);
+        c = c.add(tr.mul(term)).select(lit & !dark, c);
     }
     for (k, o) in out.iter_mut().enumerate() {
         if sh.mask.bitmask() & (1 << k) != 0 {
