@@ -223,15 +223,15 @@ impl MediumStack {
 
 /// The media on both sides of a transparent crossing and the stack after it.
 #[derive(Debug, Clone, Copy)]
-struct Crossing {
-    from: MediumId,
-    to: MediumId,
-    after: MediumStack,
+pub(crate) struct Crossing {
+    pub(crate) from: MediumId,
+    pub(crate) to: MediumId,
+    pub(crate) after: MediumStack,
     wrong_side: bool,
 }
 
 #[inline]
-fn crossing(surface: Surface, front: bool, stack: MediumStack) -> Option<Crossing> {
+pub(crate) fn crossing(surface: Surface, front: bool, stack: MediumStack) -> Option<Crossing> {
     match surface {
         Surface::Opaque { .. } => None,
         Surface::Interface { front: f, back: b } => {

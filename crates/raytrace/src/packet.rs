@@ -19,6 +19,9 @@ use crate::geometry::{Analytic, Ray};
 use crate::integrator::{MediumStack, RAY_EPSILON, RayKind, Recorder, Tracer};
 use crate::world::{Hit, HitKind, LightSource, Surface, World};
 
+mod glass;
+pub(crate) use glass::glass_eligible;
+
 /// Four 3-vectors, one per lane.
 #[derive(Debug, Clone, Copy)]
 struct V3 {
@@ -400,6 +403,19 @@ pub(crate) fn primary4<R: Recorder>(
         true,
         0b1111,
     );
+    if world.glass_lanes && glass::glass_ball(world, &hits, 0b1111).is_some() {
+        // All four on the same glass ball: split and refracted together (`glass`).
+        let g = glass::Group {
+            r4,
+            live: 0b1111,
+            stack: MediumStack::default(),
+            depth: 0,
+            weight: V3::splat(Vec3::ONE),
+            kind: RayKind::Primary,
+        };
+        let (c, valid) = glass::after4(tracer, &g, &hits, offsets);
+        return std::array::from_fn(|k| (valid & (1 << k) != 0).then(|| c.lane(k)));
+    }
     let mut out = [None; 4];
     let sh = match uniform(world, &r4, &hits) {
         Some(sh) => {
@@ -803,10 +819,36 @@ mod tests {
 
     #[test]
     fn packets_match_scalar_on_the_glass_sphere() {
+        // Clear and absorbing (Beer–Lambert inside the ball): the lanes go through it together.
+        for name in ["glass_sphere.toml", "glass_sphere_absorbing.toml"] {
+            let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../../scenes")
+                .join(name);
+            let scene = liquidsim_scene::load_scene(&path).expect("bundled scene loads");
+            let world = World::new(&scene, &[]).expect("world");
+            assert!(
+                world.glass_lanes,
+                "{name}: lanes should cross the ball together"
+            );
+            // 6 spp: one lane group of four, then two samples one by one.
+            same_both_ways(world, 48, 6);
+        }
+    }
+
+    #[test]
+    fn blurred_glass_keeps_lanes_apart() {
+        // A glossy ball draws random numbers below the first hit: lanes leaving the group at
+        // different depths would draw them out of the scalar order, so they do not group.
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/glass_sphere.toml");
-        let scene = liquidsim_scene::load_scene(&path).expect("bundled scene loads");
-        // 6 spp: one lane group of four, then two samples one by one.
-        same_both_ways(World::new(&scene, &[]).expect("world"), 48, 6);
+        let text = std::fs::read_to_string(&path).expect("bundled scene reads");
+        let text = text.replace(
+            "refractive_index = 1.33",
+            "refractive_index = 1.33\nblur = 0.1",
+        );
+        let scene = liquidsim_scene::parse_scene(&text, &path).expect("parses");
+        let world = World::new(&scene, &[]).expect("world");
+        assert!(world.packets && !world.glass_lanes);
+        same_both_ways(world, 32, 8);
     }
 
     /// Everything the four-lane path hands back or must reproduce: a checker, a Phong lobe, a

@@ -305,6 +305,9 @@ pub struct World {
     pub fingerprint: u64,
     /// Whether primary rays may be traced four at a time (see `packet`).
     pub(crate) packets: bool,
+    /// Whether the four-lane path may keep lanes together through transparent solids (no
+    /// random draws below the first hit: see `packet::glass_eligible`).
+    pub(crate) glass_lanes: bool,
 }
 
 fn medium_of(m: Medium, fluids: usize) -> Result<MediumId, RenderError> {
@@ -553,9 +556,11 @@ impl World {
             tri_count,
             fingerprint: 0,
             packets: false,
+            glass_lanes: false,
         };
         world.fingerprint = world.compute_fingerprint(scene);
         world.packets = crate::packet::eligible(&world);
+        world.glass_lanes = crate::packet::glass_eligible(&world);
         Ok(world)
     }
 

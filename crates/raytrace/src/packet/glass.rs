@@ -1,0 +1,235 @@
+//! The four lanes of a pixel kept together through a transparent ball. Below a glass ball the
+//! samples of one pixel nearly always take the same path (in, out, on to the same surface), so
+//! the Fresnel split, the refraction and the next intersection are computed four lanes at a
+//! time for as long as every live lane crosses the same ball on the same side; a lane group
+//! that parts (different objects, a light, the floor) continues lane by lane in the scalar
+//! integrator from the hits found here. Every lane performs the scalar integrator's operations
+//! in the same order, so the bits are the scalar ones (the `packets_match_scalar_*` tests).
+//!
+//! Only for scenes whose trees draw no random numbers below the first hit (no glossy blur):
+//! lanes leave the group at different depths, so draws would come in another order than the
+//! scalar path's sample after sample.
+
+use glam::{Vec3, Vec4};
+
+use super::{Hits4, Ray4, V3, gt_max, intersect4, sqrt4};
+use crate::geometry::Analytic;
+use crate::integrator::{MediumStack, RAY_EPSILON, RayKind, Recorder, Tracer, crossing};
+use crate::optics::transmittance;
+use crate::world::{HitKind, Surface, World};
+
+/// Whether the scene lets lanes stay together below the first hit: nothing draws a random
+/// number there (no blurred material or medium).
+pub(crate) fn glass_eligible(world: &World) -> bool {
+    world.materials.iter().all(|m| m.blur == 0.0) && world.media.iter().all(|m| m.blur == 0.0)
+}
+
+/// The ball every lane in `live` hit, when it is a transparent solid without a local term on
+/// the side the lanes meet it: its centre, radius and surface.
+#[inline(always)]
+pub(super) fn glass_ball(world: &World, hits: &Hits4, live: u32) -> Option<(Vec3, f32, Surface)> {
+    if hits.hit.bitmask() & live != live || live == 0 {
+        return None;
+    }
+    let first = live.trailing_zeros() as usize;
+    let HitKind::Object(i) = hits.kind[first] else {
+        return None;
+    };
+    if (0..4).any(|k| live & (1 << k) != 0 && hits.kind[k] != HitKind::Object(i)) {
+        return None;
+    }
+    let o = &world.objects[i as usize];
+    let Analytic::Sphere { center, radius } = o.shape else {
+        return None;
+    };
+    let Surface::Solid { material, .. } = o.surface else {
+        return None;
+    };
+    // A local term (seen from outside) would light the lanes one light sample each: the scalar
+    // integrator does that.
+    (radius > 0.0 && !world.materials[material as usize].has_local())
+        .then_some((center, radius, o.surface))
+}
+
+/// Lane colours and which lanes have one (bit k for lane k; the others are invalid samples or
+/// not traced).
+type Lanes = (V3, u32);
+
+/// Four rays of one pixel's samples: the lanes in `live` travel in the media `stack` at `depth`
+/// with per-lane weights.
+#[derive(Clone, Copy)]
+pub(super) struct Group {
+    pub(super) r4: Ray4,
+    pub(super) live: u32,
+    pub(super) stack: MediumStack,
+    pub(super) depth: u32,
+    pub(super) weight: V3,
+    pub(super) kind: RayKind,
+}
+
+/// As [`Tracer::radiance`] for the lanes of `g`.
+fn radiance4<R: Recorder>(tracer: &mut Tracer<'_, R>, g: &Group, offsets: &[[f32; 2]]) -> Lanes {
+    let world = tracer.world;
+    if g.depth >= world.settings.max_depth {
+        return (V3::splat(Vec3::ZERO), 0);
+    }
+    let inf = Vec4::splat(f32::INFINITY);
+    let hits = intersect4(world, &g.r4, Vec4::ZERO, inf, true, g.live);
+    after4(tracer, g, &hits, offsets)
+}
+
+/// As [`Tracer::radiance_after`] for the lanes of `g` once their first hits are known.
+pub(super) fn after4<R: Recorder>(
+    tracer: &mut Tracer<'_, R>,
+    g: &Group,
+    hits: &Hits4,
+    offsets: &[[f32; 2]],
+) -> Lanes {
+    let (r4, live, stack, depth) = (&g.r4, g.live, g.stack, g.depth);
+    let world = tracer.world;
+    let Some((center, radius, surface)) = glass_ball(world, hits, live) else {
+        return one_by_one(tracer, g, hits, offsets);
+    };
+    // As `ray.at(t)` and the sphere's `normal(p)`.
+    let p = r4.o.add(r4.d.scale(hits.t));
+    let ng = p.sub(V3::splat(center)).scale(Vec4::splat(radius.recip()));
+    let front_bits = r4.d.dot(ng).cmplt(Vec4::ZERO).bitmask() & live;
+    let front = front_bits == live;
+    if !front && front_bits != 0 {
+        return one_by_one(tracer, g, hits, offsets);
+    }
+    let Some(cr) = crossing(surface, front, stack) else {
+        return one_by_one(tracer, g, hits, offsets);
+    };
+    tracer.rays += u64::from(live.count_ones());
+    let sigma = world.media[stack.top() as usize].sigma;
+    let atten = if sigma == Vec3::ZERO {
+        V3::splat(Vec3::ONE)
+    } else {
+        V3::lanes(std::array::from_fn(|k| transmittance(sigma, hits.t[k])))
+    };
+    // On a ball the shading normal is the geometric one, so it faces the ray with it.
+    let n_face = if front { ng } else { ng.neg() };
+    let eps = Vec4::splat(RAY_EPSILON);
+    let p_out = p.add(n_face.scale(eps));
+    let p_in = p.sub(n_face.scale(eps));
+    let w = g.weight.mul(atten);
+    let m_to = &world.media[cr.to as usize];
+    let (n1, n2) = (world.media[cr.from as usize].ior, m_to.ior);
+    let (t_dir, tir, cos_i) = refract4(r4.d, n_face, n1 / n2);
+    let one = Vec4::ONE;
+    let f = Vec4::select(tir, one, fresnel4(cos_i, n1, n2));
+    let min_energy = Vec4::splat(world.settings.min_energy);
+    let mut valid = live;
+    let mut color = V3::splat(Vec3::ZERO);
+    // The reflected lanes: the mirror direction about the (shading = geometric) normal.
+    let wf = w.scale(f);
+    let reflect = max4(wf).cmpge(min_energy).bitmask() & live;
+    if reflect != 0 {
+        let k2 = Vec4::splat(2.0) * r4.d.dot(n_face);
+        let r = r4.d.sub(n_face.scale(k2));
+        let child = Group {
+            r4: Ray4::new(p_out, r),
+            live: reflect,
+            stack,
+            depth: depth + 1,
+            weight: wf,
+            kind: RayKind::Reflected,
+        };
+        let (c, ok) = radiance4(tracer, &child, offsets);
+        // A lane whose subtree is invalid is invalid, and traces nothing more.
+        valid &= !(reflect & !ok);
+        color = color.add(c.scale(f)).select(mask(reflect & ok), color);
+    }
+    let e_t = V3::splat(m_to.tint).scale(one - f);
+    let we = w.mul(e_t);
+    let refract = max4(we).cmpge(min_energy).bitmask() & valid & !tir.bitmask();
+    if refract != 0 {
+        let child = Group {
+            r4: Ray4::new(p_in, t_dir),
+            live: refract,
+            stack: cr.after,
+            depth: depth + 1,
+            weight: we,
+            kind: RayKind::Refracted,
+        };
+        let (c, ok) = radiance4(tracer, &child, offsets);
+        valid &= !(refract & !ok);
+        color = color.add(e_t.mul(c)).select(mask(refract & ok), color);
+    }
+    (color.mul(atten), valid)
+}
+
+/// The lanes of `g` one by one in the scalar integrator, from the hits found.
+fn one_by_one<R: Recorder>(
+    tracer: &mut Tracer<'_, R>,
+    g: &Group,
+    hits: &Hits4,
+    offsets: &[[f32; 2]],
+) -> Lanes {
+    let mut out = V3::splat(Vec3::ZERO);
+    let mut valid = 0;
+    for k in (0..4).filter(|k| g.live & (1 << k) != 0) {
+        tracer.light_offset = offsets[k];
+        let ray = g.r4.ray(k);
+        let w = g.weight.lane(k);
+        let id = tracer.rec.begin(None, g.kind, g.depth, &ray, w);
+        if let Some(c) = tracer.radiance_after(id, &ray, hits.get(k), g.stack, g.depth, w) {
+            out.set_lane(k, c);
+            valid |= 1 << k;
+        }
+    }
+    (out, valid)
+}
+
+/// As `Vec3::max_element` per lane.
+#[inline(always)]
+fn max4(v: V3) -> Vec4 {
+    gt_max(v.x, gt_max(v.y, v.z))
+}
+
+/// The lanes of a bit mask.
+#[inline(always)]
+fn mask(bits: u32) -> glam::BVec4A {
+    glam::BVec4A::from_array(std::array::from_fn(|k| bits & (1 << k) != 0))
+}
+
+/// As `optics::refract(d, n, eta)` per lane: the direction, the lanes of total internal
+/// reflection (where the direction is meaningless) and cos θᵢ = −d·n.
+#[inline(always)]
+fn refract4(d: V3, n: V3, eta: f32) -> (V3, glam::BVec4A, Vec4) {
+    let one = Vec4::ONE;
+    let cos_i = -d.dot(n);
+    // `(1 − cos²).max(0)`: 0 also for a NaN, as `f32::max`.
+    let x = one - cos_i * cos_i;
+    let x = Vec4::select(x.cmpge(Vec4::ZERO), x, Vec4::ZERO);
+    let eta4 = Vec4::splat(eta);
+    let sin2_t = Vec4::splat(eta * eta) * x;
+    let tir = sin2_t.cmpge(one);
+    let cos_t = sqrt4(one - sin2_t);
+    let t = d.scale(eta4).add(n.scale(eta4 * cos_i - cos_t));
+    (t, tir, cos_i)
+}
+
+/// As `f32::clamp(0, 1)` per lane (a NaN stays NaN).
+#[inline(always)]
+fn clamp01(x: Vec4) -> Vec4 {
+    let x = Vec4::select(x.cmplt(Vec4::ZERO), Vec4::ZERO, x);
+    Vec4::select(x.cmpgt(Vec4::ONE), Vec4::ONE, x)
+}
+
+/// As `optics::fresnel_dielectric(cos_i, n1, n2)` per lane.
+#[inline(always)]
+fn fresnel4(cos_i: Vec4, n1: f32, n2: f32) -> Vec4 {
+    let one = Vec4::ONE;
+    let c = clamp01(cos_i);
+    let eta = n1 / n2;
+    let sin2_t = Vec4::splat(eta * eta) * (one - c * c);
+    let tir = sin2_t.cmpge(one);
+    let cos_t = sqrt4(one - sin2_t);
+    let (a, b) = (Vec4::splat(n1), Vec4::splat(n2));
+    let rs = (a * c - b * cos_t) / (a * c + b * cos_t);
+    let rp = (b * c - a * cos_t) / (b * c + a * cos_t);
+    let f = clamp01(Vec4::splat(0.5) * (rs * rs + rp * rp));
+    Vec4::select(tir, one, f)
+}
