@@ -403,21 +403,39 @@ pub(crate) fn primary4<R: Recorder>(
         true,
         0b1111,
     );
+    let g = glass::Group {
+        r4,
+        live: 0b1111,
+        stack: MediumStack::default(),
+        depth: 0,
+        weight: V3::splat(Vec3::ONE),
+        kind: RayKind::Primary,
+    };
     if world.glass_lanes && glass::glass_ball(world, &hits, 0b1111).is_some() {
         // All four on the same glass ball: split and refracted together (`glass`).
-        let g = glass::Group {
-            r4,
-            live: 0b1111,
-            stack: MediumStack::default(),
-            depth: 0,
-            weight: V3::splat(Vec3::ONE),
-            kind: RayKind::Primary,
-        };
         let (c, valid) = glass::after4(tracer, &g, &hits, offsets);
         return std::array::from_fn(|k| (valid & (1 << k) != 0).then(|| c.lane(k)));
     }
+    shade4(tracer, &g, &hits, offsets)
+}
+
+/// As [`Tracer::radiance_after`] for the lanes of `g` (in non-absorbing media) once their first
+/// hits are known: lanes on plain opaque surfaces are lit together, the others traced one by
+/// one; `None` for an invalid sample (and for lanes not in `g`).
+fn shade4<R: Recorder>(
+    tracer: &mut Tracer<'_, R>,
+    g: &glass::Group,
+    hits: &Hits4,
+    offsets: &[[f32; 2]],
+) -> [Option<Vec3>; 4] {
+    let world = tracer.world;
     let mut out = [None; 4];
-    let sh = match uniform(world, &r4, &hits) {
+    let shaded = if g.live == 0b1111 && g.depth == 0 {
+        uniform(world, &g.r4, hits)
+    } else {
+        None
+    };
+    let sh = match shaded {
         Some(sh) => {
             tracer.rays += 4;
             // Black lanes return their ambient term at once, as the scalar `local` does.
@@ -428,11 +446,30 @@ pub(crate) fn primary4<R: Recorder>(
             }
             sh
         }
-        None => lane_by_lane(tracer, &r4, &hits, offsets, &mut out),
+        None => lane_by_lane(tracer, g, hits, offsets, &mut out),
     };
     if !sh.mask.any() {
         return out;
     }
+    let c = direct4(tracer, &sh, &g.r4, offsets, g.stack);
+    for (k, o) in out.iter_mut().enumerate() {
+        if sh.mask.bitmask() & (1 << k) != 0 {
+            *o = Some((Vec3::ZERO + c.lane(k)) * Vec3::ONE);
+        }
+    }
+    out
+}
+
+/// As the scalar `local` for the lanes of `sh` (their single-sample area lights at the lanes'
+/// `offsets`, shadow rays starting in the media `stack`): ambient plus direct light.
+fn direct4<R: Recorder>(
+    tracer: &mut Tracer<'_, R>,
+    sh: &Shade4,
+    r4: &Ray4,
+    offsets: &[[f32; 2]],
+    stack: MediumStack,
+) -> V3 {
+    let world = tracer.world;
     let s4 = Vec4::new(offsets[0][0], offsets[1][0], offsets[2][0], offsets[3][0]);
     let t4 = Vec4::new(offsets[0][1], offsets[1][1], offsets[2][1], offsets[3][1]);
     let two = Vec4::splat(2.0);
@@ -474,7 +511,7 @@ pub(crate) fn primary4<R: Recorder>(
         let shadow = intersect4(world, &shadow_ray, zero, dist, false, lit_bits);
         let mut brdf = sh.diffuse;
         if sh.spec.iter().any(Option::is_some) {
-            brdf = with_lobes(world, &sh, &ldir, &r4, brdf);
+            brdf = with_lobes(world, sh, &ldir, r4, brdf);
         }
         let term = V3::splat(scale).scale(geo).mul(brdf);
         // Transmittance: 1 past nothing, 0 at an opaque surface, else the scalar shadow ray.
@@ -494,19 +531,14 @@ pub(crate) fn primary4<R: Recorder>(
         let t = Vec4::select(dark, Vec4::ZERO, Vec4::ONE);
         let mut tr = V3 { x: t, y: t, z: t };
         if glass != 0 {
-            through_glass(tracer, glass, &shadow_ray, &shadow, dist, &mut tr);
+            through_glass(tracer, glass, &shadow_ray, &shadow, dist, stack, &mut tr);
         }
         // As the scalar `local`: a dark shadow adds nothing.
         let z = Vec4::ZERO;
         let dark = tr.x.cmpeq(z) & tr.y.cmpeq(z) & tr.z.cmpeq(z);
         c = c.add(tr.mul(term)).select(lit & !dark, c);
     }
-    for (k, o) in out.iter_mut().enumerate() {
-        if sh.mask.bitmask() & (1 << k) != 0 {
-            *o = Some((Vec3::ZERO + c.lane(k)) * Vec3::ONE);
-        }
-    }
-    out
+    c
 }
 
 /// The diffuse BRDFs `brdf` plus the Phong lobes of the lanes that have one, towards `ldir`
@@ -536,12 +568,12 @@ fn through_glass<R: Recorder>(
     shadow_ray: &Ray4,
     shadow: &Hits4,
     dist: Vec4,
+    stack: MediumStack,
     tr: &mut V3,
 ) {
     for k in 0..4 {
         if glass & (1 << k) != 0 {
             let (ray, first) = (shadow_ray.ray(k), shadow.get(k));
-            let stack = MediumStack::default();
             let t = tracer.shadow_after(&ray, dist[k], stack, None, first);
             tr.set_lane(k, t);
         }
@@ -700,12 +732,12 @@ fn odd_sum_of_floors(a: Vec4, b: Vec4) -> Option<BVec4A> {
     Some(BVec4A::from_array(odd))
 }
 
-/// The per-lane preparation when the lanes differ: each lane as the scalar `radiance` and
-/// `local` would go, the lanes the four-lane path cannot finish traced by the scalar
-/// integrator into `out`.
+/// The per-lane preparation when the lanes differ: each lane of `g` as the scalar
+/// `radiance_after` and `local` would go, the lanes the four-lane path cannot finish traced by
+/// the scalar integrator into `out`.
 fn lane_by_lane<R: Recorder>(
     tracer: &mut Tracer<'_, R>,
-    r4: &Ray4,
+    g: &glass::Group,
     hits: &Hits4,
     offsets: &[[f32; 2]],
     out: &mut [Option<Vec3>; 4],
@@ -718,20 +750,25 @@ fn lane_by_lane<R: Recorder>(
     let mut diffuse = [Vec3::ZERO; 4];
     let mut base = [Vec3::ZERO; 4];
     let mut spec: [Option<u32>; 4] = [None; 4];
-    for k in 0..4 {
-        let ray = &r4.ray(k);
+    for k in (0..4).filter(|k| g.live & (1 << k) != 0) {
+        let ray = &g.r4.ray(k);
         let Some(hit) = hits.get(k) else {
-            // A miss: the background through non-absorbing air.
+            // A miss: the background through non-absorbing media.
             tracer.rays += 1;
             out[k] = Some(world.settings.background * Vec3::ONE);
             continue;
         };
-        let Some(material) = plain_material(world, hit.kind) else {
+        let w = g.weight.lane(k);
+        // A mirror that this lane's weight still traces needs the scalar integrator too.
+        let plain = plain_material(world, hit.kind).filter(|&m| {
+            let refl = world.materials[m as usize].reflectivity;
+            !(refl > 0.0 && (w * refl).max_element() >= world.settings.min_energy)
+        });
+        let Some(material) = plain else {
             // The scalar integrator from the hit found here (as `radiance` would find it).
             tracer.light_offset = offsets[k];
-            let id = tracer.rec.begin(None, RayKind::Primary, 0, ray, Vec3::ONE);
-            let stack = MediumStack::default();
-            out[k] = tracer.radiance_after(id, ray, Some(hit), stack, 0, Vec3::ONE);
+            let id = tracer.rec.begin(None, g.kind, g.depth, ray, w);
+            out[k] = tracer.radiance_after(id, ray, Some(hit), g.stack, g.depth, w);
             continue;
         };
         let mat = &world.materials[material as usize];

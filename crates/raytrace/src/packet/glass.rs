@@ -88,7 +88,19 @@ pub(super) fn after4<R: Recorder>(
     let (r4, live, stack, depth) = (&g.r4, g.live, g.stack, g.depth);
     let world = tracer.world;
     let Some((center, radius, surface)) = glass_ball(world, hits, live) else {
-        return one_by_one(tracer, g, hits, offsets);
+        if world.media[stack.top() as usize].sigma != Vec3::ZERO {
+            return one_by_one(tracer, g, hits, offsets);
+        }
+        // Out of the ball onto the floor, say: lit together where the lanes can be.
+        let out = super::shade4(tracer, g, hits, offsets);
+        let mut lanes = (V3::splat(Vec3::ZERO), 0);
+        for (k, c) in out.iter().enumerate() {
+            if let Some(c) = c {
+                lanes.0.set_lane(k, *c);
+                lanes.1 |= 1 << k;
+            }
+        }
+        return lanes;
     };
     // As `ray.at(t)` and the sphere's `normal(p)`.
     let p = r4.o.add(r4.d.scale(hits.t));
