@@ -30,7 +30,7 @@ pub const RAY_EPSILON: f32 = 1e-4;
 /// How many wrong-side liquid faces a ray may skip before it accepts one anyway.
 const MAX_REJECTIONS: u32 = 4;
 /// How many transparent surfaces a shadow ray passes through at most.
-const MAX_SHADOW_CROSSINGS: u32 = 16;
+pub(crate) const MAX_SHADOW_CROSSINGS: u32 = 16;
 
 /// The kind of a ray in the ray tree.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -227,7 +227,7 @@ pub(crate) struct Crossing {
     pub(crate) from: MediumId,
     pub(crate) to: MediumId,
     pub(crate) after: MediumStack,
-    wrong_side: bool,
+    pub(crate) wrong_side: bool,
 }
 
 #[inline]
@@ -288,6 +288,16 @@ fn area_term(
         return None;
     }
     Some((ldir, d, scale * (cos_l * cos_i / d2) * brdf(ldir)))
+}
+
+/// A shadow ray between two crossings: its transmittance so far, the parameter it goes on from,
+/// the media it is in and how many crossings it may still make.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct ShadowState {
+    pub(crate) tr: Vec3,
+    pub(crate) t0: f32,
+    pub(crate) stack: MediumStack,
+    pub(crate) left: u32,
 }
 
 /// Per-sample tracing state.
@@ -660,17 +670,40 @@ impl<R: Recorder> Tracer<'_, R> {
         &mut self,
         ray: &Ray,
         dist: f32,
-        mut stack: MediumStack,
+        stack: MediumStack,
+        parent: Option<usize>,
+        first: Option<Hit>,
+    ) -> Vec3 {
+        let start = ShadowState {
+            tr: Vec3::ONE,
+            t0: 0.0,
+            stack,
+            left: MAX_SHADOW_CROSSINGS,
+        };
+        self.shadow_on(ray, dist, start, parent, first)
+    }
+
+    /// The rest of a shadow ray from `state`, its next hit `first` already found (from
+    /// `state.t0`): [`Tracer::shadow_after`] from the start, the four-lane path when its lanes part.
+    pub(crate) fn shadow_on(
+        &mut self,
+        ray: &Ray,
+        dist: f32,
+        state: ShadowState,
         parent: Option<usize>,
         first: Option<Hit>,
     ) -> Vec3 {
         let world = self.world;
         let dir = ray.dir;
         let id = self.rec.begin(parent, RayKind::Shadow, 0, ray, Vec3::ONE);
-        let mut tr = Vec3::ONE;
-        let mut t0 = 0.0f32;
+        let ShadowState {
+            mut tr,
+            mut t0,
+            mut stack,
+            left,
+        } = state;
         let mut first = Some(first);
-        for _ in 0..MAX_SHADOW_CROSSINGS {
+        for _ in 0..left {
             self.rays += 1;
             let sigma = world.media[stack.top() as usize].sigma;
             let hit = match first.take() {

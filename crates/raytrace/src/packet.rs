@@ -531,7 +531,7 @@ fn direct4<R: Recorder>(
         let t = Vec4::select(dark, Vec4::ZERO, Vec4::ONE);
         let mut tr = V3 { x: t, y: t, z: t };
         if glass != 0 {
-            through_glass(tracer, glass, &shadow_ray, &shadow, dist, stack, &mut tr);
+            glass::shadow4(tracer, &shadow_ray, &shadow, glass, dist, stack, &mut tr);
         }
         // As the scalar `local`: a dark shadow adds nothing.
         let z = Vec4::ZERO;
@@ -557,27 +557,6 @@ fn with_lobes(world: &World, sh: &Shade4, ldir: &V3, r4: &Ray4, brdf: V3) -> V3 
         }
     }
     V3::lanes(lanes)
-}
-
-/// The shadow rays of the lanes in `glass` that met a transparent surface: the scalar shadow
-/// ray from the hit found (kept out of line: the lanes' rare path).
-#[inline(never)]
-fn through_glass<R: Recorder>(
-    tracer: &mut Tracer<'_, R>,
-    glass: u32,
-    shadow_ray: &Ray4,
-    shadow: &Hits4,
-    dist: Vec4,
-    stack: MediumStack,
-    tr: &mut V3,
-) {
-    for k in 0..4 {
-        if glass & (1 << k) != 0 {
-            let (ray, first) = (shadow_ray.ray(k), shadow.get(k));
-            let t = tracer.shadow_after(&ray, dist[k], stack, None, first);
-            tr.set_lane(k, t);
-        }
-    }
 }
 
 /// Four shaded points awaiting their direct light: the lanes in `mask`, their points (already

@@ -14,7 +14,10 @@ use glam::{Vec3, Vec4};
 
 use super::{Hits4, Ray4, V3, gt_max, intersect4, sqrt4};
 use crate::geometry::Analytic;
-use crate::integrator::{MediumStack, RAY_EPSILON, RayKind, Recorder, Tracer, crossing};
+use crate::integrator::{
+    MAX_SHADOW_CROSSINGS, MediumStack, RAY_EPSILON, RayKind, Recorder, ShadowState, Tracer,
+    crossing,
+};
 use crate::optics::transmittance;
 use crate::world::{HitKind, Surface, World};
 
@@ -24,10 +27,10 @@ pub(crate) fn glass_eligible(world: &World) -> bool {
     world.materials.iter().all(|m| m.blur == 0.0) && world.media.iter().all(|m| m.blur == 0.0)
 }
 
-/// The ball every lane in `live` hit, when it is a transparent solid without a local term on
-/// the side the lanes meet it: its centre, radius and surface.
+/// The analytic ball of a transparent solid every lane in `live` hit: its centre, radius and
+/// surface.
 #[inline(always)]
-pub(super) fn glass_ball(world: &World, hits: &Hits4, live: u32) -> Option<(Vec3, f32, Surface)> {
+fn ball_of(world: &World, hits: &Hits4, live: u32) -> Option<(Vec3, f32, Surface, u32)> {
     if hits.hit.bitmask() & live != live || live == 0 {
         return None;
     }
@@ -45,10 +48,33 @@ pub(super) fn glass_ball(world: &World, hits: &Hits4, live: u32) -> Option<(Vec3
     let Surface::Solid { material, .. } = o.surface else {
         return None;
     };
-    // A local term (seen from outside) would light the lanes one light sample each: the scalar
-    // integrator does that.
-    (radius > 0.0 && !world.materials[material as usize].has_local())
-        .then_some((center, radius, o.surface))
+    (radius > 0.0).then_some((center, radius, o.surface, material))
+}
+
+/// [`ball_of`] when its material has no local term either (seen from outside it would light
+/// the lanes one light sample each: the scalar integrator does that).
+#[inline(always)]
+pub(super) fn glass_ball(world: &World, hits: &Hits4, live: u32) -> Option<(Vec3, f32, Surface)> {
+    let (center, radius, surface, material) = ball_of(world, hits, live)?;
+    (!world.materials[material as usize].has_local()).then_some((center, radius, surface))
+}
+
+/// The ball's normal at the lanes' hits (as `ray.at(t)` and the sphere's `normal(p)`), the
+/// points, and whether the lanes in `live` all meet it from outside (`Some(true)`), all from
+/// inside (`Some(false)`) or some each way (`None`).
+#[inline(always)]
+fn ball_hit(r4: &Ray4, t: Vec4, center: Vec3, radius: f32, live: u32) -> (V3, V3, Option<bool>) {
+    let p = r4.o.add(r4.d.scale(t));
+    let ng = p.sub(V3::splat(center)).scale(Vec4::splat(radius.recip()));
+    let front_bits = r4.d.dot(ng).cmplt(Vec4::ZERO).bitmask() & live;
+    let side = if front_bits == live {
+        Some(true)
+    } else if front_bits == 0 {
+        Some(false)
+    } else {
+        None
+    };
+    (p, ng, side)
 }
 
 /// Lane colours and which lanes have one (bit k for lane k; the others are invalid samples or
@@ -102,14 +128,10 @@ pub(super) fn after4<R: Recorder>(
         }
         return lanes;
     };
-    // As `ray.at(t)` and the sphere's `normal(p)`.
-    let p = r4.o.add(r4.d.scale(hits.t));
-    let ng = p.sub(V3::splat(center)).scale(Vec4::splat(radius.recip()));
-    let front_bits = r4.d.dot(ng).cmplt(Vec4::ZERO).bitmask() & live;
-    let front = front_bits == live;
-    if !front && front_bits != 0 {
+    let (p, ng, side) = ball_hit(r4, hits.t, center, radius, live);
+    let Some(front) = side else {
         return one_by_one(tracer, g, hits, offsets);
-    }
+    };
     let Some(cr) = crossing(surface, front, stack) else {
         return one_by_one(tracer, g, hits, offsets);
     };
@@ -244,4 +266,107 @@ fn fresnel4(cos_i: Vec4, n1: f32, n2: f32) -> Vec4 {
     let rp = (b * c - a * cos_t) / (b * c + a * cos_t);
     let f = clamp01(Vec4::splat(0.5) * (rs * rs + rp * rp));
     Vec4::select(tir, one, f)
+}
+
+/// As [`Tracer::shadow_after`] for the lanes `lanes` of `ray` (first hits `first`, each lane up
+/// to its `dist`, starting in the media `stack`): their transmittances into those lanes of `tr`.
+/// While the lanes cross the same ball on the same side they go together; when they part, each
+/// goes on in the scalar integrator from where it stands.
+pub(super) fn shadow4<R: Recorder>(
+    tracer: &mut Tracer<'_, R>,
+    ray: &Ray4,
+    first: &Hits4,
+    lanes: u32,
+    dist: Vec4,
+    mut stack: MediumStack,
+    tr_out: &mut V3,
+) {
+    let world = tracer.world;
+    let one = V3::splat(Vec3::ONE);
+    let mut tr = one;
+    let mut t0 = Vec4::ZERO;
+    let mut live = lanes;
+    for crossed in 0..MAX_SHADOW_CROSSINGS {
+        let found;
+        let hits = if crossed == 0 {
+            first
+        } else {
+            found = intersect4(world, ray, t0, dist, false, live);
+            &found
+        };
+        let hit_bits = hits.hit.bitmask() & live;
+        let miss = live & !hit_bits;
+        let dark = (0..4)
+            .filter(|&k| hit_bits & (1 << k) != 0 && super::opaque(world, hits.kind[k]))
+            .fold(0u32, |m, k| m | 1 << k);
+        let mut rest = hit_bits & !dark;
+        let sigma = world.media[stack.top() as usize].sigma;
+        let ball = ball_of(world, hits, rest).map(|(c, r, surface, _)| {
+            let (p, ng, side) = ball_hit(ray, hits.t, c, r, rest);
+            (p, ng, side, surface)
+        });
+        let crossing_together = match ball {
+            Some((_, ng, Some(front), surface)) => Some((ng, front, surface)),
+            _ => None,
+        };
+        if rest != 0 && crossing_together.is_none() {
+            // The lanes part: each from its own state, this hit already found.
+            for k in (0..4).filter(|k| rest & (1 << k) != 0) {
+                let state = ShadowState {
+                    tr: tr.lane(k),
+                    t0: t0[k],
+                    stack,
+                    left: MAX_SHADOW_CROSSINGS - crossed,
+                };
+                let t = tracer.shadow_on(&ray.ray(k), dist[k], state, None, hits.get(k));
+                tr_out.set_lane(k, t);
+            }
+            rest = 0;
+        }
+        tracer.rays += u64::from((miss | dark | rest).count_ones());
+        for k in (0..4).filter(|k| (miss | dark) & (1 << k) != 0) {
+            let t = if dark & (1 << k) != 0 {
+                Vec3::ZERO
+            } else if sigma == Vec3::ZERO {
+                tr.lane(k)
+            } else {
+                tr.lane(k) * transmittance(sigma, dist[k] - t0[k])
+            };
+            tr_out.set_lane(k, t);
+        }
+        live = rest;
+        let Some((ng, front, surface)) = crossing_together.filter(|_| live != 0) else {
+            return;
+        };
+        if sigma != Vec3::ZERO {
+            let seg = hits.t - t0;
+            tr = tr.mul(V3::lanes(std::array::from_fn(|k| {
+                transmittance(sigma, seg[k])
+            })));
+        }
+        let Some(cr) = crossing(surface, front, stack) else {
+            return;
+        };
+        t0 = hits.t + Vec4::splat(1e-5);
+        if cr.wrong_side {
+            continue;
+        }
+        let m_to = &world.media[cr.to as usize];
+        let (n1, n2) = (world.media[cr.from as usize].ior, m_to.ior);
+        let f = fresnel4(ray.d.dot(ng).abs(), n1, n2);
+        tr = tr.mul(V3::splat(m_to.tint).scale(Vec4::ONE - f));
+        stack = cr.after;
+        // Lanes dimmed below 10⁻⁴ are dark.
+        let faint = max4(tr).cmplt(Vec4::splat(1e-4)).bitmask() & live;
+        for k in (0..4).filter(|k| faint & (1 << k) != 0) {
+            tr_out.set_lane(k, Vec3::ZERO);
+        }
+        live &= !faint;
+        if live == 0 {
+            return;
+        }
+    }
+    for k in (0..4).filter(|k| live & (1 << k) != 0) {
+        tr_out.set_lane(k, Vec3::ZERO);
+    }
 }
