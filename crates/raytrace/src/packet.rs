@@ -430,8 +430,8 @@ fn shade4<R: Recorder>(
 ) -> [Option<Vec3>; 4] {
     let world = tracer.world;
     let mut out = [None; 4];
-    let shaded = if g.live == 0b1111 && g.depth == 0 {
-        uniform(world, &g.r4, hits)
+    let shaded = if g.live == 0b1111 {
+        uniform(world, &g.r4, hits, g.depth > 0)
     } else {
         None
     };
@@ -590,14 +590,16 @@ fn plain_material(world: &World, kind: HitKind) -> Option<u32> {
 
 /// All four rays on the same plane or axis-aligned box or sphere with a plain (no mirror, no
 /// lobe) material: the shading inputs in SoA, as the scalar code computes them lane by lane.
+/// Below the first hit (`deep`, where the lanes' weights decide whether a faint mirror is
+/// traced) only materials without any reflectivity.
 #[inline(always)]
-fn uniform(world: &World, r: &Ray4, hits: &Hits4) -> Option<Shade4> {
+fn uniform(world: &World, r: &Ray4, hits: &Hits4, deep: bool) -> Option<Shade4> {
     if !hits.hit.all() || hits.kind.iter().any(|&k| k != hits.kind[0]) {
         return None;
     }
     let material = plain_material(world, hits.kind[0])?;
     let mat = &world.materials[material as usize];
-    if mat.specular != Vec3::ZERO {
+    if mat.specular != Vec3::ZERO || (deep && mat.reflectivity != 0.0) {
         return None;
     }
     let p = r.o.add(r.d.scale(hits.t));
