@@ -368,16 +368,71 @@ fn camera4(camera: &Camera, px: Vec4, py: Vec4) -> Ray4 {
     Ray4::new(V3::splat(camera.origin), d)
 }
 
-/// The radiance of the primary rays of pixel `(x, y)` through its four sub-pixel points
-/// `pixel_pts` (with area-light offsets `light_pts`), each exactly as [`Tracer::radiance`] would
-/// return it for the ray [`Camera::ray`] gives.
+/// Colours of four lanes and which lanes have one (bit k for lane k; the others are invalid
+/// samples or not traced).
+type Lanes = (V3, u32);
+
+/// A pixel's running sums of valid, finite sample colours, in four lanes: sample `s` adds to
+/// lane `s mod 4`, whether it was traced in a lane group or alone, so both give the same bits.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Accum {
+    sum: V3,
+    n: u32,
+}
+
+impl Default for Accum {
+    fn default() -> Accum {
+        Accum {
+            sum: V3::splat(Vec3::ZERO),
+            n: 0,
+        }
+    }
+}
+
+impl Accum {
+    /// Adds the colour of sample `s` when it is valid and finite.
+    #[inline]
+    pub(crate) fn add(&mut self, s: usize, c: Option<Vec3>) {
+        if let Some(c) = c.filter(|c| c.is_finite()) {
+            let k = s % 4;
+            self.sum.set_lane(k, self.sum.lane(k) + c);
+            self.n += 1;
+        }
+    }
+
+    /// Adds four samples, lane `k` being sample `4i + k`.
+    #[inline(always)]
+    fn add4(&mut self, (c, valid): Lanes) {
+        let finite = c.x.is_finite_mask() & c.y.is_finite_mask() & c.z.is_finite_mask();
+        let m = valid & finite.bitmask();
+        self.sum = self.sum.add(c).select(lane_mask(m), self.sum);
+        self.n += m.count_ones();
+    }
+
+    /// The sum over all lanes, `(l0 + l1) + (l2 + l3)`, and the number of samples in it.
+    pub(crate) fn total(&self) -> (Vec3, u32) {
+        let l = |k| self.sum.lane(k);
+        ((l(0) + l(1)) + (l(2) + l(3)), self.n)
+    }
+}
+
+/// The lanes of a bit mask.
+#[inline(always)]
+fn lane_mask(bits: u32) -> BVec4A {
+    BVec4A::from_array(std::array::from_fn(|k| bits & (1 << k) != 0))
+}
+
+/// Traces the primary rays of pixel `(x, y)` through its four sub-pixel points `pixel_pts`
+/// (with area-light offsets `offsets`), each exactly as [`Tracer::radiance`] would for the ray
+/// [`Camera::ray`] gives, into `acc`.
 pub(crate) fn primary4<R: Recorder>(
     tracer: &mut Tracer<'_, R>,
     camera: &Camera,
     (x, y): (u32, u32),
     pixel_pts: &[[f32; 2]],
     offsets: &[[f32; 2]],
-) -> [Option<Vec3>; 4] {
+    acc: &mut Accum,
+) {
     let world = tracer.world;
     let (fx, fy) = (Vec4::splat(x as f32), Vec4::splat(y as f32));
     let px = fx
@@ -411,25 +466,29 @@ pub(crate) fn primary4<R: Recorder>(
         weight: V3::splat(Vec3::ONE),
         kind: RayKind::Primary,
     };
-    if world.glass_lanes && glass::glass_ball(world, &hits, 0b1111).is_some() {
+    let lanes = if world.glass_lanes && glass::glass_ball(world, &hits, 0b1111).is_some() {
         // All four on the same glass ball: split and refracted together (`glass`).
-        let (c, valid) = glass::after4(tracer, &g, &hits, offsets);
-        return std::array::from_fn(|k| (valid & (1 << k) != 0).then(|| c.lane(k)));
-    }
-    shade4(tracer, &g, &hits, offsets)
+        glass::after4(tracer, &g, &hits, offsets)
+    } else {
+        shade4(tracer, &g, &hits, offsets)
+    };
+    acc.add4(lanes);
 }
 
 /// As [`Tracer::radiance_after`] for the lanes of `g` (in non-absorbing media) once their first
 /// hits are known: lanes on plain opaque surfaces are lit together, the others traced one by
-/// one; `None` for an invalid sample (and for lanes not in `g`).
+/// one.
 fn shade4<R: Recorder>(
     tracer: &mut Tracer<'_, R>,
     g: &glass::Group,
     hits: &Hits4,
     offsets: &[[f32; 2]],
-) -> [Option<Vec3>; 4] {
+) -> Lanes {
     let world = tracer.world;
-    let mut out = [None; 4];
+    // As the scalar `(ZERO + local) * atten`, the attenuation 1 in these media.
+    let (zero, one) = (V3::splat(Vec3::ZERO), V3::splat(Vec3::ONE));
+    let local = |c: V3| zero.add(c).mul(one);
+    let mut out = (zero, 0);
     let shaded = if g.live == 0b1111 {
         uniform(world, &g.r4, hits, g.depth > 0)
     } else {
@@ -439,23 +498,16 @@ fn shade4<R: Recorder>(
         Some(sh) => {
             tracer.rays += 4;
             // Black lanes return their ambient term at once, as the scalar `local` does.
-            for (k, o) in out.iter_mut().enumerate() {
-                if sh.mask.bitmask() & (1 << k) == 0 {
-                    *o = Some((Vec3::ZERO + sh.base.lane(k)) * Vec3::ONE);
-                }
-            }
+            out = (local(sh.base), 0b1111);
             sh
         }
         None => lane_by_lane(tracer, g, hits, offsets, &mut out),
     };
-    if !sh.mask.any() {
-        return out;
-    }
-    let c = direct4(tracer, &sh, &g.r4, offsets, g.stack);
-    for (k, o) in out.iter_mut().enumerate() {
-        if sh.mask.bitmask() & (1 << k) != 0 {
-            *o = Some((Vec3::ZERO + c.lane(k)) * Vec3::ONE);
-        }
+    let lit = sh.mask.bitmask();
+    if lit != 0 {
+        let c = direct4(tracer, &sh, &g.r4, offsets, g.stack);
+        out.0 = local(c).select(sh.mask, out.0);
+        out.1 |= lit;
     }
     out
 }
@@ -721,7 +773,7 @@ fn lane_by_lane<R: Recorder>(
     g: &glass::Group,
     hits: &Hits4,
     offsets: &[[f32; 2]],
-    out: &mut [Option<Vec3>; 4],
+    out: &mut Lanes,
 ) -> Shade4 {
     let world = tracer.world;
     let mut simple = [false; 4];
@@ -736,7 +788,8 @@ fn lane_by_lane<R: Recorder>(
         let Some(hit) = hits.get(k) else {
             // A miss: the background through non-absorbing media.
             tracer.rays += 1;
-            out[k] = Some(world.settings.background * Vec3::ONE);
+            out.0.set_lane(k, world.settings.background * Vec3::ONE);
+            out.1 |= 1 << k;
             continue;
         };
         let w = g.weight.lane(k);
@@ -749,7 +802,10 @@ fn lane_by_lane<R: Recorder>(
             // The scalar integrator from the hit found here (as `radiance` would find it).
             tracer.light_offset = offsets[k];
             let id = tracer.rec.begin(None, g.kind, g.depth, ray, w);
-            out[k] = tracer.radiance_after(id, ray, Some(hit), g.stack, g.depth, w);
+            if let Some(c) = tracer.radiance_after(id, ray, Some(hit), g.stack, g.depth, w) {
+                out.0.set_lane(k, c);
+                out.1 |= 1 << k;
+            }
             continue;
         };
         let mat = &world.materials[material as usize];
@@ -767,7 +823,8 @@ fn lane_by_lane<R: Recorder>(
         let albedo = mat.albedo(po, n_face);
         let has_spec = mat.specular != Vec3::ZERO;
         if albedo == Vec3::ZERO && !has_spec {
-            out[k] = Some((Vec3::ZERO + base[k]) * Vec3::ONE);
+            out.0.set_lane(k, (Vec3::ZERO + base[k]) * Vec3::ONE);
+            out.1 |= 1 << k;
             continue;
         }
         simple[k] = true;

@@ -231,8 +231,7 @@ fn render_pixel<R: Recorder>(
     let mut rng = pixel_rng(world.settings.seed, x, y, job.width);
     let spp = job.spp as usize;
     pixel_samples(&mut rng, spp, &mut buf.0, &mut buf.1);
-    let mut sum = Vec3::ZERO;
-    let mut n = 0u32;
+    let mut acc = packet::Accum::default();
     let mut tracer = Tracer {
         world,
         rng: &mut rng,
@@ -245,15 +244,7 @@ fn render_pixel<R: Recorder>(
         // Four samples at a time (the same values as one by one, see `packet`).
         while s + 4 <= spp {
             let (pts, offs) = (&buf.0[s..s + 4], &buf.1[s..s + 4]);
-            for c in packet::primary4(&mut tracer, camera, (x, y), pts, offs)
-                .into_iter()
-                .flatten()
-            {
-                if c.is_finite() {
-                    sum += c;
-                    n += 1;
-                }
-            }
+            packet::primary4(&mut tracer, camera, (x, y), pts, offs, &mut acc);
             s += 4;
         }
     }
@@ -261,20 +252,18 @@ fn render_pixel<R: Recorder>(
         let [jx, jy] = buf.0[s];
         let ray = camera.ray(x as f32 + jx, y as f32 + jy);
         tracer.light_offset = buf.1[s];
-        if let Some(c) = tracer.radiance(
+        let c = tracer.radiance(
             &ray,
             MediumStack::default(),
             0,
             Vec3::ONE,
             RayKind::Primary,
             None,
-        ) && c.is_finite()
-        {
-            sum += c;
-            n += 1;
-        }
+        );
+        acc.add(s, c);
     }
     *rays += tracer.rays;
+    let (sum, n) = acc.total();
     if n > 0 {
         (sum / n as f32, true)
     } else {

@@ -12,7 +12,7 @@
 
 use glam::{Vec3, Vec4};
 
-use super::{Hits4, Ray4, V3, gt_max, intersect4, sqrt4};
+use super::{Hits4, Lanes, Ray4, V3, gt_max, intersect4, lane_mask, sqrt4};
 use crate::geometry::Analytic;
 use crate::integrator::{
     MAX_SHADOW_CROSSINGS, MediumStack, RAY_EPSILON, RayKind, Recorder, ShadowState, Tracer,
@@ -77,10 +77,6 @@ fn ball_hit(r4: &Ray4, t: Vec4, center: Vec3, radius: f32, live: u32) -> (V3, V3
     (p, ng, side)
 }
 
-/// Lane colours and which lanes have one (bit k for lane k; the others are invalid samples or
-/// not traced).
-type Lanes = (V3, u32);
-
 /// Four rays of one pixel's samples: the lanes in `live` travel in the media `stack` at `depth`
 /// with per-lane weights.
 #[derive(Clone, Copy)]
@@ -118,15 +114,7 @@ pub(super) fn after4<R: Recorder>(
             return one_by_one(tracer, g, hits, offsets);
         }
         // Out of the ball onto the floor, say: lit together where the lanes can be.
-        let out = super::shade4(tracer, g, hits, offsets);
-        let mut lanes = (V3::splat(Vec3::ZERO), 0);
-        for (k, c) in out.iter().enumerate() {
-            if let Some(c) = c {
-                lanes.0.set_lane(k, *c);
-                lanes.1 |= 1 << k;
-            }
-        }
-        return lanes;
+        return super::shade4(tracer, g, hits, offsets);
     };
     let (p, ng, side) = ball_hit(r4, hits.t, center, radius, live);
     let Some(front) = side else {
@@ -173,7 +161,7 @@ pub(super) fn after4<R: Recorder>(
         let (c, ok) = radiance4(tracer, &child, offsets);
         // A lane whose subtree is invalid is invalid, and traces nothing more.
         valid &= !(reflect & !ok);
-        color = color.add(c.scale(f)).select(mask(reflect & ok), color);
+        color = color.add(c.scale(f)).select(lane_mask(reflect & ok), color);
     }
     let e_t = V3::splat(m_to.tint).scale(one - f);
     let we = w.mul(e_t);
@@ -189,7 +177,7 @@ pub(super) fn after4<R: Recorder>(
         };
         let (c, ok) = radiance4(tracer, &child, offsets);
         valid &= !(refract & !ok);
-        color = color.add(e_t.mul(c)).select(mask(refract & ok), color);
+        color = color.add(e_t.mul(c)).select(lane_mask(refract & ok), color);
     }
     (color.mul(atten), valid)
 }
@@ -220,12 +208,6 @@ fn one_by_one<R: Recorder>(
 #[inline(always)]
 fn max4(v: V3) -> Vec4 {
     gt_max(v.x, gt_max(v.y, v.z))
-}
-
-/// The lanes of a bit mask.
-#[inline(always)]
-fn mask(bits: u32) -> glam::BVec4A {
-    glam::BVec4A::from_array(std::array::from_fn(|k| bits & (1 << k) != 0))
 }
 
 /// As `optics::refract(d, n, eta)` per lane: the direction, the lanes of total internal
