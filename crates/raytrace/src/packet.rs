@@ -489,6 +489,11 @@ fn shade4<R: Recorder>(
     let (zero, one) = (V3::splat(Vec3::ZERO), V3::splat(Vec3::ONE));
     let local = |c: V3| zero.add(c).mul(one);
     let mut out = (zero, 0);
+    if hits.hit.bitmask() & g.live == 0 {
+        // Nothing hit (the sky): the background through non-absorbing media.
+        tracer.rays += u64::from(g.live.count_ones());
+        return (V3::splat(world.settings.background * Vec3::ONE), g.live);
+    }
     let shaded = if g.live == 0b1111 {
         uniform(world, &g.r4, hits, g.depth > 0)
     } else {
