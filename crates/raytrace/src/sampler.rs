@@ -5,6 +5,7 @@
 //! a second, independently permuted stratification, so one light sample per pixel sample still
 //! covers the light evenly over the pixel.
 
+use glam::Vec4;
 use liquidsim_scene::rng::Rng;
 
 /// Upper bound on samples per pixel (keeps per-pixel buffers on the stack).
@@ -44,22 +45,43 @@ pub fn pixel_samples(
     }
     pixel.resize(n, [0.0; 2]);
     light.resize(n, [0.0; 2]);
-    let inv = 1.0 / k as f32;
-    let unit = 1.0 / 65536.0f32;
+    let inv = Vec4::splat(1.0 / k as f32);
     let rows = pixel.chunks_exact_mut(k).zip(light.chunks_exact_mut(k));
     let mut y = 0.0f32;
     for (prow, lrow) in rows {
-        let mut x = 0.0f32;
+        // Stratum corners (x, y, x, y): pixel point, then light point.
+        let mut corner = Vec4::new(0.0, y, 0.0, y);
         for (pp, lp) in prow.iter_mut().zip(lrow.iter_mut()) {
-            let r = rng.next_u64();
-            let q = |shift: u32| ((r >> shift) & 0xFFFF) as u32 as f32 * unit;
-            *pp = [(x + q(48)) * inv, (y + q(32)) * inv];
-            *lp = [(x + q(16)) * inv, (y + q(0)) * inv];
-            x += 1.0;
+            let [a, b, c, d] = ((corner + jitter(rng.next_u64())) * inv).to_array();
+            *pp = [a, b];
+            *lp = [c, d];
+            corner += Vec4::new(1.0, 0.0, 1.0, 0.0);
         }
         y += 1.0;
     }
     shuffle_in_place(rng, light);
+}
+
+/// The four 16-bit fields of `r`, high to low, each as a fraction of 2¹⁶ (exact in `f32`).
+#[inline(always)]
+fn jitter(r: u64) -> Vec4 {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: SSE2 is part of the x86-64 baseline; these only move and convert register lanes.
+    unsafe {
+        use std::arch::x86_64::{
+            _mm_cvtepi32_ps, _mm_cvtsi64_si128, _mm_mul_ps, _mm_set1_ps, _mm_setzero_si128,
+            _mm_shuffle_ps, _mm_unpacklo_epi16,
+        };
+        // Lanes r₀..₁₅, r₁₆..₃₁, r₃₂..₄₇, r₄₈..₆₃ as u32, converted, scaled, reversed.
+        let words = _mm_unpacklo_epi16(_mm_cvtsi64_si128(r as i64), _mm_setzero_si128());
+        let f = _mm_mul_ps(_mm_cvtepi32_ps(words), _mm_set1_ps(1.0 / 65536.0));
+        Vec4::from(_mm_shuffle_ps::<0b00_01_10_11>(f, f))
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let q = |shift: u32| ((r >> shift) & 0xFFFF) as u32 as f32 * (1.0 / 65536.0);
+        Vec4::new(q(48), q(32), q(16), q(0))
+    }
 }
 
 /// Fills `out` with `n` stratified points in `[0, 1)²`, in a random order when `shuffle`.
@@ -161,6 +183,16 @@ mod tests {
         // Non-square counts fall back to Latin hypercubes.
         pixel_samples(&mut rng, 12, &mut px, &mut lt);
         assert_eq!((px.len(), lt.len()), (12, 12));
+    }
+
+    #[test]
+    fn jitter_is_the_four_fields_high_to_low() {
+        let mut rng = Rng::new(5);
+        for r in (0..1000).map(|_| rng.next_u64()).chain([0, u64::MAX]) {
+            let q = |shift: u32| ((r >> shift) & 0xFFFF) as f32 / 65536.0;
+            let want = [q(48), q(32), q(16), q(0)].map(f32::to_bits);
+            assert_eq!(jitter(r).to_array().map(f32::to_bits), want, "{r:#x}");
+        }
     }
 
     #[test]
