@@ -757,17 +757,42 @@ fn odd_sum_of_floors(a: Vec4, b: Vec4) -> Option<BVec4A> {
     if !(a.abs().cmplt(limit) & b.abs().cmplt(limit)).all() {
         return None;
     }
-    let fa = a.to_array();
-    let fb = b.to_array();
-    let floor = |x: f32| {
-        let i = x as i32;
-        if (i as f32) > x { i - 1 } else { i }
-    };
-    let mut odd = [false; 4];
-    for k in 0..4 {
-        odd[k] = (floor(fa[k]) + floor(fb[k])) & 1 != 0;
+    Some(odd_floor_sum(a, b))
+}
+
+/// ⌊a⌋ + ⌊b⌋ odd, per lane, for |a|, |b| < 2³⁰ (as `fast_floor`: truncate, minus one where
+/// that rounded up).
+#[inline(always)]
+fn odd_floor_sum(a: Vec4, b: Vec4) -> BVec4A {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: SSE2 is part of the x86-64 baseline; lane-wise conversions and integer arithmetic.
+    unsafe {
+        use std::arch::x86_64::{
+            __m128, __m128i, _mm_add_epi32, _mm_and_si128, _mm_castps_si128, _mm_castsi128_ps,
+            _mm_cmpeq_epi32, _mm_cmpgt_ps, _mm_cvtepi32_ps, _mm_cvttps_epi32, _mm_set1_epi32,
+        };
+        let floor = |x: __m128| -> __m128i {
+            let i = _mm_cvttps_epi32(x);
+            // −1 (all bits) where the truncation is above x.
+            _mm_add_epi32(i, _mm_castps_si128(_mm_cmpgt_ps(_mm_cvtepi32_ps(i), x)))
+        };
+        let sum = _mm_add_epi32(floor(a.into()), floor(b.into()));
+        let one = _mm_set1_epi32(1);
+        // All bits (a NaN) where odd, zero where even.
+        let odd = _mm_castsi128_ps(_mm_cmpeq_epi32(_mm_and_si128(sum, one), one));
+        Vec4::from(odd).cmpne(Vec4::ZERO)
     }
-    Some(BVec4A::from_array(odd))
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let (fa, fb) = (a.to_array(), b.to_array());
+        let floor = |x: f32| {
+            let i = x as i32;
+            if (i as f32) > x { i - 1 } else { i }
+        };
+        BVec4A::from_array(std::array::from_fn(|k| {
+            (floor(fa[k]) + floor(fb[k])) & 1 != 0
+        }))
+    }
 }
 
 /// The per-lane preparation when the lanes differ: each lane of `g` as the scalar
@@ -1066,6 +1091,28 @@ max_depth = 6
         }
         assert!(hit > 2000, "only {hit} hits");
         assert_eq!(kinds.len(), 4, "every kind of hit: {kinds:?}");
+    }
+
+    #[test]
+    fn lane_floors_are_scalar_floors() {
+        let mut rng = liquidsim_scene::rng::Rng::new(2);
+        let mut x = || (rng.next_f32() * 2.0 - 1.0) * 1e3;
+        let edges = [-2.0, -1.0, -0.5, -0.0, 0.0, 0.5, 1.0, 1e9, -1e9, 2.9999998];
+        for i in 0..500 {
+            let a: [f32; 4] = std::array::from_fn(|k| {
+                if i < 3 {
+                    edges[(i * 4 + k) % edges.len()]
+                } else {
+                    x()
+                }
+            });
+            let b: [f32; 4] = std::array::from_fn(|_| x());
+            let lanes = odd_floor_sum(Vec4::from_array(a), Vec4::from_array(b)).bitmask();
+            for k in 0..4 {
+                let odd = (a[k].floor() as i64 + b[k].floor() as i64) & 1 != 0;
+                assert_eq!(lanes & (1 << k) != 0, odd, "{} {}", a[k], b[k]);
+            }
+        }
     }
 
     #[test]
