@@ -25,8 +25,9 @@ pub struct RenderArgs {
     /// Run directory with `scene.toml` and `meshes/` (from `liquidsim simulate` and `mesh`).
     #[arg(required_unless_present = "scene", conflicts_with = "scene")]
     pub run_dir: Option<PathBuf>,
-    /// Render this scene file directly, objects only (no fluid), to the image given by `-o`.
-    #[arg(long, value_name = "SCENE.toml", requires = "output")]
+    /// Render this scene file directly, objects only (no fluid), to the image given by `-o`
+    /// (or, with `--trace-pixel`, print one pixel's ray tree).
+    #[arg(long, value_name = "SCENE.toml")]
     pub scene: Option<PathBuf>,
     /// Output image of `--scene` (`.png`; `.exr` for linear radiance).
     #[arg(short, long, value_name = "IMAGE")]
@@ -118,7 +119,10 @@ pub fn run_in(
             return print_trace(&world, &job, p);
         }
         let Some(out) = &args.output else {
-            return Err(CliError::invalid(anyhow!("--scene needs -o IMAGE")));
+            return Err(CliError::invalid(anyhow!(
+                "--scene {} needs -o IMAGE, the image to write (or --trace-pixel X,Y)",
+                scene_path.display()
+            )));
         };
         let (film, _) = render_frame(&world, &job, &scene.name, display)?;
         let is_exr = out

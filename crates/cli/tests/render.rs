@@ -53,6 +53,21 @@ fn renders_a_scene_without_fluid_to_png_and_exr() {
     ]);
     assert_eq!(code, 0);
     assert!(!dir.path().join("none.png").exists());
+    // It needs no image name; a render does.
+    let trace = [
+        "--spp",
+        "1",
+        "--trace-pixel",
+        "24,16",
+        "--resolution",
+        "48x32",
+    ];
+    let s = scene.to_str().unwrap();
+    assert_eq!(
+        liquidsim(&[&["render", "--scene", s][..], &trace].concat()),
+        0
+    );
+    assert_eq!(liquidsim(&["render", "--scene", s, "--spp", "1"]), 2);
 }
 
 #[test]
