@@ -466,8 +466,8 @@ pub(crate) fn primary4<R: Recorder>(
         weight: V3::splat(Vec3::ONE),
         kind: RayKind::Primary,
     };
-    let lanes = if world.glass_lanes && glass::glass_ball(world, &hits, 0b1111).is_some() {
-        // All four on the same glass ball: split and refracted together (`glass`).
+    let lanes = if world.glass_lanes && glass::crossing_together(world, &hits) {
+        // All four into the same glass ball or liquid: split and refracted together (`glass`).
         glass::after4(tracer, &g, &hits, offsets)
     } else {
         shade4(tracer, &g, &hits, offsets)
@@ -938,6 +938,26 @@ mod tests {
             // 6 spp: one lane group of four, then two samples one by one.
             same_both_ways(world, 48, 6);
         }
+    }
+
+    #[test]
+    fn packets_match_scalar_through_a_liquid_mesh() {
+        // The glass-sphere scene with the ball as a coarse liquid mesh (smooth vertex normals,
+        // so shading and geometric normals differ): lane groups cross its faces together.
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes/glass_sphere.toml");
+        let mut scene = liquidsim_scene::load_scene(&path).expect("bundled scene loads");
+        scene.solids.truncate(1);
+        scene.fluids[0].refractive_index = 1.33;
+        let ball = uv_sphere(
+            Vec3::new(0.0, 0.6, 0.0),
+            0.5,
+            12,
+            24,
+            FaceSides::fluid_air(0),
+        );
+        let world = World::new(&scene, &[ball]).expect("world");
+        assert!(world.glass_lanes);
+        same_both_ways(world, 48, 8);
     }
 
     #[test]

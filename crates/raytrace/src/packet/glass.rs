@@ -19,7 +19,7 @@ use crate::integrator::{
     crossing,
 };
 use crate::optics::transmittance;
-use crate::world::{HitKind, Surface, World};
+use crate::world::{Hit, HitKind, Surface, World};
 
 /// Whether the scene lets lanes stay together below the first hit: nothing draws a random
 /// number there (no blurred material or medium).
@@ -49,6 +49,18 @@ fn ball_of(world: &World, hits: &Hits4, live: u32) -> Option<(Vec3, f32, Surface
         return None;
     };
     (radius > 0.0).then_some((center, radius, o.surface, material))
+}
+
+/// Whether all four primary lanes meet the same glass ball or the liquid (a quick test; the
+/// group then checks everything [`meet4`] needs).
+#[inline(always)]
+pub(super) fn crossing_together(world: &World, hits: &Hits4) -> bool {
+    glass_ball(world, hits, 0b1111).is_some()
+        || (hits.hit.all()
+            && hits
+                .kind
+                .iter()
+                .all(|k| matches!(k, HitKind::Triangle { .. })))
 }
 
 /// [`ball_of`] when its material has no local term either (seen from outside it would light
@@ -89,6 +101,95 @@ pub(super) struct Group {
     pub(super) kind: RayKind,
 }
 
+/// Where the lanes of a group cross a transparent surface together: the points, the geometric
+/// and shading normals facing the rays (as `radiance_after` orients them), whether the two are
+/// the same (a ball), the surface and the side the lanes meet it on.
+struct Meet {
+    p: V3,
+    n_face: V3,
+    ns_face: V3,
+    smooth: bool,
+    surface: Surface,
+    front: bool,
+}
+
+/// The crossing of the lanes in `live`, travelling in the media `stack`, when they all meet the
+/// same glass ball, or all meet liquid faces between the same two media from the side they are
+/// in (no face to skip), on the same side; `None` otherwise.
+#[inline(always)]
+fn meet4(world: &World, r4: &Ray4, hits: &Hits4, live: u32, stack: MediumStack) -> Option<Meet> {
+    if let Some((center, radius, surface)) = glass_ball(world, hits, live) {
+        let (p, ng, side) = ball_hit(r4, hits.t, center, radius, live);
+        let front = side?;
+        // On a ball the shading normal is the geometric one, so it faces the ray with it.
+        let n_face = if front { ng } else { ng.neg() };
+        return Some(Meet {
+            p,
+            n_face,
+            ns_face: n_face,
+            smooth: true,
+            surface,
+            front,
+        });
+    }
+    if world.slot_prims.is_empty() || hits.hit.bitmask() & live != live || live == 0 {
+        return None;
+    }
+    let medium = stack.top();
+    let p = r4.o.add(r4.d.scale(hits.t));
+    let (mut ng, mut ns) = ([Vec3::ZERO; 4], [Vec3::ZERO; 4]);
+    let mut sides = None;
+    for k in (0..4).filter(|k| live & (1 << k) != 0) {
+        let HitKind::Triangle { slot, .. } = hits.kind[k] else {
+            return None;
+        };
+        // As the scalar test for a face seen from the wrong side: that lane skips it alone.
+        let dir = r4.d.lane(k);
+        let (f, b) = world.triangle_sides(slot);
+        if (if dir.dot(world.triangle_normal(slot)) < 0.0 {
+            f
+        } else {
+            b
+        }) != medium
+            || sides.is_some_and(|s| s != (f, b))
+        {
+            return None;
+        }
+        sides = Some((f, b));
+        let hit = Hit {
+            t: hits.t[k],
+            kind: hits.kind[k],
+        };
+        let (g, n, _) = world.surface_at(&hit, p.lane(k));
+        (ng[k], ns[k]) = (g, n);
+    }
+    let (front, back) = sides?;
+    let (ng, ns) = (V3::lanes(ng), V3::lanes(ns));
+    let front_bits = r4.d.dot(ng).cmplt(Vec4::ZERO).bitmask() & live;
+    let facing = if front_bits == live {
+        true
+    } else if front_bits == 0 {
+        false
+    } else {
+        return None;
+    };
+    let (n_face, ns_face) = if facing {
+        (ng, ns)
+    } else {
+        (ng.neg(), ns.neg())
+    };
+    // A shading normal facing away from the ray falls back to the geometric one.
+    let away = ns_face.dot(r4.d).cmpge(Vec4::ZERO);
+    Some(Meet {
+        p,
+        n_face,
+        ns_face: n_face.select(away, ns_face),
+        smooth: false,
+        surface: Surface::Interface { front, back },
+        front: facing,
+    })
+}
+
 /// As [`Tracer::radiance`] for the lanes of `g`.
 fn radiance4<R: Recorder>(tracer: &mut Tracer<'_, R>, g: &Group, offsets: &[[f32; 2]]) -> Lanes {
     let world = tracer.world;
@@ -109,18 +210,14 @@ pub(super) fn after4<R: Recorder>(
 ) -> Lanes {
     let (r4, live, stack, depth) = (&g.r4, g.live, g.stack, g.depth);
     let world = tracer.world;
-    let Some((center, radius, surface)) = glass_ball(world, hits, live) else {
+    let Some(m) = meet4(world, r4, hits, live, stack) else {
         if world.media[stack.top() as usize].sigma != Vec3::ZERO {
             return one_by_one(tracer, g, hits, offsets);
         }
         // Out of the ball onto the floor, say: lit together where the lanes can be.
         return super::shade4(tracer, g, hits, offsets);
     };
-    let (p, ng, side) = ball_hit(r4, hits.t, center, radius, live);
-    let Some(front) = side else {
-        return one_by_one(tracer, g, hits, offsets);
-    };
-    let Some(cr) = crossing(surface, front, stack) else {
+    let Some(cr) = crossing(m.surface, m.front, stack) else {
         return one_by_one(tracer, g, hits, offsets);
     };
     tracer.rays += u64::from(live.count_ones());
@@ -130,26 +227,44 @@ pub(super) fn after4<R: Recorder>(
     } else {
         V3::lanes(std::array::from_fn(|k| transmittance(sigma, hits.t[k])))
     };
-    // On a ball the shading normal is the geometric one, so it faces the ray with it.
-    let n_face = if front { ng } else { ng.neg() };
+    let (n_face, ns_face) = (m.n_face, m.ns_face);
     let eps = Vec4::splat(RAY_EPSILON);
-    let p_out = p.add(n_face.scale(eps));
-    let p_in = p.sub(n_face.scale(eps));
+    let p_out = m.p.add(n_face.scale(eps));
+    let p_in = m.p.sub(n_face.scale(eps));
     let w = g.weight.mul(atten);
     let m_to = &world.media[cr.to as usize];
     let (n1, n2) = (world.media[cr.from as usize].ior, m_to.ior);
-    let (t_dir, tir, cos_i) = refract4(r4.d, n_face, n1 / n2);
+    let eta = n1 / n2;
+    let (mut t_dir, mut tir, mut cos_i) = refract4(r4.d, ns_face, eta);
+    if !m.smooth {
+        // A refraction that would leave on the wrong side of the face is redone about the
+        // geometric normal.
+        let redo = !tir & t_dir.dot(n_face).cmpge(Vec4::ZERO);
+        if redo.any() {
+            let (t2, tir2, cos2) = refract4(r4.d, n_face, eta);
+            t_dir = t2.select(redo, t_dir);
+            tir = (redo & tir2) | (!redo & tir);
+            cos_i = Vec4::select(redo, cos2, cos_i);
+        }
+    }
     let one = Vec4::ONE;
     let f = Vec4::select(tir, one, fresnel4(cos_i, n1, n2));
     let min_energy = Vec4::splat(world.settings.min_energy);
     let mut valid = live;
     let mut color = V3::splat(Vec3::ZERO);
-    // The reflected lanes: the mirror direction about the (shading = geometric) normal.
+    // The reflected lanes: the mirror direction about the shading normal (about the geometric
+    // one where that would go below the surface).
     let wf = w.scale(f);
     let reflect = max4(wf).cmpge(min_energy).bitmask() & live;
     if reflect != 0 {
-        let k2 = Vec4::splat(2.0) * r4.d.dot(n_face);
-        let r = r4.d.sub(n_face.scale(k2));
+        let mirror = |n: V3| r4.d.sub(n.scale(Vec4::splat(2.0) * r4.d.dot(n)));
+        let mut r = mirror(ns_face);
+        if !m.smooth {
+            let below = r.dot(n_face).cmple(Vec4::ZERO);
+            if below.any() {
+                r = mirror(n_face).select(below, r);
+            }
+        }
         let child = Group {
             r4: Ray4::new(p_out, r),
             live: reflect,
