@@ -14,23 +14,31 @@
 //! Units: metres; point lights in W/sr, area lights in W/(m²·sr); the film holds linear radiance.
 //!
 //! # Performance
-//! Primary rays go four samples of a pixel at a time (`packet`, structure of arrays over SSE
-//! lanes): their camera rays, their first hits on the solids and lights, and, for lanes ending on
-//! an opaque surface lit by single-sample area lights, the direct light with its shadow rays —
-//! the floor and walls around a liquid, most of a frame's samples. Every lane performs the
+//! Samples go four of a pixel at a time (`packet`, structure of arrays over SSE lanes): their
+//! camera rays, their first hits on the solids and lights, and, for lanes ending on an opaque
+//! surface lit by single-sample area lights, the direct light with its shadow rays — the floor
+//! and walls around a liquid, most of a frame's samples. Below the first hit the lanes stay
+//! together as a group (`packet/glass.rs`) for as long as they all cross the same glass ball or
+//! liquid faces between the same two media on the same side: the Fresnel split, the refracted
+//! and reflected rays, their next hits, the surfaces they land on and their shadow rays through
+//! the ball all run in lanes; lanes that part (different objects, a light seen directly, a face
+//! to skip) continue in the scalar integrator from the hits found. Every lane performs the
 //! scalar integrator's operations in the same order, so the image has the same bits either way
-//! (tested on the glass sphere and on scenes with checkers, lobes, mirrors, capsules,
-//! half-spaces, glass, two lights and a liquid mesh); a lane needing more (glass, a mirror, a
-//! light seen directly, a mesh triangle, a shadow ray through glass) continues in the scalar
-//! integrator from the hit the lanes found.
+//! (tested on the clear and absorbing glass spheres, a smooth-normal liquid ball and scenes
+//! with checkers, lobes, mirrors, capsules, half-spaces, glass, two lights and a liquid mesh).
+//! Groups need trees without random draws below the first hit (no glossy blur): lanes leave a
+//! group at different depths, and their draws would otherwise come in another order. A pixel's
+//! samples are summed in four lanes (sample `s` in lane `s mod 4`, grouped or alone).
 //!
 //! Figures (criterion on the shared 2-core machine, with Mitsuba 3 timed in the same run) are in
 //! the README's table. Instruction counts (callgrind, `examples/profile.rs frame 64 64`, one
-//! thread): the glass-sphere frame went from 375.5 M to 228.5 M (1 430 → 870 per sample; the
-//! floor-only scene 966 → 404). What remains: samples that meet the glass ball (7 % of them)
-//! take 44 % of the instructions in the scalar integrator — about five secondary rays and two
-//! shadow rays each at ~830 instructions a ray; tracing whole ray trees four lanes in lockstep
-//! was tried and cost more than it saved (few lanes stay together below the first hit).
+//! thread): the glass-sphere frame went from 375.5 M to 228.5 M with four-lane primary rays
+//! (1 430 → 870 per sample), then to 134.1 M with lane groups through the glass (510 per
+//! sample): the ball's samples, 7 % of them, took 44 % of the instructions in the scalar
+//! integrator, and four sky lanes at once now return the background without per-lane work.
+//! Tried and not kept: splitting a group into the lanes on a ball and the rest (more tests
+//! than it saved); fat LTO with one codegen unit (2 % fewer instructions for a 3-minute build).
+//!
 //! Rays against the 1 M-triangle mesh are bound by memory latency (150–280 ns a load on this
 //! machine, 18 MB of four-wide nodes and 43 MB of triangles against a 4 MB L2). The hierarchy
 //! answers with leaves of up to four triangles tested together (bit-exact lanes of
@@ -39,7 +47,8 @@
 //! children's children start) and huge pages: random rays 1 195 → 795 instructions each and
 //! 2.4× faster, the mesh frame about 1.3×. Still open: 64-byte quantised nodes, eight-wide
 //! nodes, shadow rays that cross the ball restarting from the root. Tried and not kept
-//! (measured worse): lockstep trees, the two children of a glass hit intersected as two lanes,
+//! (measured worse): whole trees in lockstep, every lane through every branch (the groups
+//! above let lanes part instead), the two children of a glass hit intersected as two lanes,
 //! single rays through the four-lane tests, shadow rays skipping their start solid, a deferred
 //! Möller–Trumbore division, leaves larger than four, child bounds computed during
 //! partitioning, builds for AVX2 (`target-cpu=x86-64-v3`: 6 % less time, not worth a binary
