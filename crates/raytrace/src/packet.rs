@@ -18,6 +18,7 @@ use glam::{BVec4A, Vec3, Vec4};
 use crate::camera::Camera;
 use crate::geometry::{Analytic, Ray};
 use crate::integrator::{MediumStack, RAY_EPSILON, RayKind, Recorder, Tracer};
+use crate::sampler::pair;
 use crate::world::{Hit, HitKind, LightSource, Surface, World};
 
 mod glass;
@@ -233,15 +234,26 @@ impl Hits4 {
 }
 
 /// Whether the scene allows the four-lane path: few solids tested one by one, air that does not
-/// absorb (every primary ray starts in it), and lights that are single-sample area lights.
+/// absorb (every primary ray starts in it), and area lights of at most [`MAX_CELLS`] cells in
+/// all.
 pub(crate) fn eligible(world: &World) -> bool {
     world.object_bvh.nodes.is_empty()
         && world.media.first().is_some_and(|m| m.sigma == Vec3::ZERO)
         && world.settings.max_depth >= 1
-        && world
-            .lights
-            .iter()
-            .all(|l| matches!(*l, LightSource::Area { gx: 1, gy: 1, .. }))
+        && light_cells(world) <= MAX_CELLS
+}
+
+/// The cells of a scene's multi-sample area lights, all together: the jitters a shading point
+/// draws.
+pub(crate) fn light_cells(world: &World) -> usize {
+    world
+        .lights
+        .iter()
+        .map(|l| match *l {
+            LightSource::Area { gx, gy, .. } if gx * gy > 1 => (gx * gy) as usize,
+            _ => 0,
+        })
+        .sum()
 }
 
 /// As [`World::intersect`] for four rays, each in its lane's `(t_min, t_max)`. The parts tested
@@ -495,6 +507,11 @@ fn shade4<R: Recorder>(
         tracer.rays += u64::from(g.live.count_ones());
         return (V3::splat(world.settings.background * Vec3::ONE), g.live);
     }
+    if world.light_cells > 0 && !all_plain(world, g, hits) {
+        // A lane the scalar integrator takes would draw its light jitters before the plain
+        // lanes draw theirs: all four go one by one, in sample order.
+        return glass::one_by_one(tracer, g, hits, offsets);
+    }
     let shaded = if g.live == 0b1111 {
         uniform(world, &g.r4, hits, g.depth > 0)
     } else {
@@ -518,8 +535,31 @@ fn shade4<R: Recorder>(
     out
 }
 
-/// As the scalar `local` for the lanes of `sh` (their single-sample area lights at the lanes'
-/// `offsets`, shadow rays starting in the media `stack`): ambient plus direct light.
+/// Area-light cells one lane's shading point may draw jitters for (the lights of a scene that
+/// draw more take the scalar path).
+pub(crate) const MAX_CELLS: usize = 64;
+
+/// A hit the four-lane shading takes for a lane of weight `w`: an opaque, non-mirror surface (a
+/// faint mirror too, where this lane's weight does not trace its reflection).
+#[inline(always)]
+fn plain_for(world: &World, kind: HitKind, w: Vec3) -> Option<u32> {
+    plain_material(world, kind).filter(|&m| {
+        let refl = world.materials[m as usize].reflectivity;
+        !(refl > 0.0 && (w * refl).max_element() >= world.settings.min_energy)
+    })
+}
+
+/// Whether every live lane of `g` missed or hit a surface [`plain_for`] takes.
+fn all_plain(world: &World, g: &glass::Group, hits: &Hits4) -> bool {
+    (0..4).filter(|k| g.live & (1 << k) != 0).all(|k| {
+        hits.get(k)
+            .is_none_or(|h| plain_for(world, h.kind, g.weight.lane(k)).is_some())
+    })
+}
+
+/// As the scalar `local` for the lanes of `sh` (area lights at the lanes' stratified `offsets`
+/// when single-sample, at jittered cells otherwise; point lights; shadow rays starting in the
+/// media `stack`): ambient plus direct light.
 fn direct4<R: Recorder>(
     tracer: &mut Tracer<'_, R>,
     sh: &Shade4,
@@ -528,75 +568,148 @@ fn direct4<R: Recorder>(
     stack: MediumStack,
 ) -> V3 {
     let world = tracer.world;
-    let s4 = Vec4::new(offsets[0][0], offsets[1][0], offsets[2][0], offsets[3][0]);
-    let t4 = Vec4::new(offsets[0][1], offsets[1][1], offsets[2][1], offsets[3][1]);
-    let two = Vec4::splat(2.0);
-    let one = Vec4::ONE;
-    let (a, b) = (two * s4 - one, two * t4 - one);
-    let mut c = sh.base;
-    for light in &world.lights {
-        let LightSource::Area {
-            center,
-            u,
-            v,
-            normal,
-            sample_radiance: scale,
-            ..
-        } = *light
-        else {
-            continue;
-        };
-        // As `area_term`, four lanes at once.
-        let q = V3::splat(center)
-            .add(V3::splat(u).scale(a))
-            .add(V3::splat(v).scale(b));
-        let l = q.sub(sh.p);
-        let d2 = l.dot(l);
-        let d = sqrt4(d2);
-        let ldir = l.div(d);
-        let cos_l = -ldir.dot(V3::splat(normal));
-        let cos_i = ldir.dot(sh.ns);
-        let zero = Vec4::ZERO;
-        // `!(x <= 0)` rather than `x > 0`, as the scalar test (a NaN passes both).
-        let lit = sh.mask & !cos_l.cmple(zero) & !cos_i.cmple(zero) & !ldir.dot(sh.ng).cmple(zero);
-        if !lit.any() {
-            continue;
-        }
-        let geo = cos_l * cos_i / d2;
-        let dist = d * Vec4::splat(1.0 - 1e-5);
-        let shadow_ray = Ray4::new(sh.p, ldir);
-        let lit_bits = lit.bitmask();
-        let shadow = intersect4(world, &shadow_ray, zero, dist, false, lit_bits);
-        let mut brdf = sh.diffuse;
-        if sh.spec.iter().any(Option::is_some) {
-            brdf = with_lobes(world, sh, &ldir, r4, brdf);
-        }
-        let term = V3::splat(scale).scale(geo).mul(brdf);
-        // Transmittance: 1 past nothing, 0 at an opaque surface, else the scalar shadow ray.
-        let blocked = shadow.hit.bitmask() & lit_bits;
-        let (mut dark, mut glass) = ([false; 4], 0u32);
-        for (k, d) in dark.iter_mut().enumerate() {
-            if blocked & (1 << k) != 0 {
-                if opaque(world, shadow.kind[k]) {
-                    *d = true;
-                } else {
-                    glass |= 1 << k;
+    // The cells' jitters, drawn lane after lane in the order the scalar `local` of each sample
+    // draws them (light after light, row after row).
+    let mut jitter = [[[0.0f32; 2]; MAX_CELLS]; 4];
+    if world.light_cells > 0 {
+        for (k, cells) in jitter.iter_mut().enumerate() {
+            if sh.mask.bitmask() & (1 << k) != 0 {
+                for cell in &mut cells[..world.light_cells] {
+                    *cell = pair(tracer.rng);
                 }
             }
         }
-        tracer.rays += u64::from((lit_bits & !glass).count_ones());
-        let dark = BVec4A::from_array(dark);
-        let t = Vec4::select(dark, Vec4::ZERO, Vec4::ONE);
-        let mut tr = V3 { x: t, y: t, z: t };
-        if glass != 0 {
-            glass::shadow4(tracer, &shadow_ray, &shadow, glass, dist, stack, &mut tr);
+    }
+    let two = Vec4::splat(2.0);
+    let one = Vec4::ONE;
+    let mut c = sh.base;
+    let mut drawn = 0;
+    for light in &world.lights {
+        match *light {
+            LightSource::Point {
+                position,
+                intensity,
+            } => {
+                let l = V3::splat(position).sub(sh.p);
+                let d2 = l.dot(l);
+                let d = sqrt4(d2);
+                let ldir = l.div(d);
+                let cos_i = ldir.dot(sh.ns);
+                let zero = Vec4::ZERO;
+                let lit = sh.mask & !ldir.dot(sh.ng).cmple(zero) & !cos_i.cmple(zero);
+                if lit.any() {
+                    let brdf = brdf4(world, sh, &ldir, r4);
+                    let term = V3::splat(intensity).div(d2).scale(cos_i).mul(brdf);
+                    light_point(tracer, sh, stack, &mut c, (ldir, d, lit, term));
+                }
+            }
+            LightSource::Area {
+                center,
+                u,
+                v,
+                normal,
+                gx,
+                gy,
+                sample_radiance: scale,
+                inv_grid: [inv_gx, inv_gy],
+                ..
+            } => {
+                // As `area_term` at the cell coordinates (s, t) of each lane.
+                let mut at = |s: Vec4, t: Vec4| {
+                    let q = V3::splat(center)
+                        .add(V3::splat(u).scale(two * s - one))
+                        .add(V3::splat(v).scale(two * t - one));
+                    let l = q.sub(sh.p);
+                    let d2 = l.dot(l);
+                    let d = sqrt4(d2);
+                    let ldir = l.div(d);
+                    let cos_l = -ldir.dot(V3::splat(normal));
+                    let cos_i = ldir.dot(sh.ns);
+                    let zero = Vec4::ZERO;
+                    // `!(x <= 0)` rather than `x > 0`, as the scalar test (a NaN passes both).
+                    let lit = sh.mask
+                        & !cos_l.cmple(zero)
+                        & !cos_i.cmple(zero)
+                        & !ldir.dot(sh.ng).cmple(zero);
+                    if lit.any() {
+                        let geo = cos_l * cos_i / d2;
+                        let brdf = brdf4(world, sh, &ldir, r4);
+                        let term = V3::splat(scale).scale(geo).mul(brdf);
+                        let dist = d * Vec4::splat(1.0 - 1e-5);
+                        light_point(tracer, sh, stack, &mut c, (ldir, dist, lit, term));
+                    }
+                };
+                if gx * gy == 1 {
+                    // One sample: the stratified offset each pixel sample owns.
+                    let lane = |i: usize| Vec4::from_array(std::array::from_fn(|k| offsets[k][i]));
+                    at(lane(0), lane(1));
+                    continue;
+                }
+                let (inv_gx, inv_gy) = (Vec4::splat(inv_gx), Vec4::splat(inv_gy));
+                for j in 0..gy {
+                    for i in 0..gx {
+                        let cell = |axis: usize| {
+                            Vec4::from_array(std::array::from_fn(|k| jitter[k][drawn][axis]))
+                        };
+                        let s = (Vec4::splat(i as f32) + cell(0)) * inv_gx;
+                        let t = (Vec4::splat(j as f32) + cell(1)) * inv_gy;
+                        drawn += 1;
+                        at(s, t);
+                    }
+                }
+            }
         }
-        // As the scalar `local`: a dark shadow adds nothing.
-        let z = Vec4::ZERO;
-        let dark = tr.x.cmpeq(z) & tr.y.cmpeq(z) & tr.z.cmpeq(z);
-        c = c.add(tr.mul(term)).select(lit & !dark, c);
     }
     c
+}
+
+/// The lanes' BRDFs towards `ldir`: Lambert, plus the Phong lobes of those that have one.
+#[inline(always)]
+fn brdf4(world: &World, sh: &Shade4, ldir: &V3, r4: &Ray4) -> V3 {
+    if sh.spec.iter().any(Option::is_some) {
+        with_lobes(world, sh, ldir, r4, sh.diffuse)
+    } else {
+        sh.diffuse
+    }
+}
+
+/// One light point's contribution to the lanes `lit` of `sh` (direction, shadow-ray length and
+/// unshadowed term per lane), added into `c` where the shadow ray lets light through: 1 past
+/// nothing, 0 at an opaque surface, the scalar shadow ray's transmittance through glass.
+#[inline(always)]
+fn light_point<R: Recorder>(
+    tracer: &mut Tracer<'_, R>,
+    sh: &Shade4,
+    stack: MediumStack,
+    c: &mut V3,
+    (ldir, dist, lit, term): (V3, Vec4, BVec4A, V3),
+) {
+    let world = tracer.world;
+    let zero = Vec4::ZERO;
+    let shadow_ray = Ray4::new(sh.p, ldir);
+    let lit_bits = lit.bitmask();
+    let shadow = intersect4(world, &shadow_ray, zero, dist, false, lit_bits);
+    let blocked = shadow.hit.bitmask() & lit_bits;
+    let (mut dark, mut glass) = ([false; 4], 0u32);
+    for (k, d) in dark.iter_mut().enumerate() {
+        if blocked & (1 << k) != 0 {
+            if opaque(world, shadow.kind[k]) {
+                *d = true;
+            } else {
+                glass |= 1 << k;
+            }
+        }
+    }
+    tracer.rays += u64::from((lit_bits & !glass).count_ones());
+    let dark = BVec4A::from_array(dark);
+    let t = Vec4::select(dark, Vec4::ZERO, Vec4::ONE);
+    let mut tr = V3 { x: t, y: t, z: t };
+    if glass != 0 {
+        glass::shadow4(tracer, &shadow_ray, &shadow, glass, dist, stack, &mut tr);
+    }
+    // As the scalar `local`: a dark shadow adds nothing.
+    let dark = tr.x.cmpeq(zero) & tr.y.cmpeq(zero) & tr.z.cmpeq(zero);
+    *c = c.add(tr.mul(term)).select(lit & !dark, *c);
 }
 
 /// The diffuse BRDFs `brdf` plus the Phong lobes of the lanes that have one, towards `ldir`
@@ -825,11 +938,7 @@ fn lane_by_lane<R: Recorder>(
         };
         let w = g.weight.lane(k);
         // A mirror that this lane's weight still traces needs the scalar integrator too.
-        let plain = plain_material(world, hit.kind).filter(|&m| {
-            let refl = world.materials[m as usize].reflectivity;
-            !(refl > 0.0 && (w * refl).max_element() >= world.settings.min_energy)
-        });
-        let Some(material) = plain else {
+        let Some(material) = plain_for(world, hit.kind, w) else {
             // The scalar integrator from the hit found here (as `radiance` would find it).
             tracer.light_offset = offsets[k];
             let id = tracer.rec.begin(None, g.kind, g.depth, ray, w);
@@ -1138,10 +1247,30 @@ max_depth = 6
 
     #[test]
     fn scenes_the_lanes_cannot_take_go_one_by_one() {
+        // 0.64 m² × 256 per m²: 164 cells, more jitters than a lane keeps.
         let (mut scene, meshes) = busy_scene("chalk", "chalk");
         if let liquidsim_scene::Light::Area { sample_density, .. } = &mut scene.lights[0] {
-            *sample_density = 64.0;
+            *sample_density = 256.0;
         }
         assert!(!World::new(&scene, &meshes).expect("world").packets);
+    }
+
+    #[test]
+    fn packets_match_scalar_with_soft_shadows_and_a_point_light() {
+        // The busy scene's first light sampled on a jittered grid (0.64 m² × 16 per m²: ten
+        // cells, each drawing its jitter from the pixel's stream), a point light beside it.
+        for (wall, ball) in [("chalk", "plastic"), ("plastic", "chalk")] {
+            let (mut scene, meshes) = busy_scene(wall, ball);
+            if let liquidsim_scene::Light::Area { sample_density, .. } = &mut scene.lights[0] {
+                *sample_density = 16.0;
+            }
+            scene.lights.push(liquidsim_scene::Light::Point {
+                position: Vec3::new(0.5, 1.5, 1.5),
+                intensity: Vec3::splat(2.0),
+            });
+            let world = World::new(&scene, &meshes).expect("world");
+            assert!(world.light_cells > 1 && !world.glass_lanes);
+            same_both_ways(world, 40, 8);
+        }
     }
 }

@@ -308,6 +308,8 @@ pub struct World {
     /// Whether the four-lane path may keep lanes together through transparent solids (no
     /// random draws below the first hit: see `packet::glass_eligible`).
     pub(crate) glass_lanes: bool,
+    /// Cells of the multi-sample area lights in all (`packet::light_cells`).
+    pub(crate) light_cells: usize,
 }
 
 fn medium_of(m: Medium, fluids: usize) -> Result<MediumId, RenderError> {
@@ -557,10 +559,12 @@ impl World {
             fingerprint: 0,
             packets: false,
             glass_lanes: false,
+            light_cells: 0,
         };
         world.fingerprint = world.compute_fingerprint(scene);
         world.packets = crate::packet::eligible(&world);
         world.glass_lanes = crate::packet::glass_eligible(&world);
+        world.light_cells = crate::packet::light_cells(&world);
         Ok(world)
     }
 

@@ -22,9 +22,11 @@ use crate::optics::transmittance;
 use crate::world::{Hit, HitKind, Surface, World};
 
 /// Whether the scene lets lanes stay together below the first hit: nothing draws a random
-/// number there (no blurred material or medium).
+/// number there (no blurred material or medium, no multi-sample area light).
 pub(crate) fn glass_eligible(world: &World) -> bool {
-    world.materials.iter().all(|m| m.blur == 0.0) && world.media.iter().all(|m| m.blur == 0.0)
+    world.materials.iter().all(|m| m.blur == 0.0)
+        && world.media.iter().all(|m| m.blur == 0.0)
+        && super::light_cells(world) == 0
 }
 
 /// The analytic ball of a transparent solid every lane in `live` hit: its centre, radius and
@@ -298,7 +300,7 @@ pub(super) fn after4<R: Recorder>(
 }
 
 /// The lanes of `g` one by one in the scalar integrator, from the hits found.
-fn one_by_one<R: Recorder>(
+pub(super) fn one_by_one<R: Recorder>(
     tracer: &mut Tracer<'_, R>,
     g: &Group,
     hits: &Hits4,
