@@ -16,8 +16,9 @@
 //! # Performance
 //! Samples go four of a pixel at a time (`packet`, structure of arrays over SSE lanes): their
 //! camera rays, their first hits on the solids and lights, and, for lanes ending on an opaque
-//! surface lit by single-sample area lights, the direct light with its shadow rays — the floor
-//! and walls around a liquid, most of a frame's samples. Below the first hit the lanes stay
+//! surface, the direct light with its shadow rays (point lights, and area lights of up to 64
+//! cells in all, each lane drawing its cells' jitters in the scalar order) — the floor and walls
+//! around a liquid, most of a frame's samples. Below the first hit the lanes stay
 //! together as a group (`packet/glass.rs`) for as long as they all cross the same glass ball or
 //! liquid faces between the same two media on the same side: the Fresnel split, the refracted
 //! and reflected rays, their next hits, the surfaces they land on and their shadow rays through
@@ -26,8 +27,10 @@
 //! scalar integrator's operations in the same order, so the image has the same bits either way
 //! (tested on the clear and absorbing glass spheres, a smooth-normal liquid ball and scenes
 //! with checkers, lobes, mirrors, capsules, half-spaces, glass, two lights and a liquid mesh).
-//! Groups need trees without random draws below the first hit (no glossy blur): lanes leave a
-//! group at different depths, and their draws would otherwise come in another order. A pixel's
+//! Groups need trees without random draws below the first hit (no glossy blur, no multi-sample
+//! area light): lanes leave a group at different depths, and their draws would otherwise come
+//! in another order; for the same reason, with multi-sample lights four lanes of which one
+//! needs the scalar integrator all go one by one. A pixel's
 //! samples are summed in four lanes (sample `s` in lane `s mod 4`, grouped or alone).
 //!
 //! Figures (criterion on the shared 2-core machine, with Mitsuba 3 timed in the same run) are in

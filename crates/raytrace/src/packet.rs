@@ -1,14 +1,14 @@
 //! Four pixel samples at once: their primary rays, and the direct light of those that end on an
-//! opaque surface lit by single-sample area lights — most of a frame's samples (the floor and
-//! walls around a liquid) — are traced side by side in structure-of-arrays form, four lanes per
-//! SSE instruction. Lanes that all enter the same glass ball or liquid go on together below it
-//! (`glass`). Every lane computes exactly what the scalar integrator computes, operation for
-//! operation (same order, same IEEE results), so the image is the same bytes either way; a lane
-//! whose sample needs more (a mirror, a light seen directly, a face seen from the wrong side,
-//! lanes that part) continues in the scalar integrator from the hit found here. Four lanes on
-//! one plane, box or ball with a plain material are shaded together; mixed lanes are prepared
-//! one by one and lit together. Scenes with point lights, multi-sample area lights, an
-//! absorbing atmosphere or more than a handful of solids take the scalar path.
+//! opaque surface — most of a frame's samples (the floor and walls around a liquid) — are traced
+//! side by side in structure-of-arrays form, four lanes per SSE instruction. Lanes that all
+//! enter the same glass ball or liquid go on together below it (`glass`). Every lane computes
+//! exactly what the scalar integrator computes, operation for operation (same order, same IEEE
+//! results, the same random draws in the same order), so the image is the same bytes either
+//! way; a lane whose sample needs more (a mirror, a light seen directly, a face seen from the
+//! wrong side, lanes that part) continues in the scalar integrator from the hit found here.
+//! Four lanes on one plane, box or ball with a plain material are shaded together; mixed lanes
+//! are prepared one by one and lit together. Scenes with an absorbing atmosphere, more than a
+//! handful of solids or area lights of more than [`MAX_CELLS`] cells take the scalar path.
 //!
 //! The tests `packets_match_scalar_*` render scenes both ways and compare every pixel's bits;
 //! `four_lane_hits_are_the_scalar_hits` compares the intersection lane by lane.
