@@ -67,13 +67,16 @@ fn chunks_of(ranges: &[[u32; 2]], own: u32, out: &mut Vec<Chunk>) -> Option<(usi
     at
 }
 
-/// Eight neighbours found in the first relaxation pass: the chunk (an index into the cell's
-/// list), 1 − q (0 for lanes at or beyond h) and the distances.
-#[derive(Clone, Copy)]
-pub(crate) struct Found8 {
-    chunk: u32,
-    om: [f32; 8],
-    r: [f32; 8],
+/// The distance terms of eight candidates at `d = p_j − p_i` (lanes of `m`): the lanes within
+/// h, the distances r and 1 − q (0 for lanes at or beyond h). The relaxation's second pass
+/// recomputes them from the same positions (the same bits) rather than storing them for every
+/// chunk of the first.
+#[inline(always)]
+fn omega<W: Wide>(d: P8<W>, m: W::Mask, h2: W, inv_h: W) -> (W::Mask, W, W) {
+    let r2 = d.dot(d);
+    let close = r2.lt(h2) & m;
+    let rl = r2.sqrt();
+    (close, rl, W::keep(close, W::splat(1.0) - rl * inv_h))
 }
 
 /// Per-worker scratch buffers of the colour sweeps.
@@ -81,8 +84,9 @@ pub(crate) struct Found8 {
 pub(crate) struct Scratch {
     fluid_chunks: Vec<Chunk>,
     boundary_chunks: Vec<Chunk>,
-    fluid: Vec<Found8>,
-    boundary: Vec<Found8>,
+    /// The chunks (indices into the cell's lists) with a lane within h of the particle.
+    fluid: Vec<u32>,
+    boundary: Vec<u32>,
 }
 
 /// Whether this CPU runs the AVX2 kernels.
@@ -219,7 +223,7 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool>(
             // Everything that does not depend on vi first, off the serial path: 1/r (0 where
             // not within h or coincident) and dt/2·(1 − q)/r.
             let rl = r2.sqrt();
-            let inv = W::select(close & r2.gt(zero), one / rl, zero);
+            let inv = W::keep(close & r2.gt(zero), one / rl);
             let k = half_dt * (one - rl * inv_h) * inv;
             let (sigma, beta) = if SINGLE {
                 (W::splat(fi.sigma), W::splat(fi.beta))
@@ -321,7 +325,7 @@ unsafe fn boundary_cell<W: Wide, const PLAIN: bool>(
     let bd = c.bd;
     let h2 = W::splat(c.h2);
     let inv_h = W::splat(c.inv_h);
-    let (zero, one) = (W::splat(0.0), W::splat(1.0));
+    let zero = W::splat(0.0);
     let single = c.fluids.len() == 1;
     let cc = bd.grid.cell_coord[bc as usize];
     let mut ranges = [[0u32; 2]; 27];
@@ -353,17 +357,15 @@ unsafe fn boundary_cell<W: Wide, const PLAIN: bool>(
             let m = W::load_mask(&ch.mask);
             // SAFETY: fluid positions are only read in this phase; lanes are in range.
             let d = unsafe { c.pos.load::<W>(ch.j as usize, m) } - p8;
-            let r2 = d.dot(d);
-            let close = r2.lt(h2) & m;
             // Branch-free, as in the relaxation: chunks without a close lane add zero.
-            let om = W::select(close, one - r2.sqrt() * inv_h, zero);
+            let (close, _, om) = omega(d, m, h2, inv_h);
             let om2 = om * om;
             rho8 += om2;
             if !PLAIN && c.near {
                 rhon8 += om2 * om;
             }
             if !PLAIN && !single && W::any(close) {
-                let (bits, r2) = (W::bits(close), r2.to_array());
+                let (bits, r2) = (W::bits(close), d.dot(d).to_array());
                 for (k, &r2k) in r2.iter().enumerate() {
                     if bits >> k & 1 != 0 && r2k < nearest.0 {
                         nearest = (r2k, c.fluid[ch.j as usize + k]);
@@ -438,8 +440,9 @@ unsafe fn relax_avx2<const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mut Scratch
 }
 
 /// First relaxation pass over one chunk (number `k` of its list): adds its (near) density
-/// terms and records it in `out` if it has a lane within h. Branch-free: whether a chunk has a
-/// close lane is too random to predict, so every chunk is evaluated and kept only if it has one.
+/// terms and records its number in `out` if it has a lane within h. Branch-free: whether a
+/// chunk has a close lane is too random to predict, so every chunk is evaluated and its number
+/// written, the length advanced only if it has one.
 ///
 /// # Safety
 /// The chunk's lanes must be readable; `out` must have spare capacity for one more.
@@ -454,16 +457,12 @@ unsafe fn scan<W: Wide, const NEAR: bool>(
     inv_h: W,
     rho: &mut W,
     rhon: &mut W,
-    out: &mut Vec<Found8>,
+    out: &mut Vec<u32>,
 ) {
-    let (zero, one) = (W::splat(0.0), W::splat(1.0));
     let m = W::load_mask(&ch.mask);
     // SAFETY: the caller's contract.
     let d = unsafe { src.load::<W>(ch.j as usize, m) } - p8;
-    let r2 = d.dot(d);
-    let close = r2.lt(h2) & m;
-    let rl = r2.sqrt();
-    let om = W::select(close, one - rl * inv_h, zero);
+    let (close, _, om) = omega(d, m, h2, inv_h);
     let om2 = om * om;
     *rho += om2;
     if NEAR {
@@ -473,11 +472,7 @@ unsafe fn scan<W: Wide, const NEAR: bool>(
     debug_assert!(len < out.capacity());
     // SAFETY: the caller reserved the slot.
     unsafe {
-        out.as_mut_ptr().add(len).write(Found8 {
-            chunk: k as u32,
-            om: om.to_array(),
-            r: rl.to_array(),
-        });
+        out.as_mut_ptr().add(len).write(k as u32);
         out.set_len(len + W::any(close) as usize);
     }
 }
@@ -487,7 +482,7 @@ unsafe fn scan<W: Wide, const NEAR: bool>(
 #[inline(always)]
 fn inv_r<W: Wide>(om: W, r: W) -> W {
     let zero = W::splat(0.0);
-    W::select(om.gt(zero) & r.gt(zero), W::splat(1.0) / r, zero)
+    W::keep(om.gt(zero) & r.gt(zero), W::splat(1.0) / r)
 }
 
 /// Double density relaxation (Clavet Algorithm 2, thesis eqs. 2.5–2.9) of the particles of
@@ -555,22 +550,25 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mu
         let (pv, pnv) = (W::splat(p), W::splat(pn));
         let mut dx = P8::<W>::splat(Vec3A::ZERO);
         if p != 0.0 || pn != 0.0 {
-            for f in fluid.iter() {
-                let ch = &fch[f.chunk as usize];
+            for &k in fluid.iter() {
+                let ch = &fch[k as usize];
                 let (j, m) = (ch.j as usize, W::load_mask(&ch.mask));
-                let (om, r) = (W::from_array(f.om), W::from_array(f.r));
+                // i's and j's positions are those of the first pass: each j is in one chunk,
+                // and the chunks are updated one after another.
                 let pj = unsafe { pos.load::<W>(j, m) };
+                let d = pj - p8;
+                let (_, r, om) = omega(d, m, h2, inv_h);
                 let p = if NEAR { pv + pnv * om } else { pv };
-                let dd = (pj - p8).scale(inv_r(om, r)).scale(half * om * p);
+                let dd = d.scale(inv_r(om, r)).scale(half * om * p);
                 unsafe { pos.store(j, m, pj + dd) };
                 dx += dd;
             }
         }
-        for f in boundary.iter() {
-            let ch = &bch[f.chunk as usize];
+        for &k in boundary.iter() {
+            let ch = &bch[k as usize];
             let (j, m) = (ch.j as usize, W::load_mask(&ch.mask));
-            let (om, r) = (W::from_array(f.om), W::from_array(f.r));
             let d = unsafe { c.bpos.load::<W>(j, m) } - p8;
+            let (_, r, om) = omega(d, m, h2, inv_h);
             // Walls push and never pull: a cohesive fluid's negative pressure is its surface
             // tension, and letting it act on boundary particles glues the fluid to every wall
             // (a falling blob spreads into a film). Water's pressures are never negative, so

@@ -161,6 +161,8 @@ pub(crate) trait Wide:
     fn gt(self, o: Self) -> Self::Mask;
     /// `a` in the lanes of `m`, `b` elsewhere.
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
+    /// `a` in the lanes of `m`, +0 elsewhere: `select(m, a, 0)` in one bitwise and.
+    fn keep(m: Self::Mask, a: Self) -> Self;
     /// The mask of lanes k with bit k of `bits` set.
     fn mask(bits: u32) -> Self::Mask;
     /// The mask stored as eight lanes (each all bits set or clear).
@@ -264,6 +266,10 @@ impl Wide for Pair {
     #[inline(always)]
     fn select(m: PairMask, a: Pair, b: Pair) -> Pair {
         Pair(Vec4::select(m.0, a.0, b.0), Vec4::select(m.1, a.1, b.1))
+    }
+    #[inline(always)]
+    fn keep(m: PairMask, a: Pair) -> Pair {
+        Self::select(m, a, Self::splat(0.0))
     }
     #[inline(always)]
     fn mask(bits: u32) -> PairMask {
@@ -425,6 +431,10 @@ mod avx {
         #[inline(always)]
         fn select(m: AvxMask, a: Avx, b: Avx) -> Avx {
             Avx(unsafe { _mm256_blendv_ps(b.0, a.0, m.0) })
+        }
+        #[inline(always)]
+        fn keep(m: AvxMask, a: Avx) -> Avx {
+            Avx(unsafe { _mm256_and_ps(m.0, a.0) })
         }
         #[inline(always)]
         fn mask(bits: u32) -> AvxMask {
