@@ -689,6 +689,12 @@ impl Solver {
                     }
                 });
         }
+        self.neighbour_cells();
+    }
+
+    /// Each cell's neighbour ranges: fluid point ranges merged where contiguous, boundary cells.
+    fn neighbour_cells(&mut self) {
+        let cells = self.grid.cells();
         self.nbr.resize(cells, NbrCell::default());
         let grid = &self.grid;
         let bgrid = &self.boundary.grid;
@@ -728,32 +734,43 @@ impl Solver {
                             }
                         }
                     }
-                    let mut nf = 0usize;
-                    let mut nb = 0usize;
+                    // Fluid ranges merged on the fly where contiguous (x-neighbours are
+                    // adjacent in the dense case); rows come in increasing order unless the
+                    // hash wraps, and only then are they sorted and merged again (the same
+                    // maximal runs either way).
+                    let (mut nf, mut nb) = (0usize, 0usize);
+                    let mut ordered = true;
                     for (rf, rb) in rows_f.iter().zip(&rows_b) {
                         for &k in rf.iter().flatten() {
                             let (s, e) = grid.range(k);
-                            nc.f[nf] = [s, e];
-                            nf += 1;
+                            if nf > 0 && nc.f[nf - 1][1] == s {
+                                nc.f[nf - 1][1] = e;
+                            } else {
+                                ordered &= nf == 0 || nc.f[nf - 1][1] < s;
+                                nc.f[nf] = [s, e];
+                                nf += 1;
+                            }
                         }
                         for &k in rb.iter().flatten() {
                             nc.b[nb] = k;
                             nb += 1;
                         }
                     }
-                    // Merge contiguous ranges (x-neighbours are adjacent in the dense case).
-                    let f = &mut nc.f[..nf];
-                    f.sort_unstable_by_key(|r| r[0]);
-                    let mut m = 0usize;
-                    for k in 1..nf {
-                        if f[k][0] == f[m][1] {
-                            f[m][1] = f[k][1];
-                        } else {
-                            m += 1;
-                            f[m] = f[k];
+                    if !ordered {
+                        let f = &mut nc.f[..nf];
+                        f.sort_unstable_by_key(|r| r[0]);
+                        let mut m = 0usize;
+                        for k in 1..nf {
+                            if f[k][0] == f[m][1] {
+                                f[m][1] = f[k][1];
+                            } else {
+                                m += 1;
+                                f[m] = f[k];
+                            }
                         }
+                        nf = m + 1;
                     }
-                    nc.nf = if nf == 0 { 0 } else { (m + 1) as u8 };
+                    nc.nf = nf as u8;
                     nc.nb = nb as u8;
                 }
             });
