@@ -31,6 +31,12 @@ fn contact(x: &mut Vec3A, v: &mut Vec3A, n: Vec3A, depth: f32, mu: f32, dt: f32)
 /// Keeps `x` inside `domain`; returns the largest penetration found (metres, 0 if none).
 #[inline]
 pub(crate) fn collide_domain(x: &mut Vec3A, v: &mut Vec3A, domain: &Aabb, mu: f32, dt: f32) -> f32 {
+    // Most particles are inside on every axis: one test for all three (NaN coordinates fail
+    // it and take the loop, which leaves them alone as before).
+    let (min, max) = (Vec3A::from(domain.min), Vec3A::from(domain.max));
+    if (x.cmpge(min) & x.cmple(max)).all() {
+        return 0.0;
+    }
     let mut worst = 0f32;
     for a in 0..3 {
         let lo = domain.min[a];

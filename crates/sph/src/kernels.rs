@@ -53,16 +53,14 @@ fn chunks_of(ranges: &[[u32; 2]], own: u32, out: &mut Vec<Chunk>) -> Option<(usi
         if (r[0]..r[1]).contains(&own) {
             at = Some((out.len(), r[0]));
         }
-        let mut j = r[0];
-        while j < r[1] {
+        out.extend((r[0]..r[1]).step_by(8).map(|j| {
             let n = (r[1] - j).min(8);
-            out.push(Chunk {
+            Chunk {
                 j,
                 bits: FULL >> (8 - n),
                 mask: TAIL[n as usize],
-            });
-            j += 8;
-        }
+            }
+        }));
     }
     at
 }
@@ -192,8 +190,20 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool>(
     chunks.clear();
     chunks_of(&nc.f[..nc.nf as usize], u32::MAX, chunks);
     let (s, e) = c.grid.range(cell);
+    // The chunks wholly at or before i are a prefix (chunks start in increasing order) of
+    // length `first`, which follows i up or down the cell.
+    let mut first = if c.rev { chunks.len() } else { 0 };
     for k in 0..e - s {
         let i = if c.rev { e - 1 - k } else { s + k };
+        if c.rev {
+            while first > 0 && chunks[first - 1].j + 7 > i {
+                first -= 1;
+            }
+        } else {
+            while first < chunks.len() && chunks[first].j + 7 <= i {
+                first += 1;
+            }
+        }
         let iu = i as usize;
         // SAFETY (all accesses below): the caller's contract; every lane read or written is
         // in a range of this cell's neighbourhood.
@@ -202,9 +212,8 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool>(
         // since that update is the loop's one serial dependency.
         let mut vi = P8::<W>::splat(unsafe { vel.get(iu) });
         let fi = &c.fluids[c.fluid[iu] as usize];
-        // Partners after i only: chunks start in increasing order, so those wholly at or
-        // before i are a prefix, and the few that hold i or start just before it are cut.
-        let first = chunks.partition_point(|ch| ch.j + 7 <= i);
+        // Partners after i only: the chunks after the prefix, the few that hold i or start
+        // just before it cut.
         for ch in &chunks[first..] {
             let j = ch.j as usize;
             let (valid, m) = if ch.j > i {
