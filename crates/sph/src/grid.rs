@@ -102,8 +102,13 @@ impl Colouring {
                 self.keys.push(((col as u64) << 57 | rank, k));
             }
         }
-        // Keys are unique (the cell index), so the unstable sort is deterministic.
-        self.keys.par_sort_unstable();
+        // Keys are unique (the cell index), so the unstable sort is deterministic, and the same
+        // in parallel or not; a few thousand cells sort faster on one thread.
+        if self.keys.len() < 1 << 14 {
+            self.keys.sort_unstable();
+        } else {
+            self.keys.par_sort_unstable();
+        }
         self.cells.clear();
         self.blocks.clear();
         self.class = [0; 9];

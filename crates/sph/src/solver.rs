@@ -706,8 +706,11 @@ impl Solver {
             .par_chunks_mut(RUN)
             .enumerate()
             .for_each(|(run, ncs)| {
-                let mut rows_f = [[None::<u32>; 3]; 9];
-                let mut rows_b = [[None::<u32>; 3]; 9];
+                // Cell indices of the 3×3 rows, `NONE` where a cell is empty.
+                const NONE: u32 = u32::MAX;
+                let some = |k: u32| (k != NONE).then_some(k);
+                let mut rows_f = [[NONE; 3]; 9];
+                let mut rows_b = [[NONE; 3]; 9];
                 let mut prev: Option<IVec3> = None;
                 for (o, nc) in ncs.iter_mut().enumerate() {
                     let c = grid.cell_coord[run * RUN + o];
@@ -717,19 +720,21 @@ impl Solver {
                         let (dy, dz) = (r as i32 % 3 - 1, r as i32 / 3 - 1);
                         if shift {
                             let cc = c + IVec3::new(1, dy, dz);
-                            *rf = [rf[1], rf[2], grid.find_after(rf[2], cc)];
+                            let kf = grid.find_after(some(rf[2]), cc).unwrap_or(NONE);
+                            *rf = [rf[1], rf[2], kf];
                             if has_boundary {
-                                *rb = [rb[1], rb[2], bgrid.find_after(rb[2], cc)];
+                                let kb = bgrid.find_after(some(rb[2]), cc).unwrap_or(NONE);
+                                *rb = [rb[1], rb[2], kb];
                             }
                         } else {
                             let (mut pf, mut pb) = (None, None);
                             for dx in -1..=1 {
                                 let cc = c + IVec3::new(dx, dy, dz);
                                 pf = grid.find_after(pf, cc);
-                                rf[(dx + 1) as usize] = pf;
+                                rf[(dx + 1) as usize] = pf.unwrap_or(NONE);
                                 if has_boundary {
                                     pb = bgrid.find_after(pb, cc);
-                                    rb[(dx + 1) as usize] = pb;
+                                    rb[(dx + 1) as usize] = pb.unwrap_or(NONE);
                                 }
                             }
                         }
@@ -741,7 +746,10 @@ impl Solver {
                     let (mut nf, mut nb) = (0usize, 0usize);
                     let mut ordered = true;
                     for (rf, rb) in rows_f.iter().zip(&rows_b) {
-                        for &k in rf.iter().flatten() {
+                        for &k in rf {
+                            if k == NONE {
+                                continue;
+                            }
                             let (s, e) = grid.range(k);
                             if nf > 0 && nc.f[nf - 1][1] == s {
                                 nc.f[nf - 1][1] = e;
@@ -751,9 +759,11 @@ impl Solver {
                                 nf += 1;
                             }
                         }
-                        for &k in rb.iter().flatten() {
-                            nc.b[nb] = k;
-                            nb += 1;
+                        for &k in rb {
+                            if k != NONE {
+                                nc.b[nb] = k;
+                                nb += 1;
+                            }
                         }
                     }
                     if !ordered {
