@@ -3,7 +3,7 @@
 //! SPEC §4's symmetric boundary rule) — written once over eight lanes ([`Wide`]) and compiled
 //! twice: with AVX2 (chosen at run time) and portably. Both give the same bits (see `lanes`).
 
-use glam::{IVec3, Vec3A};
+use glam::Vec3A;
 
 use crate::boundary::Boundary;
 use crate::grid::{Grid, SharedMut};
@@ -258,12 +258,12 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool>(
     }
 }
 
-/// Merges the point ranges of boundary cells `cells` where contiguous; returns the count.
+/// Merges the point ranges of the cells `cells` of `grid` where contiguous; returns the count.
 #[inline(always)]
-fn boundary_ranges(bd: &Boundary, cells: &[u32], out: &mut [[u32; 2]; 27]) -> usize {
+fn merged_ranges(grid: &Grid, cells: &[u32], out: &mut [[u32; 2]; 27]) -> usize {
     let mut n = 0;
-    for &bc in cells {
-        let (s, e) = bd.grid.range(bc);
+    for &k in cells {
+        let (s, e) = grid.range(k);
         if n > 0 && out[n - 1][1] == s {
             out[n - 1][1] = e;
         } else {
@@ -290,12 +290,13 @@ pub(crate) struct BoundaryCtx<'a> {
 }
 
 impl BoundaryCtx<'_> {
-    /// Density and pressure of the boundary particles of boundary cell `bc` (`chunks` is
-    /// scratch).
+    /// Density and pressure of the boundary particles of boundary cell `bc`, whose fluid
+    /// neighbours are in the fluid cells `around` (those within one cell, in (z, y, x) order;
+    /// `chunks` is scratch).
     ///
     /// # Safety
     /// Fluid positions must be unwritten during the pass, and `bc` handled by this call only.
-    pub unsafe fn cell(&self, bc: u32, chunks: &mut Vec<Chunk>) {
+    pub unsafe fn cell(&self, bc: u32, around: &[u32], chunks: &mut Vec<Chunk>) {
         // One water-like fluid (no near density, no nearest-fluid search) gets its own copy.
         use crate::lanes::Pair;
         if !self.near && self.fluids.len() == 1 {
@@ -303,14 +304,14 @@ impl BoundaryCtx<'_> {
                 self.wide,
                 boundary_avx2::<true>,
                 boundary_cell::<Pair, true>,
-                (self, bc, chunks)
+                (self, bc, around, chunks)
             )
         } else {
             dispatch!(
                 self.wide,
                 boundary_avx2::<false>,
                 boundary_cell::<Pair, false>,
-                (self, bc, chunks)
+                (self, bc, around, chunks)
             )
         }
     }
@@ -318,9 +319,14 @@ impl BoundaryCtx<'_> {
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn boundary_avx2<const PLAIN: bool>(c: &BoundaryCtx, bc: u32, chunks: &mut Vec<Chunk>) {
+unsafe fn boundary_avx2<const PLAIN: bool>(
+    c: &BoundaryCtx,
+    bc: u32,
+    around: &[u32],
+    chunks: &mut Vec<Chunk>,
+) {
     // SAFETY: forwarded.
-    unsafe { boundary_cell::<crate::lanes::Avx, PLAIN>(c, bc, chunks) }
+    unsafe { boundary_cell::<crate::lanes::Avx, PLAIN>(c, bc, around, chunks) }
 }
 
 /// Static part plus fluid part of each boundary particle's density, and its pressures from the
@@ -329,6 +335,7 @@ unsafe fn boundary_avx2<const PLAIN: bool>(c: &BoundaryCtx, bc: u32, chunks: &mu
 unsafe fn boundary_cell<W: Wide, const PLAIN: bool>(
     c: &BoundaryCtx,
     bc: u32,
+    around: &[u32],
     chunks: &mut Vec<Chunk>,
 ) {
     let bd = c.bd;
@@ -336,24 +343,8 @@ unsafe fn boundary_cell<W: Wide, const PLAIN: bool>(
     let inv_h = W::splat(c.inv_h);
     let zero = W::splat(0.0);
     let single = c.fluids.len() == 1;
-    let cc = bd.grid.cell_coord[bc as usize];
     let mut ranges = [[0u32; 2]; 27];
-    let mut nr = 0;
-    for dz in -1..=1 {
-        for dy in -1..=1 {
-            for dx in -1..=1 {
-                if let Some(k) = c.grid.find(cc + IVec3::new(dx, dy, dz)) {
-                    let (s, e) = c.grid.range(k);
-                    if nr > 0 && ranges[nr - 1][1] == s {
-                        ranges[nr - 1][1] = e;
-                    } else {
-                        ranges[nr] = [s, e];
-                        nr += 1;
-                    }
-                }
-            }
-        }
-    }
+    let nr = merged_ranges(c.grid, around, &mut ranges);
     chunks.clear();
     chunks_of(&ranges[..nr], u32::MAX, chunks);
     let (s, e) = bd.grid.range(bc);
@@ -505,7 +496,7 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mu
     let zero = W::splat(0.0);
     let nc = &c.nbr[cell as usize];
     let mut branges = [[0u32; 2]; 27];
-    let nbr_ = boundary_ranges(c.bd, &nc.b[..nc.nb as usize], &mut branges);
+    let nbr_ = merged_ranges(&c.bd.grid, &nc.b[..nc.nb as usize], &mut branges);
     let (s, e) = c.grid.range(cell);
     sc.fluid_chunks.clear();
     let own = chunks_of(&nc.f[..nc.nf as usize], s, &mut sc.fluid_chunks);

@@ -148,8 +148,14 @@ pub struct Solver {
     boundary: Boundary,
     b_p: Vec<f32>,
     b_pn: Vec<f32>,
-    b_flag: Vec<bool>,
+    /// Per boundary cell, its place in `b_active` (`u32::MAX` when not active).
+    b_slot: Vec<u32>,
+    /// The boundary cells within one cell of fluid, in increasing order.
     b_active: Vec<u32>,
+    /// The fluid cells around active boundary cell `b_active[k]` are
+    /// `b_fluid[b_fluid_start[k]..b_fluid_start[k + 1]]`, in (z, y, x) order.
+    b_fluid_start: Vec<u32>,
+    b_fluid: Vec<u32>,
     // Scratch.
     grid: Grid,
     coords: Vec<IVec3>,
@@ -267,8 +273,10 @@ impl Solver {
             boundary,
             b_p: vec![0.0; nb],
             b_pn: vec![0.0; nb],
-            b_flag: vec![false; bcells],
+            b_slot: vec![u32::MAX; bcells],
             b_active: Vec::new(),
+            b_fluid_start: Vec::new(),
+            b_fluid: Vec::new(),
             grid: Grid::default(),
             coords: Vec::new(),
             perm: Vec::new(),
@@ -939,14 +947,53 @@ impl Solver {
         self.b_active.clear();
         for nc in &self.nbr {
             for &b in &nc.b[..nc.nb as usize] {
-                let f = &mut self.b_flag[b as usize];
-                if !*f {
-                    *f = true;
+                let slot = &mut self.b_slot[b as usize];
+                if *slot == u32::MAX {
+                    *slot = 0;
                     self.b_active.push(b);
                 }
             }
         }
         self.b_active.sort_unstable();
+        // The fluid cells around each active boundary cell: those whose lists name it (the
+        // relation is symmetric), gathered in cell order and put in (z, y, x) order, which is
+        // the order a search of the 3×3×3 cells around it would find them in.
+        self.b_fluid_start.clear();
+        self.b_fluid_start.resize(self.b_active.len() + 1, 0);
+        for (k, &b) in self.b_active.iter().enumerate() {
+            self.b_slot[b as usize] = k as u32;
+        }
+        for nc in &self.nbr {
+            for &b in &nc.b[..nc.nb as usize] {
+                self.b_fluid_start[self.b_slot[b as usize] as usize + 1] += 1;
+            }
+        }
+        for k in 0..self.b_active.len() {
+            self.b_fluid_start[k + 1] += self.b_fluid_start[k];
+        }
+        self.b_fluid
+            .resize(self.b_fluid_start[self.b_active.len()] as usize, 0);
+        self.scratch_u32.clear();
+        self.scratch_u32
+            .extend_from_slice(&self.b_fluid_start[..self.b_active.len()]);
+        for (c, nc) in self.nbr.iter().enumerate() {
+            for &b in &nc.b[..nc.nb as usize] {
+                let at = &mut self.scratch_u32[self.b_slot[b as usize] as usize];
+                self.b_fluid[*at as usize] = c as u32;
+                *at += 1;
+            }
+        }
+        // Cell order is (z, y, x) order unless the hash wraps.
+        let zyx = |&c: &u32| {
+            let p = self.grid.cell_coord[c as usize];
+            (p.z, p.y, p.x)
+        };
+        for w in self.b_fluid_start.windows(2) {
+            let cells = &mut self.b_fluid[w[0] as usize..w[1] as usize];
+            if !cells.is_sorted_by_key(zyx) {
+                cells.sort_unstable_by_key(zyx);
+            }
+        }
         let ctx = BoundaryCtx {
             h2: self.h * self.h,
             inv_h: self.inv_h,
@@ -961,14 +1008,19 @@ impl Solver {
             bpn: SharedMut(self.b_pn.as_mut_ptr()),
             wide: self.wide,
         };
+        let (start, around) = (&self.b_fluid_start, &self.b_fluid);
         self.b_active
             .par_iter()
+            .enumerate()
             .with_min_len(16)
             // SAFETY: boundary cells in `b_active` are distinct; fluid positions are only
             // read in this phase.
-            .for_each_init(Vec::new, |chunks, &bc| unsafe { ctx.cell(bc, chunks) });
+            .for_each_init(Vec::new, |chunks, (k, &bc)| unsafe {
+                let cells = &around[start[k] as usize..start[k + 1] as usize];
+                ctx.cell(bc, cells, chunks)
+            });
         for &b in &self.b_active {
-            self.b_flag[b as usize] = false;
+            self.b_slot[b as usize] = u32::MAX;
         }
     }
 
