@@ -59,21 +59,8 @@ pub(crate) struct Colouring {
     pub blocks: Vec<u32>,
     /// Blocks of class c are `class[c]..class[c + 1]`.
     pub class: [u32; 9],
-    /// When the grid is small (empty otherwise): the blocks adjacent to block k (those whose
-    /// cells' 3×3×3 neighbourhoods can overlap its own) are
-    /// `adjacent[adjacent_start[k]..adjacent_start[k + 1]]`.
-    pub adjacent_start: Vec<u32>,
-    pub adjacent: Vec<u32>,
-    /// Class of each block.
-    pub block_class: Vec<u8>,
     keys: Vec<(u64, u32)>,
-    block_coord: Vec<[u32; 3]>,
-    table: Vec<u32>,
 }
-
-/// Most blocks for which [`Colouring::adjacent`] is built: beyond, the classes hold enough
-/// blocks each for their barriers not to matter.
-pub(crate) const ADJACENT_MAX_BLOCKS: usize = 4096;
 
 impl Colouring {
     /// Groups the cells of `grid`.
@@ -124,18 +111,12 @@ impl Colouring {
         }
         self.cells.clear();
         self.blocks.clear();
-        self.block_class.clear();
-        self.block_coord.clear();
         self.class = [0; 9];
         let mut prev = None;
-        const B: u64 = (1 << 19) - 1;
         for &(key, k) in &self.keys {
             if prev != Some(key) {
                 self.blocks.push(self.cells.len() as u32);
                 self.class[(key >> 57) as usize + 1] = self.blocks.len() as u32;
-                self.block_class.push((key >> 57) as u8);
-                self.block_coord
-                    .push([key & B, key >> 19 & B, key >> 38 & B].map(|v| v as u32));
                 prev = Some(key);
             }
             self.cells.push(k);
@@ -145,59 +126,11 @@ impl Colouring {
         for c in 1..9 {
             self.class[c] = self.class[c].max(self.class[c - 1]);
         }
-        let packed = span.max_element() < 1 << 19;
-        self.build_adjacency(packed);
-    }
-
-    /// Fills `adjacent` for a small grid whose block coordinates are `block_coord` (`packed`:
-    /// relative to the lowest block, from the keys), through a dense table of the blocks'
-    /// bounding box; clears it otherwise.
-    fn build_adjacency(&mut self, packed: bool) {
-        self.adjacent_start.clear();
-        self.adjacent.clear();
-        let n = self.block_coord.len();
-        if !packed || n > ADJACENT_MAX_BLOCKS {
-            return;
-        }
-        let dims = self.block_coord.iter().fold([1u64; 3], |d, c| {
-            [0, 1, 2].map(|a| d[a].max(c[a] as u64 + 1))
-        });
-        if dims[0] * dims[1] * dims[2] > 64 * n as u64 {
-            return;
-        }
-        let [dx, dy, dz] = dims.map(|d| d as i64);
-        self.table.clear();
-        self.table.resize((dx * dy * dz) as usize, u32::MAX);
-        let at = |x: i64, y: i64, z: i64| (x + dx * (y + dy * z)) as usize;
-        for (k, c) in self.block_coord.iter().enumerate() {
-            self.table[at(c[0] as i64, c[1] as i64, c[2] as i64)] = k as u32;
-        }
-        self.adjacent_start.push(0);
-        for c in &self.block_coord {
-            let (x, y, z) = (c[0] as i64, c[1] as i64, c[2] as i64);
-            for oz in (z - 1).max(0)..(z + 2).min(dz) {
-                for oy in (y - 1).max(0)..(y + 2).min(dy) {
-                    for ox in (x - 1).max(0)..(x + 2).min(dx) {
-                        let k = self.table[at(ox, oy, oz)];
-                        if k != u32::MAX && (ox, oy, oz) != (x, y, z) {
-                            self.adjacent.push(k);
-                        }
-                    }
-                }
-            }
-            self.adjacent_start.push(self.adjacent.len() as u32);
-        }
     }
 
     /// Approximate heap bytes held.
     pub fn heap_bytes(&self) -> usize {
-        self.cells.capacity() * 4
-            + self.blocks.capacity() * 4
-            + self.keys.capacity() * 16
-            + (self.adjacent_start.capacity() + self.adjacent.capacity()) * 4
-            + self.block_class.capacity()
-            + self.block_coord.capacity() * 12
-            + self.table.capacity() * 4
+        self.cells.capacity() * 4 + self.blocks.capacity() * 4 + self.keys.capacity() * 16
     }
 }
 

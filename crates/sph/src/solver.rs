@@ -26,7 +26,6 @@
 //! memory; within a chunk of eight the updates are Jacobi, between chunks Gauss–Seidel.
 
 use std::sync::Mutex;
-use std::sync::atomic::{AtomicU32, Ordering};
 use std::time::Instant;
 
 use glam::{IVec3, Vec3, Vec3A};
@@ -809,29 +808,25 @@ impl Solver {
             pool.resize_with(threads, Default::default);
         }
         let pool = &*pool;
-        let block = |b: usize| {
-            let k = rayon::current_thread_index().unwrap_or(0) % pool.len();
-            // A worker runs one block at a time, so the lock is never contended; a poisoned
-            // lock only means an earlier panic, and the scratch is reset anyway.
-            let mut sc = pool[k].lock().unwrap_or_else(|e| e.into_inner());
-            let (s, e) = (colours.blocks[b] as usize, colours.blocks[b + 1] as usize);
-            let cells = &colours.cells[s..e];
-            if rev {
-                cells.iter().rev().for_each(|&cell| work(cell, &mut sc));
-            } else {
-                cells.iter().for_each(|&cell| work(cell, &mut sc));
-            }
-        };
-        if !colours.adjacent_start.is_empty() && threads > 1 {
-            return dataflow_sweep(colours, rev, &block);
-        }
         for c in 0..8 {
             let c = if rev { 7 - c } else { c };
             let (b0, b1) = (colours.class[c] as usize, colours.class[c + 1] as usize);
             if b0 == b1 {
                 continue;
             }
-            (b0..b1).into_par_iter().for_each(block);
+            (b0..b1).into_par_iter().for_each(|b| {
+                let k = rayon::current_thread_index().unwrap_or(0) % pool.len();
+                // A worker runs one block at a time, so the lock is never contended; a
+                // poisoned lock only means an earlier panic, and the scratch is reset anyway.
+                let mut sc = pool[k].lock().unwrap_or_else(|e| e.into_inner());
+                let (s, e) = (colours.blocks[b] as usize, colours.blocks[b + 1] as usize);
+                let cells = &colours.cells[s..e];
+                if rev {
+                    cells.iter().rev().for_each(|&cell| work(cell, &mut sc));
+                } else {
+                    cells.iter().for_each(|&cell| work(cell, &mut sc));
+                }
+            });
         }
     }
 
@@ -1159,70 +1154,6 @@ fn in_pool<R: Send>(f: impl FnOnce() -> R + Send) -> R {
     } else {
         rayon::join(f, || ()).0
     }
-}
-
-/// A colour sweep without barriers between the classes (small grids): a block runs as soon as
-/// its adjacent blocks of earlier classes (in the sweep's order) are done. Blocks that are not
-/// adjacent touch disjoint neighbourhoods, and adjacent ones still run in class order, so the
-/// result is the class-by-class one, bit for bit, on any number of threads.
-fn dataflow_sweep(colours: &Colouring, rev: bool, block: &(dyn Fn(usize) + Sync)) {
-    let order = |b: usize| {
-        let c = colours.block_class[b];
-        if rev { 7 - c } else { c }
-    };
-    let adjacent = |b: usize| {
-        let (s, e) = (colours.adjacent_start[b], colours.adjacent_start[b + 1]);
-        &colours.adjacent[s as usize..e as usize]
-    };
-    let n = colours.block_class.len();
-    let pending: Vec<AtomicU32> = (0..n)
-        .map(|b| {
-            let earlier = adjacent(b)
-                .iter()
-                .filter(|&&a| order(a as usize) < order(b));
-            AtomicU32::new(earlier.count() as u32)
-        })
-        .collect();
-    /// Runs block `b`, then the later blocks it was the last to wait for: one directly, the
-    /// others spawned.
-    fn run<'s>(
-        s: &rayon::Scope<'s>,
-        mut b: usize,
-        next: &'s (dyn Fn(usize, &mut Vec<usize>) + Sync),
-        block: &'s (dyn Fn(usize) + Sync),
-    ) {
-        let mut ready = Vec::new();
-        loop {
-            block(b);
-            ready.clear();
-            next(b, &mut ready);
-            let Some(last) = ready.pop() else { return };
-            for &r in &ready {
-                s.spawn(move |s| run(s, r, next, block));
-            }
-            b = last;
-        }
-    }
-    let next = |b: usize, ready: &mut Vec<usize>| {
-        for &a in adjacent(b) {
-            let a = a as usize;
-            // Release our writes to the block that runs next; acquire those of the others it
-            // waited for.
-            if order(a) > order(b) && pending[a].fetch_sub(1, Ordering::AcqRel) == 1 {
-                ready.push(a);
-            }
-        }
-    };
-    // The first blocks are chosen before any runs (a running block lowers the counts).
-    let first: Vec<usize> = (0..n)
-        .filter(|&b| pending[b].load(Ordering::Relaxed) == 0)
-        .collect();
-    rayon::scope(|s| {
-        for &b in &first {
-            let (next, block) = (&next, block);
-            s.spawn(move |s| run(s, b, next, block));
-        }
-    });
 }
 
 /// Reorders `v` so that `v[k] = old v[perm[k]]`.
