@@ -56,28 +56,44 @@
 //!   step runs on a rayon worker, so its ~40 parallel loops queue tasks locally instead of
 //!   each waking the pool from the caller's thread. Water (no near pressure) and one fluid get
 //!   their own copies of the loops without the near and per-lane fluid terms.
-//!   Instructions per step (callgrind, 1 thread, `examples/step.rs` on the bench scene 400
-//!   steps in): 10k 72.8 M → 34.5 M; 100k (100 steps in, about where criterion sees it)
-//!   623 M → 303 M. At 10k a fluid particle scans 24 chunks of fluid candidates (165 lanes, 30
-//!   within h) and 5 of boundary ones per relaxation; the boundary pass (39 k boundary
-//!   particles against 9 k fluid) is 8 % of the step, the grid, sort and cell lists 14 %.
-//!   Why 10k lags: 23 % more instructions per particle than 100k before (20 % now; the
-//!   boundary's larger share), and per-step costs that do not shrink with N: the forty loops'
-//!   hand-offs from the caller's thread (removing them took 15–25 % off a 10k step on 2
-//!   threads under load) and the 16 colour barriers with few blocks per class. Criterion (this session, the machine loaded by other jobs,
-//!   load average 3.7–7.5; the old solver's binary run in the same minutes): 10k 13.0–22.9 →
-//!   7.8–11.7 ms, 100k 141–172 → 64–112 ms, 1m 0.80–1.60 → 1.17–1.30 s with 2 threads; with
-//!   1 thread 19.5 → 10.5 ms, 165 → 56 ms, 1.53 → 0.69 s. Under that load one thread beat
-//!   two (a descheduled thread stalls every colour barrier), so these figures say little
-//!   about the targets (4, 40, 450 ms); the quiet-window figures of the previous solver were
-//!   6.8 / 49 / 508 ms. Memory is unchanged (453 / 311 / 247 B per particle).
+//!   The relaxation's first pass keeps only the numbers of the chunks with a lane within h
+//!   and the second recomputes r and 1 − q from the same positions (the same bits); the
+//!   viscosity follows the prefix of chunks before i as i walks its cell; a boundary cell
+//!   takes its fluid cells from the fluid cells' lists (the relation is symmetric) instead of
+//!   27 hash look-ups; cell lists are merged as they are listed.
+//!   Instructions per step (callgrind, 1 thread, `examples/step.rs` on the bench scene,
+//!   `--toggle-collect='*step_dt_here*'`, 400 steps in at 10k, 100 at 100k, 5 at 1m): 10k
+//!   72.8 M (four-lane solver) → 34.4 M → 31.1 M (5 steps in, where criterion starts:
+//!   28.5 → 25.3 M); 100k 623 M → 304 M → 268 M; 1m 3.25 G → 2.94 G.
+//!   At 10k (now): relaxation 13.6 M (its scan of 24 fluid chunks per
+//!   particle, 30 instructions each, 6.6 M), viscosity 7.8 M, boundary pass 2.0 M, grid,
+//!   sort, colouring and cell lists 5 M. Every change keeps the state's bytes (`step`'s
+//!   checksum, 1 and 2 threads, AVX2 and portable).
+//!   Why 10k lags: more instructions per particle than 100k (the boundary's larger share),
+//!   and per-step costs that do not shrink with N: the forty loops' hand-offs (a step runs on
+//!   a worker) and the 16 colour barriers with few blocks per class: on 2 threads a 10k step
+//!   runs only about 1.3× faster than on one (CPU 5.3 → 7.9 ms summed over the threads,
+//!   measured under load 2). Criterion in this session, the machine loaded by other jobs
+//!   (load average 4–6), the solver before and after alternated: 2 threads 10k 9.2–9.6 →
+//!   9.1–9.6 ms, 100k 75–94 → 33–68 ms, 1m 1.03–1.13 → 0.64–0.82 s; 1 thread 10k
+//!   6.56 → 6.54 ms. Under that load two threads are slower than one at 10k (a descheduled
+//!   thread stalls every colour barrier) and the spread hides a 10 % change, so the 4 ms
+//!   target (4.17 ms before, in a quiet window) could not be checked here.
+//!   Memory is unchanged (`memory_bytes`: 453 / 311 / 247 B per particle).
 //!   Tried and not kept: full (unmasked) loads and stores for full chunks (a branch per
 //!   chunk: slower), the viscosity branch-free (slower), i's velocity fixed over its
-//!   neighbours (no gain: the viscosity is not bound by that dependency). Not tried yet:
-//!   cells sorted by x with rows cut to the particle's x-window (≈ a third fewer chunks; the
-//!   relaxation needs a drift bound and a fallback), fewer barriers at small N (one sweep of
-//!   the 8 classes per task when the grid is small), a cheaper portable path (its tails are
-//!   scalar: about twice the AVX2 time).
+//!   neighbours (no gain: the viscosity is not bound by that dependency), the boundary pass's
+//!   27 look-ups done row by row with `find_after` (more instructions), the
+//!   viscosity's neighbour velocities loaded after 1/r (more spills), the cells' start
+//!   indices collected sequentially (no fewer instructions), colour sweeps of small grids
+//!   without barriers (a block runs once its adjacent blocks of earlier classes are done:
+//!   the same partial order, so the same bytes; no gain measurable under load 4, where only
+//!   one core was free; in the history, reverted). Not tried yet: cells
+//!   sorted by x with rows cut to the particle's x-window (at 10k a row of 3 cells holds ~18
+//!   candidates, so a 2h window saves ~6 of 24 chunks, but the chunks become per particle
+//!   and the relaxation needs a drift bound and a fallback: estimated at only a few per cent),
+//!   a quiet-window measurement of the barrier-free sweep, a cheaper portable path (its tails
+//!   are scalar: about twice the AVX2 time).
 //!   The SPlisHSPlasH DamBreakModel geometry (`scenes/splishsplash_dam_break.toml`, 32 768
 //!   particles, 2.5 ms steps, 1 s simulated by the probe below), with the previous
 //!   (four-lane) solver in quiet windows: 0.104–0.118
