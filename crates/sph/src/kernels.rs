@@ -3,7 +3,7 @@
 //! SPEC §4's symmetric boundary rule) — written once over eight lanes ([`Wide`]) and compiled
 //! twice: with AVX2 (chosen at run time) and portably. Both give the same bits (see `lanes`).
 
-use glam::{IVec3, Vec3A};
+use glam::Vec3A;
 
 use crate::boundary::Boundary;
 use crate::grid::{Grid, SharedMut};
@@ -53,27 +53,28 @@ fn chunks_of(ranges: &[[u32; 2]], own: u32, out: &mut Vec<Chunk>) -> Option<(usi
         if (r[0]..r[1]).contains(&own) {
             at = Some((out.len(), r[0]));
         }
-        let mut j = r[0];
-        while j < r[1] {
+        out.extend((r[0]..r[1]).step_by(8).map(|j| {
             let n = (r[1] - j).min(8);
-            out.push(Chunk {
+            Chunk {
                 j,
                 bits: FULL >> (8 - n),
                 mask: TAIL[n as usize],
-            });
-            j += 8;
-        }
+            }
+        }));
     }
     at
 }
 
-/// Eight neighbours found in the first relaxation pass: the chunk (an index into the cell's
-/// list), 1 − q (0 for lanes at or beyond h) and the distances.
-#[derive(Clone, Copy)]
-pub(crate) struct Found8 {
-    chunk: u32,
-    om: [f32; 8],
-    r: [f32; 8],
+/// The distance terms of eight candidates at `d = p_j − p_i` (lanes of `m`): the lanes within
+/// h, the distances r and 1 − q (0 for lanes at or beyond h). The relaxation's second pass
+/// recomputes them from the same positions (the same bits) rather than storing them for every
+/// chunk of the first.
+#[inline(always)]
+fn omega<W: Wide>(d: P8<W>, m: W::Mask, h2: W, inv_h: W) -> (W::Mask, W, W) {
+    let r2 = d.dot(d);
+    let close = r2.lt(h2) & m;
+    let rl = r2.sqrt();
+    (close, rl, W::keep(close, W::splat(1.0) - rl * inv_h))
 }
 
 /// Per-worker scratch buffers of the colour sweeps.
@@ -81,8 +82,9 @@ pub(crate) struct Found8 {
 pub(crate) struct Scratch {
     fluid_chunks: Vec<Chunk>,
     boundary_chunks: Vec<Chunk>,
-    fluid: Vec<Found8>,
-    boundary: Vec<Found8>,
+    /// The chunks (indices into the cell's lists) with a lane within h of the particle.
+    fluid: Vec<u32>,
+    boundary: Vec<u32>,
 }
 
 /// Whether this CPU runs the AVX2 kernels.
@@ -188,8 +190,20 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool>(
     chunks.clear();
     chunks_of(&nc.f[..nc.nf as usize], u32::MAX, chunks);
     let (s, e) = c.grid.range(cell);
+    // The chunks wholly at or before i are a prefix (chunks start in increasing order) of
+    // length `first`, which follows i up or down the cell.
+    let mut first = if c.rev { chunks.len() } else { 0 };
     for k in 0..e - s {
         let i = if c.rev { e - 1 - k } else { s + k };
+        if c.rev {
+            while first > 0 && chunks[first - 1].j + 7 > i {
+                first -= 1;
+            }
+        } else {
+            while first < chunks.len() && chunks[first].j + 7 <= i {
+                first += 1;
+            }
+        }
         let iu = i as usize;
         // SAFETY (all accesses below): the caller's contract; every lane read or written is
         // in a range of this cell's neighbourhood.
@@ -198,9 +212,8 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool>(
         // since that update is the loop's one serial dependency.
         let mut vi = P8::<W>::splat(unsafe { vel.get(iu) });
         let fi = &c.fluids[c.fluid[iu] as usize];
-        // Partners after i only: chunks start in increasing order, so those wholly at or
-        // before i are a prefix, and the few that hold i or start just before it are cut.
-        let first = chunks.partition_point(|ch| ch.j + 7 <= i);
+        // Partners after i only: the chunks after the prefix, the few that hold i or start
+        // just before it cut.
         for ch in &chunks[first..] {
             let j = ch.j as usize;
             let (valid, m) = if ch.j > i {
@@ -219,7 +232,7 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool>(
             // Everything that does not depend on vi first, off the serial path: 1/r (0 where
             // not within h or coincident) and dt/2·(1 − q)/r.
             let rl = r2.sqrt();
-            let inv = W::select(close & r2.gt(zero), one / rl, zero);
+            let inv = W::keep(close & r2.gt(zero), one / rl);
             let k = half_dt * (one - rl * inv_h) * inv;
             let (sigma, beta) = if SINGLE {
                 (W::splat(fi.sigma), W::splat(fi.beta))
@@ -245,12 +258,12 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool>(
     }
 }
 
-/// Merges the point ranges of boundary cells `cells` where contiguous; returns the count.
+/// Merges the point ranges of the cells `cells` of `grid` where contiguous; returns the count.
 #[inline(always)]
-fn boundary_ranges(bd: &Boundary, cells: &[u32], out: &mut [[u32; 2]; 27]) -> usize {
+fn merged_ranges(grid: &Grid, cells: &[u32], out: &mut [[u32; 2]; 27]) -> usize {
     let mut n = 0;
-    for &bc in cells {
-        let (s, e) = bd.grid.range(bc);
+    for &k in cells {
+        let (s, e) = grid.range(k);
         if n > 0 && out[n - 1][1] == s {
             out[n - 1][1] = e;
         } else {
@@ -277,12 +290,13 @@ pub(crate) struct BoundaryCtx<'a> {
 }
 
 impl BoundaryCtx<'_> {
-    /// Density and pressure of the boundary particles of boundary cell `bc` (`chunks` is
-    /// scratch).
+    /// Density and pressure of the boundary particles of boundary cell `bc`, whose fluid
+    /// neighbours are in the fluid cells `around` (those within one cell, in (z, y, x) order;
+    /// `chunks` is scratch).
     ///
     /// # Safety
     /// Fluid positions must be unwritten during the pass, and `bc` handled by this call only.
-    pub unsafe fn cell(&self, bc: u32, chunks: &mut Vec<Chunk>) {
+    pub unsafe fn cell(&self, bc: u32, around: &[u32], chunks: &mut Vec<Chunk>) {
         // One water-like fluid (no near density, no nearest-fluid search) gets its own copy.
         use crate::lanes::Pair;
         if !self.near && self.fluids.len() == 1 {
@@ -290,14 +304,14 @@ impl BoundaryCtx<'_> {
                 self.wide,
                 boundary_avx2::<true>,
                 boundary_cell::<Pair, true>,
-                (self, bc, chunks)
+                (self, bc, around, chunks)
             )
         } else {
             dispatch!(
                 self.wide,
                 boundary_avx2::<false>,
                 boundary_cell::<Pair, false>,
-                (self, bc, chunks)
+                (self, bc, around, chunks)
             )
         }
     }
@@ -305,9 +319,14 @@ impl BoundaryCtx<'_> {
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn boundary_avx2<const PLAIN: bool>(c: &BoundaryCtx, bc: u32, chunks: &mut Vec<Chunk>) {
+unsafe fn boundary_avx2<const PLAIN: bool>(
+    c: &BoundaryCtx,
+    bc: u32,
+    around: &[u32],
+    chunks: &mut Vec<Chunk>,
+) {
     // SAFETY: forwarded.
-    unsafe { boundary_cell::<crate::lanes::Avx, PLAIN>(c, bc, chunks) }
+    unsafe { boundary_cell::<crate::lanes::Avx, PLAIN>(c, bc, around, chunks) }
 }
 
 /// Static part plus fluid part of each boundary particle's density, and its pressures from the
@@ -316,31 +335,16 @@ unsafe fn boundary_avx2<const PLAIN: bool>(c: &BoundaryCtx, bc: u32, chunks: &mu
 unsafe fn boundary_cell<W: Wide, const PLAIN: bool>(
     c: &BoundaryCtx,
     bc: u32,
+    around: &[u32],
     chunks: &mut Vec<Chunk>,
 ) {
     let bd = c.bd;
     let h2 = W::splat(c.h2);
     let inv_h = W::splat(c.inv_h);
-    let (zero, one) = (W::splat(0.0), W::splat(1.0));
+    let zero = W::splat(0.0);
     let single = c.fluids.len() == 1;
-    let cc = bd.grid.cell_coord[bc as usize];
     let mut ranges = [[0u32; 2]; 27];
-    let mut nr = 0;
-    for dz in -1..=1 {
-        for dy in -1..=1 {
-            for dx in -1..=1 {
-                if let Some(k) = c.grid.find(cc + IVec3::new(dx, dy, dz)) {
-                    let (s, e) = c.grid.range(k);
-                    if nr > 0 && ranges[nr - 1][1] == s {
-                        ranges[nr - 1][1] = e;
-                    } else {
-                        ranges[nr] = [s, e];
-                        nr += 1;
-                    }
-                }
-            }
-        }
-    }
+    let nr = merged_ranges(c.grid, around, &mut ranges);
     chunks.clear();
     chunks_of(&ranges[..nr], u32::MAX, chunks);
     let (s, e) = bd.grid.range(bc);
@@ -353,17 +357,15 @@ unsafe fn boundary_cell<W: Wide, const PLAIN: bool>(
             let m = W::load_mask(&ch.mask);
             // SAFETY: fluid positions are only read in this phase; lanes are in range.
             let d = unsafe { c.pos.load::<W>(ch.j as usize, m) } - p8;
-            let r2 = d.dot(d);
-            let close = r2.lt(h2) & m;
             // Branch-free, as in the relaxation: chunks without a close lane add zero.
-            let om = W::select(close, one - r2.sqrt() * inv_h, zero);
+            let (close, _, om) = omega(d, m, h2, inv_h);
             let om2 = om * om;
             rho8 += om2;
             if !PLAIN && c.near {
                 rhon8 += om2 * om;
             }
             if !PLAIN && !single && W::any(close) {
-                let (bits, r2) = (W::bits(close), r2.to_array());
+                let (bits, r2) = (W::bits(close), d.dot(d).to_array());
                 for (k, &r2k) in r2.iter().enumerate() {
                     if bits >> k & 1 != 0 && r2k < nearest.0 {
                         nearest = (r2k, c.fluid[ch.j as usize + k]);
@@ -438,8 +440,9 @@ unsafe fn relax_avx2<const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mut Scratch
 }
 
 /// First relaxation pass over one chunk (number `k` of its list): adds its (near) density
-/// terms and records it in `out` if it has a lane within h. Branch-free: whether a chunk has a
-/// close lane is too random to predict, so every chunk is evaluated and kept only if it has one.
+/// terms and records its number in `out` if it has a lane within h. Branch-free: whether a
+/// chunk has a close lane is too random to predict, so every chunk is evaluated and its number
+/// written, the length advanced only if it has one.
 ///
 /// # Safety
 /// The chunk's lanes must be readable; `out` must have spare capacity for one more.
@@ -454,16 +457,12 @@ unsafe fn scan<W: Wide, const NEAR: bool>(
     inv_h: W,
     rho: &mut W,
     rhon: &mut W,
-    out: &mut Vec<Found8>,
+    out: &mut Vec<u32>,
 ) {
-    let (zero, one) = (W::splat(0.0), W::splat(1.0));
     let m = W::load_mask(&ch.mask);
     // SAFETY: the caller's contract.
     let d = unsafe { src.load::<W>(ch.j as usize, m) } - p8;
-    let r2 = d.dot(d);
-    let close = r2.lt(h2) & m;
-    let rl = r2.sqrt();
-    let om = W::select(close, one - rl * inv_h, zero);
+    let (close, _, om) = omega(d, m, h2, inv_h);
     let om2 = om * om;
     *rho += om2;
     if NEAR {
@@ -473,11 +472,7 @@ unsafe fn scan<W: Wide, const NEAR: bool>(
     debug_assert!(len < out.capacity());
     // SAFETY: the caller reserved the slot.
     unsafe {
-        out.as_mut_ptr().add(len).write(Found8 {
-            chunk: k as u32,
-            om: om.to_array(),
-            r: rl.to_array(),
-        });
+        out.as_mut_ptr().add(len).write(k as u32);
         out.set_len(len + W::any(close) as usize);
     }
 }
@@ -487,7 +482,7 @@ unsafe fn scan<W: Wide, const NEAR: bool>(
 #[inline(always)]
 fn inv_r<W: Wide>(om: W, r: W) -> W {
     let zero = W::splat(0.0);
-    W::select(om.gt(zero) & r.gt(zero), W::splat(1.0) / r, zero)
+    W::keep(om.gt(zero) & r.gt(zero), W::splat(1.0) / r)
 }
 
 /// Double density relaxation (Clavet Algorithm 2, thesis eqs. 2.5–2.9) of the particles of
@@ -501,7 +496,7 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mu
     let zero = W::splat(0.0);
     let nc = &c.nbr[cell as usize];
     let mut branges = [[0u32; 2]; 27];
-    let nbr_ = boundary_ranges(c.bd, &nc.b[..nc.nb as usize], &mut branges);
+    let nbr_ = merged_ranges(&c.bd.grid, &nc.b[..nc.nb as usize], &mut branges);
     let (s, e) = c.grid.range(cell);
     sc.fluid_chunks.clear();
     let own = chunks_of(&nc.f[..nc.nf as usize], s, &mut sc.fluid_chunks);
@@ -555,22 +550,25 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mu
         let (pv, pnv) = (W::splat(p), W::splat(pn));
         let mut dx = P8::<W>::splat(Vec3A::ZERO);
         if p != 0.0 || pn != 0.0 {
-            for f in fluid.iter() {
-                let ch = &fch[f.chunk as usize];
+            for &k in fluid.iter() {
+                let ch = &fch[k as usize];
                 let (j, m) = (ch.j as usize, W::load_mask(&ch.mask));
-                let (om, r) = (W::from_array(f.om), W::from_array(f.r));
+                // i's and j's positions are those of the first pass: each j is in one chunk,
+                // and the chunks are updated one after another.
                 let pj = unsafe { pos.load::<W>(j, m) };
+                let d = pj - p8;
+                let (_, r, om) = omega(d, m, h2, inv_h);
                 let p = if NEAR { pv + pnv * om } else { pv };
-                let dd = (pj - p8).scale(inv_r(om, r)).scale(half * om * p);
+                let dd = d.scale(inv_r(om, r)).scale(half * om * p);
                 unsafe { pos.store(j, m, pj + dd) };
                 dx += dd;
             }
         }
-        for f in boundary.iter() {
-            let ch = &bch[f.chunk as usize];
+        for &k in boundary.iter() {
+            let ch = &bch[k as usize];
             let (j, m) = (ch.j as usize, W::load_mask(&ch.mask));
-            let (om, r) = (W::from_array(f.om), W::from_array(f.r));
             let d = unsafe { c.bpos.load::<W>(j, m) } - p8;
+            let (_, r, om) = omega(d, m, h2, inv_h);
             // Walls push and never pull: a cohesive fluid's negative pressure is its surface
             // tension, and letting it act on boundary particles glues the fluid to every wall
             // (a falling blob spreads into a film). Water's pressures are never negative, so

@@ -148,8 +148,14 @@ pub struct Solver {
     boundary: Boundary,
     b_p: Vec<f32>,
     b_pn: Vec<f32>,
-    b_flag: Vec<bool>,
+    /// Per boundary cell, its place in `b_active` (`u32::MAX` when not active).
+    b_slot: Vec<u32>,
+    /// The boundary cells within one cell of fluid, in increasing order.
     b_active: Vec<u32>,
+    /// The fluid cells around active boundary cell `b_active[k]` are
+    /// `b_fluid[b_fluid_start[k]..b_fluid_start[k + 1]]`, in (z, y, x) order.
+    b_fluid_start: Vec<u32>,
+    b_fluid: Vec<u32>,
     // Scratch.
     grid: Grid,
     coords: Vec<IVec3>,
@@ -267,8 +273,10 @@ impl Solver {
             boundary,
             b_p: vec![0.0; nb],
             b_pn: vec![0.0; nb],
-            b_flag: vec![false; bcells],
+            b_slot: vec![u32::MAX; bcells],
             b_active: Vec::new(),
+            b_fluid_start: Vec::new(),
+            b_fluid: Vec::new(),
             grid: Grid::default(),
             coords: Vec::new(),
             perm: Vec::new(),
@@ -689,6 +697,12 @@ impl Solver {
                     }
                 });
         }
+        self.neighbour_cells();
+    }
+
+    /// Each cell's neighbour ranges: fluid point ranges merged where contiguous, boundary cells.
+    fn neighbour_cells(&mut self) {
+        let cells = self.grid.cells();
         self.nbr.resize(cells, NbrCell::default());
         let grid = &self.grid;
         let bgrid = &self.boundary.grid;
@@ -700,8 +714,11 @@ impl Solver {
             .par_chunks_mut(RUN)
             .enumerate()
             .for_each(|(run, ncs)| {
-                let mut rows_f = [[None::<u32>; 3]; 9];
-                let mut rows_b = [[None::<u32>; 3]; 9];
+                // Cell indices of the 3×3 rows, `NONE` where a cell is empty.
+                const NONE: u32 = u32::MAX;
+                let some = |k: u32| (k != NONE).then_some(k);
+                let mut rows_f = [[NONE; 3]; 9];
+                let mut rows_b = [[NONE; 3]; 9];
                 let mut prev: Option<IVec3> = None;
                 for (o, nc) in ncs.iter_mut().enumerate() {
                     let c = grid.cell_coord[run * RUN + o];
@@ -711,49 +728,67 @@ impl Solver {
                         let (dy, dz) = (r as i32 % 3 - 1, r as i32 / 3 - 1);
                         if shift {
                             let cc = c + IVec3::new(1, dy, dz);
-                            *rf = [rf[1], rf[2], grid.find_after(rf[2], cc)];
+                            let kf = grid.find_after(some(rf[2]), cc).unwrap_or(NONE);
+                            *rf = [rf[1], rf[2], kf];
                             if has_boundary {
-                                *rb = [rb[1], rb[2], bgrid.find_after(rb[2], cc)];
+                                let kb = bgrid.find_after(some(rb[2]), cc).unwrap_or(NONE);
+                                *rb = [rb[1], rb[2], kb];
                             }
                         } else {
                             let (mut pf, mut pb) = (None, None);
                             for dx in -1..=1 {
                                 let cc = c + IVec3::new(dx, dy, dz);
                                 pf = grid.find_after(pf, cc);
-                                rf[(dx + 1) as usize] = pf;
+                                rf[(dx + 1) as usize] = pf.unwrap_or(NONE);
                                 if has_boundary {
                                     pb = bgrid.find_after(pb, cc);
-                                    rb[(dx + 1) as usize] = pb;
+                                    rb[(dx + 1) as usize] = pb.unwrap_or(NONE);
                                 }
                             }
                         }
                     }
-                    let mut nf = 0usize;
-                    let mut nb = 0usize;
+                    // Fluid ranges merged on the fly where contiguous (x-neighbours are
+                    // adjacent in the dense case); rows come in increasing order unless the
+                    // hash wraps, and only then are they sorted and merged again (the same
+                    // maximal runs either way).
+                    let (mut nf, mut nb) = (0usize, 0usize);
+                    let mut ordered = true;
                     for (rf, rb) in rows_f.iter().zip(&rows_b) {
-                        for &k in rf.iter().flatten() {
+                        for &k in rf {
+                            if k == NONE {
+                                continue;
+                            }
                             let (s, e) = grid.range(k);
-                            nc.f[nf] = [s, e];
-                            nf += 1;
+                            if nf > 0 && nc.f[nf - 1][1] == s {
+                                nc.f[nf - 1][1] = e;
+                            } else {
+                                ordered &= nf == 0 || nc.f[nf - 1][1] < s;
+                                nc.f[nf] = [s, e];
+                                nf += 1;
+                            }
                         }
-                        for &k in rb.iter().flatten() {
-                            nc.b[nb] = k;
-                            nb += 1;
-                        }
-                    }
-                    // Merge contiguous ranges (x-neighbours are adjacent in the dense case).
-                    let f = &mut nc.f[..nf];
-                    f.sort_unstable_by_key(|r| r[0]);
-                    let mut m = 0usize;
-                    for k in 1..nf {
-                        if f[k][0] == f[m][1] {
-                            f[m][1] = f[k][1];
-                        } else {
-                            m += 1;
-                            f[m] = f[k];
+                        for &k in rb {
+                            if k != NONE {
+                                nc.b[nb] = k;
+                                nb += 1;
+                            }
                         }
                     }
-                    nc.nf = if nf == 0 { 0 } else { (m + 1) as u8 };
+                    if !ordered {
+                        let f = &mut nc.f[..nf];
+                        f.sort_unstable_by_key(|r| r[0]);
+                        let mut m = 0usize;
+                        for k in 1..nf {
+                            if f[k][0] == f[m][1] {
+                                f[m][1] = f[k][1];
+                            } else {
+                                m += 1;
+                                f[m] = f[k];
+                            }
+                        }
+                        nf = m + 1;
+                    }
+                    nc.nf = nf as u8;
                     nc.nb = nb as u8;
                 }
             });
@@ -912,14 +947,53 @@ impl Solver {
         self.b_active.clear();
         for nc in &self.nbr {
             for &b in &nc.b[..nc.nb as usize] {
-                let f = &mut self.b_flag[b as usize];
-                if !*f {
-                    *f = true;
+                let slot = &mut self.b_slot[b as usize];
+                if *slot == u32::MAX {
+                    *slot = 0;
                     self.b_active.push(b);
                 }
             }
         }
         self.b_active.sort_unstable();
+        // The fluid cells around each active boundary cell: those whose lists name it (the
+        // relation is symmetric), gathered in cell order and put in (z, y, x) order, which is
+        // the order a search of the 3×3×3 cells around it would find them in.
+        self.b_fluid_start.clear();
+        self.b_fluid_start.resize(self.b_active.len() + 1, 0);
+        for (k, &b) in self.b_active.iter().enumerate() {
+            self.b_slot[b as usize] = k as u32;
+        }
+        for nc in &self.nbr {
+            for &b in &nc.b[..nc.nb as usize] {
+                self.b_fluid_start[self.b_slot[b as usize] as usize + 1] += 1;
+            }
+        }
+        for k in 0..self.b_active.len() {
+            self.b_fluid_start[k + 1] += self.b_fluid_start[k];
+        }
+        self.b_fluid
+            .resize(self.b_fluid_start[self.b_active.len()] as usize, 0);
+        self.scratch_u32.clear();
+        self.scratch_u32
+            .extend_from_slice(&self.b_fluid_start[..self.b_active.len()]);
+        for (c, nc) in self.nbr.iter().enumerate() {
+            for &b in &nc.b[..nc.nb as usize] {
+                let at = &mut self.scratch_u32[self.b_slot[b as usize] as usize];
+                self.b_fluid[*at as usize] = c as u32;
+                *at += 1;
+            }
+        }
+        // Cell order is (z, y, x) order unless the hash wraps.
+        let zyx = |&c: &u32| {
+            let p = self.grid.cell_coord[c as usize];
+            (p.z, p.y, p.x)
+        };
+        for w in self.b_fluid_start.windows(2) {
+            let cells = &mut self.b_fluid[w[0] as usize..w[1] as usize];
+            if !cells.is_sorted_by_key(zyx) {
+                cells.sort_unstable_by_key(zyx);
+            }
+        }
         let ctx = BoundaryCtx {
             h2: self.h * self.h,
             inv_h: self.inv_h,
@@ -934,14 +1008,19 @@ impl Solver {
             bpn: SharedMut(self.b_pn.as_mut_ptr()),
             wide: self.wide,
         };
+        let (start, around) = (&self.b_fluid_start, &self.b_fluid);
         self.b_active
             .par_iter()
+            .enumerate()
             .with_min_len(16)
             // SAFETY: boundary cells in `b_active` are distinct; fluid positions are only
             // read in this phase.
-            .for_each_init(Vec::new, |chunks, &bc| unsafe { ctx.cell(bc, chunks) });
+            .for_each_init(Vec::new, |chunks, (k, &bc)| unsafe {
+                let cells = &around[start[k] as usize..start[k + 1] as usize];
+                ctx.cell(bc, cells, chunks)
+            });
         for &b in &self.b_active {
-            self.b_flag[b as usize] = false;
+            self.b_slot[b as usize] = u32::MAX;
         }
     }
 
