@@ -38,12 +38,9 @@ const LEAF: u32 = 1 << 31;
 #[derive(Debug, Clone, Copy)]
 #[repr(C, align(128))]
 pub struct PackedNode {
-    min_x: Vec4,
-    min_y: Vec4,
-    min_z: Vec4,
-    max_x: Vec4,
-    max_y: Vec4,
-    max_z: Vec4,
+    /// `bounds[0][axis]`: the children's lower box faces along `axis`, lane by lane;
+    /// `bounds[1][axis]` the upper ones. Lanes without a child hold +∞ in both.
+    bounds: [[Vec4; 3]; 2],
     /// Per child: packed node index (interior), [`LEAF`] | leaf number, or [`EMPTY`].
     child: [u32; 4],
     /// Per interior child: where its own children start (their first packed node, or
@@ -163,12 +160,7 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
     }
     let inf = f32::INFINITY;
     let blank = PackedNode {
-        min_x: Vec4::splat(inf),
-        min_y: Vec4::splat(inf),
-        min_z: Vec4::splat(inf),
-        max_x: Vec4::splat(inf),
-        max_y: Vec4::splat(inf),
-        max_z: Vec4::splat(inf),
+        bounds: [[Vec4::splat(inf); 3]; 2],
         child: [EMPTY; 4],
         ahead: [0; 4],
     };
@@ -186,12 +178,10 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
         let mut inner = 0;
         for (lane, &c) in kids[..k].iter().enumerate() {
             let b = &nodes[c];
-            p.min_x[lane] = b.min[0];
-            p.min_y[lane] = b.min[1];
-            p.min_z[lane] = b.min[2];
-            p.max_x[lane] = b.max[0];
-            p.max_y[lane] = b.max[1];
-            p.max_z[lane] = b.max[2];
+            for axis in 0..3 {
+                p.bounds[0][axis][lane] = b.min[axis];
+                p.bounds[1][axis][lane] = b.max[axis];
+            }
             if b.count > 0 {
                 p.child[lane] = LEAF | leaves.len() as u32;
                 leaves.push(c as u32);
@@ -365,7 +355,7 @@ impl Bvh {
     /// Walks the four-wide nodes hit by `ray` in `(t_min, t_max)` nearest first; `leaf(number,
     /// t_max)` tests a hit leaf and shrinks `t_max` on a hit.
     #[inline(always)]
-    fn traverse(&self, ray: &Ray, t_min: f32, mut t_max: f32, mut leaf: impl FnMut(u32, &mut f32)) {
+    fn traverse(&self, ray: &Ray, t_min: f32, t_max: f32, leaf: impl FnMut(u32, &mut f32)) {
         let Some(root) = self.nodes.first() else {
             return;
         };
@@ -374,17 +364,54 @@ impl Bvh {
         if box_entry(root, ray.inv_dir, ray.origin * ray.inv_dir, t_min, t_max).is_none() {
             return;
         }
-        let (ox, oy, oz) = (
-            Vec4::splat(ray.origin.x),
-            Vec4::splat(ray.origin.y),
-            Vec4::splat(ray.origin.z),
-        );
-        let (ix, iy, iz) = (
-            Vec4::splat(ray.inv_dir.x),
-            Vec4::splat(ray.inv_dir.y),
-            Vec4::splat(ray.inv_dir.z),
-        );
+        let o = [ray.origin.x, ray.origin.y, ray.origin.z].map(Vec4::splat);
+        let inv = [ray.inv_dir.x, ray.inv_dir.y, ray.inv_dir.z].map(Vec4::splat);
         let t_lo = Vec4::splat(t_min);
+        if ray.origin.is_finite() && ray.inv_dir.is_finite() && ray.inv_dir.cmpne(Vec3::ZERO).all()
+        {
+            // With a finite origin and a finite, non-zero reciprocal direction no slab distance
+            // is NaN (a face minus the origin times the reciprocal is finite or ±∞), so along
+            // each axis the face nearer the ray is known from the sign of the direction: one
+            // distance per face and no min/max to sort them (the same values the general test
+            // picks; ±0 aside, which compare equal). Lanes without a child (+∞ faces) give
+            // ±∞ and fail the test by themselves.
+            let side = [ray.inv_dir.x, ray.inv_dir.y, ray.inv_dir.z].map(|i| usize::from(i < 0.0));
+            self.walk(t_max, leaf, |n: &PackedNode, t_hi: Vec4| {
+                let b = &n.bounds;
+                let d = |axis: usize, s: usize| (b[s & 1][axis] - o[axis]) * inv[axis];
+                let near = d(0, side[0])
+                    .max(d(1, side[1]))
+                    .max(d(2, side[2]))
+                    .max(t_lo);
+                let far = d(0, side[0] ^ 1)
+                    .min(d(1, side[1] ^ 1))
+                    .min(d(2, side[2] ^ 1))
+                    .min(t_hi);
+                (near, near.cmple(far).bitmask())
+            });
+        } else {
+            self.walk(t_max, leaf, |n: &PackedNode, t_hi: Vec4| {
+                let b = &n.bounds;
+                let d = |axis: usize, s: usize| (b[s][axis] - o[axis]) * inv[axis];
+                let (x0, x1) = (d(0, 0), d(0, 1));
+                let (y0, y1) = (d(1, 0), d(1, 1));
+                let (z0, z1) = (d(2, 0), d(2, 1));
+                let near = x0.min(x1).max(y0.min(y1)).max(z0.min(z1)).max(t_lo);
+                let far = x0.max(x1).min(y0.max(y1)).min(z0.max(z1)).min(t_hi);
+                (near, near.cmple(far).bitmask() & valid_lanes(&n.child))
+            });
+        }
+    }
+
+    /// The walk of [`Bvh::traverse`] with `test(node, t_max)` deciding a node's four children:
+    /// their entry distances and the bit mask of those the ray meets before `t_max`.
+    #[inline(always)]
+    fn walk(
+        &self,
+        mut t_max: f32,
+        mut leaf: impl FnMut(u32, &mut f32),
+        test: impl Fn(&PackedNode, Vec4) -> (Vec4, u32),
+    ) {
         let mut t_hi = Vec4::splat(t_max);
         let packed = &self.packed[..];
         // Left uninitialised: zeroing it would cost more than a short ray's whole traversal.
@@ -399,12 +426,7 @@ impl Bvh {
                     t_hi = Vec4::splat(t_max);
                 }
             } else if let Some(n) = packed.get(cur as usize) {
-                let (x0, x1) = ((n.min_x - ox) * ix, (n.max_x - ox) * ix);
-                let (y0, y1) = ((n.min_y - oy) * iy, (n.max_y - oy) * iy);
-                let (z0, z1) = ((n.min_z - oz) * iz, (n.max_z - oz) * iz);
-                let near = x0.min(x1).max(y0.min(y1)).max(z0.min(z1)).max(t_lo);
-                let far = x0.max(x1).min(y0.max(y1)).min(z0.max(z1)).min(t_hi);
-                let mut hits = near.cmple(far).bitmask() & valid_lanes(&n.child);
+                let (near, mut hits) = test(n, t_hi);
                 if hits != 0 {
                     let a = hits.trailing_zeros() as usize;
                     hits &= hits - 1;
