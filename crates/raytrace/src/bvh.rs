@@ -34,27 +34,56 @@ pub const PAD: u32 = u32::MAX;
 /// Tags a child reference as a leaf (the rest is the leaf's number).
 const LEAF: u32 = 1 << 31;
 
-/// A four-wide node: the boxes of up to four children, lane-wise per axis, and what each is.
+/// Children of a wide node at most.
+const WIDTH: usize = 8;
+
+/// Eight lanes of a wide node, in two halves of four (one AVX register, or two SSE ones).
 #[derive(Debug, Clone, Copy)]
-#[repr(C, align(128))]
+#[repr(C, align(32))]
+pub struct F8([Vec4; 2]);
+
+impl F8 {
+    #[inline(always)]
+    fn splat(v: f32) -> F8 {
+        F8([Vec4::splat(v); 2])
+    }
+
+    #[inline(always)]
+    fn set(&mut self, lane: usize, v: f32) {
+        self.0[lane / 4][lane % 4] = v;
+    }
+
+    #[inline(always)]
+    fn to_array(self) -> [f32; WIDTH] {
+        let (a, b) = (self.0[0].to_array(), self.0[1].to_array());
+        [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]]
+    }
+}
+
+/// An eight-wide node: the boxes of up to eight children, lane-wise per axis, and what each is.
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(64))]
 pub struct PackedNode {
     /// `bounds[0][axis]`: the children's lower box faces along `axis`, lane by lane;
     /// `bounds[1][axis]` the upper ones. Lanes without a child hold +∞ in both.
-    bounds: [[Vec4; 3]; 2],
+    bounds: [[F8; 3]; 2],
     /// Per child: packed node index (interior), [`LEAF`] | leaf number, or [`EMPTY`].
-    child: [u32; 4],
+    child: [u32; WIDTH],
     /// Per interior child: where its own children start (their first packed node, or
     /// [`LEAF`] | the first of its leaves when most are leaves), so a ray that hits the child
     /// can start loading the level below while the child itself is still on its way.
-    ahead: [u32; 4],
+    ahead: [u32; WIDTH],
 }
+
+/// Cache lines of a [`PackedNode`].
+const NODE_LINES: usize = size_of::<PackedNode>() / 64;
 
 /// A [`PackedNode`] lane without a child.
 const EMPTY: u32 = u32::MAX;
 
 /// Grandchildren prefetched when a ray hits an interior child: the first this many of them
 /// (all four measured best: 1, 2 and 4 gave 0.27, 0.25 and 0.23 s for 500 k random rays).
-const AHEAD: usize = 4;
+const AHEAD: usize = 2;
 
 /// Up to four triangles of one leaf, lane-wise, for one four-wide Möller–Trumbore test. Unused
 /// lanes have zero edges, so their determinant is 0 and they never hit.
@@ -111,18 +140,21 @@ pub struct Bvh {
     pub packed: Vec<PackedNode>,
     /// Per leaf, its triangles (empty unless attached with [`Bvh::with_triangles`]).
     pub tris: Vec<Tri4>,
+    /// Whether this CPU tests a node's children in AVX registers (same results as the
+    /// portable test; found by [`Bvh::build`]).
+    avx2: bool,
 }
 
 /// The children of binary node `i` after opening the interior child of largest area until there
 /// are four (or only leaves): node indices, in the binary tree's left-to-right order.
-fn collapse(nodes: &[Node], i: usize) -> ([usize; 4], usize) {
-    let mut kids = [i, 0, 0, 0];
+fn collapse(nodes: &[Node], i: usize) -> ([usize; WIDTH], usize) {
+    let mut kids = [i; WIDTH];
     let mut k = 1;
     if nodes[i].count == 0 {
-        kids = [i + 1, nodes[i].index as usize, 0, 0];
+        kids[..2].copy_from_slice(&[i + 1, nodes[i].index as usize]);
         k = 2;
     }
-    while k < 4 {
+    while k < WIDTH {
         let mut open = None;
         let mut best = -1.0f32;
         for (j, &c) in kids[..k].iter().enumerate() {
@@ -160,9 +192,9 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
     }
     let inf = f32::INFINITY;
     let blank = PackedNode {
-        bounds: [[Vec4::splat(inf); 3]; 2],
-        child: [EMPTY; 4],
-        ahead: [0; 4],
+        bounds: [[F8::splat(inf); 3]; 2],
+        child: [EMPTY; WIDTH],
+        ahead: [0; WIDTH],
     };
     fn rec(
         nodes: &[Node],
@@ -179,8 +211,8 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
         for (lane, &c) in kids[..k].iter().enumerate() {
             let b = &nodes[c];
             for axis in 0..3 {
-                p.bounds[0][axis][lane] = b.min[axis];
-                p.bounds[1][axis][lane] = b.max[axis];
+                p.bounds[0][axis].set(lane, b.min[axis]);
+                p.bounds[1][axis].set(lane, b.max[axis]);
             }
             if b.count > 0 {
                 p.child[lane] = LEAF | leaves.len() as u32;
@@ -203,7 +235,7 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
     // Where each interior child's own children start: its first leaf when most of its
     // children are leaves, else its first interior child (each kind is stored adjacent).
     for i in 0..out.len() {
-        for lane in 0..4 {
+        for lane in 0..WIDTH {
             let c = out[i].child[lane];
             if c == EMPTY || c & LEAF != 0 {
                 continue;
@@ -269,6 +301,7 @@ impl Bvh {
             order,
             packed,
             tris: Vec::new(),
+            avx2: avx2_available(),
         }
     }
 
@@ -369,6 +402,12 @@ impl Bvh {
         let t_lo = Vec4::splat(t_min);
         if ray.origin.is_finite() && ray.inv_dir.is_finite() && ray.inv_dir.cmpne(Vec3::ZERO).all()
         {
+            #[cfg(target_arch = "x86_64")]
+            if self.avx2 {
+                // SAFETY: `avx2` is set only where the CPU has AVX2 (`Bvh::build`).
+                unsafe { self.walk_avx2(ray, t_min, t_max, leaf) };
+                return;
+            }
             // With a finite origin and a finite, non-zero reciprocal direction no slab distance
             // is NaN (a face minus the origin times the reciprocal is finite or ±∞), so along
             // each axis the face nearer the ray is known from the sign of the direction: one
@@ -376,43 +415,95 @@ impl Bvh {
             // picks; ±0 aside, which compare equal). Lanes without a child (+∞ faces) give
             // ±∞ and fail the test by themselves.
             let side = [ray.inv_dir.x, ray.inv_dir.y, ray.inv_dir.z].map(|i| usize::from(i < 0.0));
-            self.walk(t_max, leaf, |n: &PackedNode, t_hi: Vec4| {
-                let b = &n.bounds;
-                let d = |axis: usize, s: usize| (b[s & 1][axis] - o[axis]) * inv[axis];
-                let near = d(0, side[0])
-                    .max(d(1, side[1]))
-                    .max(d(2, side[2]))
-                    .max(t_lo);
-                let far = d(0, side[0] ^ 1)
-                    .min(d(1, side[1] ^ 1))
-                    .min(d(2, side[2] ^ 1))
-                    .min(t_hi);
-                (near, near.cmple(far).bitmask())
+            self.walk(t_max, leaf, |n: &PackedNode, t_hi: f32| {
+                let t_hi = Vec4::splat(t_hi);
+                let half = |h: usize| {
+                    let b = &n.bounds;
+                    let d = |axis: usize, s: usize| (b[s & 1][axis].0[h] - o[axis]) * inv[axis];
+                    let near = d(0, side[0])
+                        .max(d(1, side[1]))
+                        .max(d(2, side[2]))
+                        .max(t_lo);
+                    let far = d(0, side[0] ^ 1)
+                        .min(d(1, side[1] ^ 1))
+                        .min(d(2, side[2] ^ 1))
+                        .min(t_hi);
+                    (near, near.cmple(far).bitmask())
+                };
+                let ((n0, m0), (n1, m1)) = (half(0), half(1));
+                (F8([n0, n1]), m0 | m1 << 4)
             });
         } else {
-            self.walk(t_max, leaf, |n: &PackedNode, t_hi: Vec4| {
-                let b = &n.bounds;
-                let d = |axis: usize, s: usize| (b[s][axis] - o[axis]) * inv[axis];
-                let (x0, x1) = (d(0, 0), d(0, 1));
-                let (y0, y1) = (d(1, 0), d(1, 1));
-                let (z0, z1) = (d(2, 0), d(2, 1));
-                let near = x0.min(x1).max(y0.min(y1)).max(z0.min(z1)).max(t_lo);
-                let far = x0.max(x1).min(y0.max(y1)).min(z0.max(z1)).min(t_hi);
-                (near, near.cmple(far).bitmask() & valid_lanes(&n.child))
+            self.walk(t_max, leaf, |n: &PackedNode, t_hi: f32| {
+                let t_hi = Vec4::splat(t_hi);
+                let half = |h: usize| {
+                    let b = &n.bounds;
+                    let d = |axis: usize, s: usize| (b[s][axis].0[h] - o[axis]) * inv[axis];
+                    let (x0, x1) = (d(0, 0), d(0, 1));
+                    let (y0, y1) = (d(1, 0), d(1, 1));
+                    let (z0, z1) = (d(2, 0), d(2, 1));
+                    let near = x0.min(x1).max(y0.min(y1)).max(z0.min(z1)).max(t_lo);
+                    let far = x0.max(x1).min(y0.max(y1)).min(z0.max(z1)).min(t_hi);
+                    (near, near.cmple(far).bitmask())
+                };
+                let ((n0, m0), (n1, m1)) = (half(0), half(1));
+                (F8([n0, n1]), (m0 | m1 << 4) & valid_lanes(&n.child))
             });
         }
     }
 
-    /// The walk of [`Bvh::traverse`] with `test(node, t_max)` deciding a node's four children:
+    /// The fast case of [`Bvh::traverse`] (finite origin, finite non-zero reciprocal
+    /// direction) with each node's eight children tested in the lanes of AVX registers: the
+    /// same operations, lane for lane, as the two halves of the portable test.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn walk_avx2(&self, ray: &Ray, t_min: f32, t_max: f32, leaf: impl FnMut(u32, &mut f32)) {
+        use std::arch::x86_64::{
+            _CMP_LE_OQ, _mm256_cmp_ps, _mm256_load_ps, _mm256_max_ps, _mm256_min_ps,
+            _mm256_movemask_ps, _mm256_mul_ps, _mm256_set1_ps, _mm256_store_ps, _mm256_sub_ps,
+        };
+        let o = [ray.origin.x, ray.origin.y, ray.origin.z].map(|v| _mm256_set1_ps(v));
+        let inv = [ray.inv_dir.x, ray.inv_dir.y, ray.inv_dir.z].map(|v| _mm256_set1_ps(v));
+        let side = [ray.inv_dir.x, ray.inv_dir.y, ray.inv_dir.z].map(|i| usize::from(i < 0.0));
+        let t_lo = _mm256_set1_ps(t_min);
+        self.walk(t_max, leaf, |n: &PackedNode, t_hi: f32| {
+            let b = &n.bounds;
+            let d = |axis: usize, s: usize| {
+                // SAFETY: an aligned load of one `F8` (32 bytes, 32-byte aligned).
+                let f = unsafe { _mm256_load_ps((&b[s & 1][axis] as *const F8).cast::<f32>()) };
+                _mm256_mul_ps(_mm256_sub_ps(f, o[axis]), inv[axis])
+            };
+            let near = _mm256_max_ps(
+                _mm256_max_ps(_mm256_max_ps(d(0, side[0]), d(1, side[1])), d(2, side[2])),
+                t_lo,
+            );
+            let far = _mm256_min_ps(
+                _mm256_min_ps(
+                    _mm256_min_ps(d(0, side[0] ^ 1), d(1, side[1] ^ 1)),
+                    d(2, side[2] ^ 1),
+                ),
+                _mm256_set1_ps(t_hi),
+            );
+            let hits = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LE_OQ>(near, far)) as u32;
+            let mut out = F8::splat(0.0);
+            // SAFETY: an aligned store into one `F8`.
+            unsafe { _mm256_store_ps((&mut out as *mut F8).cast::<f32>(), near) };
+            (out, hits)
+        });
+    }
+
+    /// The walk of [`Bvh::traverse`] with `test(node, t_max)` deciding a node's children:
     /// their entry distances and the bit mask of those the ray meets before `t_max`.
     #[inline(always)]
     fn walk(
         &self,
         mut t_max: f32,
         mut leaf: impl FnMut(u32, &mut f32),
-        test: impl Fn(&PackedNode, Vec4) -> (Vec4, u32),
+        test: impl Fn(&PackedNode, f32) -> (F8, u32),
     ) {
-        let mut t_hi = Vec4::splat(t_max);
         let packed = &self.packed[..];
         // Left uninitialised: zeroing it would cost more than a short ray's whole traversal.
         let mut stack = [MaybeUninit::<(u32, f32)>::uninit(); STACK];
@@ -420,13 +511,9 @@ impl Bvh {
         let mut cur = 0u32;
         'walk: loop {
             if cur & LEAF != 0 {
-                let before = t_max;
                 leaf(cur & !LEAF, &mut t_max);
-                if t_max != before {
-                    t_hi = Vec4::splat(t_max);
-                }
             } else if let Some(n) = packed.get(cur as usize) {
-                let (near, mut hits) = test(n, t_hi);
+                let (near, mut hits) = test(n, t_max);
                 if hits != 0 {
                     let a = hits.trailing_zeros() as usize;
                     hits &= hits - 1;
@@ -457,8 +544,9 @@ impl Bvh {
                         cur = first.0;
                         continue;
                     }
-                    // Three or four: insertion sort, farthest first; the nearest walked next.
-                    let mut kids = [second, first, (0, 0.0), (0, 0.0)];
+                    // Three or more: insertion sort, farthest first; the nearest walked next.
+                    let mut kids = [(0, 0.0); WIDTH];
+                    kids[..2].copy_from_slice(&[second, first]);
                     let mut m = 2;
                     while hits != 0 {
                         let lane = hits.trailing_zeros() as usize;
@@ -503,8 +591,9 @@ impl Bvh {
     fn prefetch_child(&self, c: u32, ahead: u32) {
         if c & LEAF == 0 {
             let p = self.packed.as_ptr().wrapping_add(c as usize).cast::<u8>();
-            prefetch(p);
-            prefetch(p.wrapping_add(64));
+            for line in 0..NODE_LINES {
+                prefetch(p.wrapping_add(64 * line));
+            }
             self.prefetch_ahead(ahead);
         } else {
             self.prefetch_leaf(c & !LEAF);
@@ -520,7 +609,7 @@ impl Bvh {
                 .as_ptr()
                 .wrapping_add(ahead as usize)
                 .cast::<u8>();
-            for line in 0..2 * AHEAD {
+            for line in 0..NODE_LINES * AHEAD {
                 prefetch(p.wrapping_add(64 * line));
             }
         } else {
@@ -683,23 +772,23 @@ pub(crate) fn advise_huge_pages<T>(v: &Vec<T>) {
 
 /// Bit `i` set when lane `i` of a node holds a child.
 #[inline(always)]
-fn valid_lanes(child: &[u32; 4]) -> u32 {
-    #[cfg(target_arch = "x86_64")]
-    // SAFETY: an unaligned 16-byte load of the four words of `child`; SSE2 is part of x86_64.
-    unsafe {
-        use std::arch::x86_64::{
-            __m128i, _mm_castsi128_ps, _mm_cmpeq_epi32, _mm_loadu_si128, _mm_movemask_ps,
-            _mm_set1_epi32,
-        };
-        let c = _mm_loadu_si128(child.as_ptr().cast::<__m128i>());
-        let empty = _mm_cmpeq_epi32(c, _mm_set1_epi32(EMPTY as i32));
-        !(_mm_movemask_ps(_mm_castsi128_ps(empty)) as u32) & 0xF
-    }
-    #[cfg(not(target_arch = "x86_64"))]
+fn valid_lanes(child: &[u32; WIDTH]) -> u32 {
     child
         .iter()
         .enumerate()
         .fold(0, |m, (i, &c)| m | (u32::from(c != EMPTY) << i))
+}
+
+/// Whether this CPU has AVX2.
+fn avx2_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
 }
 
 /// Hints the cache to load the line at `p` (no effect where there is no prefetch instruction).
