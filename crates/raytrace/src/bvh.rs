@@ -371,10 +371,13 @@ impl Bvh {
         t_min: f32,
         t_max: f32,
     ) -> Option<(u32, f32, f32, f32)> {
+        if !self.enters(ray, t_min, t_max) {
+            return None;
+        }
         let tris = &self.tris[..];
         let r = Ray4::new(ray);
         let mut best = None;
-        self.traverse(ray, t_min, t_max, |leaf, t_max| {
+        self.descend(ray, t_min, t_max, |leaf, t_max| {
             if let Some(b) = tris.get(leaf as usize)
                 && let Some((lane, t, u, v)) = b.intersect(&r, t_min, *t_max)
             {
@@ -389,14 +392,24 @@ impl Bvh {
     /// t_max)` tests a hit leaf and shrinks `t_max` on a hit.
     #[inline(always)]
     fn traverse(&self, ray: &Ray, t_min: f32, t_max: f32, leaf: impl FnMut(u32, &mut f32)) {
-        let Some(root) = self.nodes.first() else {
-            return;
-        };
-        // Most rays of a scene pass far from its liquid: one box test turns them away before the
-        // four-wide root is loaded.
-        if box_entry(root, ray.inv_dir, ray.origin * ray.inv_dir, t_min, t_max).is_none() {
-            return;
+        if self.enters(ray, t_min, t_max) {
+            self.descend(ray, t_min, t_max, leaf);
         }
+    }
+
+    /// Whether `ray` meets the root's box in `(t_min, t_max)`. Most rays of a scene pass far
+    /// from its liquid: one box test turns them away before the wide root is loaded (or a
+    /// leaf test set up).
+    #[inline(always)]
+    fn enters(&self, ray: &Ray, t_min: f32, t_max: f32) -> bool {
+        self.nodes.first().is_some_and(|root| {
+            meets_box(root, ray.origin.into(), ray.inv_dir.into(), t_min, t_max)
+        })
+    }
+
+    /// [`Bvh::traverse`] for a ray that [`Bvh::enters`].
+    #[inline(always)]
+    fn descend(&self, ray: &Ray, t_min: f32, t_max: f32, leaf: impl FnMut(u32, &mut f32)) {
         let o = [ray.origin.x, ray.origin.y, ray.origin.z].map(Vec4::splat);
         let inv = [ray.inv_dir.x, ray.inv_dir.y, ray.inv_dir.z].map(Vec4::splat);
         let t_lo = Vec4::splat(t_min);
@@ -805,15 +818,18 @@ fn prefetch<T>(p: *const T) {
     let _ = p;
 }
 
+/// Whether the ray from `o` with reciprocal direction `inv` meets `node`'s box in
+/// `(t_min, t_max)`: the slab distances as the wide nodes' test forms them, face minus origin
+/// times reciprocal, so a ray along an axis (an infinite reciprocal) inside the slab of that axis
+/// gets −∞ and +∞ there. (Forming them as face × reciprocal − origin × reciprocal gave ∞ − ∞ =
+/// NaN for such a ray, and the root then turned it away: rays along an axis missed the mesh.)
 #[inline(always)]
-fn box_entry(node: &Node, inv: Vec3, oinv: Vec3, t_min: f32, t_max: f32) -> Option<f32> {
-    let min = Vec3::from_array(node.min);
-    let max = Vec3::from_array(node.max);
-    let t0 = min * inv - oinv;
-    let t1 = max * inv - oinv;
+fn meets_box(node: &Node, o: Vec3A, inv: Vec3A, t_min: f32, t_max: f32) -> bool {
+    let t0 = (Vec3A::from_array(node.min) - o) * inv;
+    let t1 = (Vec3A::from_array(node.max) - o) * inv;
     let near = t0.min(t1).max_element().max(t_min);
     let far = t0.max(t1).min_element().min(t_max);
-    (near <= far).then_some(near)
+    near <= far
 }
 
 const BINS: usize = 16;
@@ -1126,6 +1142,84 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn wide_and_portable_node_tests_agree() {
+        // A tessellated ball and rays of every kind the renderer traces at it: from outside,
+        // leaving its surface outwards and inwards (as reflected, refracted and shadow rays
+        // do), coherent bundles, and axis-aligned rays (zero direction components, which take
+        // the general test). Every hit is the brute-force nearest, bit for bit, and the AVX2
+        // walk (where the CPU has it) finds exactly what the portable one does.
+        use crate::mesh_gen::{triangle_bounds, uv_sphere};
+        let mesh = uv_sphere(
+            Vec3::new(0.0, 0.6, 0.0),
+            0.5,
+            40,
+            40,
+            liquidsim_scene::FaceSides::fluid_air(0),
+        );
+        let tri = |id: u32| {
+            let [a, b, c] = mesh.triangles[id as usize].map(|i| mesh.positions[i as usize]);
+            TriAccel::new(a, b, c)
+        };
+        let all: Vec<TriAccel> = (0..mesh.triangles.len() as u32).map(tri).collect();
+        let bvh = Bvh::build(&triangle_bounds(&mesh)).with_triangles(|_, id| tri(id));
+        let portable = Bvh {
+            avx2: false,
+            ..bvh.clone()
+        };
+        let mut rng = Rng::new(5);
+        let unit = |r: &mut Rng| {
+            (Vec3::new(r.next_f32(), r.next_f32(), r.next_f32()) * 2.0 - 1.0).normalize_or(Vec3::X)
+        };
+        let mut rays = Vec::new();
+        for i in 0..3000 {
+            let d = unit(&mut rng);
+            let o = match i % 4 {
+                0 => Vec3::new(0.0, 0.6, 0.0) - 2.0 * d + 0.3 * unit(&mut rng),
+                _ => {
+                    // From a point on a random triangle, just off its surface.
+                    let t = &all[(rng.next_f32() * all.len() as f32) as usize % all.len()];
+                    let (a, b) = (rng.next_f32() * 0.5, rng.next_f32() * 0.5);
+                    let p = t.v0 + a * t.e1 + b * t.e2;
+                    p + t.normal().normalize() * if i % 4 == 1 { 1e-4 } else { -1e-4 }
+                }
+            };
+            rays.push(Ray::new(o, d));
+            // A coherent neighbour and an axis-aligned ray from the same origin.
+            rays.push(Ray::new(o, (d + 1e-3 * unit(&mut rng)).normalize()));
+            let axis = [Vec3::X, Vec3::NEG_Y, Vec3::Z][i % 3];
+            rays.push(Ray::new(o, axis));
+        }
+        let mut hits = 0;
+        for ray in &rays {
+            let wide = bvh.closest_triangle(ray, 0.0, f32::INFINITY);
+            let narrow = portable.closest_triangle(ray, 0.0, f32::INFINITY);
+            let bits = |h: Option<(u32, f32, f32, f32)>| {
+                h.map(|(s, t, u, v)| (s, t.to_bits(), u.to_bits(), v.to_bits()))
+            };
+            assert_eq!(bits(wide), bits(narrow));
+            // The nearest triangle by brute force, unless its hit lies in the test's slack just
+            // outside the triangle (and so possibly outside its box, which the walk may skip).
+            let brute = all
+                .iter()
+                .filter_map(|t| t.intersect(ray, 0.0, f32::INFINITY))
+                .min_by(|a, b| a.0.total_cmp(&b.0));
+            if let Some((t, u, v)) = brute
+                && u >= 0.0
+                && v >= 0.0
+                && u + v <= 1.0
+            {
+                assert_eq!(
+                    Some(t.to_bits()),
+                    wide.map(|h| h.1.to_bits()),
+                    "{ray:?} {t} {u} {v}"
+                );
+            }
+            hits += usize::from(wide.is_some());
+        }
+        assert!(hits > rays.len() / 2, "only {hits} hits");
     }
 
     #[test]
