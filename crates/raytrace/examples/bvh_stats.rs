@@ -45,7 +45,7 @@ fn main() {
         .map(|n| n.count)
         .collect();
     println!(
-        "binary nodes {}, leaves {}, mean leaf {:.2}, max leaf {}, depth {}; four-wide nodes {} ({:.1} MB), leaf slots {}",
+        "binary nodes {}, leaves {}, mean leaf {:.2}, max leaf {}, depth {}; eight-wide nodes {} ({:.1} MB), leaf slots {}",
         bvh.nodes.len(),
         leaves.len(),
         leaves.iter().sum::<u32>() as f64 / leaves.len() as f64,
@@ -56,7 +56,7 @@ fn main() {
         bvh.order.len(),
     );
     let (mean_depth, max_depth) = bvh.wide_leaf_depth();
-    println!("four-wide leaf depth: mean {mean_depth:.2}, max {max_depth}");
+    println!("eight-wide leaf depth: mean {mean_depth:.2}, max {max_depth}");
     let tri_of = |id: u32| {
         let [a, b, c] = mesh.triangles[id as usize].map(|i| mesh.positions[i as usize]);
         TriAccel::new(a, b, c)
@@ -110,7 +110,7 @@ fn main() {
     }
     let c = cpu() - c0;
     println!(
-        "four-wide leaves {:.2} Mrays per CPU second, hit checksum {sum:016x}",
+        "four-triangle leaf tests {:.2} Mrays per CPU second, hit checksum {sum:016x}",
         rays.len() as f64 / c / 1e6
     );
 

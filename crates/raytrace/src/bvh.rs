@@ -1,10 +1,15 @@
 //! A bounding volume hierarchy: built top-down with the binned surface area heuristic (Wald 2007,
 //! 16 bins along the axis of largest centroid extent) down to leaves of at most four primitives,
 //! primitive records partitioned in place so every pass streams through memory, subtrees built
-//! in parallel with rayon. For traversal the binary tree is collapsed into four-wide nodes: each
-//! node opens its largest interior child until it has four (Wald et al. 2008's greedy collapse),
-//! so a ray decides four boxes in one pass of four-wide slab arithmetic and waits on half as
-//! many dependent loads. Wide nodes are laid out depth first with each node's children adjacent,
+//! in parallel with rayon. For traversal the binary tree is collapsed into eight-wide nodes:
+//! each node opens its largest interior child until it has eight (Wald et al. 2008's greedy
+//! collapse), so a ray decides eight boxes in one pass of slab arithmetic (one AVX2 register
+//! where the CPU has it, detected at run time, else two SSE halves doing the same operations
+//! lane for lane) and waits on a third as many dependent loads as in a binary tree (1 M
+//! triangles: mean leaf depth 6.5 against 9.5 with four-wide nodes). A ray with a finite origin
+//! and a finite, non-zero reciprocal direction (nearly all) knows from the direction's signs
+//! which face of each slab it meets first, so each face costs one subtraction and one
+//! multiplication and no min/max. Wide nodes are laid out depth first with each node's children adjacent,
 //! leaves numbered in the same order, and every node names where each interior child's own
 //! children start: a ray that hits a child prefetches them while the child itself loads, so
 //! one memory latency brings two levels (the walk is bound by misses: a 1 M-triangle mesh is
@@ -82,7 +87,7 @@ const NODE_LINES: usize = size_of::<PackedNode>() / 64;
 const EMPTY: u32 = u32::MAX;
 
 /// Grandchildren prefetched when a ray hits an interior child: the first this many of them
-/// (all four measured best: 1, 2 and 4 gave 0.27, 0.25 and 0.23 s for 500 k random rays).
+/// (four lines each; with eight-wide nodes 1 was slower than 2, and 4 no faster).
 const AHEAD: usize = 2;
 
 /// Up to four triangles of one leaf, lane-wise, for one four-wide Möller–Trumbore test. Unused
@@ -97,7 +102,7 @@ pub struct Tri4 {
 
 /// A triangle's geometric normal `e1 × e2` (unnormalised, counter-clockwise front), computed
 /// once: what shading needs of a hit triangle, in 12 bytes instead of its [`TriAccel`]'s 36
-/// (the hierarchy tests its own four-wide copy).
+/// (the hierarchy tests its own four-lane copy).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct FaceNormal(Vec3);
 
@@ -128,7 +133,7 @@ pub struct Node {
     pub count: u32,
 }
 
-/// A built hierarchy: the binary tree, the primitive order of the leaf slots and the four-wide
+/// A built hierarchy: the binary tree, the primitive order of the leaf slots and the wide
 /// nodes that traversal walks.
 #[derive(Debug, Clone, Default)]
 pub struct Bvh {
@@ -136,7 +141,7 @@ pub struct Bvh {
     pub nodes: Vec<Node>,
     /// Primitive ids by leaf slot: slot `i` holds primitive `order[i]`, or [`PAD`].
     pub order: Vec<u32>,
-    /// The four-wide nodes, root first (empty when there are no primitives).
+    /// The eight-wide nodes, root first (empty when there are no primitives).
     pub packed: Vec<PackedNode>,
     /// Per leaf, its triangles (empty unless attached with [`Bvh::with_triangles`]).
     pub tris: Vec<Tri4>,
@@ -146,7 +151,7 @@ pub struct Bvh {
 }
 
 /// The children of binary node `i` after opening the interior child of largest area until there
-/// are four (or only leaves): node indices, in the binary tree's left-to-right order.
+/// are eight (or only leaves): node indices, in the binary tree's left-to-right order.
 fn collapse(nodes: &[Node], i: usize) -> ([usize; WIDTH], usize) {
     let mut kids = [i; WIDTH];
     let mut k = 1;
@@ -178,11 +183,11 @@ fn collapse(nodes: &[Node], i: usize) -> ([usize; WIDTH], usize) {
     (kids, k)
 }
 
-/// Collapses the binary tree into four-wide nodes, depth first with each node's children
+/// Collapses the binary tree into eight-wide nodes, depth first with each node's children
 /// adjacent, and numbers the leaves in the same order: the wide nodes, and per leaf its binary
 /// node.
 fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
-    // Every four-wide node takes at least one interior binary node: no reallocation, and the
+    // Every wide node takes at least one interior binary node: no reallocation, and the
     // memory can be advised before it is first touched.
     let mut out = Vec::with_capacity(nodes.len() / 2 + 1);
     advise_huge_pages(&out);
@@ -388,7 +393,7 @@ impl Bvh {
         best
     }
 
-    /// Walks the four-wide nodes hit by `ray` in `(t_min, t_max)` nearest first; `leaf(number,
+    /// Walks the wide nodes hit by `ray` in `(t_min, t_max)` nearest first; `leaf(number,
     /// t_max)` tests a hit leaf and shrinks `t_max` on a hit.
     #[inline(always)]
     fn traverse(&self, ray: &Ray, t_min: f32, t_max: f32, leaf: impl FnMut(u32, &mut f32)) {
@@ -643,7 +648,7 @@ impl Bvh {
         }
     }
 
-    /// Mean and greatest depth of the leaves in the four-wide tree (a leaf under the root at
+    /// Mean and greatest depth of the leaves in the wide tree (a leaf under the root at
     /// depth 1); for statistics.
     pub fn wide_leaf_depth(&self) -> (f64, usize) {
         let (mut sum, mut count, mut max) = (0usize, 0usize, 0usize);

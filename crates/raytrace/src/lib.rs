@@ -32,18 +32,30 @@
 //! shadow rays each at ~830 instructions a ray; tracing whole ray trees four lanes in lockstep
 //! was tried and cost more than it saved (few lanes stay together below the first hit).
 //! Rays against the 1 M-triangle mesh are bound by memory latency (150–280 ns a load on this
-//! machine, 18 MB of four-wide nodes and 43 MB of triangles against a 4 MB L2). The hierarchy
-//! answers with leaves of up to four triangles tested together (bit-exact lanes of
-//! Möller–Trumbore), four-wide nodes built by opening the largest child first and laid out depth
-//! first, a nearest-first walk, prefetches two levels ahead (each node records where its
-//! children's children start) and huge pages: random rays 1 195 → 795 instructions each and
-//! 2.4× faster, the mesh frame about 1.3×. Still open: 64-byte quantised nodes, eight-wide
-//! nodes, shadow rays that cross the ball restarting from the root. Tried and not kept
-//! (measured worse): lockstep trees, the two children of a glass hit intersected as two lanes,
-//! single rays through the four-lane tests, shadow rays skipping their start solid, a deferred
-//! Möller–Trumbore division, leaves larger than four, child bounds computed during
-//! partitioning, builds for AVX2 (`target-cpu=x86-64-v3`: 6 % less time, not worth a binary
-//! that stops on older processors).
+//! machine, 22 MB of eight-wide nodes and 43 MB of triangles against a 4 MB L2) as much as by
+//! instructions (IPC about 1). The hierarchy answers with leaves of up to four triangles tested
+//! together (bit-exact lanes of Möller–Trumbore), eight-wide nodes built by opening the largest
+//! child first and laid out depth first, their eight boxes tested in one AVX2 register where
+//! the CPU has it (runtime detection; the portable path does the same operations in two SSE
+//! halves, tested equal bit for bit), near and far slab faces picked from the direction's signs,
+//! a nearest-first walk, prefetches two levels ahead (each node records where its children's
+//! children start) and huge pages. Eight-wide nodes (from four-wide) and the sign-picked faces
+//! took the mesh frame (`profile mesh 128 16`, one thread, callgrind) from 609 M to 538 M
+//! instructions (the mesh walk 380 M → 289 M; `profile mesh 256 16` one thread 0.68–0.72 →
+//! 0.54–0.58 CPU s in a quiet moment, ~10 % less interleaved with the old binary under load);
+//! random rays 1.8 → 2.3 M a CPU second (`bvh_stats`). Samples that meet the ball still cost
+//! most: secondary and shadow rays start on the surface, so every one descends through the
+//! nodes around its origin (a ray that enters the mesh's box visits 15.5 four-wide nodes and 1.9
+//! leaves on average, or 10.1 eight-wide nodes). Still
+//! open: 64-byte quantised nodes, shadow rays that cross the ball restarting from the root.
+//! Tried and not kept (measured worse): lockstep trees, the two children of a glass hit
+//! intersected as two lanes, single rays through the four-lane tests, the four samples of a
+//! pixel walking the mesh together (each node's children tested against the four rays in SSE
+//! lanes: 675 M instead of 600 M instructions, since a four-wide node costs one ray no more than
+//! one child costs four), shadow rays skipping their start solid, a deferred Möller–Trumbore
+//! division, leaves larger than four, child bounds computed during partitioning, builds for AVX2
+//! (`target-cpu=x86-64-v3`: 6 % less time, not worth a binary that stops on older processors;
+//! the node test now dispatches at run time instead).
 
 #![warn(missing_docs)]
 
