@@ -147,6 +147,7 @@ pub struct Bvh {
     pub tris: Vec<Tri4>,
     /// Whether this CPU tests a node's children in AVX registers (same results as the
     /// portable test; found by [`Bvh::build`]).
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
     avx2: bool,
 }
 
