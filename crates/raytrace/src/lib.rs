@@ -42,8 +42,11 @@
 //! children start) and huge pages. Eight-wide nodes (from four-wide) and the sign-picked faces
 //! took the mesh frame (`profile mesh 128 16`, one thread, callgrind) from 609 M to 538 M
 //! instructions (the mesh walk 380 M → 289 M; `profile mesh 256 16` one thread 0.68–0.72 →
-//! 0.54–0.58 CPU s in a quiet moment, ~10 % less interleaved with the old binary under load);
-//! random rays 1.8 → 2.3 M a CPU second (`bvh_stats`). Samples that meet the ball still cost
+//! 0.54–0.58 CPU s in a quiet moment, two threads 0.27–0.31 → 0.24–0.29 s interleaved with the
+//! old binary); random rays 1.8 → 2.3 M a CPU second on one thread (`bvh_stats`), about even on
+//! two (the wider nodes fetch more bytes a visit). Criterion, old and new binaries in turn on
+//! the loaded machine: incoherent 6.4 → 7.1 and 6.6 → 6.2 M rays/s, random 5.0 → 4.3 and
+//! 4.4 → 4.9 M rays/s, build 291 → 304 ms — within the noise of two runs. Samples that meet the ball still cost
 //! most: secondary and shadow rays start on the surface, so every one descends through the
 //! nodes around its origin (a ray that enters the mesh's box visits 15.5 four-wide nodes and 1.9
 //! leaves on average, or 10.1 eight-wide nodes). Still
