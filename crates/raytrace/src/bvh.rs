@@ -1,10 +1,15 @@
 //! A bounding volume hierarchy: built top-down with the binned surface area heuristic (Wald 2007,
 //! 16 bins along the axis of largest centroid extent) down to leaves of at most four primitives,
 //! primitive records partitioned in place so every pass streams through memory, subtrees built
-//! in parallel with rayon. For traversal the binary tree is collapsed into four-wide nodes: each
-//! node opens its largest interior child until it has four (Wald et al. 2008's greedy collapse),
-//! so a ray decides four boxes in one pass of four-wide slab arithmetic and waits on half as
-//! many dependent loads. Wide nodes are laid out depth first with each node's children adjacent,
+//! in parallel with rayon. For traversal the binary tree is collapsed into eight-wide nodes:
+//! each node opens its largest interior child until it has eight (Wald et al. 2008's greedy
+//! collapse), so a ray decides eight boxes in one pass of slab arithmetic (one AVX2 register
+//! where the CPU has it, detected at run time, else two SSE halves doing the same operations
+//! lane for lane) and waits on a third as many dependent loads as in a binary tree (1 M
+//! triangles: mean leaf depth 6.5 against 9.5 with four-wide nodes). A ray with a finite origin
+//! and a finite, non-zero reciprocal direction (nearly all) knows from the direction's signs
+//! which face of each slab it meets first, so each face costs one subtraction and one
+//! multiplication and no min/max. Wide nodes are laid out depth first with each node's children adjacent,
 //! leaves numbered in the same order, and every node names where each interior child's own
 //! children start: a ray that hits a child prefetches them while the child itself loads, so
 //! one memory latency brings two levels (the walk is bound by misses: a 1 M-triangle mesh is
@@ -34,30 +39,56 @@ pub const PAD: u32 = u32::MAX;
 /// Tags a child reference as a leaf (the rest is the leaf's number).
 const LEAF: u32 = 1 << 31;
 
-/// A four-wide node: the boxes of up to four children, lane-wise per axis, and what each is.
+/// Children of a wide node at most.
+const WIDTH: usize = 8;
+
+/// Eight lanes of a wide node, in two halves of four (one AVX register, or two SSE ones).
 #[derive(Debug, Clone, Copy)]
-#[repr(C, align(128))]
+#[repr(C, align(32))]
+pub struct F8([Vec4; 2]);
+
+impl F8 {
+    #[inline(always)]
+    fn splat(v: f32) -> F8 {
+        F8([Vec4::splat(v); 2])
+    }
+
+    #[inline(always)]
+    fn set(&mut self, lane: usize, v: f32) {
+        self.0[lane / 4][lane % 4] = v;
+    }
+
+    #[inline(always)]
+    fn to_array(self) -> [f32; WIDTH] {
+        let (a, b) = (self.0[0].to_array(), self.0[1].to_array());
+        [a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]]
+    }
+}
+
+/// An eight-wide node: the boxes of up to eight children, lane-wise per axis, and what each is.
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(64))]
 pub struct PackedNode {
-    min_x: Vec4,
-    min_y: Vec4,
-    min_z: Vec4,
-    max_x: Vec4,
-    max_y: Vec4,
-    max_z: Vec4,
+    /// `bounds[0][axis]`: the children's lower box faces along `axis`, lane by lane;
+    /// `bounds[1][axis]` the upper ones. Lanes without a child hold +∞ in both.
+    bounds: [[F8; 3]; 2],
     /// Per child: packed node index (interior), [`LEAF`] | leaf number, or [`EMPTY`].
-    child: [u32; 4],
+    child: [u32; WIDTH],
     /// Per interior child: where its own children start (their first packed node, or
     /// [`LEAF`] | the first of its leaves when most are leaves), so a ray that hits the child
     /// can start loading the level below while the child itself is still on its way.
-    ahead: [u32; 4],
+    ahead: [u32; WIDTH],
 }
+
+/// Cache lines of a [`PackedNode`].
+const NODE_LINES: usize = size_of::<PackedNode>() / 64;
 
 /// A [`PackedNode`] lane without a child.
 const EMPTY: u32 = u32::MAX;
 
 /// Grandchildren prefetched when a ray hits an interior child: the first this many of them
-/// (all four measured best: 1, 2 and 4 gave 0.27, 0.25 and 0.23 s for 500 k random rays).
-const AHEAD: usize = 4;
+/// (four lines each; with eight-wide nodes 1 was slower than 2, and 4 no faster).
+const AHEAD: usize = 2;
 
 /// Up to four triangles of one leaf, lane-wise, for one four-wide Möller–Trumbore test. Unused
 /// lanes have zero edges, so their determinant is 0 and they never hit.
@@ -71,7 +102,7 @@ pub struct Tri4 {
 
 /// A triangle's geometric normal `e1 × e2` (unnormalised, counter-clockwise front), computed
 /// once: what shading needs of a hit triangle, in 12 bytes instead of its [`TriAccel`]'s 36
-/// (the hierarchy tests its own four-wide copy).
+/// (the hierarchy tests its own four-lane copy).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct FaceNormal(Vec3);
 
@@ -102,7 +133,7 @@ pub struct Node {
     pub count: u32,
 }
 
-/// A built hierarchy: the binary tree, the primitive order of the leaf slots and the four-wide
+/// A built hierarchy: the binary tree, the primitive order of the leaf slots and the wide
 /// nodes that traversal walks.
 #[derive(Debug, Clone, Default)]
 pub struct Bvh {
@@ -110,22 +141,26 @@ pub struct Bvh {
     pub nodes: Vec<Node>,
     /// Primitive ids by leaf slot: slot `i` holds primitive `order[i]`, or [`PAD`].
     pub order: Vec<u32>,
-    /// The four-wide nodes, root first (empty when there are no primitives).
+    /// The eight-wide nodes, root first (empty when there are no primitives).
     pub packed: Vec<PackedNode>,
     /// Per leaf, its triangles (empty unless attached with [`Bvh::with_triangles`]).
     pub tris: Vec<Tri4>,
+    /// Whether this CPU tests a node's children in AVX registers (same results as the
+    /// portable test; found by [`Bvh::build`]).
+    #[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+    avx2: bool,
 }
 
 /// The children of binary node `i` after opening the interior child of largest area until there
-/// are four (or only leaves): node indices, in the binary tree's left-to-right order.
-fn collapse(nodes: &[Node], i: usize) -> ([usize; 4], usize) {
-    let mut kids = [i, 0, 0, 0];
+/// are eight (or only leaves): node indices, in the binary tree's left-to-right order.
+fn collapse(nodes: &[Node], i: usize) -> ([usize; WIDTH], usize) {
+    let mut kids = [i; WIDTH];
     let mut k = 1;
     if nodes[i].count == 0 {
-        kids = [i + 1, nodes[i].index as usize, 0, 0];
+        kids[..2].copy_from_slice(&[i + 1, nodes[i].index as usize]);
         k = 2;
     }
-    while k < 4 {
+    while k < WIDTH {
         let mut open = None;
         let mut best = -1.0f32;
         for (j, &c) in kids[..k].iter().enumerate() {
@@ -149,11 +184,11 @@ fn collapse(nodes: &[Node], i: usize) -> ([usize; 4], usize) {
     (kids, k)
 }
 
-/// Collapses the binary tree into four-wide nodes, depth first with each node's children
+/// Collapses the binary tree into eight-wide nodes, depth first with each node's children
 /// adjacent, and numbers the leaves in the same order: the wide nodes, and per leaf its binary
 /// node.
 fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
-    // Every four-wide node takes at least one interior binary node: no reallocation, and the
+    // Every wide node takes at least one interior binary node: no reallocation, and the
     // memory can be advised before it is first touched.
     let mut out = Vec::with_capacity(nodes.len() / 2 + 1);
     advise_huge_pages(&out);
@@ -163,14 +198,9 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
     }
     let inf = f32::INFINITY;
     let blank = PackedNode {
-        min_x: Vec4::splat(inf),
-        min_y: Vec4::splat(inf),
-        min_z: Vec4::splat(inf),
-        max_x: Vec4::splat(inf),
-        max_y: Vec4::splat(inf),
-        max_z: Vec4::splat(inf),
-        child: [EMPTY; 4],
-        ahead: [0; 4],
+        bounds: [[F8::splat(inf); 3]; 2],
+        child: [EMPTY; WIDTH],
+        ahead: [0; WIDTH],
     };
     fn rec(
         nodes: &[Node],
@@ -186,12 +216,10 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
         let mut inner = 0;
         for (lane, &c) in kids[..k].iter().enumerate() {
             let b = &nodes[c];
-            p.min_x[lane] = b.min[0];
-            p.min_y[lane] = b.min[1];
-            p.min_z[lane] = b.min[2];
-            p.max_x[lane] = b.max[0];
-            p.max_y[lane] = b.max[1];
-            p.max_z[lane] = b.max[2];
+            for axis in 0..3 {
+                p.bounds[0][axis].set(lane, b.min[axis]);
+                p.bounds[1][axis].set(lane, b.max[axis]);
+            }
             if b.count > 0 {
                 p.child[lane] = LEAF | leaves.len() as u32;
                 leaves.push(c as u32);
@@ -213,7 +241,7 @@ fn pack(nodes: &[Node]) -> (Vec<PackedNode>, Vec<u32>) {
     // Where each interior child's own children start: its first leaf when most of its
     // children are leaves, else its first interior child (each kind is stored adjacent).
     for i in 0..out.len() {
-        for lane in 0..4 {
+        for lane in 0..WIDTH {
             let c = out[i].child[lane];
             if c == EMPTY || c & LEAF != 0 {
                 continue;
@@ -279,6 +307,7 @@ impl Bvh {
             order,
             packed,
             tris: Vec::new(),
+            avx2: avx2_available(),
         }
     }
 
@@ -348,10 +377,13 @@ impl Bvh {
         t_min: f32,
         t_max: f32,
     ) -> Option<(u32, f32, f32, f32)> {
+        if !self.enters(ray, t_min, t_max) {
+            return None;
+        }
         let tris = &self.tris[..];
         let r = Ray4::new(ray);
         let mut best = None;
-        self.traverse(ray, t_min, t_max, |leaf, t_max| {
+        self.descend(ray, t_min, t_max, |leaf, t_max| {
             if let Some(b) = tris.get(leaf as usize)
                 && let Some((lane, t, u, v)) = b.intersect(&r, t_min, *t_max)
             {
@@ -362,30 +394,135 @@ impl Bvh {
         best
     }
 
-    /// Walks the four-wide nodes hit by `ray` in `(t_min, t_max)` nearest first; `leaf(number,
+    /// Walks the wide nodes hit by `ray` in `(t_min, t_max)` nearest first; `leaf(number,
     /// t_max)` tests a hit leaf and shrinks `t_max` on a hit.
     #[inline(always)]
-    fn traverse(&self, ray: &Ray, t_min: f32, mut t_max: f32, mut leaf: impl FnMut(u32, &mut f32)) {
-        let Some(root) = self.nodes.first() else {
-            return;
-        };
-        // Most rays of a scene pass far from its liquid: one box test turns them away before the
-        // four-wide root is loaded.
-        if box_entry(root, ray.inv_dir, ray.origin * ray.inv_dir, t_min, t_max).is_none() {
-            return;
+    fn traverse(&self, ray: &Ray, t_min: f32, t_max: f32, leaf: impl FnMut(u32, &mut f32)) {
+        if self.enters(ray, t_min, t_max) {
+            self.descend(ray, t_min, t_max, leaf);
         }
-        let (ox, oy, oz) = (
-            Vec4::splat(ray.origin.x),
-            Vec4::splat(ray.origin.y),
-            Vec4::splat(ray.origin.z),
-        );
-        let (ix, iy, iz) = (
-            Vec4::splat(ray.inv_dir.x),
-            Vec4::splat(ray.inv_dir.y),
-            Vec4::splat(ray.inv_dir.z),
-        );
+    }
+
+    /// Whether `ray` meets the root's box in `(t_min, t_max)`. Most rays of a scene pass far
+    /// from its liquid: one box test turns them away before the wide root is loaded (or a
+    /// leaf test set up).
+    #[inline(always)]
+    fn enters(&self, ray: &Ray, t_min: f32, t_max: f32) -> bool {
+        self.nodes.first().is_some_and(|root| {
+            meets_box(root, ray.origin.into(), ray.inv_dir.into(), t_min, t_max)
+        })
+    }
+
+    /// [`Bvh::traverse`] for a ray that [`Bvh::enters`].
+    #[inline(always)]
+    fn descend(&self, ray: &Ray, t_min: f32, t_max: f32, leaf: impl FnMut(u32, &mut f32)) {
+        let o = [ray.origin.x, ray.origin.y, ray.origin.z].map(Vec4::splat);
+        let inv = [ray.inv_dir.x, ray.inv_dir.y, ray.inv_dir.z].map(Vec4::splat);
         let t_lo = Vec4::splat(t_min);
-        let mut t_hi = Vec4::splat(t_max);
+        if ray.origin.is_finite() && ray.inv_dir.is_finite() && ray.inv_dir.cmpne(Vec3::ZERO).all()
+        {
+            #[cfg(target_arch = "x86_64")]
+            if self.avx2 {
+                // SAFETY: `avx2` is set only where the CPU has AVX2 (`Bvh::build`).
+                unsafe { self.walk_avx2(ray, t_min, t_max, leaf) };
+                return;
+            }
+            // With a finite origin and a finite, non-zero reciprocal direction no slab distance
+            // is NaN (a face minus the origin times the reciprocal is finite or ±∞), so along
+            // each axis the face nearer the ray is known from the sign of the direction: one
+            // distance per face and no min/max to sort them (the same values the general test
+            // picks; ±0 aside, which compare equal). Lanes without a child (+∞ faces) give
+            // ±∞ and fail the test by themselves.
+            let side = [ray.inv_dir.x, ray.inv_dir.y, ray.inv_dir.z].map(|i| usize::from(i < 0.0));
+            self.walk(t_max, leaf, |n: &PackedNode, t_hi: f32| {
+                let t_hi = Vec4::splat(t_hi);
+                let half = |h: usize| {
+                    let b = &n.bounds;
+                    let d = |axis: usize, s: usize| (b[s & 1][axis].0[h] - o[axis]) * inv[axis];
+                    let near = d(0, side[0])
+                        .max(d(1, side[1]))
+                        .max(d(2, side[2]))
+                        .max(t_lo);
+                    let far = d(0, side[0] ^ 1)
+                        .min(d(1, side[1] ^ 1))
+                        .min(d(2, side[2] ^ 1))
+                        .min(t_hi);
+                    (near, near.cmple(far).bitmask())
+                };
+                let ((n0, m0), (n1, m1)) = (half(0), half(1));
+                (F8([n0, n1]), m0 | m1 << 4)
+            });
+        } else {
+            self.walk(t_max, leaf, |n: &PackedNode, t_hi: f32| {
+                let t_hi = Vec4::splat(t_hi);
+                let half = |h: usize| {
+                    let b = &n.bounds;
+                    let d = |axis: usize, s: usize| (b[s][axis].0[h] - o[axis]) * inv[axis];
+                    let (x0, x1) = (d(0, 0), d(0, 1));
+                    let (y0, y1) = (d(1, 0), d(1, 1));
+                    let (z0, z1) = (d(2, 0), d(2, 1));
+                    let near = x0.min(x1).max(y0.min(y1)).max(z0.min(z1)).max(t_lo);
+                    let far = x0.max(x1).min(y0.max(y1)).min(z0.max(z1)).min(t_hi);
+                    (near, near.cmple(far).bitmask())
+                };
+                let ((n0, m0), (n1, m1)) = (half(0), half(1));
+                (F8([n0, n1]), (m0 | m1 << 4) & valid_lanes(&n.child))
+            });
+        }
+    }
+
+    /// The fast case of [`Bvh::traverse`] (finite origin, finite non-zero reciprocal
+    /// direction) with each node's eight children tested in the lanes of AVX registers: the
+    /// same operations, lane for lane, as the two halves of the portable test.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn walk_avx2(&self, ray: &Ray, t_min: f32, t_max: f32, leaf: impl FnMut(u32, &mut f32)) {
+        use std::arch::x86_64::{
+            _CMP_LE_OQ, _mm256_cmp_ps, _mm256_load_ps, _mm256_max_ps, _mm256_min_ps,
+            _mm256_movemask_ps, _mm256_mul_ps, _mm256_set1_ps, _mm256_store_ps, _mm256_sub_ps,
+        };
+        let o = [ray.origin.x, ray.origin.y, ray.origin.z].map(|v| _mm256_set1_ps(v));
+        let inv = [ray.inv_dir.x, ray.inv_dir.y, ray.inv_dir.z].map(|v| _mm256_set1_ps(v));
+        let side = [ray.inv_dir.x, ray.inv_dir.y, ray.inv_dir.z].map(|i| usize::from(i < 0.0));
+        let t_lo = _mm256_set1_ps(t_min);
+        self.walk(t_max, leaf, |n: &PackedNode, t_hi: f32| {
+            let b = &n.bounds;
+            let d = |axis: usize, s: usize| {
+                // SAFETY: an aligned load of one `F8` (32 bytes, 32-byte aligned).
+                let f = unsafe { _mm256_load_ps((&b[s & 1][axis] as *const F8).cast::<f32>()) };
+                _mm256_mul_ps(_mm256_sub_ps(f, o[axis]), inv[axis])
+            };
+            let near = _mm256_max_ps(
+                _mm256_max_ps(_mm256_max_ps(d(0, side[0]), d(1, side[1])), d(2, side[2])),
+                t_lo,
+            );
+            let far = _mm256_min_ps(
+                _mm256_min_ps(
+                    _mm256_min_ps(d(0, side[0] ^ 1), d(1, side[1] ^ 1)),
+                    d(2, side[2] ^ 1),
+                ),
+                _mm256_set1_ps(t_hi),
+            );
+            let hits = _mm256_movemask_ps(_mm256_cmp_ps::<_CMP_LE_OQ>(near, far)) as u32;
+            let mut out = F8::splat(0.0);
+            // SAFETY: an aligned store into one `F8`.
+            unsafe { _mm256_store_ps((&mut out as *mut F8).cast::<f32>(), near) };
+            (out, hits)
+        });
+    }
+
+    /// The walk of [`Bvh::traverse`] with `test(node, t_max)` deciding a node's children:
+    /// their entry distances and the bit mask of those the ray meets before `t_max`.
+    #[inline(always)]
+    fn walk(
+        &self,
+        mut t_max: f32,
+        mut leaf: impl FnMut(u32, &mut f32),
+        test: impl Fn(&PackedNode, f32) -> (F8, u32),
+    ) {
         let packed = &self.packed[..];
         // Left uninitialised: zeroing it would cost more than a short ray's whole traversal.
         let mut stack = [MaybeUninit::<(u32, f32)>::uninit(); STACK];
@@ -393,18 +530,9 @@ impl Bvh {
         let mut cur = 0u32;
         'walk: loop {
             if cur & LEAF != 0 {
-                let before = t_max;
                 leaf(cur & !LEAF, &mut t_max);
-                if t_max != before {
-                    t_hi = Vec4::splat(t_max);
-                }
             } else if let Some(n) = packed.get(cur as usize) {
-                let (x0, x1) = ((n.min_x - ox) * ix, (n.max_x - ox) * ix);
-                let (y0, y1) = ((n.min_y - oy) * iy, (n.max_y - oy) * iy);
-                let (z0, z1) = ((n.min_z - oz) * iz, (n.max_z - oz) * iz);
-                let near = x0.min(x1).max(y0.min(y1)).max(z0.min(z1)).max(t_lo);
-                let far = x0.max(x1).min(y0.max(y1)).min(z0.max(z1)).min(t_hi);
-                let mut hits = near.cmple(far).bitmask() & valid_lanes(&n.child);
+                let (near, mut hits) = test(n, t_max);
                 if hits != 0 {
                     let a = hits.trailing_zeros() as usize;
                     hits &= hits - 1;
@@ -435,8 +563,9 @@ impl Bvh {
                         cur = first.0;
                         continue;
                     }
-                    // Three or four: insertion sort, farthest first; the nearest walked next.
-                    let mut kids = [second, first, (0, 0.0), (0, 0.0)];
+                    // Three or more: insertion sort, farthest first; the nearest walked next.
+                    let mut kids = [(0, 0.0); WIDTH];
+                    kids[..2].copy_from_slice(&[second, first]);
                     let mut m = 2;
                     while hits != 0 {
                         let lane = hits.trailing_zeros() as usize;
@@ -481,8 +610,9 @@ impl Bvh {
     fn prefetch_child(&self, c: u32, ahead: u32) {
         if c & LEAF == 0 {
             let p = self.packed.as_ptr().wrapping_add(c as usize).cast::<u8>();
-            prefetch(p);
-            prefetch(p.wrapping_add(64));
+            for line in 0..NODE_LINES {
+                prefetch(p.wrapping_add(64 * line));
+            }
             self.prefetch_ahead(ahead);
         } else {
             self.prefetch_leaf(c & !LEAF);
@@ -498,7 +628,7 @@ impl Bvh {
                 .as_ptr()
                 .wrapping_add(ahead as usize)
                 .cast::<u8>();
-            for line in 0..2 * AHEAD {
+            for line in 0..NODE_LINES * AHEAD {
                 prefetch(p.wrapping_add(64 * line));
             }
         } else {
@@ -519,7 +649,7 @@ impl Bvh {
         }
     }
 
-    /// Mean and greatest depth of the leaves in the four-wide tree (a leaf under the root at
+    /// Mean and greatest depth of the leaves in the wide tree (a leaf under the root at
     /// depth 1); for statistics.
     pub fn wide_leaf_depth(&self) -> (f64, usize) {
         let (mut sum, mut count, mut max) = (0usize, 0usize, 0usize);
@@ -661,23 +791,23 @@ pub(crate) fn advise_huge_pages<T>(v: &Vec<T>) {
 
 /// Bit `i` set when lane `i` of a node holds a child.
 #[inline(always)]
-fn valid_lanes(child: &[u32; 4]) -> u32 {
-    #[cfg(target_arch = "x86_64")]
-    // SAFETY: an unaligned 16-byte load of the four words of `child`; SSE2 is part of x86_64.
-    unsafe {
-        use std::arch::x86_64::{
-            __m128i, _mm_castsi128_ps, _mm_cmpeq_epi32, _mm_loadu_si128, _mm_movemask_ps,
-            _mm_set1_epi32,
-        };
-        let c = _mm_loadu_si128(child.as_ptr().cast::<__m128i>());
-        let empty = _mm_cmpeq_epi32(c, _mm_set1_epi32(EMPTY as i32));
-        !(_mm_movemask_ps(_mm_castsi128_ps(empty)) as u32) & 0xF
-    }
-    #[cfg(not(target_arch = "x86_64"))]
+fn valid_lanes(child: &[u32; WIDTH]) -> u32 {
     child
         .iter()
         .enumerate()
         .fold(0, |m, (i, &c)| m | (u32::from(c != EMPTY) << i))
+}
+
+/// Whether this CPU has AVX2.
+fn avx2_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
 }
 
 /// Hints the cache to load the line at `p` (no effect where there is no prefetch instruction).
@@ -694,15 +824,18 @@ fn prefetch<T>(p: *const T) {
     let _ = p;
 }
 
+/// Whether the ray from `o` with reciprocal direction `inv` meets `node`'s box in
+/// `(t_min, t_max)`: the slab distances as the wide nodes' test forms them, face minus origin
+/// times reciprocal, so a ray along an axis (an infinite reciprocal) inside the slab of that axis
+/// gets −∞ and +∞ there. (Forming them as face × reciprocal − origin × reciprocal gave ∞ − ∞ =
+/// NaN for such a ray, and the root then turned it away: rays along an axis missed the mesh.)
 #[inline(always)]
-fn box_entry(node: &Node, inv: Vec3, oinv: Vec3, t_min: f32, t_max: f32) -> Option<f32> {
-    let min = Vec3::from_array(node.min);
-    let max = Vec3::from_array(node.max);
-    let t0 = min * inv - oinv;
-    let t1 = max * inv - oinv;
+fn meets_box(node: &Node, o: Vec3A, inv: Vec3A, t_min: f32, t_max: f32) -> bool {
+    let t0 = (Vec3A::from_array(node.min) - o) * inv;
+    let t1 = (Vec3A::from_array(node.max) - o) * inv;
     let near = t0.min(t1).max_element().max(t_min);
     let far = t0.max(t1).min_element().min(t_max);
-    (near <= far).then_some(near)
+    near <= far
 }
 
 const BINS: usize = 16;
@@ -1015,6 +1148,84 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn wide_and_portable_node_tests_agree() {
+        // A tessellated ball and rays of every kind the renderer traces at it: from outside,
+        // leaving its surface outwards and inwards (as reflected, refracted and shadow rays
+        // do), coherent bundles, and axis-aligned rays (zero direction components, which take
+        // the general test). Every hit is the brute-force nearest, bit for bit, and the AVX2
+        // walk (where the CPU has it) finds exactly what the portable one does.
+        use crate::mesh_gen::{triangle_bounds, uv_sphere};
+        let mesh = uv_sphere(
+            Vec3::new(0.0, 0.6, 0.0),
+            0.5,
+            40,
+            40,
+            liquidsim_scene::FaceSides::fluid_air(0),
+        );
+        let tri = |id: u32| {
+            let [a, b, c] = mesh.triangles[id as usize].map(|i| mesh.positions[i as usize]);
+            TriAccel::new(a, b, c)
+        };
+        let all: Vec<TriAccel> = (0..mesh.triangles.len() as u32).map(tri).collect();
+        let bvh = Bvh::build(&triangle_bounds(&mesh)).with_triangles(|_, id| tri(id));
+        let portable = Bvh {
+            avx2: false,
+            ..bvh.clone()
+        };
+        let mut rng = Rng::new(5);
+        let unit = |r: &mut Rng| {
+            (Vec3::new(r.next_f32(), r.next_f32(), r.next_f32()) * 2.0 - 1.0).normalize_or(Vec3::X)
+        };
+        let mut rays = Vec::new();
+        for i in 0..3000 {
+            let d = unit(&mut rng);
+            let o = match i % 4 {
+                0 => Vec3::new(0.0, 0.6, 0.0) - 2.0 * d + 0.3 * unit(&mut rng),
+                _ => {
+                    // From a point on a random triangle, just off its surface.
+                    let t = &all[(rng.next_f32() * all.len() as f32) as usize % all.len()];
+                    let (a, b) = (rng.next_f32() * 0.5, rng.next_f32() * 0.5);
+                    let p = t.v0 + a * t.e1 + b * t.e2;
+                    p + t.normal().normalize() * if i % 4 == 1 { 1e-4 } else { -1e-4 }
+                }
+            };
+            rays.push(Ray::new(o, d));
+            // A coherent neighbour and an axis-aligned ray from the same origin.
+            rays.push(Ray::new(o, (d + 1e-3 * unit(&mut rng)).normalize()));
+            let axis = [Vec3::X, Vec3::NEG_Y, Vec3::Z][i % 3];
+            rays.push(Ray::new(o, axis));
+        }
+        let mut hits = 0;
+        for ray in &rays {
+            let wide = bvh.closest_triangle(ray, 0.0, f32::INFINITY);
+            let narrow = portable.closest_triangle(ray, 0.0, f32::INFINITY);
+            let bits = |h: Option<(u32, f32, f32, f32)>| {
+                h.map(|(s, t, u, v)| (s, t.to_bits(), u.to_bits(), v.to_bits()))
+            };
+            assert_eq!(bits(wide), bits(narrow));
+            // The nearest triangle by brute force, unless its hit lies in the test's slack just
+            // outside the triangle (and so possibly outside its box, which the walk may skip).
+            let brute = all
+                .iter()
+                .filter_map(|t| t.intersect(ray, 0.0, f32::INFINITY))
+                .min_by(|a, b| a.0.total_cmp(&b.0));
+            if let Some((t, u, v)) = brute
+                && u >= 0.0
+                && v >= 0.0
+                && u + v <= 1.0
+            {
+                assert_eq!(
+                    Some(t.to_bits()),
+                    wide.map(|h| h.1.to_bits()),
+                    "{ray:?} {t} {u} {v}"
+                );
+            }
+            hits += usize::from(wide.is_some());
+        }
+        assert!(hits > rays.len() / 2, "only {hits} hits");
     }
 
     #[test]

@@ -18,8 +18,8 @@
 //! camera rays, their first hits on the solids and lights, and, for lanes ending on an opaque
 //! surface, the direct light with its shadow rays (point lights, and area lights of up to 64
 //! cells in all, each lane drawing its cells' jitters in the scalar order) — the floor and walls
-//! around a liquid, most of a frame's samples. Below the first hit the lanes stay
-//! together as a group (`packet/glass.rs`) for as long as they all cross the same glass ball or
+//! around a liquid, most of a frame's samples. Below the first hit the lanes stay together as
+//! a group (`packet/glass.rs`) for as long as they all cross the same glass ball or
 //! liquid faces between the same two media on the same side: the Fresnel split, the refracted
 //! and reflected rays, their next hits, the surfaces they land on and their shadow rays through
 //! the ball all run in lanes; lanes that part (different objects, a light seen directly, a face
@@ -30,8 +30,8 @@
 //! Groups need trees without random draws below the first hit (no glossy blur, no multi-sample
 //! area light): lanes leave a group at different depths, and their draws would otherwise come
 //! in another order; for the same reason, with multi-sample lights four lanes of which one
-//! needs the scalar integrator all go one by one. A pixel's
-//! samples are summed in four lanes (sample `s` in lane `s mod 4`, grouped or alone).
+//! needs the scalar integrator all go one by one. A pixel's samples are summed in four lanes
+//! (sample `s` in lane `s mod 4`, grouped or alone).
 //!
 //! Figures (criterion on the shared 2-core machine, with Mitsuba 3 timed in the same run) are in
 //! the README's table. Instruction counts (callgrind, `examples/profile.rs frame 64 64`, one
@@ -43,19 +43,34 @@
 //! than it saved); fat LTO with one codegen unit (2 % fewer instructions for a 3-minute build).
 //!
 //! Rays against the 1 M-triangle mesh are bound by memory latency (150–280 ns a load on this
-//! machine, 18 MB of four-wide nodes and 43 MB of triangles against a 4 MB L2). The hierarchy
-//! answers with leaves of up to four triangles tested together (bit-exact lanes of
-//! Möller–Trumbore), four-wide nodes built by opening the largest child first and laid out depth
-//! first, a nearest-first walk, prefetches two levels ahead (each node records where its
-//! children's children start) and huge pages: random rays 1 195 → 795 instructions each and
-//! 2.4× faster, the mesh frame about 1.3×. Still open: 64-byte quantised nodes, eight-wide
-//! nodes, shadow rays that cross the ball restarting from the root. Tried and not kept
-//! (measured worse): whole trees in lockstep, every lane through every branch (the groups
-//! above let lanes part instead), the two children of a glass hit intersected as two lanes,
-//! single rays through the four-lane tests, shadow rays skipping their start solid, a deferred
-//! Möller–Trumbore division, leaves larger than four, child bounds computed during
-//! partitioning, builds for AVX2 (`target-cpu=x86-64-v3`: 6 % less time, not worth a binary
-//! that stops on older processors).
+//! machine, 22 MB of eight-wide nodes and 43 MB of triangles against a 4 MB L2) as much as by
+//! instructions (IPC about 1). The hierarchy answers with leaves of up to four triangles tested
+//! together (bit-exact lanes of Möller–Trumbore), eight-wide nodes built by opening the largest
+//! child first and laid out depth first, their eight boxes tested in one AVX2 register where
+//! the CPU has it (runtime detection; the portable path does the same operations in two SSE
+//! halves, tested equal bit for bit), near and far slab faces picked from the direction's signs,
+//! a nearest-first walk, prefetches two levels ahead (each node records where its children's
+//! children start) and huge pages. Eight-wide nodes (from four-wide) and the sign-picked faces
+//! took the mesh frame (`profile mesh 128 16`, one thread, callgrind) from 609 M to 538 M
+//! instructions (the mesh walk 380 M → 289 M; `profile mesh 256 16` one thread 0.68–0.72 →
+//! 0.54–0.58 CPU s in a quiet moment, two threads 0.27–0.31 → 0.24–0.29 s interleaved with the
+//! old binary); random rays 1.8 → 2.3 M a CPU second on one thread (`bvh_stats`), about even on
+//! two (the wider nodes fetch more bytes a visit). Criterion, old and new binaries in turn on
+//! the loaded machine: incoherent 6.4 → 7.1 and 6.6 → 6.2 M rays/s, random 5.0 → 4.3 and
+//! 4.4 → 4.9 M rays/s, build 291 → 304 ms — within the noise of two runs. Samples that
+//! meet the ball still cost most: secondary and shadow rays start on the surface, so every one descends through the
+//! nodes around its origin (a ray that enters the mesh's box visits 15.5 four-wide nodes and 1.9
+//! leaves on average, or 10.1 eight-wide nodes). Still
+//! open: 64-byte quantised nodes, shadow rays that cross the ball restarting from the root.
+//! Tried and not kept (measured worse): whole trees in lockstep, every lane through every
+//! branch (the groups above let lanes part instead), the two children of a glass hit
+//! intersected as two lanes, single rays through the four-lane tests, the four samples of a
+//! pixel walking the mesh together (each node's children tested against the four rays in SSE
+//! lanes: 675 M instead of 600 M instructions, since a four-wide node costs one ray no more than
+//! one child costs four), shadow rays skipping their start solid, a deferred Möller–Trumbore
+//! division, leaves larger than four, child bounds computed during partitioning, builds for AVX2
+//! (`target-cpu=x86-64-v3`: 6 % less time, not worth a binary that stops on older processors;
+//! the node test now dispatches at run time instead).
 
 #![warn(missing_docs)]
 
