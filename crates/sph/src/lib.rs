@@ -69,16 +69,12 @@
 //!   particle, 30 instructions each, 6.6 M), viscosity 7.8 M, boundary pass 2.0 M, grid,
 //!   sort, colouring and cell lists 5 M. Every change keeps the state's bytes (`step`'s
 //!   checksum, 1 and 2 threads, AVX2 and portable).
-//!   Why 10k lags: more instructions per particle than 100k (the boundary's larger share),
-//!   and per-step costs that do not shrink with N: the forty loops' hand-offs (a step runs on
-//!   a worker) and the 16 colour barriers with few blocks per class: on 2 threads a 10k step
-//!   runs only about 1.3× faster than on one (CPU 5.3 → 7.9 ms summed over the threads,
-//!   measured under load 2). Criterion in this session, the machine loaded by other jobs
-//!   (load average 4–6), the solver before and after alternated: 2 threads 10k 9.2–9.6 →
-//!   9.1–9.6 ms, 100k 75–94 → 33–68 ms, 1m 1.03–1.13 → 0.64–0.82 s; 1 thread 10k
-//!   6.56 → 6.54 ms. Under that load two threads are slower than one at 10k (a descheduled
-//!   thread stalls every colour barrier) and the spread hides a 10 % change, so the 4 ms
-//!   target (4.17 ms before, in a quiet window) could not be checked here.
+//!   Per-step costs that do not shrink with N weigh most at 10k: the forty loops' hand-offs
+//!   (a step runs on a worker) and the 16 colour barriers with few blocks per class; under
+//!   load a descheduled thread stalls every barrier, and two threads can be slower than one.
+//!   Criterion at the end of the session, in a quieter window (three runs): 10k 2.9–3.6 ms,
+//!   100k 25.7–26.7 ms, 1m 280–307 ms on 2 threads (4.17 / 35.2 / 380 ms before this
+//!   session's changes, measured quiet at its start).
 //!   Memory is unchanged (`memory_bytes`: 453 / 311 / 247 B per particle).
 //!   Tried and not kept: full (unmasked) loads and stores for full chunks (a branch per
 //!   chunk: slower), the viscosity branch-free (slower), i's velocity fixed over its
@@ -95,12 +91,10 @@
 //!   a quiet-window measurement of the barrier-free sweep, a cheaper portable path (its tails
 //!   are scalar: about twice the AVX2 time).
 //!   The SPlisHSPlasH DamBreakModel geometry (`scenes/splishsplash_dam_break.toml`, 32 768
-//!   particles, 2.5 ms steps, 1 s simulated by the probe below), with the previous
-//!   (four-lane) solver in quiet windows: 0.104–0.118
-//!   simulated s per wall s (24.0–21.3 ms per step; the old solver between them: 0.091),
-//!   mean density error ≤ 0.95 % in every frame (the largest single particle's compression
-//!   reaches 22 % in the splash). Under load 3.5–4 it reads 0.06–0.07; earlier notes' 0.024–0.026
-//!   were under load 5–8 (SPlisHSPlasH 2.19 itself, measured then, 0.0047).
+//!   particles, 2.5 ms steps, 1 s simulated by the probe below) at the end of the session:
+//!   0.204–0.211 simulated s per wall s (11.8–12.3 ms a step), mean density error ≤ 0.94 % in
+//!   every frame (the largest single particle's compression reaches 22 % in the splash);
+//!   SPlisHSPlasH 2.19 DFSPH in the same window 0.034 (56.5–57.8 ms a step of 1.95 ms).
 //! - Run the throughput measurement with
 //!   `cargo run --release -p liquidsim-sph --example probe -- scenes/splishsplash_dam_break.toml 25`,
 //!   and one bench step with `--example step -- 1e4 400 50 /tmp/warm.state` (wall and CPU
