@@ -305,7 +305,7 @@ pub struct World {
     pub fingerprint: u64,
     /// Whether primary rays may be traced four at a time (see `packet`).
     pub(crate) packets: bool,
-    /// Whether the four-lane path may keep lanes together through transparent solids (no
+    /// Whether the four-lane path may keep lanes together through glass balls and liquids (no
     /// random draws below the first hit: see `packet::glass_eligible`).
     pub(crate) glass_lanes: bool,
     /// Cells of the multi-sample area lights in all (`packet::light_cells`).

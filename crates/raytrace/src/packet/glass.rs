@@ -1,14 +1,16 @@
-//! The four lanes of a pixel kept together through a transparent ball. Below a glass ball the
-//! samples of one pixel nearly always take the same path (in, out, on to the same surface), so
-//! the Fresnel split, the refraction and the next intersection are computed four lanes at a
-//! time for as long as every live lane crosses the same ball on the same side; a lane group
-//! that parts (different objects, a light, the floor) continues lane by lane in the scalar
-//! integrator from the hits found here. Every lane performs the scalar integrator's operations
-//! in the same order, so the bits are the scalar ones (the `packets_match_scalar_*` tests).
+//! The four lanes of a pixel kept together through a glass ball or a liquid. Below such a
+//! surface the samples of one pixel nearly always take the same path (in, out, on to the same
+//! surface), so the Fresnel split, the refraction and the next intersection are computed four
+//! lanes at a time for as long as every live lane crosses the same ball, or liquid faces
+//! between the same two media, on the same side; a lane group that parts (different objects, a
+//! light, a face to skip) continues lane by lane — lit together where it lands on plain
+//! surfaces, in the scalar integrator otherwise — from the hits found here. Shadow rays of a
+//! group cross a ball together too. Every lane performs the scalar integrator's operations in
+//! the same order, so the bits are the scalar ones (the `packets_match_scalar_*` tests).
 //!
-//! Only for scenes whose trees draw no random numbers below the first hit (no glossy blur):
-//! lanes leave the group at different depths, so draws would come in another order than the
-//! scalar path's sample after sample.
+//! Only for scenes whose trees draw no random numbers below the first hit (no glossy blur, no
+//! multi-sample area light): lanes leave the group at different depths, so draws would come
+//! in another order than the scalar path's sample after sample.
 
 use glam::{Vec3, Vec4};
 
