@@ -83,13 +83,13 @@
 //!   viscosity's neighbour velocities loaded after 1/r (more spills), the cells' start
 //!   indices collected sequentially (no fewer instructions), colour sweeps of small grids
 //!   without barriers (a block runs once its adjacent blocks of earlier classes are done:
-//!   the same partial order, so the same bytes; no gain measurable under load 4, where only
-//!   one core was free; in the history, reverted). Not tried yet: cells
-//!   sorted by x with rows cut to the particle's x-window (at 10k a row of 3 cells holds ~18
-//!   candidates, so a 2h window saves ~6 of 24 chunks, but the chunks become per particle
-//!   and the relaxation needs a drift bound and a fallback: estimated at only a few per cent),
-//!   a quiet-window measurement of the barrier-free sweep, a cheaper portable path (its tails
-//!   are scalar: about twice the AVX2 time).
+//!   the same partial order, so the same bytes; in the history, reverted: in a quiet window
+//!   `step 1e4 5 400` took 2.40–2.48 ms a step against 2.32–2.47 ms with barriers).
+//!   Not tried yet: cells sorted by x with rows cut to the particle's x-window (at 10k a row
+//!   of 3 cells holds ~18 candidates, so a 2h window saves ~6 of 24 chunks, but the chunks
+//!   become per particle and the relaxation needs a drift bound and a fallback: estimated at
+//!   only a few per cent), a cheaper portable path (its tails are scalar: about twice the
+//!   AVX2 time).
 //!   The SPlisHSPlasH DamBreakModel geometry (`scenes/splishsplash_dam_break.toml`, 32 768
 //!   particles, 2.5 ms steps, 1 s simulated by the probe below) at the end of the session:
 //!   0.204–0.211 simulated s per wall s (11.8–12.3 ms a step), mean density error ≤ 0.94 % in
