@@ -560,6 +560,7 @@ fn all_plain(world: &World, g: &glass::Group, hits: &Hits4) -> bool {
 /// As the scalar `local` for the lanes of `sh` (area lights at the lanes' stratified `offsets`
 /// when single-sample, at jittered cells otherwise; point lights; shadow rays starting in the
 /// media `stack`): ambient plus direct light.
+#[inline(always)]
 fn direct4<R: Recorder>(
     tracer: &mut Tracer<'_, R>,
     sh: &Shade4,
@@ -567,21 +568,34 @@ fn direct4<R: Recorder>(
     offsets: &[[f32; 2]],
     stack: MediumStack,
 ) -> V3 {
-    let world = tracer.world;
+    if tracer.world.light_cells == 0 {
+        return lights4(tracer, sh, r4, offsets, stack, &[]);
+    }
     // The cells' jitters, drawn lane after lane in the order the scalar `local` of each sample
-    // draws them (light after light, row after row).
+    // draws them (light after light, row after row); only scenes with such lights fill a table.
     let mut jitter = [[[0.0f32; 2]; MAX_CELLS]; 4];
-    if world.light_cells > 0 {
-        for (k, cells) in jitter.iter_mut().enumerate() {
-            if sh.mask.bitmask() & (1 << k) != 0 {
-                for cell in &mut cells[..world.light_cells] {
-                    *cell = pair(tracer.rng);
-                }
+    for (k, cells) in jitter.iter_mut().enumerate() {
+        if sh.mask.bitmask() & (1 << k) != 0 {
+            for cell in &mut cells[..tracer.world.light_cells] {
+                *cell = pair(tracer.rng);
             }
         }
     }
-    let two = Vec4::splat(2.0);
-    let one = Vec4::ONE;
+    lights4(tracer, sh, r4, offsets, stack, &jitter)
+}
+
+/// [`direct4`] with the lanes' cell jitters drawn (`jitter[k][cell]`; empty without
+/// multi-sample lights).
+#[inline(always)]
+fn lights4<R: Recorder>(
+    tracer: &mut Tracer<'_, R>,
+    sh: &Shade4,
+    r4: &Ray4,
+    offsets: &[[f32; 2]],
+    stack: MediumStack,
+    jitter: &[[[f32; 2]; MAX_CELLS]],
+) -> V3 {
+    let world = tracer.world;
     let mut c = sh.base;
     let mut drawn = 0;
     for light in &world.lights {
@@ -614,35 +628,17 @@ fn direct4<R: Recorder>(
                 inv_grid: [inv_gx, inv_gy],
                 ..
             } => {
-                // As `area_term` at the cell coordinates (s, t) of each lane.
-                let mut at = |s: Vec4, t: Vec4| {
-                    let q = V3::splat(center)
-                        .add(V3::splat(u).scale(two * s - one))
-                        .add(V3::splat(v).scale(two * t - one));
-                    let l = q.sub(sh.p);
-                    let d2 = l.dot(l);
-                    let d = sqrt4(d2);
-                    let ldir = l.div(d);
-                    let cos_l = -ldir.dot(V3::splat(normal));
-                    let cos_i = ldir.dot(sh.ns);
-                    let zero = Vec4::ZERO;
-                    // `!(x <= 0)` rather than `x > 0`, as the scalar test (a NaN passes both).
-                    let lit = sh.mask
-                        & !cos_l.cmple(zero)
-                        & !cos_i.cmple(zero)
-                        & !ldir.dot(sh.ng).cmple(zero);
-                    if lit.any() {
-                        let geo = cos_l * cos_i / d2;
-                        let brdf = brdf4(world, sh, &ldir, r4);
-                        let term = V3::splat(scale).scale(geo).mul(brdf);
-                        let dist = d * Vec4::splat(1.0 - 1e-5);
-                        light_point(tracer, sh, stack, &mut c, (ldir, dist, lit, term));
-                    }
+                let area = AreaPoint {
+                    center,
+                    u,
+                    v,
+                    normal,
+                    scale,
                 };
                 if gx * gy == 1 {
                     // One sample: the stratified offset each pixel sample owns.
                     let lane = |i: usize| Vec4::from_array(std::array::from_fn(|k| offsets[k][i]));
-                    at(lane(0), lane(1));
+                    area.light(tracer, sh, r4, stack, &mut c, lane(0), lane(1));
                     continue;
                 }
                 let (inv_gx, inv_gy) = (Vec4::splat(inv_gx), Vec4::splat(inv_gy));
@@ -654,13 +650,61 @@ fn direct4<R: Recorder>(
                         let s = (Vec4::splat(i as f32) + cell(0)) * inv_gx;
                         let t = (Vec4::splat(j as f32) + cell(1)) * inv_gy;
                         drawn += 1;
-                        at(s, t);
+                        area.light(tracer, sh, r4, stack, &mut c, s, t);
                     }
                 }
             }
         }
     }
     c
+}
+
+/// An area light as its points are lit from: centre, half-edges, normal and the radiance of
+/// one cell's sample.
+struct AreaPoint {
+    center: Vec3,
+    u: Vec3,
+    v: Vec3,
+    normal: Vec3,
+    scale: Vec3,
+}
+
+impl AreaPoint {
+    /// As `area_term` and its shadow ray at the cell coordinates (s, t) of each lane, added
+    /// into `c`.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn light<R: Recorder>(
+        &self,
+        tracer: &mut Tracer<'_, R>,
+        sh: &Shade4,
+        r4: &Ray4,
+        stack: MediumStack,
+        c: &mut V3,
+        s: Vec4,
+        t: Vec4,
+    ) {
+        let (two, one) = (Vec4::splat(2.0), Vec4::ONE);
+        let q = V3::splat(self.center)
+            .add(V3::splat(self.u).scale(two * s - one))
+            .add(V3::splat(self.v).scale(two * t - one));
+        let l = q.sub(sh.p);
+        let d2 = l.dot(l);
+        let d = sqrt4(d2);
+        let ldir = l.div(d);
+        let cos_l = -ldir.dot(V3::splat(self.normal));
+        let cos_i = ldir.dot(sh.ns);
+        let zero = Vec4::ZERO;
+        // `!(x <= 0)` rather than `x > 0`, as the scalar test (a NaN passes both).
+        let lit = sh.mask & !cos_l.cmple(zero) & !cos_i.cmple(zero) & !ldir.dot(sh.ng).cmple(zero);
+        if lit.any() {
+            let geo = cos_l * cos_i / d2;
+            let brdf = brdf4(tracer.world, sh, &ldir, r4);
+            let term = V3::splat(self.scale).scale(geo).mul(brdf);
+            let dist = d * Vec4::splat(1.0 - 1e-5);
+            light_point(tracer, sh, stack, c, (ldir, dist, lit, term));
+        }
+    }
 }
 
 /// The lanes' BRDFs towards `ldir`: Lambert, plus the Phong lobes of those that have one.
