@@ -39,6 +39,9 @@
 //! (1 430 → 870 per sample), then to 134.1 M with lane groups through the glass (510 per
 //! sample): the ball's samples, 7 % of them, took 44 % of the instructions in the scalar
 //! integrator, and four sky lanes at once now return the background without per-lane work.
+//! Point and multi-sample lights in the lanes left it at 135.8 M (520 per sample). The mesh
+//! frame (`profile mesh 128 16`) went from 609 M to 479 M with the eight-wide nodes below and
+//! the lane groups through the liquid.
 //! Tried and not kept: splitting a group into the lanes on a ball and the rest (more tests
 //! than it saved); fat LTO with one codegen unit (2 % fewer instructions for a 3-minute build).
 //!
