@@ -240,11 +240,11 @@ pub(crate) fn eligible(world: &World) -> bool {
     world.object_bvh.nodes.is_empty()
         && world.media.first().is_some_and(|m| m.sigma == Vec3::ZERO)
         && world.settings.max_depth >= 1
-        && light_cells(world) <= MAX_CELLS
+        && world.light_cells <= MAX_CELLS
 }
 
 /// The cells of a scene's multi-sample area lights, all together: the jitters a shading point
-/// draws.
+/// draws (kept in [`World`], which the eligibility tests read).
 pub(crate) fn light_cells(world: &World) -> usize {
     world
         .lights

@@ -562,9 +562,9 @@ impl World {
             light_cells: 0,
         };
         world.fingerprint = world.compute_fingerprint(scene);
+        world.light_cells = crate::packet::light_cells(&world);
         world.packets = crate::packet::eligible(&world);
         world.glass_lanes = crate::packet::glass_eligible(&world);
-        world.light_cells = crate::packet::light_cells(&world);
         Ok(world)
     }
 

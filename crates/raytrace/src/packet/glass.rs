@@ -28,7 +28,7 @@ use crate::world::{Hit, HitKind, Surface, World};
 pub(crate) fn glass_eligible(world: &World) -> bool {
     world.materials.iter().all(|m| m.blur == 0.0)
         && world.media.iter().all(|m| m.blur == 0.0)
-        && super::light_cells(world) == 0
+        && world.light_cells == 0
 }
 
 /// The analytic ball of a transparent solid every lane in `live` hit: its centre, radius and
@@ -55,8 +55,10 @@ fn ball_of(world: &World, hits: &Hits4, live: u32) -> Option<(Vec3, f32, Surface
     (radius > 0.0).then_some((center, radius, o.surface, material))
 }
 
-/// Whether all four primary lanes meet the same glass ball or the liquid (a quick test; the
-/// group then checks everything [`meet4`] needs).
+/// Whether all four primary lanes meet the same glass ball or the liquid: a quick filter, so
+/// that the floor's pixels skip [`meet4`] (sending every pixel to [`after4`] and letting it
+/// fall back cost 3 % more instructions on the glass-sphere frame); the group then checks
+/// everything `meet4` needs.
 #[inline(always)]
 pub(super) fn crossing_together(world: &World, hits: &Hits4) -> bool {
     glass_ball(world, hits, 0b1111).is_some()
@@ -194,6 +196,22 @@ fn meet4(world: &World, r4: &Ray4, hits: &Hits4, live: u32, stack: MediumStack) 
     })
 }
 
+impl Group {
+    /// The group of the secondary rays `r4` spawned by the lanes `live` of this one, one level
+    /// deeper.
+    #[inline(always)]
+    fn child(&self, r4: Ray4, live: u32, stack: MediumStack, weight: V3, kind: RayKind) -> Group {
+        Group {
+            r4,
+            live,
+            stack,
+            depth: self.depth + 1,
+            weight,
+            kind,
+        }
+    }
+}
+
 /// As [`Tracer::radiance`] for the lanes of `g`.
 fn radiance4<R: Recorder>(tracer: &mut Tracer<'_, R>, g: &Group, offsets: &[[f32; 2]]) -> Lanes {
     let world = tracer.world;
@@ -212,7 +230,7 @@ pub(super) fn after4<R: Recorder>(
     hits: &Hits4,
     offsets: &[[f32; 2]],
 ) -> Lanes {
-    let (r4, live, stack, depth) = (&g.r4, g.live, g.stack, g.depth);
+    let (r4, live, stack) = (&g.r4, g.live, g.stack);
     let world = tracer.world;
     let Some(m) = meet4(world, r4, hits, live, stack) else {
         if world.media[stack.top() as usize].sigma != Vec3::ZERO {
@@ -269,14 +287,7 @@ pub(super) fn after4<R: Recorder>(
                 r = mirror(n_face).select(below, r);
             }
         }
-        let child = Group {
-            r4: Ray4::new(p_out, r),
-            live: reflect,
-            stack,
-            depth: depth + 1,
-            weight: wf,
-            kind: RayKind::Reflected,
-        };
+        let child = g.child(Ray4::new(p_out, r), reflect, stack, wf, RayKind::Reflected);
         let (c, ok) = radiance4(tracer, &child, offsets);
         // A lane whose subtree is invalid is invalid, and traces nothing more.
         valid &= !(reflect & !ok);
@@ -286,14 +297,13 @@ pub(super) fn after4<R: Recorder>(
     let we = w.mul(e_t);
     let refract = max4(we).cmpge(min_energy).bitmask() & valid & !tir.bitmask();
     if refract != 0 {
-        let child = Group {
-            r4: Ray4::new(p_in, t_dir),
-            live: refract,
-            stack: cr.after,
-            depth: depth + 1,
-            weight: we,
-            kind: RayKind::Refracted,
-        };
+        let child = g.child(
+            Ray4::new(p_in, t_dir),
+            refract,
+            cr.after,
+            we,
+            RayKind::Refracted,
+        );
         let (c, ok) = radiance4(tracer, &child, offsets);
         valid &= !(refract & !ok);
         color = color.add(e_t.mul(c)).select(lane_mask(refract & ok), color);
