@@ -89,6 +89,35 @@ pub mod render;
 pub mod sampler;
 pub mod world;
 
+/// The mesh queries of a render (feature `ray-log`), for timing the hierarchy alone on the
+/// renderer's own rays (`examples/frame_rays.rs`).
+#[cfg(feature = "ray-log")]
+pub mod ray_log {
+    use std::sync::Mutex;
+
+    use crate::geometry::Ray;
+
+    /// One query: origin, direction, `t_min`, `t_max`.
+    pub type Query = [f32; 8];
+
+    static LOG: Mutex<Vec<Query>> = Mutex::new(Vec::new());
+
+    /// Records a query (called for every mesh query while the feature is on).
+    pub(crate) fn record(ray: &Ray, t_min: f32, t_max: f32) {
+        let (o, d) = (ray.origin, ray.dir);
+        if let Ok(mut log) = LOG.lock() {
+            log.push([o.x, o.y, o.z, d.x, d.y, d.z, t_min, t_max]);
+        }
+    }
+
+    /// The queries recorded so far, in the order they were made; the log is emptied.
+    pub fn take() -> Vec<Query> {
+        LOG.lock()
+            .map(|mut l| std::mem::take(&mut *l))
+            .unwrap_or_default()
+    }
+}
+
 use std::path::PathBuf;
 
 pub use camera::Camera;

@@ -724,6 +724,8 @@ impl World {
     /// traversal would otherwise burden the solids' path at every call).
     #[inline(never)]
     pub(crate) fn intersect_triangles(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
+        #[cfg(feature = "ray-log")]
+        crate::ray_log::record(ray, t_min, t_max);
         let (slot, t, u, v) = self.bvh.closest_triangle(ray, t_min, t_max)?;
         Some(Hit {
             t,
