@@ -217,9 +217,13 @@ pub enum LightSource {
     },
 }
 
-/// A triangle in BVH slot order: what shading needs of a hit on it (the hierarchy holds the
-/// triangle itself for intersection).
+/// A triangle in BVH slot order: all that shading needs of a hit on it, in one cache line (the
+/// hierarchy holds the triangle itself for intersection). Its vertex normals are copied here
+/// rather than looked up through the mesh's index and normal arrays: on a 1 M-triangle mesh
+/// those were two more dependent cache misses a hit, 15 % of the `raytrace/trace/incoherent`
+/// frame.
 #[derive(Debug, Clone, Copy, Default)]
+#[repr(C, align(64))]
 pub struct SlotPrim {
     /// The triangle's geometric normal (the hierarchy holds the triangle itself).
     pub tri: crate::bvh::FaceNormal,
@@ -227,6 +231,8 @@ pub struct SlotPrim {
     pub id: u32,
     /// Media on the (front, back) side of the triangle.
     pub sides: (MediumId, MediumId),
+    /// The normals of its three vertices, in the triangle's vertex order.
+    pub normals: [Vec3; 3],
 }
 
 /// What a ray hit.
@@ -526,6 +532,7 @@ impl World {
                     tri: crate::bvh::FaceNormal::new(&tri_accel(id)),
                     id,
                     sides: sides[id as usize],
+                    normals: triangles[id as usize].map(|i| normals[i as usize]),
                 }
             }));
             v
@@ -742,14 +749,11 @@ impl World {
     #[inline]
     pub fn surface_at(&self, hit: &Hit, p: Vec3) -> (Vec3, Vec3, Surface) {
         match hit.kind {
-            HitKind::Triangle { id, slot, u, v } => {
+            HitKind::Triangle { slot, u, v, .. } => {
                 let prim = &self.slot_prims[slot as usize];
                 let ng = prim.tri.normal().normalize_or(Vec3::Y);
-                let [i0, i1, i2] = self.triangles[id as usize];
-                let ns = ((1.0 - u - v) * self.normals[i0 as usize]
-                    + u * self.normals[i1 as usize]
-                    + v * self.normals[i2 as usize])
-                    .normalize_or(ng);
+                let [n0, n1, n2] = prim.normals;
+                let ns = ((1.0 - u - v) * n0 + u * n1 + v * n2).normalize_or(ng);
                 let (front, back) = prim.sides;
                 (ng, ns, Surface::Interface { front, back })
             }
