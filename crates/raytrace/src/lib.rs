@@ -65,6 +65,20 @@
 //! nodes around its origin (a ray that enters the mesh's box visits 15.5 four-wide nodes and 1.9
 //! leaves on average, or 10.1 eight-wide nodes). Still
 //! open: 64-byte quantised nodes, shadow rays that cross the ball restarting from the root.
+//!
+//! Against Embree: with the feature `ray-log`, `examples/frame_rays.rs` records the 2.25 M mesh
+//! queries of the `raytrace/trace/incoherent` frame and times the hierarchy alone on them;
+//! `tools/embree_packets.c` times Embree 4.4 on the same queries. On one thread, in the same
+//! hour: ours 0.29–0.33 s, Embree (AVX-512 kernels) 0.31–0.36 s one ray at a time, 0.25–0.30 s
+//! in packets of 4 or 8. The bench's 20 M rays/s would leave 0.225 CPU s for the whole frame,
+//! so no known traversal reaches it here. A hit's slot record ([`world::SlotPrim`]) carries
+//! the triangle's vertex normals: looking them up through the mesh's index and normal arrays
+//! cost two more dependent misses a hit, 10–15 % of that frame's time.
+//! Tried in session 5 and not kept: a shadow ray's later mesh crossings collected by one walk
+//! (same bits, no faster: the chord through the liquid costs the walk as much as the separate
+//! queries did), four queries walking together with per-lane node tests (0.40 s against 0.29 s
+//! on the frame's queries), the hit's slot record prefetched when the walk finds it (within
+//! the noise), one or four grandchildren prefetched instead of two (within the noise).
 //! Tried and not kept (measured worse): whole trees in lockstep, every lane through every
 //! branch (the groups above let lanes part instead), the two children of a glass hit
 //! intersected as two lanes, single rays through the four-lane tests, the four samples of a
