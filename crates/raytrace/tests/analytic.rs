@@ -1,6 +1,7 @@
 //! Scenes whose answer is known on paper (pbrt's "furnace" style): Beer–Lambert through a slab
 //! with Fresnel at both faces, the penumbra under a square area light, relative refraction at a
-//! fluid–fluid interface, the robustness rules, symmetry, resume and thread-count independence.
+//! fluid–fluid interface, the robustness rules, interpolated shading normals, symmetry, resume and
+//! thread-count independence.
 
 use std::path::Path;
 
@@ -280,6 +281,49 @@ background = [0.25, 0.5, 0.75]
         hit.shading_normal
     );
     assert!(hit.front);
+}
+
+#[test]
+fn shading_normal_interpolates_the_vertex_normals() {
+    // One triangle facing the camera, its three vertex normals tilted three ways; the camera
+    // looks straight at the point of barycentrics (0.25, 0.35, 0.4).
+    let s = scene(
+        r#"
+[camera]
+position = [0.1, -0.2, 3.0]
+target = [0.1, -0.2, 0.0]
+fov_y = 0.0001
+[render]
+resolution = [1, 1]
+supersamples = 1
+"#,
+    );
+    let normals = [
+        Vec3::new(0.3, 0.0, 1.0).normalize(),
+        Vec3::new(0.0, 0.4, 1.0).normalize(),
+        Vec3::new(-0.2, -0.3, 1.0).normalize(),
+    ];
+    let tri = Mesh {
+        positions: vec![
+            Vec3::new(-1.0, -1.0, 0.0),
+            Vec3::new(1.0, -1.0, 0.0),
+            Vec3::new(0.0, 1.0, 0.0),
+        ],
+        normals: normals.to_vec(),
+        triangles: vec![[0, 1, 2]],
+        sides: vec![FaceSides::fluid_air(0)],
+    };
+    let world = World::new(&s, &[tri]).unwrap();
+    let job = RenderJob::from_world(&world);
+    let (_, rays) = trace_pixel(&world, &job, 0, 0).unwrap();
+    let hit = rays[0].hit.as_ref().expect("the triangle is hit");
+    let expected = (0.25 * normals[0] + 0.35 * normals[1] + 0.4 * normals[2]).normalize();
+    assert!(
+        (hit.shading_normal - expected).length() < 1e-4,
+        "{:?} vs {expected:?}",
+        hit.shading_normal
+    );
+    assert!((hit.geometric_normal - Vec3::Z).length() < 1e-6);
 }
 
 fn glass_scene(max_depth: u32, preview: bool) -> Scene {
