@@ -63,8 +63,8 @@
 //! 4.4 → 4.9 M rays/s, build 291 → 304 ms — within the noise of two runs. Samples that
 //! meet the ball still cost most: secondary and shadow rays start on the surface, so every one descends through the
 //! nodes around its origin (a ray that enters the mesh's box visits 15.5 four-wide nodes and 1.9
-//! leaves on average, or 10.1 eight-wide nodes). Still
-//! open: 64-byte quantised nodes, shadow rays that cross the ball restarting from the root.
+//! leaves on average, or 10.1 eight-wide nodes). Still open: quantised nodes (Embree's
+//! default for triangles is the uncompressed eight-wide node, as here).
 //!
 //! Against Embree: with the feature `ray-log`, `examples/frame_rays.rs` records the 2.25 M mesh
 //! queries of the `raytrace/trace/incoherent` frame and times the hierarchy alone on them;

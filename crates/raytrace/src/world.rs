@@ -220,8 +220,8 @@ pub enum LightSource {
 /// A triangle in BVH slot order: all that shading needs of a hit on it, in one cache line (the
 /// hierarchy holds the triangle itself for intersection). Its vertex normals are copied here
 /// rather than looked up through the mesh's index and normal arrays: on a 1 M-triangle mesh
-/// those were two more dependent cache misses a hit, 15 % of the `raytrace/trace/incoherent`
-/// frame.
+/// those were two more dependent cache misses a hit, 10–15 % of the `raytrace/trace/incoherent`
+/// frame's time, for 64 bytes a slot (77 MB at 1 M triangles, against 24 MB before).
 #[derive(Debug, Clone, Copy, Default)]
 #[repr(C, align(64))]
 pub struct SlotPrim {
