@@ -63,8 +63,10 @@
 //! 4.4 → 4.9 M rays/s, build 291 → 304 ms — within the noise of two runs. Samples that
 //! meet the ball still cost most: secondary and shadow rays start on the surface, so every one descends through the
 //! nodes around its origin (a ray that enters the mesh's box visits 15.5 four-wide nodes and 1.9
-//! leaves on average, or 10.1 eight-wide nodes). Still open: quantised nodes (Embree's
-//! default for triangles is the uncompressed eight-wide node, as here).
+//! leaves on average, or 10.1 eight-wide nodes). Still open: quantised nodes. Embree 4.4
+//! chooses the same layout for this mesh (`verbose=2`: BVH8 of uncompressed boxes over
+//! four-triangle Möller leaves, 15.9 MB of nodes and 47.3 MB of leaves against our 22.4 MB
+//! and 43 MB; its leaves are fuller, 93 % against 83 %).
 //!
 //! Against Embree: with the feature `ray-log`, `examples/frame_rays.rs` records the 2.25 M mesh
 //! queries of the `raytrace/trace/incoherent` frame and times the hierarchy alone on them;
@@ -78,7 +80,9 @@
 //! (same bits, no faster: the chord through the liquid costs the walk as much as the separate
 //! queries did), four queries walking together with per-lane node tests (0.40 s against 0.29 s
 //! on the frame's queries), the hit's slot record prefetched when the walk finds it (within
-//! the noise), one or four grandchildren prefetched instead of two (within the noise).
+//! the noise), one or four grandchildren prefetched instead of two (within the noise), the
+//! split cost counting four-triangle blocks instead of triangles (fuller leaves as Embree's,
+//! 78.9 k wide nodes instead of 87.6 k, no faster on the frame's queries).
 //! Tried and not kept (measured worse): whole trees in lockstep, every lane through every
 //! branch (the groups above let lanes part instead), the two children of a glass hit
 //! intersected as two lanes, single rays through the four-lane tests, the four samples of a
