@@ -142,3 +142,16 @@ fn run_rejects_an_invalid_scene_with_exit_code_2() {
         "an invalid scene must not create a run directory"
     );
 }
+
+#[test]
+fn run_checks_render_options_before_simulating() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let s = scene();
+    for bad in [["--spp", "0"], ["--resolution", "0x10"]] {
+        let mut args = vec!["run", s.to_str().unwrap(), "-o", out.to_str().unwrap()];
+        args.extend_from_slice(&bad);
+        assert_eq!(liquidsim(&args), 2, "{bad:?}");
+        assert!(!out.exists(), "{bad:?}: nothing may be simulated");
+    }
+}

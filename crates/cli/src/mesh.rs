@@ -150,7 +150,7 @@ fn mesh_run(args: &MeshArgs, dir: &Path, display: &progress::Display) -> Result<
     let chosen = selection.pick(&available);
     if chosen.is_empty() {
         return Err(CliError::invalid(anyhow!(
-            "no particle frames to mesh in {} (selection {selection:?}, {} frames present)",
+            "no particle frames to mesh in {} ({selection} selected, {} frames present)",
             run.frames_dir().display(),
             available.len()
         )));

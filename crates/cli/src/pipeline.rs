@@ -48,6 +48,21 @@ pub fn run(args: &RunArgs, globals: Globals) -> Result<(), CliError> {
         .clone()
         .unwrap_or_else(|| RunDir::default_for(&scene).root().to_path_buf());
     let run = RunDir::new(&root);
+    let render_args = render::RenderArgs {
+        run_dir: Some(root.clone()),
+        scene: None,
+        output: None,
+        frame: None,
+        frames: None,
+        resolution: args.resolution.clone(),
+        spp: args.spp,
+        crop: None,
+        exr: args.exr,
+        force: args.fresh,
+        trace_pixel: None,
+    };
+    // A bad --resolution or --spp is found now, not after the simulation.
+    render::check_options(&render_args, &scene)?;
 
     // Resume when this directory holds a run of the very same scene with a checkpoint.
     let same_scene = std::fs::read_to_string(run.scene_path()).is_ok_and(|copy| copy == text);
@@ -94,23 +109,7 @@ pub fn run(args: &RunArgs, globals: Globals) -> Result<(), CliError> {
         &display,
     )?;
 
-    render::run_in(
-        &render::RenderArgs {
-            run_dir: Some(root.clone()),
-            scene: None,
-            output: None,
-            frame: None,
-            frames: None,
-            resolution: args.resolution.clone(),
-            spp: args.spp,
-            crop: None,
-            exr: args.exr,
-            force: args.fresh,
-            trace_pixel: None,
-        },
-        globals,
-        &display,
-    )?;
+    render::run_in(&render_args, globals, &display)?;
     eprintln!("done: images in {}", run.images_dir().display());
     Ok(())
 }

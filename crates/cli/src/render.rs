@@ -77,7 +77,17 @@ fn parse_list<const N: usize>(text: &str, sep: char, what: &str) -> Result<[u32;
 }
 
 fn job_for(world: &World, args: &RenderArgs) -> Result<RenderJob, CliError> {
-    let mut job = RenderJob::from_world(world);
+    job_from(RenderJob::from_world(world), args)
+}
+
+/// Checks `--resolution`, `--spp` and `--crop` against `scene`'s render settings, before any
+/// work (`liquidsim run` checks them before it simulates).
+pub fn check_options(args: &RenderArgs, scene: &Scene) -> Result<(), CliError> {
+    job_from(RenderJob::from_settings(&scene.render), args).map(|_| ())
+}
+
+/// The scene's job with the options' overrides, checked.
+fn job_from(mut job: RenderJob, args: &RenderArgs) -> Result<RenderJob, CliError> {
     if let Some(r) = &args.resolution {
         let [w, h] = parse_list::<2>(&r.to_lowercase(), 'x', "--resolution")?;
         if w == 0 || h == 0 {
@@ -94,8 +104,25 @@ fn job_for(world: &World, args: &RenderArgs) -> Result<RenderJob, CliError> {
     if let Some(c) = &args.crop {
         job.crop = Some(parse_list::<4>(c, ',', "--crop")?);
     }
-    // Checks size, samples and crop now, so a bad option is exit code 2.
-    job.tiles().map_err(CliError::invalid)?;
+    // Checks size, samples and crop now, so a bad option is exit code 2; the message names
+    // the options that overrode the scene's settings.
+    job.tiles().map_err(|e| {
+        let given: Vec<String> = [
+            args.resolution
+                .as_ref()
+                .map(|r| format!("--resolution {r}")),
+            args.spp.map(|n| format!("--spp {n}")),
+            args.crop.as_ref().map(|c| format!("--crop {c}")),
+        ]
+        .into_iter()
+        .flatten()
+        .collect();
+        if given.is_empty() {
+            CliError::invalid(e)
+        } else {
+            CliError::invalid(anyhow!("{e} (given {})", given.join(" ")))
+        }
+    })?;
     Ok(job)
 }
 
@@ -153,10 +180,13 @@ pub fn run_in(
     let frames = selection.pick(&available);
     if frames.is_empty() {
         return Err(CliError::invalid(anyhow!(
-            "no meshed frame to render in {} (selection {selection:?}; run `liquidsim mesh` first)",
+            "no meshed frame to render in {} ({selection}; run `liquidsim mesh` first)",
             run.meshes_dir().display()
         )));
     }
+    // A bad --resolution, --spp or --crop is an error even when every frame is already
+    // rendered and would be skipped.
+    check_options(args, &scene)?;
     if let Some(p) = &args.trace_pixel {
         let world = world_for_frame(&scene, &run, frames[0])?;
         let job = job_for(&world, args)?;

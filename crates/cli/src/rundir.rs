@@ -167,6 +167,18 @@ impl FrameSelection {
     }
 }
 
+impl std::fmt::Display for FrameSelection {
+    /// As the user gave it: `every frame`, `frame 7`, `frames 10..20`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            FrameSelection::All => write!(f, "every frame"),
+            FrameSelection::One(n) => write!(f, "frame {n}"),
+            FrameSelection::Range(a, u64::MAX) => write!(f, "frames {a}.."),
+            FrameSelection::Range(a, b) => write!(f, "frames {a}..{b}"),
+        }
+    }
+}
+
 /// Parses `A..B` (inclusive), `A..` or `..B`.
 pub fn parse_range(text: &str) -> anyhow::Result<FrameSelection> {
     let Some((a, b)) = text.split_once("..") else {
@@ -202,6 +214,11 @@ mod tests {
         assert!(parse_range("5..3").is_err());
         assert!(parse_range("x..3").is_err());
         assert_eq!(FrameSelection::Range(2, 3).pick(&[1, 2, 3, 4]), vec![2, 3]);
+        let shown = |s: &str| parse_range(s).map(|r| r.to_string()).unwrap_or_default();
+        assert_eq!(shown("3..5"), "frames 3..5");
+        assert_eq!(shown("7.."), "frames 7..");
+        assert_eq!(FrameSelection::One(9).to_string(), "frame 9");
+        assert_eq!(FrameSelection::All.to_string(), "every frame");
     }
 
     #[test]

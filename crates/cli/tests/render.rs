@@ -143,4 +143,16 @@ fn renders_a_meshed_frame_of_a_run_directory_and_skips_it_next_time() {
     assert_eq!(std::fs::read(&png).unwrap(), first);
     // A frame without a mesh is invalid input.
     assert_eq!(liquidsim(&["render", r, "--frame", "7"]), 2);
+    // So is a bad option, even when the frame it names is already rendered and would be
+    // skipped; the image stays as it was.
+    for bad in [
+        ["--spp", "0", "--resolution", "40x30"],
+        ["--resolution", "0x30", "--spp", "4"],
+        ["--crop", "0,0,41,30", "--resolution", "40x30"],
+    ] {
+        let mut a = vec!["render", r, "--frame", "0"];
+        a.extend_from_slice(&bad);
+        assert_eq!(liquidsim(&a), 2, "{bad:?}");
+    }
+    assert_eq!(std::fs::read(&png).unwrap(), first);
 }

@@ -43,7 +43,11 @@ pub struct RenderJob {
 impl RenderJob {
     /// The job the scene's render settings describe.
     pub fn from_world(world: &World) -> RenderJob {
-        let s = &world.settings;
+        RenderJob::from_settings(&world.settings)
+    }
+
+    /// The job the render settings `s` describe (those of a scene's `[render]` table).
+    pub fn from_settings(s: &liquidsim_scene::RenderSettings) -> RenderJob {
         RenderJob {
             width: s.resolution[0],
             height: s.resolution[1],
