@@ -213,5 +213,9 @@ pub fn summary(scene: &Scene, file: &std::path::Path) -> String {
         "run dir    out/{}/ (frames/, meshes/, images/)",
         scene.name
     );
+    // What `simulate` will warn about: settings that validate but are not simulated yet.
+    for w in crate::simulate::unsupported(scene) {
+        let _ = writeln!(o, "warning    {w}");
+    }
     o
 }

@@ -44,6 +44,30 @@ fn check_accepts_every_bundled_scene_with_a_summary() {
 }
 
 #[test]
+fn check_warns_of_what_is_not_simulated_yet() {
+    let out = liquidsim(&[
+        "check",
+        repo().join("scenes/four_layers.toml").to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let stdout = text(&out.stdout);
+    assert!(
+        stdout.contains("warning    the interaction of fluids of different mass"),
+        "{stdout}"
+    );
+    let out = liquidsim(&[
+        "check",
+        repo().join("scenes/red_fountain.toml").to_str().unwrap(),
+    ]);
+    assert!(text(&out.stdout).contains("warning    emitters are not simulated yet"));
+    let out = liquidsim(&[
+        "check",
+        repo().join("scenes/dam_break.toml").to_str().unwrap(),
+    ]);
+    assert!(!text(&out.stdout).contains("warning"));
+}
+
+#[test]
 fn dam_break_summary_counts_particles() {
     let out = liquidsim(&[
         "check",
