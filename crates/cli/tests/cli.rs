@@ -43,38 +43,28 @@ fn check_accepts_every_bundled_scene_with_a_summary() {
     assert!(n >= 6, "expected the six thesis scenes, found {n}");
 }
 
+/// What `liquidsim check scenes/NAME.toml` prints (it must succeed).
+fn checked(name: &str) -> String {
+    let path = repo().join("scenes").join(name);
+    let out = liquidsim(&["check", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    text(&out.stdout)
+}
+
 #[test]
 fn check_warns_of_what_is_not_simulated_yet() {
-    let out = liquidsim(&[
-        "check",
-        repo().join("scenes/four_layers.toml").to_str().unwrap(),
-    ]);
-    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
-    let stdout = text(&out.stdout);
+    let stdout = checked("four_layers.toml");
     assert!(
         stdout.contains("warning    the interaction of fluids of different mass"),
         "{stdout}"
     );
-    let out = liquidsim(&[
-        "check",
-        repo().join("scenes/red_fountain.toml").to_str().unwrap(),
-    ]);
-    assert!(text(&out.stdout).contains("warning    emitters are not simulated yet"));
-    let out = liquidsim(&[
-        "check",
-        repo().join("scenes/dam_break.toml").to_str().unwrap(),
-    ]);
-    assert!(!text(&out.stdout).contains("warning"));
+    assert!(checked("red_fountain.toml").contains("warning    emitters are not simulated yet"));
+    assert!(!checked("dam_break.toml").contains("warning"));
 }
 
 #[test]
 fn dam_break_summary_counts_particles() {
-    let out = liquidsim(&[
-        "check",
-        repo().join("scenes/dam_break.toml").to_str().unwrap(),
-    ]);
-    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
-    let stdout = text(&out.stdout);
+    let stdout = checked("dam_break.toml");
     let line = stdout
         .lines()
         .find(|l| l.contains("[0] water"))
