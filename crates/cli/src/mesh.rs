@@ -118,10 +118,11 @@ fn mesh_file(args: &MeshArgs, input: &Path, output: &Path) -> Result<(), CliErro
     io::write_mesh(output, &mesh)
         .map_err(|e| CliError::runtime(anyhow::Error::new(e).context("cannot write the mesh")))?;
     println!(
-        "{} -> {}: {} particles (spacing {spacing} m), {} vertices, {} triangles",
+        "{} -> {}: {} particles (spacing {:.3} mm), {} vertices, {} triangles",
         input.display(),
         output.display(),
         frame.len(),
+        spacing * 1e3,
         mesh.positions.len(),
         mesh.triangle_count()
     );
