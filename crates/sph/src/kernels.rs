@@ -8,6 +8,7 @@ use glam::Vec3A;
 use crate::boundary::Boundary;
 use crate::grid::{Grid, SharedMut};
 use crate::lanes::{FULL, P8, SoaPtr, Wide};
+use crate::pairs::{PairCoefficients, PairTable};
 use crate::params::FluidParams;
 
 /// Up to 27 neighbour ranges of one fluid cell: fluid point ranges (merged where contiguous)
@@ -85,6 +86,8 @@ pub(crate) struct Scratch {
     /// The chunks (indices into the cell's lists) with a lane within h of the particle.
     fluid: Vec<u32>,
     boundary: Vec<u32>,
+    /// The fluid of each lane of each fluid chunk (mixed cells of several fluids).
+    lane_fluids: Vec<[u16; 8]>,
 }
 
 /// Whether this CPU runs the AVX2 kernels.
@@ -134,6 +137,9 @@ pub(crate) struct ViscosityCtx<'a> {
     pub vel: SoaPtr,
     pub rev: bool,
     pub wide: bool,
+    /// Every fluid has the same σ and β (one fluid, or fluids alike in viscosity): the pair's
+    /// mean is then i's own, exactly.
+    pub uniform: bool,
 }
 
 impl ViscosityCtx<'_> {
@@ -143,10 +149,10 @@ impl ViscosityCtx<'_> {
     /// The cell's 3×3×3 neighbourhood must be exclusive to the caller for velocities, and
     /// positions unwritten during the sweep.
     pub unsafe fn cell(&self, cell: u32, sc: &mut Scratch) {
-        // One fluid (the common case) gets its own copy of the loop, free of the per-lane
+        // One viscosity (the common case) gets its own copy of the loop, free of the per-lane
         // parameter lookups that otherwise spill its registers.
         use crate::lanes::Pair;
-        if self.fluids.len() == 1 {
+        if self.uniform {
             dispatch!(
                 self.wide,
                 viscosity_avx2::<true>,
@@ -287,6 +293,10 @@ pub(crate) struct BoundaryCtx<'a> {
     pub bp: SharedMut<f32>,
     pub bpn: SharedMut<f32>,
     pub wide: bool,
+    /// Fluids of different mass: a boundary particle takes the nearest fluid's mass m_b
+    /// (stored in `bm`) and counts fluid neighbours by m_j/m_b.
+    pub masses: bool,
+    pub bm: SharedMut<f32>,
 }
 
 impl BoundaryCtx<'_> {
@@ -359,7 +369,19 @@ unsafe fn boundary_cell<W: Wide, const PLAIN: bool>(
             let d = unsafe { c.pos.load::<W>(ch.j as usize, m) } - p8;
             // Branch-free, as in the relaxation: chunks without a close lane add zero.
             let (close, _, om) = omega(d, m, h2, inv_h);
-            let om2 = om * om;
+            // Fluids of different mass: each neighbour counts m_j (divided by the boundary
+            // particle's own mass, the nearest fluid's, below).
+            let om2 = if !PLAIN && c.masses {
+                let mut mj = [0f32; 8];
+                for (k, v) in mj.iter_mut().enumerate() {
+                    if ch.bits >> k & 1 != 0 {
+                        *v = c.fluids[c.fluid[ch.j as usize + k] as usize].mass;
+                    }
+                }
+                om * om * W::from_array(mj)
+            } else {
+                om * om
+            };
             rho8 += om2;
             if !PLAIN && c.near {
                 rhon8 += om2 * om;
@@ -373,13 +395,23 @@ unsafe fn boundary_cell<W: Wide, const PLAIN: bool>(
                 }
             }
         }
+        let fb = &c.fluids[nearest.1 as usize];
+        let (rho8, rhon8) = if !PLAIN && c.masses {
+            let inv = W::splat(1.0 / fb.mass);
+            (rho8 * inv, rhon8 * inv)
+        } else {
+            (rho8, rhon8)
+        };
         let rho = bd.static_rho[b] + rho8.sum();
         let rhon = bd.static_rho_near[b] + rhon8.sum();
-        let (p, pn) = c.fluids[nearest.1 as usize].pressures(rho, rhon);
+        let (p, pn) = fb.pressures(rho, rhon);
         // SAFETY: boundary cells are handled once each, so their point ranges are disjoint.
         unsafe {
             *c.bp.at(b) = p;
             *c.bpn.at(b) = pn;
+            if !PLAIN && c.masses {
+                *c.bm.at(b) = fb.mass;
+            }
         }
     }
 }
@@ -399,10 +431,16 @@ pub(crate) struct RelaxCtx<'a> {
     pub bpos: SoaPtr,
     pub b_p: &'a [f32],
     pub b_pn: &'a [f32],
+    /// Each boundary particle's mass (the nearest fluid's), used when `pairs` is set.
+    pub b_m: &'a [f32],
     pub pos: SoaPtr,
     pub rho_out: SharedMut<f32>,
     pub rev: bool,
     pub wide: bool,
+    /// The fluid–fluid table; `None` when it is trivial (one fluid, or fluids alike).
+    pub pairs: Option<&'a PairTable>,
+    /// Per cell, whether its neighbourhood holds particles of more than one fluid.
+    pub mixed: &'a [bool],
 }
 
 impl RelaxCtx<'_> {
@@ -413,30 +451,46 @@ impl RelaxCtx<'_> {
     pub unsafe fn cell(&self, cell: u32, sc: &mut Scratch) {
         // Water (no near pressure anywhere) gets its own copy, without the near terms, which
         // would all be zero: the same bytes, fewer instructions.
+        // Several fluids: a cell whose neighbourhood holds one fluid runs the one-fluid loop
+        // (with the boundary's mass-weighted pressure), a mixed one the per-lane pair terms.
         use crate::lanes::Pair;
-        if self.near {
-            dispatch!(
-                self.wide,
-                relax_avx2::<true>,
-                relax_cell::<Pair, true>,
-                (self, cell, sc)
-            )
-        } else {
-            dispatch!(
-                self.wide,
-                relax_avx2::<false>,
-                relax_cell::<Pair, false>,
-                (self, cell, sc)
-            )
+        let mode = match self.pairs {
+            None => ONE_FLUID,
+            Some(_) if self.mixed[cell as usize] => MIXED,
+            Some(_) => UNIFORM,
+        };
+        macro_rules! go {
+            ($near:literal, $mode:ident) => {
+                dispatch!(
+                    self.wide,
+                    relax_avx2::<$near, $mode>,
+                    relax_cell::<Pair, $near, $mode>,
+                    (self, cell, sc)
+                )
+            };
+        }
+        match (self.near, mode) {
+            (true, ONE_FLUID) => go!(true, ONE_FLUID),
+            (true, UNIFORM) => go!(true, UNIFORM),
+            (true, _) => go!(true, MIXED),
+            (false, ONE_FLUID) => go!(false, ONE_FLUID),
+            (false, UNIFORM) => go!(false, UNIFORM),
+            (false, _) => go!(false, MIXED),
         }
     }
 }
 
+/// Relaxation modes: one fluid (or fluids alike), several fluids in a cell of one fluid, several
+/// fluids mixed in the cell's neighbourhood.
+const ONE_FLUID: u8 = 0;
+const UNIFORM: u8 = 1;
+const MIXED: u8 = 2;
+
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn relax_avx2<const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
+unsafe fn relax_avx2<const NEAR: bool, const MODE: u8>(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
     // SAFETY: forwarded.
-    unsafe { relax_cell::<crate::lanes::Avx, NEAR>(c, cell, sc) }
+    unsafe { relax_cell::<crate::lanes::Avx, NEAR, MODE>(c, cell, sc) }
 }
 
 /// First relaxation pass over one chunk (number `k` of its list): adds its (near) density
@@ -448,13 +502,14 @@ unsafe fn relax_avx2<const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mut Scratch
 /// The chunk's lanes must be readable; `out` must have spare capacity for one more.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-unsafe fn scan<W: Wide, const NEAR: bool>(
+unsafe fn scan<W: Wide, const NEAR: bool, const WEIGHT: bool>(
     src: SoaPtr,
     k: usize,
     ch: &Chunk,
     p8: P8<W>,
     h2: W,
     inv_h: W,
+    weight: W,
     rho: &mut W,
     rhon: &mut W,
     out: &mut Vec<u32>,
@@ -463,7 +518,8 @@ unsafe fn scan<W: Wide, const NEAR: bool>(
     // SAFETY: the caller's contract.
     let d = unsafe { src.load::<W>(ch.j as usize, m) } - p8;
     let (close, _, om) = omega(d, m, h2, inv_h);
-    let om2 = om * om;
+    // Several fluids: a neighbour of another fluid counts φ_ij times (the pair table).
+    let om2 = if WEIGHT { om * om * weight } else { om * om };
     *rho += om2;
     if NEAR {
         *rhon += om2 * om;
@@ -485,10 +541,39 @@ fn inv_r<W: Wide>(om: W, r: W) -> W {
     W::keep(om.gt(zero) & r.gt(zero), W::splat(1.0) / r)
 }
 
-/// Double density relaxation (Clavet Algorithm 2, thesis eqs. 2.5–2.9) of the particles of
-/// `cell`, with the boundary particles' own pressures (SPEC §4).
+/// Per-lane pair coefficients of one chunk for the particle's fluid (mixed cells only).
 #[inline(always)]
-unsafe fn relax_cell<W: Wide, const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mut Scratch) {
+fn lane_pairs<W: Wide>(row: &[PairCoefficients], ids: &[u16; 8]) -> (W, W, W, W, W) {
+    let (mut w, mut m, mut x, mut dw, mut os) =
+        ([0f32; 8], [0f32; 8], [0f32; 8], [0f32; 8], [0f32; 8]);
+    for k in 0..8 {
+        let e = row[ids[k] as usize];
+        w[k] = e.weight;
+        m[k] = e.other_share;
+        x[k] = e.repulsion;
+        dw[k] = e.density_weight;
+        os[k] = e.own_share;
+    }
+    (
+        W::from_array(w),
+        W::from_array(m),
+        W::from_array(x),
+        W::from_array(dw),
+        W::from_array(os),
+    )
+}
+
+/// Double density relaxation (Clavet Algorithm 2, thesis eqs. 2.5–2.9) of the particles of
+/// `cell`, with the boundary particles' own pressures (SPEC §4). `MODE` is [`ONE_FLUID`] (one
+/// fluid), [`UNIFORM`] (several fluids, this neighbourhood holds one: boundary pressures are
+/// mass-weighted, so they are divided by i's mass) or [`MIXED`] (the pair terms of the crate
+/// docs' "Several fluids", lane by lane).
+#[inline(always)]
+unsafe fn relax_cell<W: Wide, const NEAR: bool, const MODE: u8>(
+    c: &RelaxCtx,
+    cell: u32,
+    sc: &mut Scratch,
+) {
     let pos = c.pos;
     let h2 = W::splat(c.h2);
     let inv_h = W::splat(c.inv_h);
@@ -507,7 +592,22 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mu
         boundary_chunks: bch,
         fluid,
         boundary,
+        lane_fluids,
     } = sc;
+    if MODE == MIXED {
+        // The fluids of each chunk's lanes, the same for every particle of the cell (masked
+        // lanes read fluid 0; their kernel weights are zero).
+        lane_fluids.clear();
+        lane_fluids.extend(fch.iter().map(|ch| {
+            let mut ids = [0u16; 8];
+            for (k, id) in ids.iter_mut().enumerate() {
+                if ch.bits >> k & 1 != 0 {
+                    *id = c.fluid[ch.j as usize + k];
+                }
+            }
+            ids
+        }));
+    }
     fluid.clear();
     fluid.reserve(fch.len());
     boundary.clear();
@@ -526,6 +626,11 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mu
         let saved = fch[ik];
         fch[ik].bits &= !(1 << lane);
         fch[ik].mask[lane] = 0;
+        let fi = c.fluid[iu];
+        let row: &[PairCoefficients] = match c.pairs {
+            Some(t) if MODE == MIXED => t.row(fi),
+            _ => &[],
+        };
         // SAFETY (all fluid accesses below): the caller's contract (the colour classes make
         // this cell's 3×3×3 block, which holds i and every j, exclusive to this task);
         // boundary positions are never written; every lane is in a range.
@@ -535,21 +640,51 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mu
         fluid.clear();
         boundary.clear();
         for (k, ch) in fch.iter().enumerate() {
-            unsafe { scan::<W, NEAR>(pos, k, ch, p8, h2, inv_h, &mut rho8, &mut rhon8, fluid) };
+            if MODE == MIXED {
+                let (_, _, _, w, _) = lane_pairs::<W>(row, &lane_fluids[k]);
+                unsafe {
+                    scan::<W, NEAR, true>(
+                        pos, k, ch, p8, h2, inv_h, w, &mut rho8, &mut rhon8, fluid,
+                    )
+                };
+            } else {
+                unsafe {
+                    scan::<W, NEAR, false>(
+                        pos, k, ch, p8, h2, inv_h, zero, &mut rho8, &mut rhon8, fluid,
+                    )
+                };
+            }
         }
+        // Fluids of different mass: a boundary neighbour counts m_b/m_i in the density and
+        // i takes 2·m_b/(m_i + m_b) of the pair displacement, as with a fluid neighbour.
+        let mi = match c.pairs {
+            Some(t) if MODE != ONE_FLUID => W::splat(t.mass(fi)),
+            _ => zero,
+        };
         for (k, ch) in bch.iter().enumerate() {
-            unsafe {
-                scan::<W, NEAR>(
-                    c.bpos, k, ch, p8, h2, inv_h, &mut rho8, &mut rhon8, boundary,
-                )
-            };
+            if MODE == ONE_FLUID {
+                unsafe {
+                    scan::<W, NEAR, false>(
+                        c.bpos, k, ch, p8, h2, inv_h, zero, &mut rho8, &mut rhon8, boundary,
+                    )
+                };
+            } else {
+                let m = W::load_mask(&ch.mask);
+                let w = unsafe { W::load(c.b_m.as_ptr().add(ch.j as usize), m) } / mi;
+                unsafe {
+                    scan::<W, NEAR, true>(
+                        c.bpos, k, ch, p8, h2, inv_h, w, &mut rho8, &mut rhon8, boundary,
+                    )
+                };
+            }
         }
         let rho = rho8.sum();
         let rhon = rhon8.sum();
-        let (p, pn) = c.fluids[c.fluid[iu] as usize].pressures(rho, rhon);
+        let (p, pn) = c.fluids[fi as usize].pressures(rho, rhon);
         let (pv, pnv) = (W::splat(p), W::splat(pn));
         let mut dx = P8::<W>::splat(Vec3A::ZERO);
-        if p != 0.0 || pn != 0.0 {
+        // Repulsion acts even at zero pressure, so mixed cells always take the second pass.
+        if p != 0.0 || pn != 0.0 || MODE == MIXED {
             for &k in fluid.iter() {
                 let ch = &fch[k as usize];
                 let (j, m) = (ch.j as usize, W::load_mask(&ch.mask));
@@ -559,9 +694,19 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mu
                 let d = pj - p8;
                 let (_, r, om) = omega(d, m, h2, inv_h);
                 let p = if NEAR { pv + pnv * om } else { pv };
-                let dd = d.scale(inv_r(om, r)).scale(half * om * p);
-                unsafe { pos.store(j, m, pj + dd) };
-                dx += dd;
+                if MODE == MIXED {
+                    // p_ij = φ_ij·p_i + ξ_ij·k_i·(1 − q), the pair displacement shared in
+                    // inverse proportion to mass, so m_i·Δx_i + m_j·Δx_j = 0.
+                    let (w, other, rep, _, own) = lane_pairs::<W>(row, &lane_fluids[k as usize]);
+                    let p = p * w + rep * om;
+                    let dd = d.scale(inv_r(om, r)).scale(half * om * p);
+                    unsafe { pos.store(j, m, pj + dd.scale(other)) };
+                    dx += dd.scale(own);
+                } else {
+                    let dd = d.scale(inv_r(om, r)).scale(half * om * p);
+                    unsafe { pos.store(j, m, pj + dd) };
+                    dx += dd;
+                }
             }
         }
         for &k in boundary.iter() {
@@ -569,18 +714,25 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool>(c: &RelaxCtx, cell: u32, sc: &mu
             let (j, m) = (ch.j as usize, W::load_mask(&ch.mask));
             let d = unsafe { c.bpos.load::<W>(j, m) } - p8;
             let (_, r, om) = omega(d, m, h2, inv_h);
+            let bp = unsafe { W::load(c.b_p.as_ptr().add(j), m) };
             // Walls push and never pull: a cohesive fluid's negative pressure is its surface
             // tension, and letting it act on boundary particles glues the fluid to every wall
             // (a falling blob spreads into a film). Water's pressures are never negative, so
             // this changes nothing for it.
-            let pb = (pv + unsafe { W::load(c.b_p.as_ptr().add(j), m) }).max(zero);
+            let pb = (pv + bp).max(zero);
             let p = if NEAR {
-                let pbn = pnv + unsafe { W::load(c.b_pn.as_ptr().add(j), m) };
-                pb + pbn * om
+                let bpn = unsafe { W::load(c.b_pn.as_ptr().add(j), m) };
+                pb + (pnv + bpn) * om
             } else {
                 pb
             };
-            dx += d.scale(inv_r(om, r)).scale(half * om * p);
+            let dd = d.scale(inv_r(om, r)).scale(half * om * p);
+            if MODE == ONE_FLUID {
+                dx += dd;
+            } else {
+                let bm = unsafe { W::load(c.b_m.as_ptr().add(j), m) };
+                dx += dd.scale((bm + bm) / (mi + bm));
+            }
         }
         fch[ik] = saved;
         unsafe {

@@ -111,6 +111,7 @@ pub mod error;
 mod grid;
 mod kernels;
 mod lanes;
+pub mod pairs;
 pub mod params;
 pub mod solver;
 pub mod springs;

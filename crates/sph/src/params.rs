@@ -82,8 +82,12 @@ pub struct FluidParams {
     pub yield_ratio: f32,
     /// Friction μ of the fluid against solids.
     pub friction: f32,
-    /// Relative particle mass (eq. 2.22; several fluids come later).
+    /// Relative particle mass m_i (eq. 2.22).
     pub mass: f32,
+    /// Diffusibility Φ_i (eq. 2.23).
+    pub diffusibility: f32,
+    /// Repulsion ξ'_i, dimensionless (eq. 2.24).
+    pub repulsion: f32,
     /// Effective speed of sound in m/s from the linearisation (for the stability number).
     pub speed_of_sound: f32,
 }
@@ -144,6 +148,8 @@ impl FluidParams {
             yield_ratio: fluid.yield_ratio,
             friction: fluid.friction,
             mass: fluid.mass,
+            diffusibility: fluid.diffusibility,
+            repulsion: fluid.repulsion,
             speed_of_sound: c_sq.max(0.0).sqrt(),
         })
     }

@@ -38,6 +38,7 @@ use crate::error::{Cause, SimError};
 use crate::grid::{Colouring, Grid, SharedMut, cell_of};
 use crate::kernels::{BoundaryCtx, NbrCell, RelaxCtx, Scratch, ViscosityCtx, wide_available};
 use crate::lanes::Soa;
+use crate::pairs::PairTable;
 use crate::params::FluidParams;
 use crate::springs::{Spring, SpringStore, plastic_update};
 
@@ -114,6 +115,11 @@ pub struct FrameStats {
 /// The viscoelastic SPH solver for one scene.
 pub struct Solver {
     fluids: Vec<FluidParams>,
+    /// The fluid–fluid coefficients (thesis eqs. 2.22–2.24).
+    pairs: PairTable,
+    /// Per cell, whether its 3×3×3 neighbourhood holds more than one fluid (kept only when the
+    /// pair table is not trivial).
+    mixed: Vec<bool>,
     h: f32,
     inv_h: f32,
     gravity: Vec3A,
@@ -148,6 +154,8 @@ pub struct Solver {
     boundary: Boundary,
     b_p: Vec<f32>,
     b_pn: Vec<f32>,
+    /// Each boundary particle's mass: its nearest fluid's (fluids of different mass only).
+    b_m: Vec<f32>,
     /// Per boundary cell, its place in `b_active` (`u32::MAX` when not active).
     b_slot: Vec<u32>,
     /// The boundary cells within one cell of fluid, in increasing order.
@@ -241,6 +249,8 @@ impl Solver {
         }
         let bcells = boundary.grid.cells();
         Ok(Solver {
+            pairs: PairTable::new(&fluids),
+            mixed: Vec::new(),
             fluids,
             h,
             inv_h: 1.0 / h,
@@ -273,6 +283,7 @@ impl Solver {
             boundary,
             b_p: vec![0.0; nb],
             b_pn: vec![0.0; nb],
+            b_m: vec![1.0; nb],
             b_slot: vec![u32::MAX; bcells],
             b_active: Vec::new(),
             b_fluid_start: Vec::new(),
@@ -698,6 +709,31 @@ impl Solver {
                 });
         }
         self.neighbour_cells();
+        if !self.pairs.is_trivial() {
+            self.mark_mixed_cells();
+        }
+    }
+
+    /// Marks the cells whose neighbour ranges hold particles of more than one fluid.
+    fn mark_mixed_cells(&mut self) {
+        self.mixed.resize(self.grid.cells(), false);
+        let (nbr, fluid) = (&self.nbr, &self.fluid);
+        self.mixed
+            .par_iter_mut()
+            .zip(nbr.par_iter())
+            .with_min_len(256)
+            .for_each(|(mixed, nc)| {
+                let mut ranges = nc.f[..nc.nf as usize].iter();
+                let first = ranges
+                    .clone()
+                    .find(|r| r[1] > r[0])
+                    .map_or(0, |r| fluid[r[0] as usize]);
+                *mixed = ranges.any(|r| {
+                    fluid[r[0] as usize..r[1] as usize]
+                        .iter()
+                        .any(|&f| f != first)
+                });
+            });
     }
 
     /// Each cell's neighbour ranges: fluid point ranges merged where contiguous, boundary cells.
@@ -845,6 +881,10 @@ impl Solver {
             vel: self.sv.ptr(),
             rev: self.steps % 2 == 1,
             wide: self.wide,
+            uniform: self
+                .fluids
+                .iter()
+                .all(|f| f.sigma == self.fluids[0].sigma && f.beta == self.fluids[0].beta),
         };
         // SAFETY: the sweep gives each task an exclusive 3×3×3 neighbourhood; positions are
         // only read.
@@ -1007,6 +1047,8 @@ impl Solver {
             bp: SharedMut(self.b_p.as_mut_ptr()),
             bpn: SharedMut(self.b_pn.as_mut_ptr()),
             wide: self.wide,
+            masses: !self.pairs.is_trivial(),
+            bm: SharedMut(self.b_m.as_mut_ptr()),
         };
         let (start, around) = (&self.b_fluid_start, &self.b_fluid);
         self.b_active
@@ -1042,10 +1084,13 @@ impl Solver {
             bpos: bd.soa_ptr(),
             b_p: &self.b_p,
             b_pn: &self.b_pn,
+            b_m: &self.b_m,
             pos: self.sp.ptr(),
             rho_out: SharedMut(self.rho.as_mut_ptr()),
             rev: self.steps % 2 == 1,
             wide: self.wide,
+            pairs: (!self.pairs.is_trivial()).then_some(&self.pairs),
+            mixed: &self.mixed,
         };
         // SAFETY: the sweep gives each task an exclusive 3×3×3 neighbourhood.
         Self::sweep(&self.colours, &mut self.pool, ctx.rev, |cell, sc| unsafe {
