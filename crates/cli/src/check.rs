@@ -24,6 +24,14 @@ pub fn run(args: &CheckArgs, _globals: Globals) -> Result<(), CliError> {
         liquidsim_scene::SceneError::Read { .. } => CliError::invalid(e),
         other => CliError::invalid(anyhow::anyhow!("{other}")),
     })?;
+    let problems = liquidsim_sph::scope::problems(&scene);
+    if !problems.is_empty() {
+        let text: Vec<String> = problems
+            .iter()
+            .map(|p| format!("{}: {}: {}", args.scene.display(), p.key, p.message))
+            .collect();
+        return Err(CliError::invalid(anyhow::anyhow!("{}", text.join("\n"))));
+    }
     print!("{}", summary(&scene, &args.scene));
     Ok(())
 }
@@ -143,6 +151,14 @@ pub fn summary(scene: &Scene, file: &std::path::Path) -> String {
         "particles  {total} fluid at start, ~{} boundary (estimate)",
         boundary_particle_estimate(scene)
     );
+    if !scene.emitters.is_empty() || inserted.iter().any(|&n| n > 0) {
+        let _ = writeln!(
+            o,
+            "           {} fluid at the end ({:.3} s), with the emitters' schedules and later bodies",
+            liquidsim_sph::scope::particles_at(scene, sim.end_time()),
+            sim.end_time()
+        );
+    }
     for (i, e) in scene.emitters.iter().enumerate() {
         let _ = writeln!(
             o,
@@ -213,7 +229,7 @@ pub fn summary(scene: &Scene, file: &std::path::Path) -> String {
         "run dir    out/{}/ (frames/, meshes/, images/)",
         scene.name
     );
-    // What `simulate` will warn about: settings that validate but are not simulated yet.
+    // What `simulate` will warn about: settings that validate but are not simulated.
     for w in crate::simulate::unsupported(scene) {
         let _ = writeln!(o, "warning    {w}");
     }

@@ -107,46 +107,10 @@ fn save_checkpoint(run: &RunDir, solver: &Solver) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Scene features the solver does not simulate yet, each as a sentence naming the keys.
+/// Scene settings that validate but are not simulated, each as a sentence naming the keys (the
+/// solver crate decides: `liquidsim_sph::scope`).
 pub fn unsupported(scene: &liquidsim_scene::Scene) -> Vec<String> {
-    let mut out = Vec::new();
-    if !scene.emitters.is_empty() {
-        out.push(format!(
-            "emitters are not simulated yet: the {} [[emitters]] of this scene emit nothing",
-            scene.emitters.len()
-        ));
-    }
-    let later = scene.bodies.iter().filter(|b| b.insert_at > 0.0).count();
-    if later > 0 {
-        out.push(format!(
-            "bodies inserted later (insert_at > 0) are not simulated yet: {later} of them are left out"
-        ));
-    }
-    let plates = scene
-        .solids
-        .iter()
-        .filter(|s| matches!(s.shape, liquidsim_scene::Shape::Plate { .. }))
-        .count();
-    if plates > 0 {
-        out.push(format!(
-            "the thin-plate visibility rule (SPEC §1.3) is not applied yet: the {plates} \
-             plate(s) collide, but particles within h on opposite sides still interact through them"
-        ));
-    }
-    let first = scene.fluids.first();
-    let differ = scene.fluids.iter().any(|f| {
-        first.is_some_and(|g| {
-            f.mass != g.mass || f.diffusibility != g.diffusibility || f.repulsion != g.repulsion
-        })
-    });
-    if differ {
-        out.push(
-            "the interaction of fluids of different mass, diffusibility or repulsion \
-             (thesis §2.3.4) is not simulated yet: the fluids move as one mixture"
-                .to_string(),
-        );
-    }
-    out
+    liquidsim_sph::scope::warnings(scene)
 }
 
 /// Runs `liquidsim simulate`.

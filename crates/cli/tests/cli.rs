@@ -52,14 +52,16 @@ fn checked(name: &str) -> String {
 }
 
 #[test]
-fn check_warns_of_what_is_not_simulated_yet() {
-    let stdout = checked("four_layers.toml");
+fn check_counts_what_the_emitters_bring_and_warns_of_nothing_simulated() {
+    for name in ["four_layers.toml", "red_fountain.toml", "dam_break.toml"] {
+        assert!(!checked(name).contains("warning"), "{name}");
+    }
+    // The fountain: the 80 × 4 × 40 pool and one particle per 0.5 ms step for 2.2 s.
+    let stdout = checked("red_fountain.toml");
     assert!(
-        stdout.contains("warning    the interaction of fluids of different mass"),
+        stdout.contains("17200 fluid at the end (3.000 s)"),
         "{stdout}"
     );
-    assert!(checked("red_fountain.toml").contains("warning    emitters are not simulated yet"));
-    assert!(!checked("dam_break.toml").contains("warning"));
 }
 
 #[test]

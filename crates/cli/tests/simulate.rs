@@ -103,16 +103,13 @@ fn resume_without_a_run_and_bad_scenes_exit_2() {
 }
 
 #[test]
-fn features_not_simulated_yet_are_named() {
+fn features_not_simulated_are_named() {
     let repo = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let fountain = liquidsim_scene::load_scene(&repo.join("scenes/red_fountain.toml")).unwrap();
-    let w = liquidsim::simulate::unsupported(&fountain);
-    assert_eq!(w.len(), 1, "{w:?}");
-    assert!(w[0].contains("emitters"));
-    let layers = liquidsim_scene::load_scene(&repo.join("scenes/four_layers.toml")).unwrap();
-    let w = liquidsim::simulate::unsupported(&layers);
-    assert_eq!(w.len(), 1, "{w:?}");
-    assert!(w[0].contains("different mass"));
+    for simulated in ["red_fountain.toml", "four_layers.toml"] {
+        let scene = liquidsim_scene::load_scene(&repo.join("scenes").join(simulated)).unwrap();
+        let w = liquidsim::simulate::unsupported(&scene);
+        assert!(w.is_empty(), "{simulated}: {w:?}");
+    }
     let mut dam = liquidsim_scene::load_scene(&repo.join("scenes/dam_break.toml")).unwrap();
     assert!(liquidsim::simulate::unsupported(&dam).is_empty());
     dam.solids[1].shape = liquidsim_scene::Shape::Plate {

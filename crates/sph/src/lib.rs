@@ -107,7 +107,9 @@
 
 pub mod boundary;
 mod collide;
+pub mod emit;
 pub mod error;
+pub mod scope;
 mod grid;
 mod kernels;
 mod lanes;

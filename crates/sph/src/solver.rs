@@ -38,6 +38,7 @@ use crate::error::{Cause, SimError};
 use crate::grid::{Colouring, Grid, SharedMut, cell_of};
 use crate::kernels::{BoundaryCtx, NbrCell, RelaxCtx, Scratch, ViscosityCtx, wide_available};
 use crate::lanes::Soa;
+use crate::emit::{self, Arrivals, Arrived};
 use crate::pairs::PairTable;
 use crate::params::FluidParams;
 use crate::springs::{Spring, SpringStore, plastic_update};
@@ -178,6 +179,9 @@ pub struct Solver {
     times: PhaseTimes,
     /// Whether the neighbour kernels run on AVX2 (same results as the portable ones).
     wide: bool,
+    /// Emitters and bodies inserted later, with the scene they come from.
+    arrivals: Arrivals,
+    scene: Option<Box<Scene>>,
 }
 
 impl Solver {
@@ -248,6 +252,10 @@ impl Solver {
             springs.ensure_particles(n);
         }
         let bcells = boundary.grid.cells();
+        if let Some(p) = emit::problems(scene).first() {
+            return Err(SimError::Scene(format!("{}: {}", p.key, p.message)));
+        }
+        let arrivals = Arrivals::new(scene);
         Ok(Solver {
             pairs: PairTable::new(&fluids),
             mixed: Vec::new(),
@@ -300,6 +308,8 @@ impl Solver {
             scratch_u16: Vec::new(),
             times: PhaseTimes::default(),
             wide: wide_available(),
+            scene: (!arrivals.is_empty()).then(|| Box::new(scene.clone())),
+            arrivals,
         })
     }
 
@@ -544,6 +554,9 @@ impl Solver {
 
     /// [`Self::step_dt`] on the calling thread.
     fn step_dt_here(&mut self, dt: f64) -> Result<(), SimError> {
+        if !self.arrivals.is_empty() {
+            self.add_arrivals(dt);
+        }
         if self.pos.is_empty() {
             self.time += dt;
             self.steps += 1;
@@ -636,6 +649,47 @@ impl Solver {
             }
         }
         Ok(())
+    }
+
+    /// Appends the particles that emitters and later bodies bring at the start of a step of
+    /// `dt`; new particles take the next ids, so the order never depends on the threads.
+    fn add_arrivals(&mut self, dt: f64) {
+        let Some(scene) = self.scene.as_deref() else {
+            return;
+        };
+        let mut a = Arrived::default();
+        self.arrivals.arrive(scene, self.time, dt, &self.pos, &mut a);
+        if a.pos.is_empty() {
+            return;
+        }
+        let n = self.pos.len() as u32;
+        let m = a.pos.len() as u32;
+        self.pos.extend(a.pos.iter().map(|&p| Vec3A::from(p)));
+        self.vel.extend(a.vel.iter().map(|&v| Vec3A::from(v)));
+        self.prev.resize(self.pos.len(), Vec3A::ZERO);
+        self.fluid.extend_from_slice(&a.fluid);
+        self.id.extend(n..n + m);
+        self.index_of.extend(n..n + m);
+        self.rho.resize(self.pos.len(), 0.0);
+        if self.use_springs {
+            self.springs.ensure_particles(self.pos.len());
+        }
+    }
+
+    pub(crate) fn arrival_state(&self) -> (&[u64], &[(usize, bool)]) {
+        (&self.arrivals.emitted, &self.arrivals.later)
+    }
+
+    pub(crate) fn set_arrival_state(&mut self, emitted: Vec<u64>, inserted: Vec<bool>) {
+        self.arrivals.emitted = emitted;
+        for (l, done) in self.arrivals.later.iter_mut().zip(inserted) {
+            l.1 = done;
+        }
+    }
+
+    /// Particles created so far by each emitter.
+    pub fn emitted(&self) -> &[u64] {
+        &self.arrivals.emitted
     }
 
     /// Mean compression and the count of particles compressed beyond the limit.

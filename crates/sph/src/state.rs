@@ -5,7 +5,9 @@
 //! Layout (little endian): magic `LSPHSTAT`, version u32, frame u64, time f64, steps u64,
 //! rng u64, fluid count u32, h f32, particle count u64, positions 3×f32 each, velocities 3×f32
 //! each, fluid ids u16 each, spring-owner count u64, then per owner: id u32, count u32 and
-//! (partner u32, rest f32) per spring; a CRC-32 of all preceding bytes closes the file.
+//! (partner u32, rest f32) per spring; since version 2, the emitter count u32 and the particles
+//! each has created (u64), the count of bodies inserted later u32 and whether each is in yet
+//! (u8); a CRC-32 of all preceding bytes closes the file.
 
 use std::io::Read;
 
@@ -19,7 +21,7 @@ use crate::springs::Spring;
 /// File magic of a solver checkpoint.
 pub const STATE_MAGIC: &[u8; 8] = b"LSPHSTAT";
 /// Current checkpoint version.
-pub const STATE_VERSION: u32 = 1;
+pub const STATE_VERSION: u32 = 2;
 
 fn bad(msg: impl Into<String>) -> SimError {
     SimError::State(msg.into())
@@ -103,6 +105,13 @@ impl Solver {
                 out.extend_from_slice(&s.rest.to_bits().to_le_bytes());
             }
         }
+        let (emitted, later) = v.solver.arrival_state();
+        out.extend_from_slice(&(emitted.len() as u32).to_le_bytes());
+        for e in emitted {
+            out.extend_from_slice(&e.to_le_bytes());
+        }
+        out.extend_from_slice(&(later.len() as u32).to_le_bytes());
+        out.extend(later.iter().map(|&(_, done)| done as u8));
         let crc = crc32(&out);
         out.extend_from_slice(&crc.to_le_bytes());
         out
@@ -199,6 +208,32 @@ impl Solver {
                 l.push(Spring { other, rest });
             }
             lists[o] = l;
+        }
+        if version >= 2 {
+            let ne = rd.u32()? as usize;
+            let (emitted, later) = solver.arrival_state();
+            if ne != emitted.len() {
+                return Err(bad(format!(
+                    "checkpoint was written for {ne} emitter(s), the scene has {}",
+                    emitted.len()
+                )));
+            }
+            let mut e = Vec::with_capacity(ne);
+            for _ in 0..ne {
+                e.push(rd.u64()?);
+            }
+            let nl = rd.u32()? as usize;
+            if nl != later.len() {
+                return Err(bad(format!(
+                    "checkpoint was written for {nl} later bod(ies), the scene has {}",
+                    later.len()
+                )));
+            }
+            let mut l = Vec::with_capacity(nl);
+            for _ in 0..nl {
+                l.push(rd.take(1)?[0] != 0);
+            }
+            solver.set_arrival_state(e, l);
         }
         solver.restore(frame, time, steps, rng, pf, lists);
         Ok(solver)

@@ -1,5 +1,6 @@
-//! The bundled scenes build, conserve their particles and keep every particle inside the domain
-//! over their first frames (release mode; the full runs are `liquidsim simulate`'s job).
+//! The bundled scenes build, conserve their particles (those present plus what their emitters'
+//! schedules bring) and keep every particle inside the domain over their first frames (release
+//! mode; the full runs are `liquidsim simulate`'s job).
 use std::path::Path;
 
 use liquidsim_sph::Solver;
@@ -15,7 +16,8 @@ fn check(name: &str, frames: u64) {
     let dom = scene.simulation.domain;
     for _ in 0..frames {
         s.advance_frame().unwrap_or_else(|e| panic!("{name}: {e}"));
-        assert_eq!(s.particle_count(), n, "{name}: particle count");
+        let brought = liquidsim_sph::emit::scheduled_particles(&scene, s.time()) as usize;
+        assert_eq!(s.particle_count(), n + brought, "{name}: particle count");
         let f = s.frame();
         assert!(
             f.positions.iter().all(|&p| dom.contains(p)),
@@ -51,13 +53,16 @@ fn splishsplash_dam_break() {
 }
 
 #[test]
-fn lead_scenes() {
-    for name in ["green_blob.toml", "red_fountain.toml", "four_layers.toml"] {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../../scenes")
-            .join(name);
-        if path.exists() {
-            check(name, 2);
-        }
-    }
+fn green_blob() {
+    check("green_blob.toml", 2);
+}
+
+#[test]
+fn red_fountain() {
+    check("red_fountain.toml", 3);
+}
+
+#[test]
+fn four_layers() {
+    check("four_layers.toml", 2);
 }

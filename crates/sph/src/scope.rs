@@ -1,0 +1,44 @@
+//! What a scene may ask of the solver: the settings it refuses ([`problems`]) and those it
+//! accepts but does not carry out ([`warnings`]). `check` and `simulate` both ask here, so they
+//! never disagree.
+
+use liquidsim_scene::{Scene, Shape};
+
+pub use crate::emit::Problem;
+
+/// Settings the solver cannot run as written, each naming its key.
+pub fn problems(scene: &Scene) -> Vec<Problem> {
+    crate::emit::problems(scene)
+}
+
+/// Settings that validate but are not simulated, each as a sentence naming the keys.
+pub fn warnings(scene: &Scene) -> Vec<String> {
+    let plates = scene
+        .solids
+        .iter()
+        .filter(|s| matches!(s.shape, Shape::Plate { .. }))
+        .count();
+    let mut out = Vec::new();
+    if plates > 0 {
+        out.push(format!(
+            "the thin-plate visibility rule is not applied: the {plates} plate(s) collide, but \
+             particles within h on opposite sides still interact through them"
+        ));
+    }
+    out
+}
+
+/// Fluid particles the run will hold at simulated time `t`: the bodies present at the start,
+/// those inserted by then, and what the emitters' schedules bring (a blocked nozzle lags).
+pub fn particles_at(scene: &Scene, t: f64) -> u64 {
+    let bodies: u64 = scene
+        .bodies
+        .iter()
+        .filter(|b| b.insert_at <= t)
+        .filter_map(|b| {
+            let f = scene.fluid_index(&b.fluid)?;
+            Some(liquidsim_scene::populate::body_particle_count(b, scene.fluids[f].spacing) as u64)
+        })
+        .sum();
+    bodies + crate::emit::scheduled_particles(scene, t)
+}
