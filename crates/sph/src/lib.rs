@@ -15,6 +15,9 @@
 //! - [`springs`]: springs with plasticity (Clavet Algorithms 3–4, thesis eqs. 2.12–2.15) in a
 //!   sparse store;
 //! - `collide`: collisions with zero restitution and wet friction (thesis eqs. 2.16–2.19);
+//! - [`pairs`]: the fluid–fluid table (several fluids, below);
+//! - [`emit`]: emitters and bodies inserted later;
+//! - [`scope`]: what a scene may ask of the solver;
 //! - [`state`] — checkpoints;
 //! - [`error`]: typed failures naming frame, time, particle count and likely cause.
 //!
@@ -72,9 +75,8 @@
 //!   Per-step costs that do not shrink with N weigh most at 10k: the forty loops' hand-offs
 //!   (a step runs on a worker) and the 16 colour barriers with few blocks per class; under
 //!   load a descheduled thread stalls every barrier, and two threads can be slower than one.
-//!   Criterion at the end of the session, in a quieter window (three runs): 10k 2.9–3.6 ms,
-//!   100k 25.7–26.7 ms, 1m 280–307 ms on 2 threads (4.17 / 35.2 / 380 ms before this
-//!   session's changes, measured quiet at its start).
+//!   Criterion in a quiet window (three runs): 10k 2.9–3.6 ms, 100k 25.7–26.7 ms, 1m
+//!   280–307 ms on 2 threads (4.17 / 35.2 / 380 ms before the changes above).
 //!   Memory is unchanged (`memory_bytes`: 453 / 311 / 247 B per particle).
 //!   Tried and not kept: full (unmasked) loads and stores for full chunks (a branch per
 //!   chunk: slower), the viscosity branch-free (slower), i's velocity fixed over its
@@ -91,7 +93,7 @@
 //!   only a few per cent), a cheaper portable path (its tails are scalar: about twice the
 //!   AVX2 time).
 //!   The SPlisHSPlasH DamBreakModel geometry (`scenes/splishsplash_dam_break.toml`, 32 768
-//!   particles, 2.5 ms steps, 1 s simulated by the probe below) at the end of the session:
+//!   particles, 2.5 ms steps, 1 s simulated by the probe below):
 //!   0.204–0.211 simulated s per wall s (11.8–12.3 ms a step), mean density error ≤ 0.94 % in
 //!   every frame (the largest single particle's compression reaches 22 % in the splash);
 //!   SPlisHSPlasH 2.19 DFSPH in the same window 0.034 (56.5–57.8 ms a step of 1.95 ms).
@@ -100,8 +102,55 @@
 //!   and one bench step with `--example step -- 1e4 400 50 /tmp/warm.state` (wall and CPU
 //!   time per step, phase split and a checksum of the state; `SPH_PORTABLE=1` for the
 //!   portable kernels; the checkpoint file spares callgrind the warm-up steps).
-//! - Not yet: several interacting fluids' mass/diffusibility/repulsion terms (§1.7), emitters and
-//!   insertion (§1.9), the plate's visibility rule for thin obstacles (§1.3).
+//!
+//! # Several fluids
+//! Each fluid i has a relative particle mass m_i, a diffusibility Φ_i and a repulsion ξ'_i
+//! (thesis §2.3.4, after Marian 2008). The thesis names the pair quantities — relative mass
+//! m = m_i/m_j (eq. 2.22), relative diffusibility Φ = Φ_j/Φ_i (2.23), repulsion ξ = ξ'_i + ξ'_j
+//! (2.24) — but not how they enter the relaxation. Ours ([`pairs`]), for a pair i, j of
+//! different fluids at q = r/h < 1:
+//!
+//! - density: ρ_i = Σ_j φ_ij·(m_j/m_i)·(1 − q)² (and the near density alike), where
+//!   φ_ij = min(Φ_ij, Φ_ji) ∈ (0, 1]. Σ m_j (1 − q)² is SPH's mass density; dividing it by i's own
+//!   mass makes every fluid's rest density the same ρ0 of kernel units, so each fluid alone
+//!   behaves exactly as before, and a light particle among heavy ones reads over-dense (and a
+//!   heavy one among light ones under-dense), which is what pushes the lighter fluid up;
+//! - pressure term of the pair: p_ij = φ_ij·(P_i + P_i^near(1 − q)) + ξ_ij·k_i·(1 − q), so the
+//!   repulsion has the near-pressure form ξ_ij·k_i·(1 − q)² in the displacement, pushing the
+//!   fluids apart when ξ > 0 and drawing them together when ξ < 0;
+//! - displacement D = dt²/2·p_ij·(1 − q)·r̂_ij, shared in inverse proportion to mass: j moves by
+//!   +D·2m_i/(m_i + m_j), i by −D·2m_j/(m_i + m_j). Then m_i·Δx_i + m_j·Δx_j = 0 (Newton's third
+//!   law on momentum), and for m_i = m_j both shares are 1, Clavet's equal split.
+//!
+//! Why these and not others: gravity accelerates every particle alike, so buoyancy must come
+//! from how mass enters the relaxation. Counting neighbours by number and scaling only the
+//! pressure by mass also sorts the fluids, but it left single light particles locked into the
+//! heavy layer; with the mass density above, a four-fluid column stacked upside down settles
+//! into four layers with every particle in its band (`tests/fluids.rs`). The symmetric φ keeps
+//! the pair's push mutual, so Φ ≠ 1 lets the fluids pass through each other (a mixing index
+//! rises from 0.15 to 0.50 for Φ = 0.25) while Φ = 1 keeps it constant.
+//! Boundary particles (SPEC §1.3) take, each step, the fluid of their nearest fluid particle,
+//! its mass included: they count fluid neighbours by m_j/m_b, a fluid particle counts them by
+//! m_b/m_i and takes 2m_b/(m_i + m_b) of the pair displacement. A light fluid poured onto a
+//! heavy one leaves none of its particles at the floor or in the corners (the thesis' fig. 2.7
+//! failure, where walls keep one fluid's properties).
+//! Cells whose 3×3×3 neighbourhood holds one fluid run the one-fluid loop; mixed cells run the
+//! pair loop with per-lane coefficients. Fluids alike (equal mass, diffusibility, no repulsion)
+//! keep the pair table trivial and give the one-fluid scene's bytes.
+//! Known limit: the particle lattice can jam before every particle has reached its layer. From
+//! a random mixture of four fluids the mean heights order by mass within 4 s, but 30–45 % of
+//! the two heavier fluids' particles stay out of their bands; a stack with only some layers
+//! inverted (masses 2, 4, 1, 3 from the floor) stalls with 93 % in band at c = 8 m/s and
+//! freezes at c = 20 m/s. Softer fluids (lower speed of sound) jam less.
+//!
+//! # Particles that come and go
+//! Emitters and bodies inserted later ([`emit`]): the schedule, how exits avoid overlap, and
+//! what an inserted body does where fluid is already there are described there. New particles
+//! take the next ids, appended in a fixed order, so the state never depends on the threads;
+//! checkpoints keep how many particles each emitter has brought and which bodies are in.
+//!
+//! Not yet: the thin plate's visibility rule (SPEC §1.3): plates collide, but particles on
+//! opposite sides still interact through a plate thinner than h ([`scope::warnings`] says so).
 
 #![warn(missing_docs)]
 
