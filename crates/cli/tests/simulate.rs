@@ -111,14 +111,11 @@ fn features_not_simulated_are_named() {
         assert!(w.is_empty(), "{simulated}: {w:?}");
     }
     let mut dam = liquidsim_scene::load_scene(&repo.join("scenes/dam_break.toml")).unwrap();
-    assert!(liquidsim::simulate::unsupported(&dam).is_empty());
     dam.solids[1].shape = liquidsim_scene::Shape::Plate {
         center: glam::Vec3::new(0.5, 0.1, 0.1),
         u: glam::Vec3::new(0.0, 0.1, 0.0),
         v: glam::Vec3::new(0.0, 0.0, 0.1),
         thickness: 0.005,
     };
-    let w = liquidsim::simulate::unsupported(&dam);
-    assert_eq!(w.len(), 1, "{w:?}");
-    assert!(w[0].contains("1 plate(s)"), "{w:?}");
+    assert!(liquidsim::simulate::unsupported(&dam).is_empty());
 }

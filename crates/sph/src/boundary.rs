@@ -18,6 +18,7 @@ use rayon::prelude::*;
 
 use crate::grid::{Grid, cell_of};
 use crate::lanes::{Soa, SoaPtr};
+use crate::plates::{Plate, Plates};
 
 /// Default boundary lattice spacing as a fraction of the (smallest) fluid spacing.
 pub const DEFAULT_BOUNDARY_SPACING: f32 = 1.0;
@@ -198,7 +199,7 @@ fn line_domain(domain: &Aabb, s: f32, depth: f32, out: &mut Vec<Vec3>) {
 impl Boundary {
     /// Lines the scene's solids (and the domain walls) with boundary particles of spacing `s`,
     /// ⌈2h/s⌉ layers deep, and precomputes their static densities. Empty when switched off.
-    pub fn build(scene: &Scene, s: f32, h: f32) -> Result<Boundary, String> {
+    pub fn build(scene: &Scene, s: f32, h: f32, plates: &Plates) -> Result<Boundary, String> {
         let sim = &scene.simulation;
         if !sim.boundary_particles || s.is_nan() || s <= 0.0 || !s.is_finite() {
             return Ok(Boundary::default());
@@ -219,6 +220,24 @@ impl Boundary {
             }
             let mut mine = Vec::new();
             line_shape(&solid.shape, s, depth * 0.999, &clip, &mut mine);
+            if let Some(plate) = Plate::of(&solid.shape, h) {
+                // A lining point on the mid-plane would be seen from both sides: each side
+                // gets its own copy, a hair off the plane.
+                let hair = 1e-3 * s;
+                let n = Vec3::from(plate.normal());
+                mine = mine
+                    .into_iter()
+                    .flat_map(|p| {
+                        let on = plate.height(p.into()).abs() < hair;
+                        let pair = if on {
+                            [Some(p + n * hair), Some(p - n * hair)]
+                        } else {
+                            [Some(p), None]
+                        };
+                        pair.into_iter().flatten()
+                    })
+                    .collect();
+            }
             pts.extend(mine.into_iter().filter(|&p| {
                 (!walls || dom.contains(p)) && !lined.iter().any(|sh| sh.signed_distance(p) < 0.0)
             }));
@@ -260,7 +279,7 @@ impl Boundary {
                             };
                             let (s0, e0) = g.range(cell);
                             for o in s0..e0 {
-                                if o as usize == b {
+                                if o as usize == b || plates.hidden(pb, p[o as usize]) {
                                     continue;
                                 }
                                 let r2 = (p[o as usize] - pb).length_squared();

@@ -19,7 +19,7 @@ pub(crate) struct Collider {
 
 /// Applies one contact: `depth` > 0 metres along outward unit normal `n`.
 #[inline]
-fn contact(x: &mut Vec3A, v: &mut Vec3A, n: Vec3A, depth: f32, mu: f32, dt: f32) {
+pub(crate) fn contact(x: &mut Vec3A, v: &mut Vec3A, n: Vec3A, depth: f32, mu: f32, dt: f32) {
     *x += n * depth;
     let vn = v.dot(n);
     let vt = *v - n * vn;

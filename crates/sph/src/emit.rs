@@ -106,7 +106,7 @@ impl Nozzle {
         let fid = scene.fluid_index(&e.fluid)?;
         let s = scene.fluids[fid].spacing;
         let dir = e.direction.normalize_or_zero();
-        if dir == Vec3::ZERO || !(s > 0.0) {
+        if dir == Vec3::ZERO || s.is_nan() || s <= 0.0 {
             return None;
         }
         let r = e.radius.unwrap_or(2.0 * s);
@@ -184,14 +184,7 @@ impl Arrivals {
 
     /// The particles that arrive in the step starting at `t` of length `dt`, appended to
     /// `out` (positions, velocities, fluids), given the present particles `present`.
-    pub fn arrive(
-        &mut self,
-        scene: &Scene,
-        t: f64,
-        dt: f64,
-        present: &[Vec3A],
-        out: &mut Arrived,
-    ) {
+    pub fn arrive(&mut self, scene: &Scene, t: f64, dt: f64, present: &[Vec3A], out: &mut Arrived) {
         for k in 0..self.later.len() {
             let (body, done) = self.later[k];
             if done || scene.bodies[body].insert_at > t + 1e-12 {
@@ -369,7 +362,14 @@ mod tests {
             sweep: Some((Vec3::X, 2.0)),
             exits: vec![Vec3::ZERO],
         };
-        for (t, x) in [(1.0, 0.0), (1.5, 1.0), (2.0, 0.0), (2.5, -1.0), (3.0, 0.0), (1.25, 0.5)] {
+        for (t, x) in [
+            (1.0, 0.0),
+            (1.5, 1.0),
+            (2.0, 0.0),
+            (2.5, -1.0),
+            (3.0, 0.0),
+            (1.25, 0.5),
+        ] {
             assert!((n.centre(t).x - x).abs() < 1e-6, "{t}: {}", n.centre(t).x);
         }
         n.sweep = None;

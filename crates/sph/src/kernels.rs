@@ -10,6 +10,7 @@ use crate::grid::{Grid, SharedMut};
 use crate::lanes::{FULL, P8, SoaPtr, Wide};
 use crate::pairs::{PairCoefficients, PairTable};
 use crate::params::FluidParams;
+use crate::plates::Plates;
 
 /// Up to 27 neighbour ranges of one fluid cell: fluid point ranges (merged where contiguous)
 /// and boundary cells.
@@ -66,6 +67,25 @@ fn chunks_of(ranges: &[[u32; 2]], own: u32, out: &mut Vec<Chunk>) -> Option<(usi
     at
 }
 
+/// Masks the lanes of `chunks` (positions in `src`) that a plate hides from `pi`, keeping the
+/// chunks as they were in `saved` (thin plates; see `plates`).
+///
+/// # Safety
+/// Every lane in range must be readable in `src`.
+unsafe fn hide(chunks: &mut [Chunk], saved: &mut Vec<Chunk>, src: SoaPtr, pi: Vec3A, p: &Plates) {
+    saved.clear();
+    saved.extend_from_slice(chunks);
+    for ch in chunks.iter_mut() {
+        for k in 0..8 {
+            // SAFETY: the caller's contract; lane k is in range.
+            if ch.bits >> k & 1 != 0 && p.hidden(pi, unsafe { src.get(ch.j as usize + k) }) {
+                ch.bits &= !(1 << k);
+                ch.mask[k] = 0;
+            }
+        }
+    }
+}
+
 /// The distance terms of eight candidates at `d = p_j − p_i` (lanes of `m`): the lanes within
 /// h, the distances r and 1 − q (0 for lanes at or beyond h). The relaxation's second pass
 /// recomputes them from the same positions (the same bits) rather than storing them for every
@@ -88,6 +108,9 @@ pub(crate) struct Scratch {
     boundary: Vec<u32>,
     /// The fluid of each lane of each fluid chunk (mixed cells of several fluids).
     lane_fluids: Vec<[u16; 8]>,
+    /// The chunks before a plate's lanes were hidden (cells near plates).
+    fluid_seen: Vec<Chunk>,
+    boundary_seen: Vec<Chunk>,
 }
 
 /// Whether this CPU runs the AVX2 kernels.
@@ -140,6 +163,9 @@ pub(crate) struct ViscosityCtx<'a> {
     /// Every fluid has the same σ and β (one fluid, or fluids alike in viscosity): the pair's
     /// mean is then i's own, exactly.
     pub uniform: bool,
+    /// Thin plates and, per cell, whether it lies within reach of one.
+    pub plates: Option<&'a Plates>,
+    pub near_plate: &'a [bool],
 }
 
 impl ViscosityCtx<'_> {
@@ -192,7 +218,12 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool>(
     let zero = W::splat(0.0);
     let one = W::splat(1.0);
     let nc = &c.nbr[cell as usize];
-    let chunks = &mut sc.fluid_chunks;
+    let plates = c.plates.filter(|_| c.near_plate[cell as usize]);
+    let Scratch {
+        fluid_chunks: chunks,
+        fluid_seen: seen,
+        ..
+    } = sc;
     chunks.clear();
     chunks_of(&nc.f[..nc.nf as usize], u32::MAX, chunks);
     let (s, e) = c.grid.range(cell);
@@ -218,6 +249,10 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool>(
         // since that update is the loop's one serial dependency.
         let mut vi = P8::<W>::splat(unsafe { vel.get(iu) });
         let fi = &c.fluids[c.fluid[iu] as usize];
+        if let Some(pl) = plates {
+            // SAFETY: the lanes of the cell's chunks are in range.
+            unsafe { hide(chunks, seen, pos, pos.get(iu), pl) };
+        }
         // Partners after i only: the chunks after the prefix, the few that hold i or start
         // just before it cut.
         for ch in &chunks[first..] {
@@ -261,6 +296,9 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool>(
             vi = vi - imp.sum_splat();
         }
         unsafe { vel.set(iu, vi.first()) };
+        if plates.is_some() {
+            chunks.copy_from_slice(seen);
+        }
     }
 }
 
@@ -297,6 +335,8 @@ pub(crate) struct BoundaryCtx<'a> {
     /// (stored in `bm`) and counts fluid neighbours by m_j/m_b.
     pub masses: bool,
     pub bm: SharedMut<f32>,
+    /// Thin plates: hide the fluid on a plate's other side from its boundary particles.
+    pub plates: Option<&'a Plates>,
 }
 
 impl BoundaryCtx<'_> {
@@ -309,7 +349,7 @@ impl BoundaryCtx<'_> {
     pub unsafe fn cell(&self, bc: u32, around: &[u32], chunks: &mut Vec<Chunk>) {
         // One water-like fluid (no near density, no nearest-fluid search) gets its own copy.
         use crate::lanes::Pair;
-        if !self.near && self.fluids.len() == 1 {
+        if !self.near && self.fluids.len() == 1 && self.plates.is_none() {
             dispatch!(
                 self.wide,
                 boundary_avx2::<true>,
@@ -358,9 +398,20 @@ unsafe fn boundary_cell<W: Wide, const PLAIN: bool>(
     chunks.clear();
     chunks_of(&ranges[..nr], u32::MAX, chunks);
     let (s, e) = bd.grid.range(bc);
+    let plates = if PLAIN {
+        None
+    } else {
+        c.plates
+            .filter(|p| p.near_cell(bd.grid.cell_coord[bc as usize], c.h2.sqrt()))
+    };
+    let mut seen = Vec::new();
     for b in s as usize..e as usize {
         let pb = bd.pos[b];
         let p8 = P8::<W>::splat(pb);
+        if let Some(pl) = plates {
+            // SAFETY: the lanes of the chunks are in range.
+            unsafe { hide(chunks, &mut seen, c.pos, pb, pl) };
+        }
         let (mut rho8, mut rhon8) = (zero, zero);
         let mut nearest = (f32::MAX, 0u16);
         for ch in chunks.iter() {
@@ -413,6 +464,9 @@ unsafe fn boundary_cell<W: Wide, const PLAIN: bool>(
                 *c.bm.at(b) = fb.mass;
             }
         }
+        if plates.is_some() {
+            chunks.copy_from_slice(&seen);
+        }
     }
 }
 
@@ -441,6 +495,9 @@ pub(crate) struct RelaxCtx<'a> {
     pub pairs: Option<&'a PairTable>,
     /// Per cell, whether its neighbourhood holds particles of more than one fluid.
     pub mixed: &'a [bool],
+    /// Thin plates and, per cell, whether it lies within reach of one.
+    pub plates: Option<&'a Plates>,
+    pub near_plate: &'a [bool],
 }
 
 impl RelaxCtx<'_> {
@@ -587,12 +644,15 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool, const MODE: u8>(
     let own = chunks_of(&nc.f[..nc.nf as usize], s, &mut sc.fluid_chunks);
     sc.boundary_chunks.clear();
     chunks_of(&branges[..nbr_], u32::MAX, &mut sc.boundary_chunks);
+    let plates = c.plates.filter(|_| c.near_plate[cell as usize]);
     let Scratch {
         fluid_chunks: fch,
         boundary_chunks: bch,
         fluid,
         boundary,
         lane_fluids,
+        fluid_seen,
+        boundary_seen,
     } = sc;
     if MODE == MIXED {
         // The fluids of each chunk's lanes, the same for every particle of the cell (masked
@@ -635,6 +695,12 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool, const MODE: u8>(
         // this cell's 3×3×3 block, which holds i and every j, exclusive to this task);
         // boundary positions are never written; every lane is in a range.
         let pi = unsafe { pos.get(iu) };
+        if let Some(pl) = plates {
+            unsafe {
+                hide(fch, fluid_seen, pos, pi, pl);
+                hide(bch, boundary_seen, c.bpos, pi, pl);
+            }
+        }
         let p8 = P8::<W>::splat(pi);
         let (mut rho8, mut rhon8) = (zero, zero);
         fluid.clear();
@@ -733,6 +799,10 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool, const MODE: u8>(
                 let bm = unsafe { W::load(c.b_m.as_ptr().add(j), m) };
                 dx += dd.scale((bm + bm) / (mi + bm));
             }
+        }
+        if plates.is_some() {
+            fch.copy_from_slice(fluid_seen);
+            bch.copy_from_slice(boundary_seen);
         }
         fch[ik] = saved;
         unsafe {

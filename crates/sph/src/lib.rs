@@ -149,8 +149,14 @@
 //! take the next ids, appended in a fixed order, so the state never depends on the threads;
 //! checkpoints keep how many particles each emitter has brought and which bodies are in.
 //!
-//! Not yet: the thin plate's visibility rule (SPEC §1.3): plates collide, but particles on
-//! opposite sides still interact through a plate thinner than h ([`scope::warnings`] says so).
+//!
+//! # Thin plates
+//! Particles on opposite sides of a plate neither interact nor see each other's lining, however
+//! thin the plate: `plates` describes the rule, its cost (only cells within reach of a plate
+//! test pairs); springs do not form across a plate. One coupling is left: the domain walls'
+//! lining beside a plate's edges sees both sides, so two sides at different pressures drift
+//! apart in density by up to 1 % in 0.05 s where a plate that let them count each other would
+//! make it 9 % at once (`tests/plates.rs`).
 
 #![warn(missing_docs)]
 
@@ -158,12 +164,13 @@ pub mod boundary;
 mod collide;
 pub mod emit;
 pub mod error;
-pub mod scope;
 mod grid;
 mod kernels;
 mod lanes;
 pub mod pairs;
 pub mod params;
+mod plates;
+pub mod scope;
 pub mod solver;
 pub mod springs;
 pub mod state;

@@ -2,7 +2,7 @@
 //! accepts but does not carry out ([`warnings`]). `check` and `simulate` both ask here, so they
 //! never disagree.
 
-use liquidsim_scene::{Scene, Shape};
+use liquidsim_scene::Scene;
 
 pub use crate::emit::Problem;
 
@@ -11,21 +11,10 @@ pub fn problems(scene: &Scene) -> Vec<Problem> {
     crate::emit::problems(scene)
 }
 
-/// Settings that validate but are not simulated, each as a sentence naming the keys.
-pub fn warnings(scene: &Scene) -> Vec<String> {
-    let plates = scene
-        .solids
-        .iter()
-        .filter(|s| matches!(s.shape, Shape::Plate { .. }))
-        .count();
-    let mut out = Vec::new();
-    if plates > 0 {
-        out.push(format!(
-            "the thin-plate visibility rule is not applied: the {plates} plate(s) collide, but \
-             particles within h on opposite sides still interact through them"
-        ));
-    }
-    out
+/// Settings that validate but are not simulated, each as a sentence naming the keys (none
+/// today: every setting of the scene schema is simulated).
+pub fn warnings(_scene: &Scene) -> Vec<String> {
+    Vec::new()
 }
 
 /// Fluid particles the run will hold at simulated time `t`: the bodies present at the start,

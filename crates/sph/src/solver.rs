@@ -34,13 +34,14 @@ use rayon::prelude::*;
 
 use crate::boundary::{Boundary, DEFAULT_BOUNDARY_SPACING};
 use crate::collide::{Collider, collide_domain, collide_solid};
+use crate::emit::{self, Arrivals, Arrived};
 use crate::error::{Cause, SimError};
 use crate::grid::{Colouring, Grid, SharedMut, cell_of};
 use crate::kernels::{BoundaryCtx, NbrCell, RelaxCtx, Scratch, ViscosityCtx, wide_available};
 use crate::lanes::Soa;
-use crate::emit::{self, Arrivals, Arrived};
 use crate::pairs::PairTable;
 use crate::params::FluidParams;
+use crate::plates::Plates;
 use crate::springs::{Spring, SpringStore, plastic_update};
 
 /// Mean density error (fraction) beyond which a run is declared exploded.
@@ -121,6 +122,9 @@ pub struct Solver {
     /// Per cell, whether its 3×3×3 neighbourhood holds more than one fluid (kept only when the
     /// pair table is not trivial).
     mixed: Vec<bool>,
+    /// Thin plates, and per cell whether it is within reach of one.
+    plates: Plates,
+    near_plate: Vec<bool>,
     h: f32,
     inv_h: f32,
     gravity: Vec3A,
@@ -230,7 +234,8 @@ impl Solver {
         let h = fluids.iter().map(|f| f.h).fold(0f32, f32::max);
         let min_s = fluids.iter().map(|f| f.spacing).fold(f32::MAX, f32::min);
         let bs = min_s * sim.boundary_spacing.unwrap_or(DEFAULT_BOUNDARY_SPACING);
-        let boundary = Boundary::build(scene, bs, h).map_err(SimError::Scene)?;
+        let boundary =
+            Boundary::build(scene, bs, h, &Plates::new(scene, h)).map_err(SimError::Scene)?;
         let base_dt = sim.base_time_step();
         if base_dt.is_nan() || base_dt <= 0.0 || !base_dt.is_finite() {
             return Err(SimError::Scene(format!(
@@ -259,6 +264,8 @@ impl Solver {
         Ok(Solver {
             pairs: PairTable::new(&fluids),
             mixed: Vec::new(),
+            plates: Plates::new(scene, h),
+            near_plate: Vec::new(),
             fluids,
             h,
             inv_h: 1.0 / h,
@@ -409,6 +416,14 @@ impl Solver {
             f.fluid_ids.push(self.fluid[i]);
         }
         f
+    }
+
+    /// Each particle's density ρ_i at the last relaxation (kernel units, eq. 2.5), in id order.
+    pub fn densities(&self) -> Vec<f32> {
+        self.index_of
+            .iter()
+            .map(|&i| self.rho[i as usize])
+            .collect()
     }
 
     /// Statistics of the current state (one row of `stats.csv`).
@@ -658,7 +673,8 @@ impl Solver {
             return;
         };
         let mut a = Arrived::default();
-        self.arrivals.arrive(scene, self.time, dt, &self.pos, &mut a);
+        self.arrivals
+            .arrive(scene, self.time, dt, &self.pos, &mut a);
         if a.pos.is_empty() {
             return;
         }
@@ -765,6 +781,12 @@ impl Solver {
         self.neighbour_cells();
         if !self.pairs.is_trivial() {
             self.mark_mixed_cells();
+        }
+        if !self.plates.is_empty() {
+            let (plates, h) = (&self.plates, self.h);
+            self.near_plate.clear();
+            self.near_plate
+                .extend(self.grid.cell_coord.iter().map(|&c| plates.near_cell(c, h)));
         }
     }
 
@@ -939,6 +961,8 @@ impl Solver {
                 .fluids
                 .iter()
                 .all(|f| f.sigma == self.fluids[0].sigma && f.beta == self.fluids[0].beta),
+            plates: (!self.plates.is_empty()).then_some(&self.plates),
+            near_plate: &self.near_plate,
         };
         // SAFETY: the sweep gives each task an exclusive 3×3×3 neighbourhood; positions are
         // only read.
@@ -961,6 +985,7 @@ impl Solver {
             let fluids = &self.fluids;
             let nbr = &self.nbr;
             let slot_cell = &self.slot_cell;
+            let plates = &self.plates;
             self.springs
                 .lists_mut()
                 .par_iter_mut()
@@ -985,7 +1010,7 @@ impl Solver {
                                 continue;
                             }
                             let r2 = (pos[j] - pi).length_squared();
-                            if r2 >= h2 {
+                            if r2 >= h2 || plates.hidden(pi, pos[j]) {
                                 continue;
                             }
                             let rl = r2.sqrt();
@@ -1103,6 +1128,7 @@ impl Solver {
             wide: self.wide,
             masses: !self.pairs.is_trivial(),
             bm: SharedMut(self.b_m.as_mut_ptr()),
+            plates: (!self.plates.is_empty()).then_some(&self.plates),
         };
         let (start, around) = (&self.b_fluid_start, &self.b_fluid);
         self.b_active
@@ -1145,6 +1171,8 @@ impl Solver {
             wide: self.wide,
             pairs: (!self.pairs.is_trivial()).then_some(&self.pairs),
             mixed: &self.mixed,
+            plates: (!self.plates.is_empty()).then_some(&self.plates),
+            near_plate: &self.near_plate,
         };
         // SAFETY: the sweep gives each task an exclusive 3×3×3 neighbourhood.
         Self::sweep(&self.colours, &mut self.pool, ctx.rev, |cell, sc| unsafe {
@@ -1161,6 +1189,11 @@ impl Solver {
         let colliders = &self.colliders;
         let fluids = &self.fluids;
         let fluid = &self.fluid;
+        let plates = &self.plates;
+        let plate_colliders: Vec<&Collider> = colliders
+            .iter()
+            .filter(|c| matches!(c.shape, liquidsim_scene::Shape::Plate { .. }))
+            .collect();
         let escape = ESCAPE_DEPTH_IN_H * self.h;
         let eps = 1e-3 * self.h;
         self.pos
@@ -1172,6 +1205,15 @@ impl Solver {
             .map(|(i, ((x, v), xp))| {
                 *v = (*x - *xp) * inv_dt;
                 let mu_f = fluids[fluid[i] as usize].friction;
+                // A step through a thin plate ends on the face it started from.
+                for (p, c) in plates.iter().zip(plate_colliders.iter()) {
+                    if p.crossing(*xp, *x).is_some() {
+                        let side = p.height(*xp).signum();
+                        let n = p.normal() * side;
+                        let depth = p.half_thickness - p.height(*x) * side;
+                        crate::collide::contact(x, v, n, depth.max(0.0), mu_f * c.friction, dt);
+                    }
+                }
                 for c in colliders {
                     collide_solid(x, v, c, mu_f * c.friction, dt, eps);
                 }

@@ -105,7 +105,10 @@ fn the_sweep_moves_the_nozzle_as_specified() {
         let near: Vec<f32> = f.positions[f.len() - 2..].iter().map(|p| p.z).collect();
         let mean = near.iter().sum::<f32>() / near.len() as f32;
         eprintln!("t {t}: newest z {near:?}, centre {expected}");
-        assert!((mean - expected).abs() <= 0.02 + 1e-4, "t {t}: {mean} vs {expected}");
+        assert!(
+            (mean - expected).abs() <= 0.02 + 1e-4,
+            "t {t}: {mean} vs {expected}"
+        );
         let _ = z;
     }
 }
@@ -169,7 +172,10 @@ fn emitting_runs_give_the_same_bytes_for_1_2_3_and_8_threads() {
     let scene = pool_scene();
     let one = bytes(&scene, 0.12, 1);
     for threads in [2, 3, 8] {
-        assert!(one == bytes(&scene, 0.12, threads), "{threads} threads differ");
+        assert!(
+            one == bytes(&scene, 0.12, threads),
+            "{threads} threads differ"
+        );
     }
 }
 
