@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 use liquidsim_scene::config::Light;
-use liquidsim_scene::populate::body_particle_count;
+use liquidsim_scene::populate::{PopulateError, body_particle_count};
 use liquidsim_scene::{Scene, Shape};
 
 use crate::{CliError, Globals};
@@ -24,7 +24,9 @@ pub fn run(args: &CheckArgs, _globals: Globals) -> Result<(), CliError> {
         liquidsim_scene::SceneError::Read { .. } => CliError::invalid(e),
         other => CliError::invalid(anyhow::anyhow!("{other}")),
     })?;
-    print!("{}", summary(&scene, &args.scene));
+    let text = summary(&scene, &args.scene)
+        .map_err(|e| CliError::invalid(anyhow::anyhow!("{}: {e}", args.scene.display())))?;
+    print!("{text}");
     Ok(())
 }
 
@@ -61,8 +63,8 @@ pub fn boundary_particle_estimate(scene: &Scene) -> u64 {
     (area * layers as f64 / (bs as f64 * bs as f64)).round() as u64
 }
 
-/// The text `check` prints.
-pub fn summary(scene: &Scene, file: &std::path::Path) -> String {
+/// The text `check` prints (an error when a mesh or particle body cannot be filled).
+pub fn summary(scene: &Scene, file: &std::path::Path) -> Result<String, PopulateError> {
     let sim = &scene.simulation;
     let mut o = String::new();
     let _ = writeln!(o, "{}: ok", file.display());
@@ -110,7 +112,7 @@ pub fn summary(scene: &Scene, file: &std::path::Path) -> String {
     let mut inserted = vec![0usize; scene.fluids.len()];
     for b in &scene.bodies {
         if let Some(i) = scene.fluid_index(&b.fluid) {
-            let n = body_particle_count(b, scene.fluids[i].spacing);
+            let n = body_particle_count(b, scene.fluids[i].spacing)?;
             if b.insert_at > 0.0 {
                 inserted[i] += n;
             } else {
@@ -217,5 +219,5 @@ pub fn summary(scene: &Scene, file: &std::path::Path) -> String {
     for w in crate::simulate::unsupported(scene) {
         let _ = writeln!(o, "warning    {w}");
     }
-    o
+    Ok(o)
 }

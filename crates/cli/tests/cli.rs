@@ -77,7 +77,9 @@ fn dam_break_summary_counts_particles() {
     let scene = liquidsim_scene::load_scene(&repo().join("scenes/dam_break.toml")).unwrap();
     assert_eq!(
         count,
-        liquidsim_scene::populate::initial_frame(&scene).len()
+        liquidsim_scene::populate::initial_frame(&scene)
+            .unwrap()
+            .len()
     );
 }
 
@@ -151,7 +153,7 @@ fn bad_option_exits_2_and_help_exits_0() {
 fn convert_round_trips_through_vtk_and_ply() {
     let dir = tempfile::tempdir().unwrap();
     let scene = liquidsim_scene::load_scene(&repo().join("scenes/green_blob.toml")).unwrap();
-    let mut frame = liquidsim_scene::populate::initial_frame(&scene);
+    let mut frame = liquidsim_scene::populate::initial_frame(&scene).unwrap();
     frame.frame = 3;
     frame.time = 0.1;
     let lsf = dir.path().join("a.lsf");

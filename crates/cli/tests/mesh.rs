@@ -21,7 +21,7 @@ fn run_dir() -> tempfile::TempDir {
     let scene_path = dir.path().join("scene.toml");
     std::fs::copy(repo().join("scenes/dam_break.toml"), &scene_path).unwrap();
     let scene = load_scene(&scene_path).unwrap();
-    let mut frame = populate::initial_frame(&scene);
+    let mut frame = populate::initial_frame(&scene).unwrap();
     for n in 0..2 {
         frame.frame = n;
         let path = dir.path().join(format!("frames/{n:06}.lsf"));

@@ -5,6 +5,8 @@
 //! seconds, kilograms; colours are linear RGB. Every table refuses unknown keys, so a typo is an
 //! error, not a silently ignored setting. Semantic checks live in [`crate::validate`].
 
+use std::path::{Path, PathBuf};
+
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
@@ -28,7 +30,8 @@ pub struct Scene {
     /// The fluids (any number, at least one); particles refer to them by index in this list.
     #[serde(default)]
     pub fluids: Vec<Fluid>,
-    /// Blocks and spheres of particles, present at the start or inserted later ("insert mode").
+    /// Blocks, spheres, mesh shapes and particle files of fluid, present at the start or inserted
+    /// later ("insert mode").
     #[serde(default)]
     pub bodies: Vec<Body>,
     /// Particle generators ("spray"), thesis key `g`.
@@ -237,15 +240,16 @@ pub enum Arrangement {
     Jittered,
 }
 
-/// A block or sphere of particles of one fluid.
+/// A body of particles of one fluid: a block, a ball, a closed mesh or a particle file.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Body {
     /// Name of the fluid the particles belong to.
     pub fluid: String,
-    /// Region filled with particles: `{ kind = "box", min, max }` or `{ kind = "sphere", center, radius }`.
+    /// Its particles: `{ kind = "box", min, max }`, `{ kind = "sphere", center, radius }`,
+    /// `{ kind = "mesh", path }` or `{ kind = "particles", path }` (see [`BodyShape`]).
     pub shape: BodyShape,
-    /// Lattice or jittered lattice. Default lattice.
+    /// Lattice or jittered lattice (boxes, spheres, meshes). Default lattice.
     #[serde(default)]
     pub arrangement: Arrangement,
     /// Largest random offset of a jittered particle, as a fraction of the spacing. Default 0.1.
@@ -259,8 +263,14 @@ pub struct Body {
     pub insert_at: f64,
 }
 
-/// The region of a fluid body.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// The region of a fluid body. Boxes, spheres and meshes are filled on the fluid's lattice
+/// (cell-centred: the lattice is centred in the shape's bounding box, so a box of volume V holds
+/// V/s³ particles); a particle file brings its own particles.
+///
+/// `path` of a mesh or particle file is relative to the directory of the scene file that names it
+/// (an absolute path is used as is). `liquidsim simulate` copies the file into the run directory,
+/// beside the scene copy, so later stages find it there.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum BodyShape {
     /// An axis-aligned box, corners in metres.
@@ -277,6 +287,58 @@ pub enum BodyShape {
         /// Radius in metres.
         radius: f32,
     },
+    /// The inside of a closed triangle mesh, `{ kind = "mesh", path = "bunny.obj" }`: every
+    /// lattice point inside the surface (ray parity along z) becomes a particle. The mesh must be
+    /// closed: every edge shared by exactly two faces (vertices at identical positions count as
+    /// one); an open mesh is refused.
+    Mesh {
+        /// Mesh file, OBJ (`v` and `f` lines) or PLY (`vertex` x y z and `face` vertex_indices),
+        /// in metres before `scale` and `offset`. Required.
+        path: PathBuf,
+        /// Uniform scale applied to the file's coordinates (about the origin), dimensionless.
+        /// Default 1.
+        #[serde(default = "one")]
+        scale: f32,
+        /// Translation in metres applied after `scale`. Default 0.
+        #[serde(default)]
+        offset: Vec3,
+    },
+    /// The particles of a particle file, `{ kind = "particles", path = "frame.lsf" }`: an earlier
+    /// run's frame or another simulator's output as the starting state. All of them belong to
+    /// the body's fluid (fluid ids in the file are ignored); their velocity is the file's (zero
+    /// where the file has none) plus the body's `velocity`. `arrangement` does not apply.
+    Particles {
+        /// Particle file: `.lsf`, `.vtk` or `.ply`, positions in metres before `scale` and
+        /// `offset`. Required.
+        path: PathBuf,
+        /// Uniform scale applied to the file's positions and velocities (a change of units),
+        /// dimensionless. Default 1.
+        #[serde(default = "one")]
+        scale: f32,
+        /// Translation in metres applied after `scale`. Default 0.
+        #[serde(default)]
+        offset: Vec3,
+    },
+}
+
+impl BodyShape {
+    /// The file a mesh or particle body is read from (`None` for boxes and spheres).
+    pub fn path(&self) -> Option<&Path> {
+        match self {
+            BodyShape::Mesh { path, .. } | BodyShape::Particles { path, .. } => Some(path),
+            BodyShape::Box { .. } | BodyShape::Sphere { .. } => None,
+        }
+    }
+
+    /// The shape's name in the scene file (`kind`).
+    pub fn kind(&self) -> &'static str {
+        match self {
+            BodyShape::Box { .. } => "box",
+            BodyShape::Sphere { .. } => "sphere",
+            BodyShape::Mesh { .. } => "mesh",
+            BodyShape::Particles { .. } => "particles",
+        }
+    }
 }
 
 /// A particle generator ("spray"): a round nozzle that shoots particles.
@@ -754,6 +816,19 @@ impl Material {
 }
 
 impl Scene {
+    /// Makes the relative `path` of every mesh and particle body relative to `dir` (the scene
+    /// file's directory) instead of the working directory; absolute paths stay as they are.
+    pub fn resolve_paths(&mut self, dir: &Path) {
+        for body in &mut self.bodies {
+            if let BodyShape::Mesh { path, .. } | BodyShape::Particles { path, .. } =
+                &mut body.shape
+                && path.is_relative()
+            {
+                *path = dir.join(&*path);
+            }
+        }
+    }
+
     /// Index of the fluid called `name`.
     pub fn fluid_index(&self, name: &str) -> Option<usize> {
         self.fluids.iter().position(|f| f.name == name)

@@ -8,7 +8,9 @@ use std::path::{Path, PathBuf};
 
 use glam::Vec3;
 
-use crate::config::{BodyShape, Light, Scene};
+use crate::config::{Arrangement, BodyShape, Light, Scene};
+use crate::io;
+use crate::populate::{ClosedMesh, PopulateError};
 use crate::shape::{Aabb, Shape};
 
 /// One problem found in a scene file.
@@ -93,7 +95,8 @@ pub fn load_scene(path: &Path) -> Result<Scene, SceneError> {
     parse_scene(&text, path)
 }
 
-/// Parses and validates scene text; `file` names it in messages and supplies the default name.
+/// Parses and validates scene text; `file` names it in messages, supplies the default name, and
+/// its directory is where the relative paths of mesh and particle bodies start.
 pub fn parse_scene(text: &str, file: &Path) -> Result<Scene, SceneError> {
     let mut scene: Scene = toml::from_str(text).map_err(|e| {
         let at = e.span().map_or(0, |s| s.start);
@@ -111,6 +114,7 @@ pub fn parse_scene(text: &str, file: &Path) -> Result<Scene, SceneError> {
             },
         }
     })?;
+    scene.resolve_paths(file.parent().unwrap_or(Path::new("")));
     if scene.name.is_empty() {
         scene.name = file
             .file_stem()
@@ -237,6 +241,23 @@ impl Checker {
         self.non_negative(&k("concentration"), concentration);
         self.colour(&k("tint"), tint);
         self.non_negative(&k("blur"), blur);
+    }
+
+    /// Reports a mesh or particle body whose bounding box `lo..hi` leaves `domain`.
+    fn body_in_domain(&mut self, path: &str, lo: Vec3, hi: Vec3, domain: Option<&Aabb>) {
+        if let Some(d) = domain
+            && !(d.contains(lo) && d.contains(hi))
+        {
+            self.fail(
+                path,
+                format!("bounds {} .. {}", fmt_vec(lo), fmt_vec(hi)),
+                format!(
+                    "body reaches outside the simulation domain {} .. {}",
+                    fmt_vec(d.min),
+                    fmt_vec(d.max)
+                ),
+            );
+        }
     }
 
     fn aabb(&mut self, path: &str, b: &Aabb) -> bool {
@@ -417,6 +438,68 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
                         format!("sphere at {} radius {radius}", fmt_vec(center)),
                         "body reaches outside the simulation domain",
                     );
+                }
+            }
+            BodyShape::Mesh {
+                ref path,
+                scale,
+                offset,
+            } => {
+                c.positive(&p("shape.scale"), scale);
+                if c.vec(&p("shape.offset"), offset) && scale.is_finite() && scale > 0.0 {
+                    match ClosedMesh::read(path, scale, offset) {
+                        Ok(mesh) => {
+                            let (lo, hi) = mesh.bounds();
+                            c.body_in_domain(&p("shape"), lo, hi, domain_ok.then_some(&sim.domain));
+                        }
+                        Err(e) => c.fail(
+                            p("shape.path"),
+                            format!("{:?}", path.display().to_string()),
+                            e.reason(),
+                        ),
+                    }
+                }
+            }
+            BodyShape::Particles {
+                ref path,
+                scale,
+                offset,
+            } => {
+                c.positive(&p("shape.scale"), scale);
+                if b.arrangement != Arrangement::Lattice {
+                    c.fail(
+                        p("arrangement"),
+                        "\"jittered\"",
+                        "a particle-file body keeps the file's positions; jitter applies to boxes, spheres and meshes",
+                    );
+                }
+                if c.vec(&p("shape.offset"), offset) && scale.is_finite() && scale > 0.0 {
+                    match io::read_particles(path) {
+                        Ok(frame) if frame.is_empty() => c.fail(
+                            p("shape.path"),
+                            format!("{:?}", path.display().to_string()),
+                            "the file holds no particles",
+                        ),
+                        Ok(frame) => {
+                            let (lo, hi) = frame
+                                .positions
+                                .iter()
+                                .fold((Vec3::INFINITY, Vec3::NEG_INFINITY), |(lo, hi), &q| {
+                                    (lo.min(q), hi.max(q))
+                                });
+                            c.body_in_domain(
+                                &p("shape"),
+                                lo * scale + offset,
+                                hi * scale + offset,
+                                domain_ok.then_some(&sim.domain),
+                            );
+                        }
+                        Err(e) => c.fail(
+                            p("shape.path"),
+                            format!("{:?}", path.display().to_string()),
+                            PopulateError::from(e).reason(),
+                        ),
+                    }
                 }
             }
         }

@@ -175,7 +175,7 @@ pub struct Solver {
 impl Solver {
     /// A solver for `scene` starting from its initial bodies (frame 0).
     pub fn new(scene: &Scene) -> Result<Self, SimError> {
-        let frame = populate::initial_frame(scene);
+        let frame = populate::initial_frame(scene).map_err(|e| SimError::Scene(e.to_string()))?;
         Self::from_frame(scene, &frame)
     }
 

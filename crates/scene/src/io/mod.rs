@@ -5,10 +5,10 @@
 //! - [`lsf`]: LiquidSim's own versioned, checksummed binary particle frame;
 //! - [`vtk`]: legacy VTK particles (ParaView), written binary, read ASCII or binary;
 //! - [`ply`]: PLY particle point clouds and tagged surface meshes (Blender, splashsurf);
-//! - [`obj`]: Wavefront OBJ mesh export.
+//! - [`obj`]: Wavefront OBJ mesh export and geometry import.
 //!
-//! [`read_particles`], [`write_particles`], [`read_mesh`] and [`write_mesh`] choose the format by
-//! file extension. The byte layouts are described in `crates/scene/FORMATS.md`.
+//! [`read_particles`], [`write_particles`], [`read_mesh`], [`write_mesh`] and [`read_triangles`]
+//! choose the format by file extension. The byte layouts are described in `crates/scene/FORMATS.md`.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -141,6 +141,8 @@ pub(crate) fn read_all(path: &Path) -> Result<Vec<u8>, IoError> {
 pub const PARTICLE_EXTENSIONS: &str = "lsf, vtk, ply";
 /// The mesh file extensions [`read_mesh`] accepts.
 pub const MESH_READ_EXTENSIONS: &str = "ply";
+/// The file extensions [`read_triangles`] accepts (closed surfaces of fluid bodies).
+pub const TRIANGLE_EXTENSIONS: &str = "obj, ply";
 /// The mesh file extensions [`write_mesh`] accepts.
 pub const MESH_WRITE_EXTENSIONS: &str = "ply, obj";
 
@@ -184,6 +186,16 @@ pub fn read_mesh(path: &Path) -> Result<Mesh, IoError> {
     match extension(path).as_str() {
         "ply" => ply::read_mesh(path),
         _ => Err(unknown(path, MESH_READ_EXTENSIONS)),
+    }
+}
+
+/// Reads bare triangle geometry (positions and vertex-index triangles, polygons split into fans)
+/// from an OBJ or PLY file, choosing the format by extension.
+pub fn read_triangles(path: &Path) -> Result<(Vec<glam::Vec3>, Vec<[u32; 3]>), IoError> {
+    match extension(path).as_str() {
+        "obj" => obj::read_triangles(path),
+        "ply" => ply::read_mesh(path).map(|m| (m.positions, m.triangles)),
+        _ => Err(unknown(path, TRIANGLE_EXTENSIONS)),
     }
 }
 
