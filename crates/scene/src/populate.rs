@@ -549,4 +549,85 @@ mod tests {
         assert_eq!(pts, body_positions(&b, s, 3, 1).unwrap());
         assert_ne!(pts, body_positions(&b, s, 4, 1).unwrap());
     }
+
+    /// An octahedron |x| + |y| + |z| ≤ 1.25 on the lattice of spacing 0.5 through the origin:
+    /// the central column runs through both apexes (the vertex rule) and the columns on the
+    /// axes run along projected edges (the edge rule); no lattice point lies on the surface.
+    #[test]
+    fn rays_through_vertices_and_edges_count_once() {
+        let r = 1.25;
+        let v = vec![
+            Vec3::new(r, 0.0, 0.0),
+            Vec3::new(-r, 0.0, 0.0),
+            Vec3::new(0.0, r, 0.0),
+            Vec3::new(0.0, -r, 0.0),
+            Vec3::new(0.0, 0.0, r),
+            Vec3::new(0.0, 0.0, -r),
+        ];
+        let mut faces = Vec::new();
+        for (x, y) in [(0, 2), (2, 1), (1, 3), (3, 0)] {
+            faces.push([x, y, 4]);
+            faces.push([y, x, 5]);
+        }
+        let inside = (-2i32..=2)
+            .flat_map(|a| (-2i32..=2).flat_map(move |b| (-2i32..=2).map(move |c| (a, b, c))))
+            .filter(|(a, b, c)| a.abs() + b.abs() + c.abs() <= 2)
+            .count();
+        assert_eq!(inside, 25);
+        let b = body(
+            BodyShape::Box {
+                min: Vec3::ZERO,
+                max: Vec3::ONE,
+            },
+            Arrangement::Lattice,
+        );
+        // Either orientation and any vertex numbering give the same particles.
+        for flip in [false, true] {
+            for shift in 0..6u32 {
+                let tris: Vec<[u32; 3]> = faces
+                    .iter()
+                    .map(|&[a, b, c]| {
+                        let t = [a, b, c].map(|i: u32| (i + shift) % 6);
+                        if flip { [t[0], t[2], t[1]] } else { t }
+                    })
+                    .collect();
+                let pos: Vec<Vec3> = (0..6).map(|i| v[((i + 6 - shift) % 6) as usize]).collect();
+                let mesh = ClosedMesh::new(Path::new("octahedron"), pos, tris).unwrap();
+                let pts = mesh.fill(&b, 0.5, 0, 0);
+                assert_eq!(pts.len(), 25, "flip {flip} shift {shift}");
+                assert!(pts.iter().all(|p| p.x.abs() + p.y.abs() + p.z.abs() < r));
+                assert!((mesh.volume() - 4.0 / 3.0 * (r as f64).powi(3)).abs() < 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn open_and_empty_meshes_are_refused() {
+        let v = vec![Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::Z];
+        let closed = vec![[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]];
+        assert!(ClosedMesh::new(Path::new("t.obj"), v.clone(), closed.clone()).is_ok());
+        let err = ClosedMesh::new(Path::new("t.obj"), v.clone(), closed[..3].to_vec()).unwrap_err();
+        let text = err.to_string();
+        assert!(
+            text.starts_with("t.obj: the mesh is not closed: 3 of its 6 edges"),
+            "{text}"
+        );
+        // Four faces on one edge are not a closed surface either.
+        let mut doubled = closed.clone();
+        doubled.extend([[0, 2, 1], [0, 1, 2]]);
+        assert!(matches!(
+            ClosedMesh::new(Path::new("t.obj"), v.clone(), doubled),
+            Err(PopulateError::OpenMesh { .. })
+        ));
+        // A duplicated vertex (same position, another index) is merged, so the surface is closed.
+        let mut split = v.clone();
+        split.push(Vec3::Z);
+        let mut faces = closed.clone();
+        faces[1] = [0, 1, 4];
+        assert!(ClosedMesh::new(Path::new("t.obj"), split, faces).is_ok());
+        assert!(matches!(
+            ClosedMesh::new(Path::new("t.obj"), v, vec![[0, 0, 1]]),
+            Err(PopulateError::NoTriangles { .. })
+        ));
+    }
 }
