@@ -556,7 +556,7 @@ mod tests {
     #[test]
     fn rays_through_vertices_and_edges_count_once() {
         let r = 1.25;
-        let v = vec![
+        let v = [
             Vec3::new(r, 0.0, 0.0),
             Vec3::new(-r, 0.0, 0.0),
             Vec3::new(0.0, r, 0.0),
