@@ -11,7 +11,7 @@ use anyhow::Context;
 use clap::Args;
 
 use crate::progress::Display;
-use crate::rundir::RunDir;
+use crate::rundir::{RunDir, SceneCopy};
 use crate::{CliError, Globals, mesh, render, simulate};
 
 /// Arguments of `liquidsim run`.
@@ -65,7 +65,8 @@ pub fn run(args: &RunArgs, globals: Globals) -> Result<(), CliError> {
     render::check_options(&render_args, &scene)?;
 
     // Resume when this directory holds a run of the very same scene with a checkpoint.
-    let same_scene = std::fs::read_to_string(run.scene_path()).is_ok_and(|copy| copy == text);
+    let copy = SceneCopy::new(&text, &args.scene, &scene, &run).map_err(CliError::invalid)?;
+    let same_scene = run.holds_scene_copy(&copy);
     let resume = !args.fresh && same_scene && !simulate::checkpoints(&run).is_empty();
     if !globals.quiet {
         eprintln!(

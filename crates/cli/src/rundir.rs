@@ -3,6 +3,7 @@
 //!
 //! ```text
 //! out/<scene>/scene.toml         the scene, copied at `simulate` time
+//!             inputs/            copies of the mesh and particle files its bodies name
 //!             frames/000042.lsf  particle frames (+ .vtk/.ply exports)
 //!             state/             solver checkpoint for --resume
 //!             stats.csv          per-frame statistics
@@ -10,6 +11,12 @@
 //!             images/000042.png  rendered images (+ .exr)
 //!             tiles/000042/      finished render tiles while a render is in progress
 //! ```
+//!
+//! A body read from a file (`kind = "mesh"` or `"particles"`) names it relative to the scene
+//! file. The copy of the scene would lose that file, so the file is copied into `inputs/` as
+//! `<body index>-<file name>` and the copy's `path` is rewritten to `inputs/<…>`, relative to
+//! the copy: the run directory stays self-contained (it can be moved or shipped to other
+//! machines) and later stages resolve the path from the copy itself.
 
 use std::path::{Path, PathBuf};
 
@@ -41,6 +48,39 @@ impl RunDir {
     /// The copy of the scene file.
     pub fn scene_path(&self) -> PathBuf {
         self.root.join("scene.toml")
+    }
+
+    /// Folder of the copied body files (meshes, particle files) the scene copy refers to.
+    pub fn inputs_dir(&self) -> PathBuf {
+        self.root.join("inputs")
+    }
+
+    /// Writes the scene copy: first the body files into `inputs/`, then `scene.toml`.
+    pub fn write_scene_copy(&self, copy: &SceneCopy) -> anyhow::Result<()> {
+        for (source, inside) in &copy.files {
+            let bytes = std::fs::read(source)
+                .with_context(|| format!("cannot read body file {}", source.display()))?;
+            let target = self.root.join(inside);
+            liquidsim_scene::io::atomic_write(&target, |w| w.write_all(&bytes)).with_context(
+                || format!("cannot copy {} into the run directory", source.display()),
+            )?;
+        }
+        let path = self.scene_path();
+        liquidsim_scene::io::atomic_write(&path, |w| w.write_all(copy.text.as_bytes()))
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        Ok(())
+    }
+
+    /// Whether this directory holds exactly `copy`: the same scene text and the same bytes in
+    /// every copied body file (so a changed mesh is not mistaken for the same scene).
+    pub fn holds_scene_copy(&self, copy: &SceneCopy) -> bool {
+        std::fs::read_to_string(self.scene_path()).is_ok_and(|text| text == copy.text)
+            && copy.files.iter().all(|(source, inside)| {
+                matches!(
+                    (std::fs::read(source), std::fs::read(self.root.join(inside))),
+                    (Ok(a), Ok(b)) if a == b
+                )
+            })
     }
 
     /// Folder of particle frames.
@@ -110,6 +150,64 @@ impl RunDir {
     /// Frame numbers that have a mesh, in increasing order.
     pub fn meshed_frames(&self) -> Vec<u64> {
         numbered_files(&self.meshes_dir(), ".ply")
+    }
+}
+
+/// What `simulate` writes as the run's scene copy: the scene text, with the paths of mesh and
+/// particle bodies pointing into `inputs/`, and the files to copy there.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SceneCopy {
+    /// Text of `scene.toml` in the run directory.
+    pub text: String,
+    /// (source file, path inside the run directory), one per distinct body file.
+    pub files: Vec<(PathBuf, PathBuf)>,
+}
+
+impl SceneCopy {
+    /// The copy of the scene file `file` with text `text`, parsed as `scene` (whose body paths
+    /// are already resolved against the scene file's directory). A scene without file bodies
+    /// is copied byte for byte.
+    ///
+    /// A body file already inside `run`'s `inputs/` (when the run's own copy is simulated again)
+    /// keeps its place.
+    pub fn new(text: &str, file: &Path, scene: &Scene, run: &RunDir) -> anyhow::Result<Self> {
+        let mut files: Vec<(PathBuf, PathBuf)> = Vec::new();
+        let mut paths = Vec::new();
+        let inputs = run.inputs_dir().canonicalize().ok();
+        for (index, body) in scene.bodies.iter().enumerate() {
+            let Some(source) = body.shape.path() else {
+                continue;
+            };
+            let already = inputs.as_ref().and_then(|dir| {
+                let name = source
+                    .canonicalize()
+                    .ok()?
+                    .strip_prefix(dir)
+                    .ok()?
+                    .to_path_buf();
+                Some(Path::new("inputs").join(name))
+            });
+            let inside = if let Some((_, inside)) = files.iter().find(|(s, _)| s == source) {
+                inside.clone()
+            } else if let Some(inside) = already {
+                inside
+            } else {
+                let name = source
+                    .file_name()
+                    .map(|n| n.to_string_lossy().into_owned())
+                    .unwrap_or_else(|| "body".into());
+                let inside = Path::new("inputs").join(format!("{index}-{name}"));
+                files.push((source.to_path_buf(), inside.clone()));
+                inside
+            };
+            paths.push((index, inside.to_string_lossy().replace('\\', "/")));
+        }
+        let text = if paths.is_empty() {
+            text.to_string()
+        } else {
+            liquidsim_scene::with_body_paths(text, file, &paths)?
+        };
+        Ok(SceneCopy { text, files })
     }
 }
 

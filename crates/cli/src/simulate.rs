@@ -15,7 +15,7 @@ use liquidsim_scene::config::ParticleFormat;
 use liquidsim_scene::io;
 use liquidsim_sph::{FrameStats, PhaseTimes, Solver};
 
-use crate::rundir::RunDir;
+use crate::rundir::{RunDir, SceneCopy};
 use crate::{CliError, Globals, progress};
 
 /// Arguments of `liquidsim simulate`.
@@ -166,23 +166,23 @@ pub fn run_in(args: &SimulateArgs, display: &progress::Display) -> Result<(), Cl
         .clone()
         .map(RunDir::new)
         .unwrap_or_else(|| RunDir::default_for(&scene));
+    let scene_copy =
+        SceneCopy::new(&scene_text, &args.scene, &scene, &run).map_err(CliError::invalid)?;
     let total = scene.simulation.frame_count() as u64;
     let every = scene.simulation.checkpoint_every.max(1) as u64;
     let exports = scene.simulation.exports.clone();
     let flag = progress::interrupt_flag();
 
     let (mut solver, mut stats) = if args.resume {
-        let copy = std::fs::read_to_string(run.scene_path())
-            .with_context(|| {
-                format!(
-                    "cannot resume: {} has no scene copy (start the run without --resume)",
-                    run.root().display()
-                )
-            })
-            .map_err(CliError::invalid)?;
-        if copy != scene_text {
+        if !run.scene_path().exists() {
             return Err(CliError::invalid(anyhow!(
-                "cannot resume: {} differs from the scene the run in {} was started with",
+                "cannot resume: {} has no scene copy (start the run without --resume)",
+                run.root().display()
+            )));
+        }
+        if !run.holds_scene_copy(&scene_copy) {
+            return Err(CliError::invalid(anyhow!(
+                "cannot resume: {} (or a file its bodies name) differs from the scene the run in {} was started with",
                 args.scene.display(),
                 run.root().display()
             )));
@@ -224,13 +224,15 @@ pub fn run_in(args: &SimulateArgs, display: &progress::Display) -> Result<(), Cl
         let solver = Solver::new(&scene)
             .map_err(|e| CliError::invalid(anyhow!("{}: {e}", args.scene.display())))?;
         // A fresh run replaces an older one in the same directory.
+        // `inputs/` is kept: the scene may be the run's own copy, reading its files from there.
         for dir in [run.frames_dir(), run.state_dir()] {
             if dir.exists() {
                 std::fs::remove_dir_all(&dir)
                     .with_context(|| format!("cannot clear {}", dir.display()))?;
             }
         }
-        write_bytes(&run.scene_path(), scene_text.as_bytes())?;
+        run.write_scene_copy(&scene_copy)
+            .map_err(CliError::runtime)?;
         write_frame(&run, &solver, &exports)?;
         let mut stats = String::from(STATS_HEADER);
         stats.push('\n');

@@ -25,4 +25,4 @@ pub use config::{
 pub use frame::ParticleFrame;
 pub use mesh::{FaceSides, Medium, Mesh};
 pub use shape::{Aabb, Shape};
-pub use validate::{Diagnostic, SceneError, load_scene, parse_scene};
+pub use validate::{Diagnostic, SceneError, load_scene, parse_scene, with_body_paths};

@@ -146,6 +146,49 @@ pub fn parse_scene(text: &str, file: &Path) -> Result<Scene, SceneError> {
     })
 }
 
+/// `text` (a scene file, `file` naming it in errors) with the `shape.path` of the given bodies
+/// replaced, `(body index, new path)`; comments and layout stay as written. Used to point the
+/// scene copy of a run directory at copies of the mesh and particle files.
+pub fn with_body_paths(
+    text: &str,
+    file: &Path,
+    paths: &[(usize, String)],
+) -> Result<String, SceneError> {
+    let parse_error = |at: usize, message: String| {
+        let (line, column) = line_col(text, at);
+        SceneError::Parse {
+            file: file.to_path_buf(),
+            line,
+            column,
+            message,
+        }
+    };
+    let mut doc: toml_edit::DocumentMut = text.parse().map_err(|e: toml_edit::TomlError| {
+        parse_error(
+            e.span().map_or(0, |s| s.start),
+            e.message().trim().to_string(),
+        )
+    })?;
+    for (index, new) in paths {
+        let value = doc
+            .get_mut("bodies")
+            .and_then(|b| b.get_mut(*index))
+            .and_then(|b| b.get_mut("shape"))
+            .and_then(|s| s.get_mut("path"))
+            .and_then(|p| p.as_value_mut());
+        let Some(value) = value else {
+            return Err(parse_error(
+                0,
+                format!("bodies[{index}].shape.path: no such key"),
+            ));
+        };
+        let decor = value.decor().clone();
+        *value = toml_edit::Value::from(new.as_str());
+        *value.decor_mut() = decor;
+    }
+    Ok(doc.to_string())
+}
+
 /// A problem before it is located in the file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Problem {
@@ -954,6 +997,25 @@ fn walk_value(value: &toml_edit::Value, at: usize, path: &mut String) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn body_paths_are_replaced_in_place() {
+        let text = "# a scene\n[[bodies]]\nfluid = \"w\"\nshape = { kind = \"box\" }\n\n\
+                    [[bodies]] # the bunny\nfluid = \"w\"\nshape = { kind = \"mesh\", path = \"b.obj\", scale = 2.0 }\n\n\
+                    [[bodies]]\nfluid = \"w\"\n[bodies.shape]\nkind = \"particles\"\npath = \"../f.lsf\"  # old run\n";
+        let new = with_body_paths(
+            text,
+            Path::new("s.toml"),
+            &[(1, "inputs/1-b.obj".into()), (2, "inputs/2-f.lsf".into())],
+        )
+        .unwrap();
+        let expected = text
+            .replace("path = \"b.obj\"", "path = \"inputs/1-b.obj\"")
+            .replace("path = \"../f.lsf\"", "path = \"inputs/2-f.lsf\"");
+        assert_eq!(new, expected);
+        let err = with_body_paths(text, Path::new("s.toml"), &[(0, "x".into())]).unwrap_err();
+        assert!(err.to_string().contains("bodies[0].shape.path"), "{err}");
+    }
 
     #[test]
     fn line_col_counts_from_one() {
