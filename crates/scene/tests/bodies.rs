@@ -415,3 +415,25 @@ fn jitter_is_refused_for_particle_files_and_closed_mesh_reports_volume() {
     assert!((mesh.volume() - 6.0).abs() < 1e-9);
     assert_eq!(mesh.triangle_count(), 12);
 }
+
+#[test]
+fn bundled_torus_drop_validates_and_fills_its_ring() {
+    let scenes = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes");
+    let obj = scenes.join("torus.obj");
+    assert!(std::fs::metadata(&obj).unwrap().len() < 200_000);
+    let scene = liquidsim_scene::load_scene(&scenes.join("torus_drop.toml")).unwrap();
+    let ring = &scene.bodies[1];
+    assert_eq!(ring.shape.kind(), "mesh");
+    let s = scene.fluids[0].spacing;
+    let n = populate::body_particle_count(ring, s).unwrap();
+    // A torus of radii 8 cm and 3 cm holds 2π²·R·r² of water.
+    let analytic = 2.0 * std::f64::consts::PI.powi(2) * 0.08 * 0.03f64.powi(2) / (s as f64).powi(3);
+    assert!(
+        ((n as f64) / analytic - 1.0).abs() < 0.03,
+        "{n} particles, {analytic:.0} expected"
+    );
+    let start = populate::initial_frame(&scene).unwrap();
+    assert_eq!(start.len(), 60 * 10 * 40 + n);
+    // The ring floats above the pool, clear of it.
+    assert!(start.positions[24_000..].iter().all(|p| p.y > 0.15));
+}
