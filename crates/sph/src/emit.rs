@@ -184,7 +184,14 @@ impl Arrivals {
 
     /// The particles that arrive in the step starting at `t` of length `dt`, appended to
     /// `out` (positions, velocities, fluids), given the present particles `present`.
-    pub fn arrive(&mut self, scene: &Scene, t: f64, dt: f64, present: &[Vec3A], out: &mut Arrived) {
+    pub fn arrive(
+        &mut self,
+        scene: &Scene,
+        t: f64,
+        dt: f64,
+        present: &[Vec3A],
+        out: &mut Arrived,
+    ) -> Result<(), populate::PopulateError> {
         for k in 0..self.later.len() {
             let (body, done) = self.later[k];
             if done || scene.bodies[body].insert_at > t + 1e-12 {
@@ -192,7 +199,7 @@ impl Arrivals {
             }
             self.later[k].1 = true;
             let mut frame = liquidsim_scene::ParticleFrame::default();
-            populate::append_body(scene, body, &mut frame);
+            populate::append_body(scene, body, &mut frame)?;
             let Some(fid) = scene.fluid_index(&scene.bodies[body].fluid) else {
                 continue;
             };
@@ -233,6 +240,7 @@ impl Arrivals {
             }
             *emitted += placed;
         }
+        Ok(())
     }
 }
 

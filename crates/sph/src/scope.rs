@@ -26,7 +26,9 @@ pub fn particles_at(scene: &Scene, t: f64) -> u64 {
         .filter(|b| b.insert_at <= t)
         .filter_map(|b| {
             let f = scene.fluid_index(&b.fluid)?;
-            Some(liquidsim_scene::populate::body_particle_count(b, scene.fluids[f].spacing) as u64)
+            let n = liquidsim_scene::populate::body_particle_count(b, scene.fluids[f].spacing);
+            // Validation refuses a body whose file cannot be read; none is counted here.
+            n.ok().map(|n| n as u64)
         })
         .sum();
     bodies + crate::emit::scheduled_particles(scene, t)

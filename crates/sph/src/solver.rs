@@ -191,7 +191,7 @@ pub struct Solver {
 impl Solver {
     /// A solver for `scene` starting from its initial bodies (frame 0).
     pub fn new(scene: &Scene) -> Result<Self, SimError> {
-        let frame = populate::initial_frame(scene);
+        let frame = populate::initial_frame(scene).map_err(|e| SimError::Scene(e.to_string()))?;
         Self::from_frame(scene, &frame)
     }
 
@@ -570,7 +570,7 @@ impl Solver {
     /// [`Self::step_dt`] on the calling thread.
     fn step_dt_here(&mut self, dt: f64) -> Result<(), SimError> {
         if !self.arrivals.is_empty() {
-            self.add_arrivals(dt);
+            self.add_arrivals(dt)?;
         }
         if self.pos.is_empty() {
             self.time += dt;
@@ -668,15 +668,16 @@ impl Solver {
 
     /// Appends the particles that emitters and later bodies bring at the start of a step of
     /// `dt`; new particles take the next ids, so the order never depends on the threads.
-    fn add_arrivals(&mut self, dt: f64) {
+    fn add_arrivals(&mut self, dt: f64) -> Result<(), SimError> {
         let Some(scene) = self.scene.as_deref() else {
-            return;
+            return Ok(());
         };
         let mut a = Arrived::default();
         self.arrivals
-            .arrive(scene, self.time, dt, &self.pos, &mut a);
+            .arrive(scene, self.time, dt, &self.pos, &mut a)
+            .map_err(|e| SimError::Scene(format!("t = {:.6} s: {e}", self.time)))?;
         if a.pos.is_empty() {
-            return;
+            return Ok(());
         }
         let n = self.pos.len() as u32;
         let m = a.pos.len() as u32;
@@ -690,6 +691,7 @@ impl Solver {
         if self.use_springs {
             self.springs.ensure_particles(self.pos.len());
         }
+        Ok(())
     }
 
     pub(crate) fn arrival_state(&self) -> (&[u64], &[(usize, bool)]) {

@@ -150,7 +150,7 @@ fn four(order: &[usize]) -> liquidsim_scene::Scene {
 
 /// The scene's particles with their fluids drawn at random (a reproducible xorshift stream).
 fn shuffled(scene: &liquidsim_scene::Scene, fluids: u64) -> Solver {
-    let mut f = liquidsim_scene::populate::initial_frame(scene);
+    let mut f = liquidsim_scene::populate::initial_frame(scene).expect("bodies");
     let mut x = 0x9e37_79b9_7f4a_7c15u64;
     for id in f.fluid_ids.iter_mut() {
         x ^= x << 13;
