@@ -1,4 +1,4 @@
-//! The `liquidsim` command: `check`, `convert`, `simulate`, `mesh`, `render` and `run`.
+//! The `liquidsim` command: `check`, `convert`, `simulate`, `mesh`, `render`, `run` and `view`.
 //!
 //! A thin library around the stage crates so that tests run the very pipeline the binary runs,
 //! in-process. Each subcommand lives in its own module with its clap `Args` and a `run` function;
@@ -17,6 +17,7 @@ pub mod progress;
 pub mod render;
 pub mod rundir;
 pub mod simulate;
+pub mod view;
 
 /// LiquidSim: simulate liquids with particles and render them photorealistically.
 #[derive(Debug, Parser)]
@@ -50,6 +51,8 @@ pub enum Command {
     Render(render::RenderArgs),
     /// Simulate, mesh and render every frame of a scene in one go (resumable).
     Run(pipeline::RunArgs),
+    /// Show a run directory in the browser: particles, meshes, images, stats, ray trees (live).
+    View(view::ViewArgs),
 }
 
 /// A failure with the exit code it maps to.
@@ -109,6 +112,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Mesh(args) => mesh::run(&args, globals),
         Command::Render(args) => render::run(&args, globals),
         Command::Run(args) => pipeline::run(&args, globals),
+        Command::View(args) => view::run(&args, globals),
     };
     match cli.threads {
         Some(n) => {

@@ -309,6 +309,12 @@ impl Solver {
         self.boundary.len()
     }
 
+    /// Positions of the boundary particles in metres (those kept after the static densities),
+    /// for display: the viewer's boundary toggle.
+    pub fn boundary_positions(&self) -> Vec<Vec3> {
+        self.boundary.pos.iter().map(|&p| Vec3::from(p)).collect()
+    }
+
     /// Simulated time in seconds.
     pub fn time(&self) -> f64 {
         self.time
