@@ -1,0 +1,318 @@
+// `liquidsim view` in a real browser: Debian's headless Chromium driven through the DevTools
+// protocol (Node's own WebSocket, no npm package). Makes a small run with the real binary, serves
+// it, and checks what a person would see: the fluid on the canvas, the timeline and the plots,
+// a pixel's ray tree, the camera table, live frames (a corrupt one shown as an error) and that
+// nothing outside the run directory is served. A second test times a 1 M-particle frame.
+//
+// Run: node --experimental-websocket --test crates/cli/web/test/   (after `cargo build --release`)
+// Env: LIQUIDSIM_BIN (default target/release/liquidsim), CHROMIUM (default /usr/bin/chromium),
+//      VIEWER_SCREENSHOT=path to save the page's screenshot (the README's picture).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawn, execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import net from 'node:net';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const repo = path.resolve(here, '../../../..');
+const BIN = process.env.LIQUIDSIM_BIN || path.join(repo, 'target/release/liquidsim');
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+const children = [];
+process.on('exit', () => children.forEach((c) => { try { c.kill('SIGKILL'); } catch { /* gone */ } }));
+
+/** Starts `liquidsim view DIR --port 0` and resolves with its URL once it prints it. */
+function startViewer(dir, extra = []) {
+  const child = spawn(BIN, ['view', dir, '--port', '0', ...extra], { stdio: ['ignore', 'pipe', 'pipe'] });
+  children.push(child);
+  let err = '';
+  child.stderr.on('data', (d) => { err += d; });
+  return new Promise((resolve, reject) => {
+    let out = '';
+    child.stdout.on('data', (d) => {
+      out += d;
+      const m = out.match(/at (http:\/\/[^ ]+\/)/);
+      if (m) resolve({ child, url: m[1] });
+    });
+    child.on('exit', (code) => reject(new Error(`liquidsim view exited ${code}: ${err}`)));
+  });
+}
+
+/** A raw HTTP GET of `target` exactly as given (fetch would normalise `..` away). */
+function rawGet(url, target) {
+  const { hostname, port } = new URL(url);
+  return new Promise((resolve, reject) => {
+    const s = net.connect(Number(port), hostname, () => {
+      s.write(`GET ${target} HTTP/1.1\r\nHost: ${hostname}\r\nConnection: close\r\n\r\n`);
+    });
+    let data = Buffer.alloc(0);
+    s.on('data', (d) => { data = Buffer.concat([data, d]); });
+    s.on('end', () => {
+      const text = data.toString('latin1');
+      const status = Number(text.split(' ')[1]);
+      resolve({ status, body: text.slice(text.indexOf('\r\n\r\n') + 4) });
+    });
+    s.on('error', reject);
+  });
+}
+
+/** Headless Chromium with one page, driven by DevTools protocol commands. */
+async function startBrowser() {
+  const profile = fs.mkdtempSync(path.join(os.tmpdir(), 'liquidsim-chromium-'));
+  const child = spawn(CHROMIUM, [
+    '--headless=new', '--no-sandbox', '--disable-gpu-sandbox', '--remote-debugging-port=0',
+    `--user-data-dir=${profile}`, '--window-size=1400,860', '--use-angle=swiftshader',
+    '--enable-unsafe-swiftshader', '--no-first-run', '--disable-extensions', 'about:blank',
+  ], { stdio: ['ignore', 'ignore', 'pipe'] });
+  children.push(child);
+  const wsUrl = await new Promise((resolve, reject) => {
+    let err = '';
+    child.stderr.on('data', (d) => {
+      err += d;
+      const m = err.match(/DevTools listening on (ws:\/\/\S+)/);
+      if (m) resolve(m[1]);
+    });
+    child.on('exit', (code) => reject(new Error(`chromium exited ${code}: ${err}`)));
+  });
+  const ws = new WebSocket(wsUrl);
+  await new Promise((resolve, reject) => { ws.onopen = resolve; ws.onerror = reject; });
+  let id = 0;
+  const pending = new Map();
+  const logs = [];
+  ws.onmessage = (ev) => {
+    const msg = JSON.parse(ev.data);
+    if (msg.id && pending.has(msg.id)) {
+      const { resolve, reject } = pending.get(msg.id);
+      pending.delete(msg.id);
+      if (msg.error) reject(new Error(JSON.stringify(msg.error))); else resolve(msg.result);
+    } else if (msg.method === 'Runtime.exceptionThrown') {
+      logs.push(`exception: ${JSON.stringify(msg.params.exceptionDetails)}`);
+    } else if (msg.method === 'Runtime.consoleAPICalled') {
+      logs.push(msg.params.args.map((a) => a.value).join(' '));
+    }
+  };
+  const send = (method, params = {}, sessionId) => new Promise((resolve, reject) => {
+    id += 1;
+    pending.set(id, { resolve, reject });
+    ws.send(JSON.stringify({ id, method, params, sessionId }));
+  });
+  const { targetId } = await send('Target.createTarget', { url: 'about:blank' });
+  const { sessionId } = await send('Target.attachToTarget', { targetId, flatten: true });
+  const page = (method, params) => send(method, params, sessionId);
+  await page('Page.enable');
+  await page('Runtime.enable');
+  await page('Emulation.setDeviceMetricsOverride', { width: 1400, height: 860, deviceScaleFactor: 1, mobile: false });
+  const evaluate = async (expression) => {
+    const r = await page('Runtime.evaluate', { expression, awaitPromise: true, returnByValue: true });
+    if (r.exceptionDetails) throw new Error(`${expression}: ${JSON.stringify(r.exceptionDetails)}`);
+    return r.result.value;
+  };
+  const waitFor = async (expression, what, ms = 20000) => {
+    const end = Date.now() + ms;
+    for (;;) {
+      const v = await evaluate(expression).catch(() => false);
+      if (v) return v;
+      if (Date.now() > end) throw new Error(`timed out waiting for ${what}; page log: ${logs.join('\n')}`);
+      await sleep(50);
+    }
+  };
+  const close = async () => {
+    try { ws.close(); } catch { /* closed */ }
+    const gone = new Promise((resolve) => { if (child.exitCode !== null) resolve(); else child.once('exit', resolve); });
+    child.kill('SIGKILL');
+    await gone;
+    fs.rmSync(profile, { recursive: true, force: true, maxRetries: 5 });
+  };
+  return { page, evaluate, waitFor, logs, close };
+}
+
+// Counts canvas pixels of the given colour's hue (any shade) and distinct colours, in the page.
+const CANVAS_PIXELS = (rgb) => `(() => {
+  const gl = document.getElementById('canvas');
+  const c = document.createElement('canvas');
+  c.width = gl.width; c.height = gl.height;
+  const ctx = c.getContext('2d');
+  ctx.drawImage(gl, 0, 0);
+  const d = ctx.getImageData(0, 0, c.width, c.height).data;
+  const want = ${JSON.stringify(rgb)};
+  const top = Math.max(...want);
+  const ratio = want.map((x) => x / top);
+  let fluid = 0; const seen = new Set();
+  for (let i = 0; i < d.length; i += 4) {
+    seen.add((d[i] >> 3) << 10 | (d[i + 1] >> 3) << 5 | (d[i + 2] >> 3));
+    const m = Math.max(d[i], d[i + 1], d[i + 2]);
+    if (m < 60) continue;
+    if (Math.abs(d[i] / m - ratio[0]) < 0.1 && Math.abs(d[i + 1] / m - ratio[1]) < 0.1
+        && Math.abs(d[i + 2] / m - ratio[2]) < 0.1) fluid++;
+  }
+  return { fluid, colours: seen.size, pixels: d.length / 4 };
+})()`;
+
+test('the viewer shows a run in Chromium: fluid, timeline, plots, ray tree, camera, live frames, no traversal', { timeout: 150000 }, async () => {
+  assert.ok(fs.existsSync(BIN), `${BIN} missing: cargo build --release first`);
+  assert.ok(fs.existsSync(CHROMIUM), `${CHROMIUM} missing: apt-get install chromium`);
+  const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'liquidsim-view-'));
+  const sceneFile = path.join(tmp, 'blob.toml');
+  // The bundled green blob, cut to 0.125 s: frames 0..3, 1 237 particles.
+  fs.writeFileSync(sceneFile, fs.readFileSync(path.join(repo, 'scenes/green_blob.toml'), 'utf8')
+    .replace(/^duration = .*$/m, 'duration = 0.125'));
+  const run = path.join(tmp, 'run');
+  execFileSync(BIN, ['-q', 'run', sceneFile, '-o', run, '--resolution', '160x120', '--spp', '1'], { stdio: 'inherit' });
+  fs.symlinkSync('/etc/passwd', path.join(run, 'outside'));
+
+  const { child: server, url } = await startViewer(run);
+  let browser = null;
+  try {
+    browser = await startBrowser();
+    // Only files of the run directory: traversals, encoded traversals, absolute paths, links out.
+    const ok = await rawGet(url, '/run/scene.toml');
+    assert.equal(ok.status, 200);
+    assert.equal(ok.body, fs.readFileSync(path.join(run, 'scene.toml'), 'latin1'));
+    for (const bad of ['/../scene.toml', '/run/../blob.toml', '/run/frames/../../blob.toml',
+      '/run/%2e%2e/blob.toml', '/run/frames/..%2F..%2Fblob.toml', '/run//etc/passwd',
+      '/run/%2Fetc%2Fpasswd', '/etc/passwd', '/run/outside', '/api/frame/..%2f..%2fetc/particles',
+      `/run/${encodeURIComponent(sceneFile)}`]) {
+      const r = await rawGet(url, bad);
+      assert.equal(r.status, 404, `${bad} answered ${r.status}`);
+      assert.ok(!r.body.includes('root:'), `${bad} leaked a file`);
+    }
+
+    await browser.page('Page.navigate', { url });
+    await browser.waitFor('window.viewer && viewer.ready && viewer.frame === 0 && viewer.plotRows === 4', 'frame 0 and the plots');
+    const scene = await browser.evaluate('viewer.scene');
+    assert.equal(scene.name, 'green_blob');
+    const fluid = scene.fluids[0].colour;
+    assert.ok(fluid[1] > fluid[0] && fluid[1] > fluid[2], `the slime shows green: ${fluid}`);
+    assert.equal(await browser.evaluate('viewer.total'), 1237);
+    assert.equal(await browser.evaluate('viewer.shown'), 1237);
+
+    const px = await browser.evaluate(CANVAS_PIXELS(fluid));
+    assert.ok(px.colours > 50, `canvas looks blank: ${px.colours} colours`);
+    assert.ok(px.fluid > 500, `too few fluid-coloured pixels: ${px.fluid} of ${px.pixels}`);
+
+    // One step: the label, the particles and the plots' marker follow.
+    await browser.evaluate("document.getElementById('b-next').click()");
+    await browser.waitFor('viewer.frame === 1 && !viewer.loading', 'frame 1');
+    assert.equal(await browser.evaluate("document.getElementById('frame-label').textContent"), 'frame 1');
+    const stats = await browser.evaluate('viewer.stats.time');
+    assert.equal(stats.length, 4);
+    const marker = await browser.evaluate('viewer.markerTime');
+    assert.ok(Math.abs(marker - stats[1]) < 1e-6, `plot marker at t = ${marker}, frame 1 is at ${stats[1]}`);
+    // The marker is drawn where frame 1's time falls on the first plot's axis.
+    const markerPixels = await browser.evaluate(`(() => {
+      const u = viewer.plots[0];
+      const x = Math.round(u.valToPos(viewer.time, 'x', true));
+      const d = u.ctx.getImageData(x - 1, u.bbox.top, 3, u.bbox.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (d[i] > 200 && d[i + 1] < 110 && d[i + 2] > 90) n++;
+      return n;
+    })()`);
+    assert.ok(markerPixels > 20, `no frame marker on the density plot (${markerPixels} pixels)`);
+    const series = await browser.evaluate('viewer.plots[1].data[1]');
+    assert.ok(series[1] > 0, 'kinetic energy of frame 1 is plotted and positive');
+
+    // Speed colouring: the fluid colour gives way to the ramp.
+    await browser.evaluate("document.getElementById('t-speed').click()");
+    await sleep(300);
+    const bySpeed = await browser.evaluate(CANVAS_PIXELS(fluid));
+    assert.ok(bySpeed.fluid < px.fluid / 4, `speed colouring left ${bySpeed.fluid} fluid-coloured pixels`);
+    await browser.evaluate("document.getElementById('t-speed').click()");
+
+    // A pixel of the rendered image: its ray tree starts with primary rays from the camera.
+    await browser.waitFor("document.getElementById('image').complete && document.getElementById('image').naturalWidth === 160", 'the rendered image');
+    await browser.evaluate(`(() => {
+      const img = document.getElementById('image');
+      const r = img.getBoundingClientRect();
+      img.dispatchEvent(new MouseEvent('click', { clientX: r.left + r.width * 80.5 / 160, clientY: r.top + r.height * 72.5 / 120, bubbles: true }));
+    })()`);
+    const trace = await browser.waitFor('viewer.trace', 'the ray tree');
+    assert.deepEqual(trace.pixel, [80, 72]);
+    assert.ok(trace.rays.length >= 2, `ray tree of ${trace.rays.length} rays`);
+    const primary = trace.rays[0];
+    assert.equal(primary.kind, 'primary');
+    scene.camera.position.forEach((c, i) => assert.ok(Math.abs(primary.origin[i] - c) < 1e-4));
+    assert.ok(trace.rays.some((r) => r.parent === 0), 'the primary ray has children');
+
+    // The render camera's [camera] table (thesis key c) round-trips the scene's camera.
+    await browser.evaluate("document.getElementById('b-rendercam').click()");
+    await browser.evaluate("document.getElementById('b-camtoml').click()");
+    const toml = await browser.evaluate('viewer.cameraToml');
+    assert.match(toml, /^\[camera\]\nposition = \[0\.0, 0\.35, 0\.75\]\ntarget = \[0\.0, 0\.06, 0\.0\]\nup = \[0\.0, 1\.0, 0\.0\]\nfov_y = 40\.0\n$/);
+
+    if (process.env.VIEWER_SCREENSHOT) {
+      await browser.evaluate("document.getElementById('camtoml').hidden = true; document.getElementById('t-follow').click()");
+      await browser.evaluate("document.getElementById('b-next').click()");
+      await browser.waitFor('viewer.frame === 2 && !viewer.loading', 'frame 2');
+      await sleep(500);
+      const shot = await browser.page('Page.captureScreenshot', { format: 'png' });
+      fs.writeFileSync(process.env.VIEWER_SCREENSHOT, Buffer.from(shot.data, 'base64'));
+      await browser.evaluate("document.getElementById('t-follow').click()");
+    }
+
+    // Live: a frame that appears while the page is open shows up; a corrupt one is an error on
+    // the page, and the server keeps answering.
+    await browser.evaluate("(() => { const s = document.getElementById('scrub'); s.value = s.max; s.dispatchEvent(new Event('input')); })()");
+    await browser.waitFor('viewer.frame === 3 && !viewer.loading', 'the last frame');
+    const good = fs.readFileSync(path.join(run, 'frames/000003.lsf'));
+    fs.writeFileSync(path.join(run, 'frames/000004.lsf'), good);
+    await browser.waitFor('viewer.frame === 4 && !viewer.loading', 'frame 4 to appear live', 10000);
+    assert.equal(await browser.evaluate('viewer.error'), '');
+    fs.writeFileSync(path.join(run, 'frames/000005.lsf'), good.subarray(0, good.length - 100));
+    await browser.waitFor('viewer.frame === 5 && !viewer.loading', 'frame 5 to appear live', 10000);
+    const error = await browser.evaluate("document.getElementById('error').textContent");
+    assert.match(error, /cannot read frame 5/);
+    assert.equal(server.exitCode, null, 'the server is still running');
+    assert.equal((await rawGet(url, '/api/frames')).status, 200);
+    assert.deepEqual(browser.logs.filter((l) => l.startsWith('exception')), []);
+  } finally {
+    server.kill('SIGINT');
+    if (browser) await browser.close();
+    fs.rmSync(tmp, { recursive: true, force: true });
+  }
+});
+
+test('a frame of 1 M particles appears within 2 s', { timeout: 120000 }, async () => {
+  const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'liquidsim-view-big-'));
+  const run = path.join(tmp, 'run');
+  fs.mkdirSync(path.join(run, 'frames'), { recursive: true });
+  fs.copyFileSync(path.join(repo, 'scenes/dam_break.toml'), path.join(run, 'scene.toml'));
+  // A 100³ lattice in a 1 m cube, written as PLY and converted by the binary to .lsf.
+  const side = 100, n = side ** 3;
+  const header = `ply\nformat binary_little_endian 1.0\nelement vertex ${n}\nproperty float x\nproperty float y\nproperty float z\n`
+    + 'property float vx\nproperty float vy\nproperty float vz\nproperty ushort fluid_id\nend_header\n';
+  const body = Buffer.alloc(n * 26);
+  let o = 0;
+  for (let i = 0; i < side; i++) for (let j = 0; j < side; j++) for (let k = 0; k < side; k++) {
+    for (const v of [i / side, j / side * 0.5, k / side * 0.6 - 0.3, 0, -j / side, 0]) { body.writeFloatLE(v, o); o += 4; }
+    body.writeUInt16LE(0, o); o += 2;
+  }
+  const ply = path.join(tmp, 'big.ply');
+  fs.writeFileSync(ply, Buffer.concat([Buffer.from(header), body]));
+  execFileSync(BIN, ['convert', ply, path.join(run, 'frames/000000.lsf')], { stdio: 'inherit' });
+
+  const { child: server, url } = await startViewer(run);
+  let browser = null;
+  try {
+    browser = await startBrowser();
+    await browser.page('Page.navigate', { url });
+    await browser.waitFor('window.viewer && viewer.ready && viewer.frame === 0', 'the 1 M frame', 30000);
+    const total = await browser.evaluate('viewer.total');
+    const shown = await browser.evaluate('viewer.shown');
+    const ms = await browser.evaluate('viewer.loadMs');
+    console.log(`1 M-particle frame: ${shown} of ${total} particles drawn, loaded and drawn in ${Math.round(ms)} ms`);
+    assert.equal(total, n);
+    // Fetch, decode, upload and the first draw, timed by the page.
+    assert.ok(ms < 2000, `the 1 M frame took ${Math.round(ms)} ms`);
+    if (shown < total) {
+      assert.match(await browser.evaluate("document.getElementById('notice').textContent"), /decimated/);
+    }
+  } finally {
+    server.kill('SIGINT');
+    if (browser) await browser.close();
+    fs.rmSync(tmp, { recursive: true, force: true });
+  }
+});
