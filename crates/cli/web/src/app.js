@@ -266,6 +266,7 @@ async function showIndex(i) {
           getBinary(`/api/frame/${n}/particles`),
           viewer.meshes.has(n) ? getBinary(`/api/frame/${n}/mesh`) : Promise.resolve(null),
         ]);
+        viewer.fetchMs = performance.now() - t0;
         showParticles(pbuf);
         showMesh(mbuf);
         setError('');
@@ -325,7 +326,7 @@ function showImage(n) {
 let playTimer = null;
 function setPlaying(on) {
   if (playTimer) { clearInterval(playTimer); playTimer = null; }
-  $('b-play').textContent = on ? '⏸' : '▶';
+  $('b-play').textContent = on ? '❚❚ pause' : '▶ play';
   viewer.playing = on;
   if (!on) return;
   const fps = Math.max(1, Math.min(120, Number($('fps').value) || 24));
@@ -382,7 +383,7 @@ async function loadStats() {
   const col = (name) => rows.map((r) => r[head.indexOf(name)]);
   viewer.stats = { head, rows, time: col('time'), frame: col('frame') };
   const plots = $('plots');
-  const width = plots.clientWidth || 360;
+  const width = (plots.clientWidth || 360) - 4;
   viewer.plots.forEach((p) => p.destroy());
   plots.innerHTML = '';
   viewer.plots = PLOTS.map((spec) => {
@@ -391,9 +392,10 @@ async function loadStats() {
     plots.appendChild(el);
     const data = [viewer.stats.time, ...spec.cols.map((c) => col(c).map((v) => (spec.log && v <= 0 ? null : v)))];
     return new uPlot({
-      title: spec.title, width, height: 150,
+      title: spec.title, width, height: 140,
+      legend: { live: false },
       scales: { x: { time: false }, y: spec.log ? { distr: 3 } : {} },
-      axes: [{ stroke: '#aab', grid: { stroke: '#2a2e37' }, label: 't (s)' },
+      axes: [{ stroke: '#aab', grid: { stroke: '#2a2e37' } },
         { stroke: '#aab', grid: { stroke: '#2a2e37' }, size: 60 }],
       series: [{ label: 't' }, ...spec.cols.map((c, i) => ({
         label: c.replace('wall_', '').replace('_density_error', ''), stroke: COLOURS[i % COLOURS.length], width: 1.5,
