@@ -396,7 +396,8 @@ async function loadStats() {
       legend: { live: false },
       scales: { x: { time: false }, y: spec.log ? { distr: 3 } : {} },
       axes: [{ stroke: '#aab', grid: { stroke: '#2a2e37' } },
-        { stroke: '#aab', grid: { stroke: '#2a2e37' }, size: 60 }],
+        { stroke: '#aab', grid: { stroke: '#2a2e37' }, size: 60,
+          values: (u, vals) => vals.map((v) => (v == null ? '' : Math.abs(v) >= 1e4 || (v !== 0 && Math.abs(v) < 1e-2) ? v.toExponential(0) : String(+v.toPrecision(3)))) }],
       series: [{ label: 't' }, ...spec.cols.map((c, i) => ({
         label: c.replace('wall_', '').replace('_density_error', ''), stroke: COLOURS[i % COLOURS.length], width: 1.5,
       }))],
