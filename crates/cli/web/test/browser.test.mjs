@@ -96,6 +96,11 @@ test('the viewer shows a run in Chromium: fluid, timeline, plots, ray tree, came
       return n;
     })()`);
     assert.ok(markerPixels > 20, `no frame marker on the density plot (${markerPixels} pixels)`);
+    // Frame 1's surface mesh is drawn with the triangles the server sent.
+    const meshBuf = await fetch(`${url}api/frame/1/mesh`).then((r) => r.arrayBuffer());
+    const triangles = new DataView(meshBuf).getUint32(4, true);
+    assert.ok(triangles > 100);
+    assert.equal(await browser.evaluate('viewer.meshTriangles'), triangles);
     const series = await browser.evaluate('viewer.plots[1].data[1]');
     assert.ok(series[1] > 0, 'kinetic energy of frame 1 is plotted and positive');
 
@@ -105,6 +110,14 @@ test('the viewer shows a run in Chromium: fluid, timeline, plots, ray tree, came
     const bySpeed = await browser.evaluate(CANVAS_PIXELS(fluid));
     assert.ok(bySpeed.fluid < px.fluid / 4, `speed colouring left ${bySpeed.fluid} fluid-coloured pixels`);
     await browser.evaluate("document.getElementById('t-speed').click()");
+
+    // Boundary particles on the toggle: the solver's own, for this scene's walls.
+    await browser.evaluate("document.getElementById('t-boundary').click()");
+    const boundary = await browser.waitFor('viewer.boundaryCount', 'the boundary particles');
+    const bBuf = await fetch(`${url}api/boundary`).then((r) => r.arrayBuffer());
+    assert.equal(boundary, new DataView(bBuf).getUint32(0, true));
+    assert.ok(boundary > 1000, `${boundary} boundary particles`);
+    await browser.evaluate("document.getElementById('t-boundary').click()");
 
     // A pixel of the rendered image: its ray tree starts with primary rays from the camera.
     await browser.waitFor("document.getElementById('image').complete && document.getElementById('image').naturalWidth === 160", 'the rendered image');
