@@ -113,12 +113,20 @@ export async function startBrowser() {
       await sleep(50);
     }
   };
+  // Closes the browser the polite way (its helper processes finish writing the profile), then
+  // removes the profile; a cleanup problem is reported, not a test failure.
   const close = async () => {
-    try { ws.close(); } catch { /* closed */ }
     const gone = new Promise((resolve) => { if (child.exitCode !== null) resolve(); else child.once('exit', resolve); });
-    child.kill('SIGKILL');
+    await Promise.race([send('Browser.close').catch(() => {}), sleep(2000)]);
+    await Promise.race([gone, sleep(5000)]);
+    if (child.exitCode === null) child.kill('SIGKILL');
     await gone;
-    fs.rmSync(profile, { recursive: true, force: true, maxRetries: 5 });
+    try { ws.close(); } catch { /* closed */ }
+    try {
+      fs.rmSync(profile, { recursive: true, force: true, maxRetries: 10, retryDelay: 200 });
+    } catch (e) {
+      console.log(`could not remove the browser profile ${profile}: ${e.message}`);
+    }
   };
   return { page, evaluate, waitFor, logs, close };
 }
