@@ -63,6 +63,7 @@ const groups = {
   boundary: new THREE.Group(), rays: new THREE.Group(),
 };
 Object.values(groups).forEach((g) => scene3.add(g));
+viewer.groups = groups;
 
 let renderQueued = false;
 function requestRender() {
@@ -170,6 +171,7 @@ function showMesh(buf) {
     const len = (viewer.scene ? viewer.scene.fluids[0].spacing : 0.01) * 1.5;
     groups.mesh.add(new VertexNormalsHelper(m, len, 0xffd040));
   }
+  viewer.meshVertices = v;
   viewer.meshTriangles = t;
 }
 

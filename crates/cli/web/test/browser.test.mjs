@@ -101,6 +101,20 @@ test('the viewer shows a run in Chromium: fluid, timeline, plots, ray tree, came
     const triangles = new DataView(meshBuf).getUint32(4, true);
     assert.ok(triangles > 100);
     assert.equal(await browser.evaluate('viewer.meshTriangles'), triangles);
+    // Wireframe and normals on their toggles: the surface turns to lines, one normal per vertex.
+    const solid = await browser.evaluate(CANVAS_PIXELS(fluid));
+    await browser.evaluate("document.getElementById('t-wire').click()");
+    await sleep(300);
+    assert.equal(await browser.evaluate('viewer.groups.mesh.children[0].material.wireframe'), true);
+    const wire = await browser.evaluate(CANVAS_PIXELS(fluid));
+    assert.notEqual(wire.fluid, solid.fluid, 'the wireframe looks like the solid surface');
+    await browser.evaluate("document.getElementById('t-normals').click()");
+    await browser.waitFor('viewer.groups.mesh.children.length === 2 && !viewer.loading', 'the normals');
+    assert.equal(await browser.evaluate('viewer.groups.mesh.children[1].geometry.attributes.position.count'),
+      2 * await browser.evaluate('viewer.meshVertices'));
+    await browser.evaluate("document.getElementById('t-wire').click(); document.getElementById('t-normals').click()");
+    await browser.waitFor('viewer.groups.mesh.children.length === 1 && !viewer.loading', 'the normals gone');
+
     const series = await browser.evaluate('viewer.plots[1].data[1]');
     assert.ok(series[1] > 0, 'kinetic energy of frame 1 is plotted and positive');
 
