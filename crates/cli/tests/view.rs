@@ -329,7 +329,7 @@ fn http_get(port: u16, target: &str) -> (u16, String) {
 
 #[test]
 fn the_binary_serves_the_page_on_loopback_and_refuses_traversal() {
-    let (_server, port, line) = serve(&[]);
+    let (server, port, line) = serve(&[]);
     assert!(line.starts_with("viewing "), "{line}");
     assert!(line.contains("http://127.0.0.1:"), "{line}");
     let (status, page) = http_get(port, "/");
@@ -344,6 +344,25 @@ fn the_binary_serves_the_page_on_loopback_and_refuses_traversal() {
     let (status, text) = http_get(port, "/api/frame/99/particles");
     assert_eq!(status, 404);
     assert!(text.contains("\"error\""));
+    // Ctrl-C stops it cleanly (exit code 0) within a moment.
+    let mut server = server;
+    let pid = server.0.id().to_string();
+    assert!(
+        Command::new("kill")
+            .args(["-INT", &pid])
+            .status()
+            .unwrap()
+            .success()
+    );
+    let start = std::time::Instant::now();
+    let code = loop {
+        if let Some(status) = server.0.try_wait().unwrap() {
+            break status.code();
+        }
+        assert!(start.elapsed().as_secs() < 5, "still running after Ctrl-C");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    assert_eq!(code, Some(0));
 }
 
 #[test]
