@@ -159,10 +159,16 @@ test('the viewer shows a run in Chromium: fluid, timeline, plots, ray tree, came
     await browser.evaluate("(() => { const s = document.getElementById('scrub'); s.value = s.max; s.dispatchEvent(new Event('input')); })()");
     await browser.waitFor('viewer.frame === 3 && !viewer.loading', 'the last frame');
     const good = fs.readFileSync(path.join(run, 'frames/000003.lsf'));
-    fs.writeFileSync(path.join(run, 'frames/000004.lsf'), good);
+    // Written as simulate writes: to a temporary name, then renamed into place.
+    const place = (name, bytes) => {
+      const tmpName = path.join(run, 'frames', `.${name}.tmp`);
+      fs.writeFileSync(tmpName, bytes);
+      fs.renameSync(tmpName, path.join(run, 'frames', name));
+    };
+    place('000004.lsf', good);
     await browser.waitFor('viewer.frame === 4 && !viewer.loading', 'frame 4 to appear live', 10000);
     assert.equal(await browser.evaluate('viewer.error'), '');
-    fs.writeFileSync(path.join(run, 'frames/000005.lsf'), good.subarray(0, good.length - 100));
+    place('000005.lsf', good.subarray(0, good.length - 100));
     await browser.waitFor('viewer.frame === 5 && !viewer.loading', 'frame 5 to appear live', 10000);
     const error = await browser.evaluate("document.getElementById('error').textContent");
     assert.match(error, /cannot read frame 5/);
