@@ -116,6 +116,9 @@ fn serve(server: Server, viewer: Arc<Viewer>) {
     }
 }
 
+/// A frame number and its mesh file's modification time (none without a mesh).
+type WorldKey = (u64, Option<std::time::SystemTime>);
+
 /// One answer: status, content type and body.
 struct Reply {
     status: u16,
@@ -159,6 +162,9 @@ pub struct Viewer {
     scene: Scene,
     max_particles: usize,
     boundary: Mutex<Option<Arc<Vec<u8>>>>,
+    /// The ray tracer's world of the last frame whose pixel was traced (clicks come in runs),
+    /// with its mesh file's modification time (a re-meshed frame is rebuilt).
+    world: Mutex<Option<(WorldKey, Arc<World>)>>,
 }
 
 impl Viewer {
@@ -175,6 +181,7 @@ impl Viewer {
             scene,
             max_particles: max_particles.max(1),
             boundary: Mutex::new(None),
+            world: Mutex::new(None),
         })
     }
 
@@ -412,19 +419,38 @@ impl Viewer {
         Reply::ok("application/octet-stream", out.as_slice())
     }
 
-    fn trace(&self, n: u64, x: u32, y: u32) -> Reply {
-        let meshes = match std::fs::metadata(self.run.mesh_path(n)) {
-            Ok(_) => match liquidsim_scene::io::read_mesh(&self.run.mesh_path(n)) {
-                Ok(m) => vec![m],
-                Err(e) => {
-                    return Reply::error(422, format!("cannot read the mesh of frame {n}: {e}"));
-                }
-            },
-            Err(_) => Vec::new(),
+    /// The world of frame `n`: the scene with the frame's mesh, if it has one.
+    fn world(&self, n: u64) -> Result<Arc<World>, Reply> {
+        let mut cache = match self.world.lock() {
+            Ok(c) => c,
+            Err(p) => p.into_inner(),
         };
-        let world = match World::new(&self.scene, &meshes) {
+        let path = self.run.mesh_path(n);
+        let key = (n, std::fs::metadata(&path).and_then(|m| m.modified()).ok());
+        if let Some((k, w)) = cache.as_ref() {
+            if *k == key {
+                return Ok(Arc::clone(w));
+            }
+        }
+        let meshes = if key.1.is_some() {
+            let mesh = liquidsim_scene::io::read_mesh(&path).map_err(|e| {
+                Reply::error(422, format!("cannot read the mesh of frame {n}: {e}"))
+            })?;
+            vec![mesh]
+        } else {
+            Vec::new()
+        };
+        let world = World::new(&self.scene, &meshes)
+            .map_err(|e| Reply::error(422, format!("cannot build the scene: {e}")))?;
+        let world = Arc::new(world);
+        *cache = Some((key, Arc::clone(&world)));
+        Ok(world)
+    }
+
+    fn trace(&self, n: u64, x: u32, y: u32) -> Reply {
+        let world = match self.world(n) {
             Ok(w) => w,
-            Err(e) => return Reply::error(422, format!("cannot build the scene: {e}")),
+            Err(reply) => return reply,
         };
         let mut job = RenderJob::from_world(&world);
         // The image may have been rendered at another size (`render --resolution`).
