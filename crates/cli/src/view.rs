@@ -427,10 +427,8 @@ impl Viewer {
         };
         let path = self.run.mesh_path(n);
         let key = (n, std::fs::metadata(&path).and_then(|m| m.modified()).ok());
-        if let Some((k, w)) = cache.as_ref() {
-            if *k == key {
-                return Ok(Arc::clone(w));
-            }
+        if let Some((_, w)) = cache.as_ref().filter(|(k, _)| *k == key) {
+            return Ok(Arc::clone(w));
         }
         let meshes = if key.1.is_some() {
             let mesh = liquidsim_scene::io::read_mesh(&path).map_err(|e| {
