@@ -5,6 +5,10 @@
 //! for the particle count; water regime, boundary particles on, springs off, fixed step
 //! with c·dt/h = 0.8 (0.66 ms at 10k, 0.14 ms at 1m).
 //! The state evolves across iterations (the column collapses), as in a real run.
+//!
+//! `sph/step/dam_break_emitting/100k`: the same step with an emitter running (two particles a
+//! step); `sph/step/four_layers/100k`: four fluids of mass 1–4 stacked upside down, at the
+//! same stability number (the several-fluid terms in the cells where the fluids meet).
 use std::path::Path;
 
 use criterion::{Criterion, SamplingMode, criterion_group, criterion_main};
@@ -14,8 +18,11 @@ use liquidsim_sph::Solver;
 mod scenes;
 
 fn dam_break(particles: f64) -> liquidsim_scene::Scene {
-    let text = scenes::dam_break_toml(particles);
-    match liquidsim_scene::parse_scene(&text, Path::new("bench.toml")) {
+    parse(&scenes::dam_break_toml(particles))
+}
+
+fn parse(text: &str) -> liquidsim_scene::Scene {
+    match liquidsim_scene::parse_scene(text, Path::new("bench.toml")) {
         Ok(s) => s,
         Err(e) => panic!("bench scene: {e}"),
     }
@@ -60,5 +67,42 @@ fn step(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, step);
+/// One step of each of the several-fluid and emitter scenes at 100 k particles.
+fn step_features(c: &mut Criterion) {
+    for (group, text) in [
+        ("sph/step/four_layers", scenes::four_layers_toml(1.0e5)),
+        ("sph/step/dam_break_emitting", scenes::dam_break_emitting_toml(1.0e5)),
+    ] {
+        let mut g = c.benchmark_group(group);
+        g.sampling_mode(SamplingMode::Flat);
+        let mut solver = match Solver::new(&parse(&text)) {
+            Ok(s) => s,
+            Err(e) => panic!("{group}: {e}"),
+        };
+        for _ in 0..5 {
+            if let Err(e) = solver.step() {
+                panic!("{e}");
+            }
+        }
+        eprintln!(
+            "{group}/100k: {} particles, {} boundary, {:.0} bytes per particle",
+            solver.particle_count(),
+            solver.boundary_count(),
+            solver.memory_bytes() as f64 / solver.particle_count() as f64
+        );
+        g.sample_size(10);
+        g.warm_up_time(std::time::Duration::from_secs_f64(5.0 / 3.0));
+        g.measurement_time(std::time::Duration::from_secs_f64(5.0));
+        g.bench_function("100k", |b| {
+            b.iter(|| {
+                if let Err(e) = solver.step() {
+                    panic!("{e}");
+                }
+            })
+        });
+        g.finish();
+    }
+}
+
+criterion_group!(benches, step, step_features);
 criterion_main!(benches);
