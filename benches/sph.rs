@@ -71,7 +71,10 @@ fn step(c: &mut Criterion) {
 fn step_features(c: &mut Criterion) {
     for (group, text) in [
         ("sph/step/four_layers", scenes::four_layers_toml(1.0e5)),
-        ("sph/step/dam_break_emitting", scenes::dam_break_emitting_toml(1.0e5)),
+        (
+            "sph/step/dam_break_emitting",
+            scenes::dam_break_emitting_toml(1.0e5),
+        ),
     ] {
         let mut g = c.benchmark_group(group);
         g.sampling_mode(SamplingMode::Flat);

@@ -106,8 +106,10 @@ pub(crate) struct Scratch {
     /// The chunks (indices into the cell's lists) with a lane within h of the particle.
     fluid: Vec<u32>,
     boundary: Vec<u32>,
-    /// The fluid of each lane of each fluid chunk (mixed cells of several fluids).
-    lane_fluids: Vec<[u16; 8]>,
+    /// Mixed cells of several fluids: the fluids of the cell's particles, and for each of them
+    /// and each fluid chunk the lanes' pair coefficients.
+    cell_fluids: Vec<u16>,
+    lane_coefs: Vec<LaneCoefs>,
     /// The chunks before a plate's lanes were hidden (cells near plates).
     fluid_seen: Vec<Chunk>,
     boundary_seen: Vec<Chunk>,
@@ -335,6 +337,8 @@ pub(crate) struct BoundaryCtx<'a> {
     /// (stored in `bm`) and counts fluid neighbours by m_j/m_b.
     pub masses: bool,
     pub bm: SharedMut<f32>,
+    /// Each fluid particle's mass, in cell order (when `masses`).
+    pub mass: &'a [f32],
     /// Thin plates: hide the fluid on a plate's other side from its boundary particles.
     pub plates: Option<&'a Plates>,
 }
@@ -423,13 +427,8 @@ unsafe fn boundary_cell<W: Wide, const PLAIN: bool>(
             // Fluids of different mass: each neighbour counts m_j (divided by the boundary
             // particle's own mass, the nearest fluid's, below).
             let om2 = if !PLAIN && c.masses {
-                let mut mj = [0f32; 8];
-                for (k, v) in mj.iter_mut().enumerate() {
-                    if ch.bits >> k & 1 != 0 {
-                        *v = c.fluids[c.fluid[ch.j as usize + k] as usize].mass;
-                    }
-                }
-                om * om * W::from_array(mj)
+                // SAFETY: the lanes are in range of the particle masses.
+                om * om * unsafe { W::load(c.mass.as_ptr().add(ch.j as usize), m) }
             } else {
                 om * om
             };
@@ -598,26 +597,33 @@ fn inv_r<W: Wide>(om: W, r: W) -> W {
     W::keep(om.gt(zero) & r.gt(zero), W::splat(1.0) / r)
 }
 
-/// Per-lane pair coefficients of one chunk for the particle's fluid (mixed cells only).
-#[inline(always)]
-fn lane_pairs<W: Wide>(row: &[PairCoefficients], ids: &[u16; 8]) -> (W, W, W, W, W) {
-    let (mut w, mut m, mut x, mut dw, mut os) =
-        ([0f32; 8], [0f32; 8], [0f32; 8], [0f32; 8], [0f32; 8]);
-    for k in 0..8 {
-        let e = row[ids[k] as usize];
-        w[k] = e.weight;
-        m[k] = e.other_share;
-        x[k] = e.repulsion;
-        dw[k] = e.density_weight;
-        os[k] = e.own_share;
+/// The pair coefficients of one chunk's lanes for one fluid of the particle (mixed cells):
+/// weight φ, other's share, repulsion, density weight, own share.
+#[derive(Clone, Copy, Default)]
+pub(crate) struct LaneCoefs([[f32; 8]; 5]);
+
+impl LaneCoefs {
+    /// The coefficients of fluid row `row` with the lanes' fluids `ids` (masked lanes: 0).
+    fn new(row: &[PairCoefficients], ch: &Chunk, fluid: &[u16]) -> LaneCoefs {
+        let mut c = LaneCoefs::default();
+        for k in 0..8 {
+            if ch.bits >> k & 1 == 0 {
+                continue;
+            }
+            let e = row[fluid[ch.j as usize + k] as usize];
+            c.0[0][k] = e.weight;
+            c.0[1][k] = e.other_share;
+            c.0[2][k] = e.repulsion;
+            c.0[3][k] = e.density_weight;
+            c.0[4][k] = e.own_share;
+        }
+        c
     }
-    (
-        W::from_array(w),
-        W::from_array(m),
-        W::from_array(x),
-        W::from_array(dw),
-        W::from_array(os),
-    )
+
+    #[inline(always)]
+    fn get<W: Wide>(&self, k: usize) -> W {
+        W::from_array(self.0[k])
+    }
 }
 
 /// Double density relaxation (Clavet Algorithm 2, thesis eqs. 2.5–2.9) of the particles of
@@ -650,23 +656,27 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool, const MODE: u8>(
         boundary_chunks: bch,
         fluid,
         boundary,
-        lane_fluids,
+        cell_fluids,
+        lane_coefs,
         fluid_seen,
         boundary_seen,
     } = sc;
-    if MODE == MIXED {
-        // The fluids of each chunk's lanes, the same for every particle of the cell (masked
-        // lanes read fluid 0; their kernel weights are zero).
-        lane_fluids.clear();
-        lane_fluids.extend(fch.iter().map(|ch| {
-            let mut ids = [0u16; 8];
-            for (k, id) in ids.iter_mut().enumerate() {
-                if ch.bits >> k & 1 != 0 {
-                    *id = c.fluid[ch.j as usize + k];
-                }
+    if MODE == MIXED
+        && let Some(t) = c.pairs
+    {
+        // The coefficients of every chunk's lanes for each fluid among the cell's particles,
+        // once for the cell rather than once for each particle.
+        cell_fluids.clear();
+        for &f in &c.fluid[s as usize..e as usize] {
+            if !cell_fluids.contains(&f) {
+                cell_fluids.push(f);
             }
-            ids
-        }));
+        }
+        lane_coefs.clear();
+        for &f in cell_fluids.iter() {
+            let row = t.row(f);
+            lane_coefs.extend(fch.iter().map(|ch| LaneCoefs::new(row, ch, c.fluid)));
+        }
     }
     fluid.clear();
     fluid.reserve(fch.len());
@@ -687,9 +697,13 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool, const MODE: u8>(
         fch[ik].bits &= !(1 << lane);
         fch[ik].mask[lane] = 0;
         let fi = c.fluid[iu];
-        let row: &[PairCoefficients] = match c.pairs {
-            Some(t) if MODE == MIXED => t.row(fi),
-            _ => &[],
+        // This particle's fluid's coefficients: chunk k's are coefs[k].
+        let coefs: &[LaneCoefs] = if MODE == MIXED {
+            let slot = cell_fluids.iter().position(|&f| f == fi).unwrap_or(0);
+            let n = fch.len();
+            lane_coefs.get(slot * n..(slot + 1) * n).unwrap_or(&[])
+        } else {
+            &[]
         };
         // SAFETY (all fluid accesses below): the caller's contract (the colour classes make
         // this cell's 3×3×3 block, which holds i and every j, exclusive to this task);
@@ -707,7 +721,7 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool, const MODE: u8>(
         boundary.clear();
         for (k, ch) in fch.iter().enumerate() {
             if MODE == MIXED {
-                let (_, _, _, w, _) = lane_pairs::<W>(row, &lane_fluids[k]);
+                let w = coefs[k].get::<W>(3);
                 unsafe {
                     scan::<W, NEAR, true>(
                         pos, k, ch, p8, h2, inv_h, w, &mut rho8, &mut rhon8, fluid,
@@ -763,7 +777,13 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool, const MODE: u8>(
                 if MODE == MIXED {
                     // p_ij = φ_ij·p_i + ξ_ij·k_i·(1 − q), the pair displacement shared in
                     // inverse proportion to mass, so m_i·Δx_i + m_j·Δx_j = 0.
-                    let (w, other, rep, _, own) = lane_pairs::<W>(row, &lane_fluids[k as usize]);
+                    let cf = &coefs[k as usize];
+                    let (w, other, rep, own) = (
+                        cf.get::<W>(0),
+                        cf.get::<W>(1),
+                        cf.get::<W>(2),
+                        cf.get::<W>(4),
+                    );
                     let p = p * w + rep * om;
                     let dd = d.scale(inv_r(om, r)).scale(half * om * p);
                     unsafe { pos.store(j, m, pj + dd.scale(other)) };

@@ -122,6 +122,8 @@ pub struct Solver {
     /// Per cell, whether its 3×3×3 neighbourhood holds more than one fluid (kept only when the
     /// pair table is not trivial).
     mixed: Vec<bool>,
+    /// Each particle's mass, in cell order (kept only when the pair table is not trivial).
+    mass: Vec<f32>,
     /// Thin plates, and per cell whether it is within reach of one.
     plates: Plates,
     near_plate: Vec<bool>,
@@ -264,6 +266,7 @@ impl Solver {
         Ok(Solver {
             pairs: PairTable::new(&fluids),
             mixed: Vec::new(),
+            mass: Vec::new(),
             plates: Plates::new(scene, h),
             near_plate: Vec::new(),
             fluids,
@@ -403,6 +406,9 @@ impl Solver {
             + self.boundary.grid.heap_bytes()
             + self.boundary.len() * (16 + 12 + 4 * 4)
             + self.springs.heap_bytes()
+            + self.mass.capacity() * 4
+            + self.mixed.capacity()
+            + self.b_m.capacity() * 4
     }
 
     /// The current particles in id order, as an output frame.
@@ -789,6 +795,10 @@ impl Solver {
         self.neighbour_cells();
         if !self.pairs.is_trivial() {
             self.mark_mixed_cells();
+            let (fluids, fluid) = (&self.fluids, &self.fluid);
+            self.mass.clear();
+            self.mass
+                .extend(fluid.iter().map(|&f| fluids[f as usize].mass));
         }
         if !self.plates.is_empty() {
             let (plates, h) = (&self.plates, self.h);
@@ -1136,6 +1146,7 @@ impl Solver {
             wide: self.wide,
             masses: !self.pairs.is_trivial(),
             bm: SharedMut(self.b_m.as_mut_ptr()),
+            mass: &self.mass,
             plates: (!self.plates.is_empty()).then_some(&self.plates),
         };
         let (start, around) = (&self.b_fluid_start, &self.b_fluid);
