@@ -59,6 +59,7 @@ pub fn run(args: &RunArgs, globals: Globals) -> Result<(), CliError> {
         crop: None,
         exr: args.exr,
         force: args.fresh,
+        tiles: None,
         trace_pixel: None,
     };
     // A bad --resolution or --spp is found now, not after the simulation.

@@ -53,6 +53,17 @@ pub struct RenderArgs {
     /// Re-render frames whose images already exist.
     #[arg(long)]
     pub force: bool,
+    /// Render only the K-th of M shares of the frame's tiles (1 ≤ K ≤ M) into its tile
+    /// checkpoints, so M processes (cluster tasks) can split one frame. The share that finds
+    /// every tile done writes the image, identical to a one-process render; if that one was
+    /// killed, running any share again (it has nothing left to render) writes it.
+    #[arg(
+        long,
+        value_name = "K/M",
+        requires = "frame",
+        conflicts_with = "trace_pixel"
+    )]
+    pub tiles: Option<String>,
     /// Print the ray tree of pixel X,Y (every primary, shadow, reflected and refracted ray) and
     /// write no image.
     #[arg(long, value_name = "X,Y")]
@@ -80,10 +91,24 @@ fn job_for(world: &World, args: &RenderArgs) -> Result<RenderJob, CliError> {
     job_from(RenderJob::from_world(world), args)
 }
 
+/// Parses `--tiles K/M` (1-based `K`) into the job's 0-based share `[K - 1, M]`.
+fn parse_share(text: &str) -> Result<[u32; 2], CliError> {
+    let [k, m] = parse_list::<2>(text, '/', "--tiles")?;
+    if m == 0 || k == 0 || k > m {
+        return Err(CliError::invalid(anyhow!(
+            "--tiles {text}: the share K/M needs 1 ≤ K ≤ M"
+        )));
+    }
+    Ok([k - 1, m])
+}
+
 /// Checks `--resolution`, `--spp` and `--crop` against `scene`'s render settings, before any
 /// work (`liquidsim run` checks them before it simulates).
 pub fn check_options(args: &RenderArgs, scene: &Scene) -> Result<(), CliError> {
-    job_from(RenderJob::from_settings(&scene.render), args).map(|_| ())
+    let mut job = RenderJob::from_settings(&scene.render);
+    // A share renders into the frame's tile checkpoints; any folder stands for them here.
+    job.checkpoint_dir = args.tiles.as_ref().map(|_| PathBuf::from("tiles"));
+    job_from(job, args).map(|_| ())
 }
 
 /// The scene's job with the options' overrides, checked.
@@ -104,6 +129,9 @@ fn job_from(mut job: RenderJob, args: &RenderArgs) -> Result<RenderJob, CliError
     if let Some(c) = &args.crop {
         job.crop = Some(parse_list::<4>(c, ',', "--crop")?);
     }
+    if let Some(t) = &args.tiles {
+        job.share = Some(parse_share(t)?);
+    }
     // Checks size, samples and crop now, so a bad option is exit code 2; the message names
     // the options that overrode the scene's settings.
     job.tiles().map_err(|e| {
@@ -113,6 +141,7 @@ fn job_from(mut job: RenderJob, args: &RenderArgs) -> Result<RenderJob, CliError
                 .map(|r| format!("--resolution {r}")),
             args.spp.map(|n| format!("--spp {n}")),
             args.crop.as_ref().map(|c| format!("--crop {c}")),
+            args.tiles.as_ref().map(|t| format!("--tiles {t}")),
         ]
         .into_iter()
         .flatten()
@@ -139,6 +168,11 @@ pub fn run_in(
     display: &progress::Display,
 ) -> Result<(), CliError> {
     if let Some(scene_path) = &args.scene {
+        if args.tiles.is_some() {
+            return Err(CliError::invalid(anyhow!(
+                "--tiles splits a frame of a run directory, not --scene"
+            )));
+        }
         let scene = liquidsim_scene::load_scene(scene_path).map_err(CliError::invalid)?;
         let world = World::new(&scene, &[]).map_err(CliError::invalid)?;
         let job = job_for(&world, args)?;
@@ -152,6 +186,7 @@ pub fn run_in(
             )));
         };
         let (film, _) = render_frame(&world, &job, &scene.name, display)?;
+        let film = film.ok_or_else(|| anyhow!("the render of {} is incomplete", scene.name))?;
         let is_exr = out
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("exr"));
@@ -217,11 +252,16 @@ pub fn run_in(
             continue;
         }
         let world = world_for_frame(&scene, &run, n)?;
-        let mut job = job_for(&world, args)?;
+        let mut job = RenderJob::from_world(&world);
         job.checkpoint_dir = Some(run.tiles_dir(n));
+        let job = job_from(job, args)?;
         let (film, frame_rays) = render_frame(&world, &job, &format!("frame {n}"), display)
             .inspect_err(|_| stage.abandon())?;
         rays += frame_rays;
+        let Some(film) = film else {
+            stage.inc(1);
+            continue;
+        };
         for f in &outputs {
             match f {
                 ImageFormat::Png => film.write_png(&png),
@@ -229,7 +269,20 @@ pub fn run_in(
             }
             .with_context(|| format!("cannot write the image of frame {n}"))?;
         }
-        clear_checkpoints(&run.tiles_dir(n)).context("cannot remove finished tiles")?;
+        // Two shares that finished at once both write the (same) image and both clear.
+        let tiles = run.tiles_dir(n);
+        if let Err(e) = clear_checkpoints(&tiles)
+            && tiles.exists()
+        {
+            return Err(anyhow::Error::new(e)
+                .context("cannot remove finished tiles")
+                .into());
+        }
+        if let Some(t) = &args.tiles {
+            display.println(format!(
+                "frame {n}: share {t} wrote the image, assembled from every share's tiles"
+            ));
+        }
         stage.inc(1);
         stage.set_message(format!("frame {n} written"));
     }
@@ -257,23 +310,41 @@ fn world_for_frame(scene: &Scene, run: &RunDir, n: u64) -> Result<World, CliErro
 
 /// Renders one job with a progress bar (tiles, rays per second) and returns the image and the
 /// number of rays traced; Ctrl-C stops after the tiles in flight, which stay checkpointed.
+/// A tile share (`job.share`) whose tiles are done while other shares' are missing returns no
+/// image.
 fn render_frame(
     world: &World,
     job: &RenderJob,
     label: &str,
     display: &progress::Display,
-) -> Result<(Film, u64), CliError> {
+) -> Result<(Option<Film>, u64), CliError> {
     let tiles = job.tiles().map_err(CliError::invalid)?.len() as u64;
     let bar = display.sub(tiles, label.to_string());
     let start = Instant::now();
     let cancel = progress::interrupt_flag();
+    let last = std::sync::Mutex::new((start, 0u64));
     let outcome = render(world, job, Some(&cancel), &|p| {
         bar.set_position(p.tiles_done as u64);
         let secs = start.elapsed().as_secs_f64().max(1e-9);
         bar.set_message(format!("{:.1} Mrays/s", p.rays as f64 / secs / 1e6));
+        if let Ok(mut l) = last.lock() {
+            *l = (Instant::now(), p.rays);
+        }
     })
     .map_err(|e| CliError::runtime(anyhow::Error::new(e)))?;
     display.clear(&bar);
+    let (last_tile, share_rays) = last.into_inner().unwrap_or((start, 0));
+    if let (Some([k, m]), RenderOutcome::Incomplete { done, total }) = (job.share, &outcome)
+        && !cancel.load(std::sync::atomic::Ordering::Relaxed)
+    {
+        display.println(format!(
+            "{label}: share {}/{m} done in {:.2} s; {done} of {total} tiles now rendered, \
+             the last share to finish writes the image",
+            k + 1,
+            start.elapsed().as_secs_f64()
+        ));
+        return Ok((None, share_rays));
+    }
     match outcome {
         RenderOutcome::Complete {
             film,
@@ -294,7 +365,14 @@ fn render_frame(
                     String::new()
                 }
             ));
-            Ok((film, rays))
+            if let Some([_, m]) = job.share {
+                // What the share spent after its last tile: reading the others', the film.
+                display.println(format!(
+                    "{label}: assembled from {m} shares' tiles in {:.1} ms",
+                    last_tile.elapsed().as_secs_f64() * 1e3
+                ));
+            }
+            Ok((Some(film), rays))
         }
         RenderOutcome::Incomplete { done, total } => Err(CliError::runtime(anyhow!(
             "{label}: stopped after {done} of {total} tiles; run the same command again to resume"

@@ -38,6 +38,12 @@ pub struct RenderJob {
     pub checkpoint_dir: Option<PathBuf>,
     /// Render at most this many new tiles, then stop (tests simulate a killed render with it).
     pub tile_limit: Option<usize>,
+    /// Render only share `[k, m]` (0-based `k` of `m`) of the tiles: those whose position in
+    /// [`RenderJob::tiles`] is `k` modulo `m`, so every share gets tiles from all over the image
+    /// and about the same work. Several processes rendering the shares into the same
+    /// checkpoint directory make one image; the render that finds every tile checkpointed
+    /// after its own share returns the complete film.
+    pub share: Option<[u32; 2]>,
 }
 
 impl RenderJob {
@@ -56,6 +62,7 @@ impl RenderJob {
             tile_size: s.tile_size,
             checkpoint_dir: None,
             tile_limit: None,
+            share: None,
         }
     }
 
@@ -82,6 +89,19 @@ impl RenderJob {
         }
         if self.tile_size == 0 {
             return Err(RenderError::Job("tile size must be at least 1".into()));
+        }
+        if let Some([k, m]) = self.share {
+            if k >= m {
+                return Err(RenderError::Job(format!(
+                    "tile share {} of {m} does not exist (shares are numbered 1..={m})",
+                    k + 1
+                )));
+            }
+            if self.checkpoint_dir.is_none() {
+                return Err(RenderError::Job(
+                    "a tile share needs a checkpoint directory to meet the other shares in".into(),
+                ));
+            }
         }
         self.window().map(|_| ())
     }
@@ -325,7 +345,13 @@ pub fn render(
         })?;
     }
     let resumed = results.iter().filter(|r| r.is_some()).count();
-    let pending: Vec<usize> = (0..total).filter(|&s| results[s].is_none()).collect();
+    let in_share = |slot: usize| {
+        job.share
+            .is_none_or(|[k, m]| slot % m as usize == k as usize)
+    };
+    let pending: Vec<usize> = (0..total)
+        .filter(|&s| results[s].is_none() && in_share(s))
+        .collect();
     let done = AtomicUsize::new(resumed);
     let started = AtomicUsize::new(0);
     let rays = AtomicU64::new(0);
@@ -371,9 +397,21 @@ pub fn render(
     if let Some(e) = first_error.into_inner().ok().flatten() {
         return Err(e);
     }
-    let results = results
+    let mut results = results
         .into_inner()
         .map_err(|_| RenderError::Job("a render thread panicked".into()))?;
+    // The other shares' tiles may have been finished while this one rendered.
+    if let (Some(_), Some(dir)) = (job.share, &job.checkpoint_dir) {
+        let cancelled = cancel.is_some_and(|c| c.load(Ordering::Relaxed));
+        for (slot, &(index, rect)) in tiles.iter().enumerate() {
+            if results[slot].is_none()
+                && !cancelled
+                && let Ok(bytes) = std::fs::read(tile_path(dir, index))
+            {
+                results[slot] = decode_tile(key, rect, &bytes);
+            }
+        }
+    }
     let done = results.iter().filter(|r| r.is_some()).count();
     if done < total {
         return Ok(RenderOutcome::Incomplete { done, total });

@@ -451,6 +451,44 @@ fn mirror_symmetric_scene_gives_mirror_symmetric_image() {
 }
 
 #[test]
+fn tile_shares_meet_in_the_checkpoints_and_make_the_one_process_image() {
+    let s = glass_scene(8, false);
+    let world = World::new(&s, &[]).unwrap();
+    let job = RenderJob::from_world(&world);
+    let whole = complete(&world, &job);
+    let dir = tempfile::tempdir().unwrap();
+    let tiles = dir.path().join("tiles/000000");
+    let share = |k: u32| {
+        let mut j = job.clone();
+        j.checkpoint_dir = Some(tiles.clone());
+        j.share = Some([k, 3]);
+        j
+    };
+    let count = || std::fs::read_dir(&tiles).map_or(0, |d| d.count());
+    // 12 tiles in 3 shares: each renders its 4 and, until the last, cannot finish the image.
+    for (k, after) in [(2, 4), (0, 8)] {
+        match render(&world, &share(k), None, &|_| {}).unwrap() {
+            RenderOutcome::Incomplete { done, total } => assert_eq!((done, total), (after, 12)),
+            RenderOutcome::Complete { .. } => panic!("share {k} cannot have every tile"),
+        }
+        assert_eq!(count(), after);
+    }
+    let RenderOutcome::Complete { film, resumed, .. } =
+        render(&world, &share(1), None, &|_| {}).unwrap()
+    else {
+        panic!("the last share should assemble the image");
+    };
+    assert_eq!(resumed, 8);
+    assert_eq!(film, whole);
+    assert_eq!(film.png_bytes().unwrap(), whole.png_bytes().unwrap());
+    // A share with no checkpoint directory, or past the last, is refused.
+    let mut alone = job.clone();
+    alone.share = Some([0, 2]);
+    assert!(render(&world, &alone, None, &|_| {}).is_err());
+    assert!(render(&world, &share(3), None, &|_| {}).is_err());
+}
+
+#[test]
 fn killed_and_resumed_render_equals_uninterrupted() {
     let s = glass_scene(8, false);
     let world = World::new(&s, &[]).unwrap();
