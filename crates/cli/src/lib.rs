@@ -1,4 +1,5 @@
-//! The `liquidsim` command: `check`, `convert`, `simulate`, `mesh`, `render` and `run`.
+//! The `liquidsim` command: `check`, `convert`, `simulate`, `mesh`, `render`, `run` and
+//! `cluster`.
 //!
 //! A thin library around the stage crates so that tests run the very pipeline the binary runs,
 //! in-process. Each subcommand lives in its own module with its clap `Args` and a `run` function;
@@ -10,7 +11,9 @@ use std::fmt;
 use clap::{Parser, Subcommand};
 
 pub mod check;
+pub mod cluster;
 pub mod convert;
+pub mod farm;
 pub mod mesh;
 pub mod pipeline;
 pub mod progress;
@@ -50,6 +53,8 @@ pub enum Command {
     Render(render::RenderArgs),
     /// Simulate, mesh and render every frame of a scene in one go (resumable).
     Run(pipeline::RunArgs),
+    /// Run a shot on a SLURM cluster: submit the simulate and mesh+render jobs, follow them.
+    Cluster(cluster::ClusterArgs),
 }
 
 /// A failure with the exit code it maps to.
@@ -109,6 +114,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Mesh(args) => mesh::run(&args, globals),
         Command::Render(args) => render::run(&args, globals),
         Command::Run(args) => pipeline::run(&args, globals),
+        Command::Cluster(args) => cluster::run(&args, globals),
     };
     match cli.threads {
         Some(n) => {
