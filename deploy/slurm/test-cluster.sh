@@ -1,0 +1,180 @@
+#!/usr/bin/env bash
+# The real-SLURM test of `liquidsim cluster`: installs Debian's slurm-wlm and munge, writes a
+# single-node slurm.conf, starts munged, slurmctld and slurmd by hand (no systemd), then
+#  1. runs the bundled green_blob shot locally (`liquidsim run`) and through the cluster
+#     (`liquidsim cluster submit --wait`), checks every image is the same bytes and reports the
+#     wall times;
+#  2. submits a short, heavier-framed copy of it with two tile shares per frame, requeues a
+#     render task in the middle of a frame, checks that the task resumes from the tile
+#     checkpoints and that the images equal a local run's, and reports what assembling a frame
+#     from its shares cost next to rendering it.
+# Stops the daemons it started, by PID, however it ends. Needs root. Run from anywhere:
+#   deploy/slurm/test-cluster.sh            (uses target/release/liquidsim, building it if missing)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+REPO=$PWD
+BIN=${LIQUIDSIM_BIN:-$REPO/target/release/liquidsim}
+T0=$SECONDS
+
+say() { printf '[%5ds] %s\n' $((SECONDS - T0)) "$*"; }
+fail() {
+  say "FAIL: $*"
+  exit 1
+}
+# Polls a condition every 0.2 s for up to $1 seconds.
+poll() {
+  local limit=$1
+  shift
+  local end=$((SECONDS + limit))
+  until "$@"; do
+    [ $SECONDS -lt $end ] || return 1
+    sleep 0.2
+  done
+}
+
+[ "$(id -u)" = 0 ] || fail "needs root (it installs and starts slurm)"
+[ -x "$BIN" ] || cargo build --release --locked -p liquidsim
+if ! command -v slurmctld >/dev/null || ! command -v munged >/dev/null; then
+  say "installing slurm-wlm and munge"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq slurm-wlm munge >/dev/null
+fi
+say "slurm $(slurmctld -V | awk '{print $2}'), munge $(munged -V | awk '{print $1}' | cut -d- -f2)"
+
+WORK=$(mktemp -d /tmp/liquidsim-slurm.XXXXXX)
+PIDS=()
+cleanup() {
+  local code=$?
+  for pid in "${PIDS[@]}"; do
+    kill "$pid" 2>/dev/null || true
+  done
+  for pid in "${PIDS[@]}"; do
+    # The daemons end within a second of SIGTERM; wait for each, then make sure.
+    for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    kill -9 "$pid" 2>/dev/null || true
+  done
+  if [ $code -ne 0 ]; then
+    for log in "$WORK"/slurmctld.log "$WORK"/slurmd.log; do
+      [ -f "$log" ] && { echo "== tail $log"; tail -n 20 "$log"; }
+    done
+  fi
+  rm -rf "$WORK"
+  exit $code
+}
+trap cleanup EXIT
+
+HOST=$(hostname -s)
+CPUS=$(nproc)
+mkdir -p "$WORK"/state "$WORK"/spool "$WORK"/munge
+export SLURM_CONF=$WORK/slurm.conf
+cat >"$SLURM_CONF" <<EOF
+ClusterName=liquidsim-test
+SlurmctldHost=$HOST
+SlurmctldPort=16817
+SlurmdPort=16818
+SlurmUser=root
+SlurmdUser=root
+AuthType=auth/munge
+AuthInfo=cred_expire=10,socket=$WORK/munge/munge.socket
+StateSaveLocation=$WORK/state
+SlurmdSpoolDir=$WORK/spool
+SlurmctldPidFile=$WORK/slurmctld.pid
+SlurmdPidFile=$WORK/slurmd.pid
+SlurmctldLogFile=$WORK/slurmctld.log
+SlurmdLogFile=$WORK/slurmd.log
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+SelectType=select/cons_tres
+SelectTypeParameters=CR_CPU
+SchedulerType=sched/backfill
+AccountingStorageType=accounting_storage/none
+JobAcctGatherType=jobacct_gather/none
+JobCompType=jobcomp/none
+MpiDefault=none
+ReturnToService=2
+MinJobAge=600
+NodeName=$HOST CPUs=$CPUS State=UNKNOWN
+PartitionName=test Nodes=$HOST Default=YES MaxTime=INFINITE State=UP
+EOF
+
+say "starting munged, slurmctld, slurmd"
+# A munged of our own on its own socket, so a machine's running one is left alone.
+chmod 755 "$WORK"
+chown munge:munge "$WORK"/munge
+chmod 755 "$WORK"/munge
+runuser -u munge -- /usr/sbin/munged --foreground --socket="$WORK"/munge/munge.socket \
+  --pid-file="$WORK"/munge/munged.pid --log-file="$WORK"/munge/munged.log \
+  --seed-file="$WORK"/munge/munged.seed >"$WORK"/munged.console 2>&1 &
+PIDS+=($!)
+munge_up() { munge --socket="$WORK"/munge/munge.socket -n -o /dev/null 2>/dev/null; }
+poll 10 munge_up || fail "munged did not start"
+slurmctld -D -f "$SLURM_CONF" >"$WORK"/slurmctld.console 2>&1 &
+PIDS+=($!)
+slurmd -D -f "$SLURM_CONF" >"$WORK"/slurmd.console 2>&1 &
+PIDS+=($!)
+idle() { sinfo -h -o %T 2>/dev/null | grep -qx idle; }
+poll 30 idle || fail "the node did not come up idle: $(sinfo 2>&1)"
+say "cluster up: $HOST with $CPUS CPUs"
+
+same_images() {
+  local a=$1 b=$2 n=0
+  for img in "$a"/images/*.png; do
+    cmp -s "$img" "$b/images/$(basename "$img")" || fail "$(basename "$img") differs between $a and $b"
+    n=$((n + 1))
+  done
+  [ "$n" = "$(ls "$b"/images/*.png | wc -l)" ] || fail "$b has other images than $a"
+  [ "$n" -gt 0 ] || fail "no images in $a"
+  echo "$n"
+}
+
+# 1. The bundled shot, locally and through the cluster.
+SCENE=$REPO/scenes/green_blob.toml
+say "local run of green_blob"
+t=$SECONDS
+"$BIN" --quiet run "$SCENE" -o "$WORK"/local >"$WORK"/local.log 2>&1 || fail "local run failed"
+LOCAL=$((SECONDS - t))
+say "cluster run of green_blob (2 tasks)"
+t=$SECONDS
+"$BIN" --quiet cluster submit "$SCENE" -o "$WORK"/cluster --tasks 2 --wait \
+  >"$WORK"/submit.log 2>&1 || { cat "$WORK"/submit.log; fail "cluster submit --wait failed"; }
+CLUSTER=$((SECONDS - t))
+n=$(same_images "$WORK"/local "$WORK"/cluster)
+say "ok: $n images identical; wall time local ${LOCAL} s, cluster ${CLUSTER} s"
+awk -v l="$LOCAL" -v c="$CLUSTER" 'BEGIN { printf "cluster/local wall time: %.2f (target <= 1.5)\n", c / l }'
+
+# 2. Two tile shares per frame, a task requeued in the middle of a frame.
+HEAVY=$WORK/heavy.toml
+sed -e 's/^duration = 1.5/duration = 0.04/' -e 's/^resolution = \[320, 240\]/resolution = [480, 360]/' \
+  "$SCENE" >"$HEAVY"
+grep -q '^duration = 0.04' "$HEAVY" && grep -q '480, 360' "$HEAVY" || fail "cannot shorten the scene"
+"$BIN" --quiet run "$HEAVY" -o "$WORK"/heavy-local >"$WORK"/heavy-local.log 2>&1 || fail "local run failed"
+say "cluster run with 2 tile shares per frame; requeuing a task mid-frame"
+"$BIN" --quiet cluster submit "$HEAVY" -o "$WORK"/heavy --tasks 2 --tiles-per-frame 2 --wait \
+  >"$WORK"/heavy-submit.log 2>&1 &
+SUBMIT=$!
+tiles_started() { [ "$(ls "$WORK"/heavy/tiles/000000 2>/dev/null | grep -c '^tile_')" -ge 4 ]; }
+poll 60 tiles_started || fail "no tiles of frame 0 appeared"
+[ ! -e "$WORK"/heavy/images/000000.png ] || fail "frame 0 finished before it could be requeued"
+ARRAY=$(awk '/^render job/ { sub(":", "", $3); print $3 }' "$WORK"/heavy-submit.log)
+[ -n "$ARRAY" ] || fail "no render job id printed"
+scontrol requeue "${ARRAY}_1" || fail "scontrol requeue ${ARRAY}_1 failed"
+say "requeued task ${ARRAY}_1 with $(ls "$WORK"/heavy/tiles/000000 | grep -c '^tile_') tiles of frame 0 done"
+wait $SUBMIT || { cat "$WORK"/heavy-submit.log; fail "the requeued run failed"; }
+LOG=$WORK/heavy/slurm/render-${ARRAY}_1.out
+[ "$(grep -c 'cluster work' "$WORK"/heavy/slurm/render.sh)" = 1 ] || fail "render.sh runs no worker"
+grep -h "taken over from job ${ARRAY}_1" "$WORK"/heavy/slurm/render-*.out ||
+  { cat "$WORK"/heavy/slurm/render-*.out; fail "nobody took the requeued task's claim over"; }
+grep -q "earlier run of this job" "$LOG" && say "the requeued task took its own claim back"
+grep -h "tiles resumed" "$WORK"/heavy/slurm/render-*.out ||
+  fail "the requeued task's frame did not resume from its tile checkpoints"
+n=$(same_images "$WORK"/heavy-local "$WORK"/heavy)
+say "ok: after the requeue, $n images identical to the local run"
+
+# What the last share spent assembling the image, next to what rendering a frame takes.
+ASSEMBLY=$(grep -ho "assembled from 2 shares' tiles in [0-9.]* ms" "$WORK"/heavy/slurm/render-*.out |
+  awk '{ s += $(NF-1); n++ } END { if (n) printf "%.1f", s / n }')
+RENDER=$(grep '^frame' "$WORK"/heavy-local.log | grep -o ' in [0-9.]* s,' | awk '{ s += $2; n++ } END { printf "%.2f", s / n }')
+[ -n "$ASSEMBLY" ] || fail "no share reported assembling an image"
+awk -v a="$ASSEMBLY" -v r="$RENDER" 'BEGIN {
+  printf "assembling a frame from 2 shares: %.1f ms, rendering it: %.2f s (%.2f %%, target < 5 %%)\n", a, r, a / 10 / r }'
+say "passed"
