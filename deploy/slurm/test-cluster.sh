@@ -177,4 +177,24 @@ RENDER=$(grep '^frame' "$WORK"/heavy-local.log | grep -o ' in [0-9.]* s,' | awk 
 [ -n "$ASSEMBLY" ] || fail "no share reported assembling an image"
 awk -v a="$ASSEMBLY" -v r="$RENDER" 'BEGIN {
   printf "assembling a frame from 2 shares: %.1f ms, rendering it: %.2f s (%.2f %%, target < 5 %%)\n", a, r, a / 10 / r }'
+# 3. A failing job: the scene file vanishes between the submission and the simulate job's start.
+cp "$HEAVY" "$WORK"/gone.toml
+"$BIN" --quiet cluster submit "$WORK"/gone.toml -o "$WORK"/failing --tasks 2 --wait \
+  >"$WORK"/failing.log 2>&1 &
+SUBMIT=$!
+scripts_written() { [ -e "$WORK"/failing/slurm/render.sh ]; }
+poll 30 scripts_written || fail "submit wrote no scripts"
+rm "$WORK"/gone.toml
+if wait $SUBMIT; then
+  cat "$WORK"/failing.log
+  fail "cluster submit --wait exited 0 although its jobs failed"
+fi
+grep -q "simulate job [0-9]*: FAILED" "$WORK"/failing.log && grep -q "render task [0-9_]*: FAILED" "$WORK"/failing.log ||
+  { cat "$WORK"/failing.log; fail "the failed jobs are not named"; }
+for log in $(grep -o "log /[^ ]*" "$WORK"/failing.log | cut -d' ' -f2); do
+  [ -s "$log" ] || fail "named log $log is missing"
+done
+grep -q "will not come: the simulation failed" "$WORK"/failing/slurm/render-*.out ||
+  fail "the render tasks do not say why they stopped"
+say "ok: a failed run exits non-zero naming its jobs and their logs"
 say "passed"

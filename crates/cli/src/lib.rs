@@ -1,5 +1,5 @@
-//! The `liquidsim` command: `check`, `convert`, `simulate`, `mesh`, `render`, `run` and
-//! `cluster`.
+//! The `liquidsim` command: `check`, `convert`, `simulate`, `mesh`, `render`, `run`,
+//! `cluster` and `video`.
 //!
 //! A thin library around the stage crates so that tests run the very pipeline the binary runs,
 //! in-process. Each subcommand lives in its own module with its clap `Args` and a `run` function;
@@ -20,6 +20,7 @@ pub mod progress;
 pub mod render;
 pub mod rundir;
 pub mod simulate;
+pub mod video;
 
 /// LiquidSim: simulate liquids with particles and render them photorealistically.
 #[derive(Debug, Parser)]
@@ -55,6 +56,8 @@ pub enum Command {
     Run(pipeline::RunArgs),
     /// Run a shot on a SLURM cluster: submit the simulate and mesh+render jobs, follow them.
     Cluster(cluster::ClusterArgs),
+    /// Assemble the rendered images of a run directory into a film with ffmpeg (H.264 MP4).
+    Video(video::VideoArgs),
 }
 
 /// A failure with the exit code it maps to.
@@ -115,6 +118,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Render(args) => render::run(&args, globals),
         Command::Run(args) => pipeline::run(&args, globals),
         Command::Cluster(args) => cluster::run(&args, globals),
+        Command::Video(args) => video::run(&args, globals),
     };
     match cli.threads {
         Some(n) => {
