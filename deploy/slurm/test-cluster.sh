@@ -58,7 +58,7 @@ cleanup() {
       [ -f "$log" ] && { echo "== tail $log"; tail -n 20 "$log"; }
     done
   fi
-  rm -rf "$WORK"
+  [ -n "${KEEP_WORK:-}" ] || rm -rf "$WORK"
   exit $code
 }
 trap cleanup EXIT
@@ -152,21 +152,33 @@ say "cluster run with 2 tile shares per frame; requeuing a task mid-frame"
 "$BIN" --quiet cluster submit "$HEAVY" -o "$WORK"/heavy --tasks 2 --tiles-per-frame 2 --wait \
   >"$WORK"/heavy-submit.log 2>&1 &
 SUBMIT=$!
-tiles_started() { [ "$(ls "$WORK"/heavy/tiles/000000 2>/dev/null | grep -c '^tile_')" -ge 4 ]; }
+# The task to requeue is the one holding a share of frame 0 that is not done yet.
+holder() {
+  local c
+  for c in "$WORK"/heavy/claims/000000.tiles-*-of-2.claim.1; do
+    [ -e "$c" ] && [ ! -e "${c%.claim.1}.done" ] && { sed -n 's/^job=//p' "$c"; return 0; }
+  done
+  return 1
+}
+tiles_started() { [ "$(ls "$WORK"/heavy/tiles/000000 2>/dev/null | grep -c '^tile_')" -ge 4 ] && holder >/dev/null; }
 poll 60 tiles_started || fail "no tiles of frame 0 appeared"
+TASK=$(holder) || fail "no task holds a share of frame 0"
+scontrol requeue "$TASK" || fail "scontrol requeue $TASK failed"
 [ ! -e "$WORK"/heavy/images/000000.png ] || fail "frame 0 finished before it could be requeued"
-ARRAY=$(awk '/^render job/ { sub(":", "", $3); print $3 }' "$WORK"/heavy-submit.log)
-[ -n "$ARRAY" ] || fail "no render job id printed"
-scontrol requeue "${ARRAY}_1" || fail "scontrol requeue ${ARRAY}_1 failed"
-say "requeued task ${ARRAY}_1 with $(ls "$WORK"/heavy/tiles/000000 | grep -c '^tile_') tiles of frame 0 done"
+say "requeued task $TASK with $(ls "$WORK"/heavy/tiles/000000 | grep -c '^tile_') tiles of frame 0 done"
 wait $SUBMIT || { cat "$WORK"/heavy-submit.log; fail "the requeued run failed"; }
-LOG=$WORK/heavy/slurm/render-${ARRAY}_1.out
+LOG=$WORK/heavy/slurm/render-$TASK.out
 [ "$(grep -c 'cluster work' "$WORK"/heavy/slurm/render.sh)" = 1 ] || fail "render.sh runs no worker"
-grep -h "taken over from job ${ARRAY}_1" "$WORK"/heavy/slurm/render-*.out ||
+grep -h "taken over from job $TASK " "$WORK"/heavy/slurm/render-*.out ||
   { cat "$WORK"/heavy/slurm/render-*.out; fail "nobody took the requeued task's claim over"; }
 grep -q "earlier run of this job" "$LOG" && say "the requeued task took its own claim back"
-grep -h "tiles resumed" "$WORK"/heavy/slurm/render-*.out ||
-  fail "the requeued task's frame did not resume from its tile checkpoints"
+# The unit taken over loads the tiles rendered before the requeue instead of rendering them again.
+RESUMED=$(cat "$WORK"/heavy/slurm/render-*.out | awk -v t="taken over from job $TASK " '
+  index($0, t) { on = 1; next }
+  on && /tiles resumed/ { match($0, /[0-9]+ tiles resumed/); print substr($0, RSTART, RLENGTH); exit }')
+[ -n "$RESUMED" ] && [ "${RESUMED%% *}" -gt 0 ] ||
+  { cat "$WORK"/heavy/slurm/render-*.out; fail "the requeued task's share did not resume from its tile checkpoints"; }
+say "the share taken over from $TASK resumed: $RESUMED"
 n=$(same_images "$WORK"/heavy-local "$WORK"/heavy)
 say "ok: after the requeue, $n images identical to the local run"
 
@@ -195,6 +207,6 @@ for log in $(grep -o "log /[^ ]*" "$WORK"/failing.log | cut -d' ' -f2); do
   [ -s "$log" ] || fail "named log $log is missing"
 done
 grep -q "will not come: the simulation failed" "$WORK"/failing/slurm/render-*.out ||
-  fail "the render tasks do not say why they stopped"
+  { tail -n 5 "$WORK"/failing/slurm/*.out; fail "the render tasks do not say why they stopped"; }
 say "ok: a failed run exits non-zero naming its jobs and their logs"
 say "passed"

@@ -24,15 +24,16 @@ use crate::farm::{self, Identity, Scheduler, Simulation, WorkOptions};
 use crate::rundir::RunDir;
 use crate::{CliError, Globals};
 
+/// The long help of `cluster` and `cluster submit`: where the run directory must live.
+pub const ABOUT: &str = "Run a shot on a SLURM cluster: one job simulates, an array job meshes \
+and renders the frames as they are written.\n\nThe run directory (-o DIR), the scene file and \
+this liquidsim binary must be on a filesystem every node mounts at the same path (NFS, Lustre, \
+BeeGFS, GPFS): the tasks meet only through the files there (frames, tile checkpoints, claims). \
+Each job checks that it can write the run directory before it starts, and fails with exit code \
+2 if it cannot. Batch scripts and logs go to DIR/slurm/.";
+
 /// Arguments of `liquidsim cluster`.
 #[derive(Debug, Args)]
-#[command(
-    long_about = "Run a shot on a SLURM cluster: one job simulates, an array job meshes and \
-renders the frames as they are written.\n\nThe run directory (-o DIR), the scene file and this \
-liquidsim binary must be on a filesystem every node mounts at the same path (NFS, Lustre, \
-BeeGFS, GPFS): the tasks meet only through the files there (frames, tile checkpoints, claims). \
-Each task checks that it can write the run directory before it starts."
-)]
 pub struct ClusterArgs {
     /// What to do.
     #[command(subcommand)]
@@ -44,6 +45,7 @@ pub struct ClusterArgs {
 pub enum ClusterCommand {
     /// Write the batch scripts under DIR/slurm/ and submit the simulate job and the dependent
     /// mesh+render array job (DIR must be on a filesystem every node sees).
+    #[command(long_about = ABOUT)]
     Submit(SubmitArgs),
     /// Mesh and render the frames of DIR no other worker holds, until every frame is done (the
     /// body of an array task; also runs by hand, under no scheduler, on one machine).

@@ -361,6 +361,20 @@ pub fn work(
     globals: Globals,
 ) -> Result<Vec<String>, CliError> {
     let run = RunDir::new(&opts.run_dir);
+    // A task may start with the simulation, before it has written the scene copy.
+    while !run.scene_path().exists() {
+        match scheduler.simulation(&run) {
+            Simulation::Running if !progress::interrupted() => std::thread::sleep(opts.poll),
+            Simulation::Running => return Err(CliError::runtime(anyhow!("interrupted"))),
+            Simulation::Failed(why) => {
+                return Err(CliError::runtime(anyhow!(
+                    "the frames of {} will not come: {why}",
+                    run.root().display()
+                )));
+            }
+            Simulation::Finished => break,
+        }
+    }
     let scene = run.load_scene().map_err(CliError::invalid)?;
     let m = opts.tiles_per_frame;
     if m == 0 {

@@ -55,8 +55,10 @@ pub enum Command {
     /// Simulate, mesh and render every frame of a scene in one go (resumable).
     Run(pipeline::RunArgs),
     /// Run a shot on a SLURM cluster: submit the simulate and mesh+render jobs, follow them.
+    #[command(long_about = cluster::ABOUT)]
     Cluster(cluster::ClusterArgs),
     /// Assemble the rendered images of a run directory into a film with ffmpeg (H.264 MP4).
+    #[command(long_about = video::ABOUT)]
     Video(video::VideoArgs),
 }
 

@@ -322,24 +322,24 @@ fn render_frame(
     let bar = display.sub(tiles, label.to_string());
     let start = Instant::now();
     let cancel = progress::interrupt_flag();
-    let last = std::sync::Mutex::new((start, 0u64));
+    let last = std::sync::Mutex::new((start, 0u64, 0usize));
     let outcome = render(world, job, Some(&cancel), &|p| {
         bar.set_position(p.tiles_done as u64);
         let secs = start.elapsed().as_secs_f64().max(1e-9);
         bar.set_message(format!("{:.1} Mrays/s", p.rays as f64 / secs / 1e6));
         if let Ok(mut l) = last.lock() {
-            *l = (Instant::now(), p.rays);
+            *l = (Instant::now(), p.rays, p.tiles_resumed);
         }
     })
     .map_err(|e| CliError::runtime(anyhow::Error::new(e)))?;
     display.clear(&bar);
-    let (last_tile, share_rays) = last.into_inner().unwrap_or((start, 0));
+    let (last_tile, share_rays, resumed) = last.into_inner().unwrap_or((start, 0, 0));
     if let (Some([k, m]), RenderOutcome::Incomplete { done, total }) = (job.share, &outcome)
         && !cancel.load(std::sync::atomic::Ordering::Relaxed)
     {
         display.println(format!(
-            "{label}: share {}/{m} done in {:.2} s; {done} of {total} tiles now rendered, \
-             the last share to finish writes the image",
+            "{label}: share {}/{m} done in {:.2} s ({resumed} tiles resumed); {done} of {total} \
+             tiles now rendered, the last share to finish writes the image",
             k + 1,
             start.elapsed().as_secs_f64()
         ));

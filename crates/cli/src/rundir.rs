@@ -9,6 +9,8 @@
 //!             meshes/000042.ply  surface meshes
 //!             images/000042.png  rendered images (+ .exr)
 //!             tiles/000042/      finished render tiles while a render is in progress
+//!             claims/            who renders or rendered each frame (`cluster`, `farm`)
+//!             slurm/             batch scripts and logs of `cluster submit`
 //! ```
 
 use std::path::{Path, PathBuf};

@@ -49,15 +49,15 @@ impl Codec {
     }
 }
 
+/// The long help of `video`.
+pub const ABOUT: &str = "Assemble the rendered images of a run directory (images/NNNNNN.png, \
+every frame from the first to the last without gaps) into a film with ffmpeg: H.264 MP4 by \
+default, yuv420p so every player opens it. ffmpeg must be installed (Debian/Ubuntu: apt-get \
+install ffmpeg; Fedora: dnf install ffmpeg; macOS: brew install ffmpeg); LIQUIDSIM_FFMPEG names \
+another ffmpeg binary.";
+
 /// Arguments of `liquidsim video`.
 #[derive(Debug, Args)]
-#[command(
-    long_about = "Assemble the rendered images of a run directory (images/NNNNNN.png, every \
-frame from the first to the last without gaps) into a film with ffmpeg: H.264 MP4 by default, \
-yuv420p so every player opens it. ffmpeg must be installed (Debian/Ubuntu: apt-get install \
-ffmpeg; Fedora: dnf install ffmpeg; macOS: brew install ffmpeg); LIQUIDSIM_FFMPEG names another \
-ffmpeg binary."
-)]
 pub struct VideoArgs {
     /// Run directory with rendered images.
     pub run_dir: PathBuf,
