@@ -142,6 +142,10 @@ t=$SECONDS
   >"$WORK"/submit.log 2>&1 || { cat "$WORK"/submit.log; fail "cluster submit --wait failed"; }
 CLUSTER=$((SECONDS - t))
 n=$(same_images "$WORK"/local "$WORK"/cluster)
+# The render tasks may start once the simulation has: how far apart were its end and the first image?
+SIM_END=$(stat -c %Y "$WORK"/cluster/slurm/simulate.exit)
+FIRST=$(stat -c %Y "$WORK"/cluster/images/000000.png)
+say "first image written $((SIM_END - FIRST)) s before the simulation ended (negative: after)"
 say "ok: $n images identical; wall time local ${LOCAL} s, cluster ${CLUSTER} s"
 awk -v l="$LOCAL" -v c="$CLUSTER" 'BEGIN { printf "cluster/local wall time: %.2f (target <= 1.5)\n", c / l }'
 
