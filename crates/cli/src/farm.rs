@@ -1,7 +1,7 @@
 //! Frames farmed out to worker processes that share a run directory (the tasks of a cluster
 //! array job, or any processes on one machine): each unit of work — a frame, or one tile share
-//! of a frame — is claimed before it is meshed and rendered, so none is rendered twice and none
-//! is lost when a worker dies.
+//! of a frame and then the frame's image ([`Part`]) — is claimed before it is meshed and
+//! rendered, so none is rendered twice and none is lost when a worker dies.
 //!
 //! A claim is a file `claims/<unit>.claim.<G>` created with an exclusive create (`O_EXCL`,
 //! atomic on local filesystems and on NFS v3 and later) that records the claimant's host, job
@@ -176,11 +176,26 @@ pub fn claims_dir(run: &RunDir) -> PathBuf {
     run.root().join("claims")
 }
 
-/// The unit name of frame `n`, or of share `k` of `m` of its tiles.
-pub fn unit_name(n: u64, share: Option<(u32, u32)>) -> String {
-    match share {
-        None => format!("{n:06}"),
-        Some((k, m)) => format!("{n:06}.tiles-{k}-of-{m}"),
+/// A unit of work on one frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Part {
+    /// The whole frame: mesh and render it.
+    Whole,
+    /// Share `k` of `m` of its tiles (mesh it if no share has).
+    Share(u32, u32),
+    /// Its image, once every share is done. The last share normally writes it; this unit makes
+    /// sure of it (a filesystem whose directory cache hid a tile from that share, a share killed
+    /// between its last tile and the image) by rendering the frame whole, which loads every
+    /// checkpointed tile and renders only what is missing.
+    Image(u32),
+}
+
+/// The unit name of part `part` of frame `n`: `000042`, `000042.tiles-3-of-4`, `000042.image`.
+pub fn unit_name(n: u64, part: Part) -> String {
+    match part {
+        Part::Whole => format!("{n:06}"),
+        Part::Share(k, m) => format!("{n:06}.tiles-{k}-of-{m}"),
+        Part::Image(_) => format!("{n:06}.image"),
     }
 }
 
@@ -386,10 +401,17 @@ pub fn work(
     let me = scheduler.me();
     let root = opts.run_dir.display().to_string();
     let display = Display::standalone(globals.quiet);
-    let units: Vec<(u64, Option<(u32, u32)>)> = (0..=scene.simulation.frame_count() as u64)
-        .flat_map(|n| (1..=m).map(move |k| (n, (m > 1).then_some((k, m)))))
+    let parts: Vec<Part> = if m > 1 {
+        (1..=m)
+            .map(|k| Part::Share(k, m))
+            .chain([Part::Image(m)])
+            .collect()
+    } else {
+        vec![Part::Whole]
+    };
+    let mut pending: Vec<(u64, Part)> = (0..=scene.simulation.frame_count() as u64)
+        .flat_map(|n| parts.iter().map(move |&p| (n, p)))
         .collect();
-    let mut pending: Vec<(u64, Option<(u32, u32)>)> = units;
     let mut mine = Vec::new();
     let mut reported_busy = std::collections::BTreeSet::new();
     while !pending.is_empty() {
@@ -397,10 +419,10 @@ pub fn work(
         let mut progressed = false;
         // Set at the first frame not simulated yet: the frames come in order.
         let mut simulating = false;
-        for &(n, share) in &pending {
-            let unit = unit_name(n, share);
+        for &(n, part) in &pending {
+            let unit = unit_name(n, part);
             if simulating {
-                still.push((n, share));
+                still.push((n, part));
                 continue;
             }
             if is_done(&dir, &unit) {
@@ -411,7 +433,7 @@ pub fn work(
                 match scheduler.simulation(&run) {
                     Simulation::Running => {
                         simulating = true;
-                        still.push((n, share));
+                        still.push((n, part));
                         continue;
                     }
                     Simulation::Finished | Simulation::Failed(_)
@@ -427,6 +449,12 @@ pub fn work(
                     }
                 }
             }
+            if let Part::Image(m) = part
+                && !(1..=m).all(|k| is_done(&dir, &unit_name(n, Part::Share(k, m))))
+            {
+                still.push((n, part));
+                continue;
+            }
             let attempt = try_claim(&dir, &unit, &me, scheduler, opts.stale)
                 .with_context(|| format!("cannot claim {unit} in {}", dir.display()))?;
             let held = match attempt {
@@ -438,7 +466,7 @@ pub fn work(
                     if reported_busy.insert(unit.clone()) && !globals.quiet {
                         display.println(format!("{unit}: held by job {} on {}", c.job, c.host));
                     }
-                    still.push((n, share));
+                    still.push((n, part));
                     continue;
                 }
                 Attempt::Won(held, took_over) => {
@@ -457,13 +485,18 @@ pub fn work(
                 )?;
             }
             let mut args = vec!["render".into(), root.clone(), "--frame".into(), frame];
-            if let Some((k, m)) = share {
+            if let Part::Share(k, m) = part {
                 args.extend(["--tiles".into(), format!("{k}/{m}")]);
             }
             subcommand(&args, globals, &display)?;
             held.finish(&me)
                 .with_context(|| format!("cannot mark {unit} done in {}", dir.display()))?;
-            println!("{unit}: rendered by job {} on {}", me.job, me.host);
+            let did = if let Part::Image(_) = part {
+                "image ensured"
+            } else {
+                "rendered"
+            };
+            println!("{unit}: {did} by job {} on {}", me.job, me.host);
             mine.push(unit);
             progressed = true;
         }

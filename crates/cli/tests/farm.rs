@@ -126,8 +126,14 @@ fn concurrent_workers_render_every_frame_once_and_as_a_local_run() {
         assert!(by_unit.values().all(|&n| n == 1), "{by_unit:?}");
         assert_eq!(images(&run), want, "tiles per frame {shares}");
         // The claims say who did what.
+        // Split frames have one more unit each, their image.
+        let images_units = if shares == "1" { 0 } else { 7 };
         let claims = std::fs::read_dir(run.join("claims")).unwrap().count();
-        assert_eq!(claims, 2 * units, "one claim and one done marker per unit");
+        assert_eq!(
+            claims,
+            2 * (units + images_units),
+            "one claim and one done marker per unit"
+        );
     }
 }
 
@@ -215,4 +221,45 @@ fn a_silent_live_claim_is_taken_over_after_the_stale_timeout() {
     assert!(run.join("images/000000.png").exists());
     holder.kill().unwrap();
     holder.wait().unwrap();
+}
+
+#[test]
+fn a_frame_whose_shares_are_done_but_image_missing_gets_its_image() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = blob_scene(dir.path(), "0.04", "64, 48", 4);
+    let want = images(&reference(&scene, dir.path()));
+    // Both shares of frame 0 done, every tile checkpointed, no image: the last share died
+    // between its tiles and the image. Share 2's tiles come from a second run of the scene.
+    let (run, other) = (dir.path().join("run"), dir.path().join("other"));
+    for (r, share) in [(&run, "1/2"), (&other, "2/2")] {
+        simulate(&scene, r);
+        for stage in [
+            &["mesh", "--frame", "0"][..],
+            &["render", "--frame", "0", "--tiles", share],
+        ] {
+            let ok = liquidsim()
+                .arg(stage[0])
+                .arg(r)
+                .args(&stage[1..])
+                .status()
+                .unwrap();
+            assert!(ok.success());
+        }
+    }
+    for t in std::fs::read_dir(other.join("tiles/000000")).unwrap() {
+        let t = t.unwrap();
+        std::fs::copy(t.path(), run.join("tiles/000000").join(t.file_name())).unwrap();
+    }
+    std::fs::create_dir_all(run.join("claims")).unwrap();
+    for k in 1..=2 {
+        std::fs::write(run.join(format!("claims/000000.tiles-{k}-of-2.done")), "").unwrap();
+    }
+    assert!(!run.join("images/000000.png").exists());
+    let (out, _) = finish(worker(&run, &["--tiles-per-frame", "2"]));
+    assert!(out.contains("000000.image: image ensured"), "{out}");
+    assert!(
+        !out.contains("000000.tiles-"),
+        "the done shares are not rendered again: {out}"
+    );
+    assert_eq!(images(&run), want);
 }
