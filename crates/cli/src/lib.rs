@@ -1,4 +1,5 @@
-//! The `liquidsim` command: `check`, `convert`, `simulate`, `mesh`, `render`, `run` and `view`.
+//! The `liquidsim` command: `check`, `convert`, `simulate`, `mesh`, `render`, `run`, `view`,
+//! `cluster` and `video`.
 //!
 //! A thin library around the stage crates so that tests run the very pipeline the binary runs,
 //! in-process. Each subcommand lives in its own module with its clap `Args` and a `run` function;
@@ -10,13 +11,16 @@ use std::fmt;
 use clap::{Parser, Subcommand};
 
 pub mod check;
+pub mod cluster;
 pub mod convert;
+pub mod farm;
 pub mod mesh;
 pub mod pipeline;
 pub mod progress;
 pub mod render;
 pub mod rundir;
 pub mod simulate;
+pub mod video;
 pub mod view;
 
 /// LiquidSim: simulate liquids with particles and render them photorealistically.
@@ -53,6 +57,12 @@ pub enum Command {
     Run(pipeline::RunArgs),
     /// Show a run directory in the browser: particles, meshes, images, stats, ray trees (live).
     View(view::ViewArgs),
+    /// Run a shot on a SLURM cluster: submit the simulate and mesh+render jobs, follow them.
+    #[command(long_about = cluster::ABOUT)]
+    Cluster(cluster::ClusterArgs),
+    /// Assemble the rendered images of a run directory into a film with ffmpeg (H.264 MP4).
+    #[command(long_about = video::ABOUT)]
+    Video(video::VideoArgs),
 }
 
 /// A failure with the exit code it maps to.
@@ -113,6 +123,8 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Render(args) => render::run(&args, globals),
         Command::Run(args) => pipeline::run(&args, globals),
         Command::View(args) => view::run(&args, globals),
+        Command::Cluster(args) => cluster::run(&args, globals),
+        Command::Video(args) => video::run(&args, globals),
     };
     match cli.threads {
         Some(n) => {
