@@ -27,10 +27,14 @@ impl Camera {
         let forward = (cfg.target - cfg.position).normalize_or_zero();
         let right = forward.cross(cfg.up).normalize_or_zero();
         if forward == Vec3::ZERO || right == Vec3::ZERO || width == 0 || height == 0 {
-            return Err(RenderError::Camera(format!(
-                "position {:?}, target {:?} and up {:?} do not define a view (or the image is empty)",
-                cfg.position, cfg.target, cfg.up
-            )));
+            if width == 0 || height == 0 {
+                return Err(RenderError::EmptyImage { width, height });
+            }
+            return Err(RenderError::NoView {
+                position: cfg.position,
+                target: cfg.target,
+                up: cfg.up,
+            });
         }
         let up = right.cross(forward);
         let aspect = width as f32 / height as f32;
@@ -42,10 +46,10 @@ impl Camera {
             }
         };
         if !(half_w > 0.0 && half_h > 0.0 && half_w.is_finite() && half_h.is_finite()) {
-            return Err(RenderError::Camera(format!(
-                "field of view {}° / view plane {:?} gives no image",
-                cfg.fov_y, cfg.view_plane
-            )));
+            return Err(RenderError::NoImagePlane {
+                fov_y: cfg.fov_y,
+                view_plane: cfg.view_plane,
+            });
         }
         Ok(Camera {
             origin: cfg.position,

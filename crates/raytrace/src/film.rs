@@ -115,7 +115,7 @@ impl Film {
                 self.height,
                 image::ExtendedColorType::Rgb8,
             )
-            .map_err(|e| RenderError::Image(e.to_string()))?;
+            .map_err(|e| RenderError::Encode(e.to_string()))?;
         Ok(buf)
     }
 
@@ -139,7 +139,7 @@ impl Film {
         image
             .write()
             .to_buffered(&mut cursor)
-            .map_err(|e| RenderError::Image(e.to_string()))?;
+            .map_err(|e| RenderError::Encode(e.to_string()))?;
         let bytes = cursor.into_inner();
         atomic_write(path, |out| out.write_all(&bytes))?;
         Ok(())
@@ -157,7 +157,10 @@ impl Film {
                 px[pos.y() * *w + pos.x()] = Vec3::new(r, g, b);
             },
         )
-        .map_err(|e| RenderError::Image(format!("{}: {e}", path.display())))?;
+        .map_err(|e| RenderError::Decode {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
         let size = image.layer_data.size;
         let (_, pixels) = image.layer_data.channel_data.pixels;
         Ok(Film {

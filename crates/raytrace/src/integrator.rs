@@ -21,9 +21,48 @@ use glam::Vec3;
 use liquidsim_scene::rng::Rng;
 
 use crate::geometry::Ray;
+use crate::light::{LightSource, area_term};
 use crate::optics::{fresnel_dielectric, glossy, reflect, refract, transmittance};
+use crate::plan::LanePlan;
 use crate::sampler::pair;
-use crate::world::{Hit, HitKind, LightSource, Mat, MediumId, Surface, World};
+use crate::world::{Hit, HitKind, Mat, MediumId, Surface, World};
+
+/// How a render turns the camera samples of a pixel into radiance: the interface between the
+/// render driver (tiles, threads, checkpoints) and a light transport algorithm. [`Whitted`]
+/// is the distributed ray tracer of this module with its four-lane shortcuts.
+///
+/// [`Whitted`]: crate::whitted::Whitted
+pub trait Integrator: Sync {
+    /// The scene rendered.
+    fn world(&self) -> &World;
+
+    /// A hash of the integrator's settings beyond the world's own fingerprint (for checkpoint
+    /// validity).
+    fn fingerprint(&self) -> u64;
+
+    /// Pixel `(x, y, width)` (column, row, image width) from its `spp` samples: the mean radiance
+    /// of its valid samples and whether there was one. Rays traced are added to `rays`, every
+    /// ray given to `rec`. The result depends on the pixel alone (its own random stream).
+    #[allow(clippy::too_many_arguments)]
+    fn pixel<R: Recorder>(
+        &self,
+        camera: &crate::camera::Camera,
+        pixel: (u32, u32, u32),
+        spp: u32,
+        scratch: &mut PixelScratch,
+        rays: &mut u64,
+        rec: &mut R,
+    ) -> (Vec3, bool);
+}
+
+/// Per-thread buffers a pixel's samples are drawn into.
+#[derive(Debug, Default, Clone)]
+pub struct PixelScratch {
+    /// Sub-pixel points.
+    pub(crate) points: Vec<[f32; 2]>,
+    /// Area-light offsets.
+    pub(crate) offsets: Vec<[f32; 2]>,
+}
 
 /// Offset of secondary ray origins from the surface, in metres.
 pub const RAY_EPSILON: f32 = 1e-4;
@@ -268,28 +307,6 @@ pub(crate) fn crossing(surface: Surface, front: bool, stack: MediumStack) -> Opt
     }
 }
 
-/// The unshadowed contribution of an area-light point at offset `l` from the shaded point:
-/// direction, distance and radiance × geometry × BRDF; `None` when either side faces away.
-#[inline(always)]
-fn area_term(
-    l: Vec3,
-    normal: Vec3,
-    ns: Vec3,
-    ng: Vec3,
-    scale: Vec3,
-    brdf: &impl Fn(Vec3) -> Vec3,
-) -> Option<(Vec3, f32, Vec3)> {
-    let d2 = l.length_squared();
-    let d = d2.sqrt();
-    let ldir = l / d;
-    let cos_l = -ldir.dot(normal);
-    let cos_i = ldir.dot(ns);
-    if cos_l <= 0.0 || cos_i <= 0.0 || ldir.dot(ng) <= 0.0 {
-        return None;
-    }
-    Some((ldir, d, scale * (cos_l * cos_i / d2) * brdf(ldir)))
-}
-
 /// A shadow ray between two crossings: its transmittance so far, the parameter it goes on from,
 /// the media it is in and how many crossings it may still make.
 #[derive(Debug, Clone, Copy)]
@@ -312,6 +329,8 @@ pub struct Tracer<'a, R: Recorder> {
     pub rays: u64,
     /// Ray-tree recorder.
     pub rec: &'a mut R,
+    /// What the four-lane path may do (read by `packet`).
+    pub(crate) plan: LanePlan,
 }
 
 #[inline]
@@ -552,6 +571,8 @@ impl<R: Recorder> Tracer<'_, R> {
     }
 
     /// Direct light (Phong eq. 3.4, radiometric) and ambient at `p` seen from direction `v`.
+    /// The four-lane path has a copy of this for speed (`packet::lights4`), pinned to it bit
+    /// for bit by tests; change both together.
     #[allow(clippy::too_many_arguments)]
     fn local(
         &mut self,

@@ -13,85 +13,20 @@
 //!
 //! Units: metres; point lights in W/sr, area lights in W/(m²·sr); the film holds linear radiance.
 //!
-//! # Performance
-//! Samples go four of a pixel at a time (`packet`, structure of arrays over SSE lanes): their
-//! camera rays, their first hits on the solids and lights, and, for lanes ending on an opaque
-//! surface, the direct light with its shadow rays (point lights, and area lights of up to 64
-//! cells in all, each lane drawing its cells' jitters in the scalar order) — the floor and walls
-//! around a liquid, most of a frame's samples. Below the first hit the lanes stay together as
-//! a group (`packet/glass.rs`) for as long as they all cross the same glass ball or
-//! liquid faces between the same two media on the same side: the Fresnel split, the refracted
-//! and reflected rays, their next hits, the surfaces they land on and their shadow rays through
-//! the ball all run in lanes; lanes that part (different objects, a light seen directly, a face
-//! to skip) continue in the scalar integrator from the hits found. Every lane performs the
-//! scalar integrator's operations in the same order, so the image has the same bits either way
-//! (tested on the clear and absorbing glass spheres, a smooth-normal liquid ball and scenes
-//! with checkers, lobes, mirrors, capsules, half-spaces, glass, two lights and a liquid mesh).
-//! Groups need trees without random draws below the first hit (no glossy blur, no multi-sample
-//! area light): lanes leave a group at different depths, and their draws would otherwise come
-//! in another order; for the same reason, with multi-sample lights four lanes of which one
-//! needs the scalar integrator all go one by one. A pixel's samples are summed in four lanes
-//! (sample `s` in lane `s mod 4`, grouped or alone).
+//! # How it is built
+//! A render is the driver ([`render`](mod@render)) calling an [`Integrator`] for every pixel;
+//! the [`Whitted`] integrator traces each camera sample with the scalar tracer
+//! ([`integrator`]) or, where the render's lane plan allows it (`plan`: few solids, clear air,
+//! few light cells, no random draws below the first hit for lane groups through glass), four
+//! samples of a pixel at a time in SSE lanes (`packet`, `packet/glass.rs`), with the same bits
+//! either way. The layers import downwards only: [`geometry`] and [`bvh`] ← [`light`] and
+//! [`world`] ← [`integrator`] ← `packet` ← [`whitted`] ← [`render`](mod@render).
+//! [`World`] holds the scene prepared for tracing and knows nothing of how it is traced.
 //!
-//! Figures (criterion on the shared 2-core machine, with Mitsuba 3 timed in the same run) are in
-//! the README's table. Instruction counts (callgrind, `examples/profile.rs frame 64 64`, one
-//! thread): the glass-sphere frame went from 375.5 M to 228.5 M with four-lane primary rays
-//! (1 430 → 870 per sample), then to 134.1 M with lane groups through the glass (510 per
-//! sample): the ball's samples, 7 % of them, took 44 % of the instructions in the scalar
-//! integrator, and four sky lanes at once now return the background without per-lane work.
-//! Point and multi-sample lights in the lanes left it at 135.8 M (520 per sample). The mesh
-//! frame (`profile mesh 128 16`) went from 609 M to 479 M with the eight-wide nodes below and
-//! the lane groups through the liquid.
-//! Tried and not kept: splitting a group into the lanes on a ball and the rest (more tests
-//! than it saved); fat LTO with one codegen unit (2 % fewer instructions for a 3-minute build).
-//!
-//! Rays against the 1 M-triangle mesh are bound by memory latency (150–280 ns a load on this
-//! machine, 22 MB of eight-wide nodes and 43 MB of triangles against a 4 MB L2) as much as by
-//! instructions (IPC about 1). The hierarchy answers with leaves of up to four triangles tested
-//! together (bit-exact lanes of Möller–Trumbore), eight-wide nodes built by opening the largest
-//! child first and laid out depth first, their eight boxes tested in one AVX2 register where
-//! the CPU has it (runtime detection; the portable path does the same operations in two SSE
-//! halves, tested equal bit for bit), near and far slab faces picked from the direction's signs,
-//! a nearest-first walk, prefetches two levels ahead (each node records where its children's
-//! children start) and huge pages. Eight-wide nodes (from four-wide) and the sign-picked faces
-//! took the mesh frame (`profile mesh 128 16`, one thread, callgrind) from 609 M to 538 M
-//! instructions (the mesh walk 380 M → 289 M; `profile mesh 256 16` one thread 0.68–0.72 →
-//! 0.54–0.58 CPU s in a quiet moment, two threads 0.27–0.31 → 0.24–0.29 s interleaved with the
-//! old binary); random rays 1.8 → 2.3 M a CPU second on one thread (`bvh_stats`), about even on
-//! two (the wider nodes fetch more bytes a visit). Criterion, old and new binaries in turn on
-//! the loaded machine: incoherent 6.4 → 7.1 and 6.6 → 6.2 M rays/s, random 5.0 → 4.3 and
-//! 4.4 → 4.9 M rays/s, build 291 → 304 ms — within the noise of two runs. Samples that
-//! meet the ball still cost most: secondary and shadow rays start on the surface, so every one descends through the
-//! nodes around its origin (a ray that enters the mesh's box visits 15.5 four-wide nodes and 1.9
-//! leaves on average, or 10.1 eight-wide nodes). Still open: quantised nodes. Embree 4.4
-//! chooses the same layout for this mesh (`verbose=2`: BVH8 of uncompressed boxes over
-//! four-triangle Möller leaves, 15.9 MB of nodes and 47.3 MB of leaves against our 22.4 MB
-//! and 43 MB; its leaves are fuller, 93 % against 83 %).
-//!
-//! Against Embree: with the feature `ray-log`, `examples/frame_rays.rs` records the 2.25 M mesh
-//! queries of the `raytrace/trace/incoherent` frame and times the hierarchy alone on them;
-//! `tools/embree_packets.c` times Embree 4.4 on the same queries. On one thread, in the same
-//! hour: ours 0.29–0.33 s, Embree (AVX-512 kernels) 0.31–0.36 s one ray at a time, 0.25–0.30 s
-//! in packets of 4 or 8. The bench's 20 M rays/s would leave 0.225 CPU s for the whole frame,
-//! so no known traversal reaches it here. A hit's slot record ([`world::SlotPrim`]) carries
-//! the triangle's vertex normals: looking them up through the mesh's index and normal arrays
-//! cost two more dependent misses a hit, 10–15 % of that frame's time.
-//! Tried in session 5 and not kept: a shadow ray's later mesh crossings collected by one walk
-//! (same bits, no faster: the chord through the liquid costs the walk as much as the separate
-//! queries did), four queries walking together with per-lane node tests (0.40 s against 0.29 s
-//! on the frame's queries), the hit's slot record prefetched when the walk finds it (within
-//! the noise), one or four grandchildren prefetched instead of two (within the noise), the
-//! split cost counting four-triangle blocks instead of triangles (fuller leaves as Embree's,
-//! 78.9 k wide nodes instead of 87.6 k, no faster on the frame's queries).
-//! Tried and not kept (measured worse): whole trees in lockstep, every lane through every
-//! branch (the groups above let lanes part instead), the two children of a glass hit
-//! intersected as two lanes, single rays through the four-lane tests, the four samples of a
-//! pixel walking the mesh together (each node's children tested against the four rays in SSE
-//! lanes: 675 M instead of 600 M instructions, since a four-wide node costs one ray no more than
-//! one child costs four), shadow rays skipping their start solid, a deferred Möller–Trumbore
-//! division, leaves larger than four, child bounds computed during partitioning, builds for AVX2
-//! (`target-cpu=x86-64-v3`: 6 % less time, not worth a binary that stops on older processors;
-//! the node test now dispatches at run time instead).
+//! The measurements behind the hot paths (instruction counts, what was tried and not kept) are
+//! in `docs/performance-raytrace.md`; the instruction count of the glass-sphere frame is
+//! `valgrind --tool=callgrind target/release/examples/profile frame 64 64` on one thread
+//! (`RAYON_NUM_THREADS=1`).
 
 #![warn(missing_docs)]
 
@@ -100,11 +35,14 @@ pub mod camera;
 pub mod film;
 pub mod geometry;
 pub mod integrator;
+pub mod light;
 pub mod mesh_gen;
 pub mod optics;
 mod packet;
+mod plan;
 pub mod render;
 pub mod sampler;
+pub mod whitted;
 pub mod world;
 
 /// The mesh queries of a render (feature `ray-log`), for timing the hierarchy alone on the
@@ -140,31 +78,143 @@ use std::path::PathBuf;
 
 pub use camera::Camera;
 pub use film::Film;
-pub use integrator::{RayKind, RayRecord, RecordedHit};
+pub use integrator::{Integrator, RayKind, RayRecord, RecordedHit};
 pub use render::{
     Progress, RenderJob, RenderOutcome, clear_checkpoints, render, render_single_pixel,
-    trace_closest, trace_pixel,
+    render_with, trace_closest, trace_pixel,
 };
+pub use whitted::Whitted;
 pub use world::World;
 
 /// Why a render could not be done.
 #[derive(Debug, thiserror::Error)]
 pub enum RenderError {
-    /// The camera settings define no view.
-    #[error("camera: {0}")]
-    Camera(String),
-    /// The scene cannot be rendered as given.
-    #[error("scene: {0}")]
-    Scene(String),
-    /// A mesh is malformed or does not match the scene.
-    #[error("mesh: {0}")]
-    Mesh(String),
-    /// The job (size, samples, crop) is not renderable.
-    #[error("render job: {0}")]
-    Job(String),
-    /// An image could not be encoded or decoded.
+    /// The camera's position, target and up vector define no view direction.
+    #[error("camera: position {position:?}, target {target:?} and up {up:?} do not define a view")]
+    NoView {
+        /// Eye position.
+        position: glam::Vec3,
+        /// Point looked at.
+        target: glam::Vec3,
+        /// Up vector.
+        up: glam::Vec3,
+    },
+    /// The field of view or view plane gives an empty or infinite image plane.
+    #[error("camera: field of view {fov_y}° / view plane {view_plane:?} gives no image")]
+    NoImagePlane {
+        /// Vertical field of view in degrees.
+        fov_y: f32,
+        /// Explicit view plane size, if given.
+        view_plane: Option<[f32; 2]>,
+    },
+    /// A solid names a material the scene does not define.
+    #[error("scene: solids[{solid}] names unknown material {material:?}")]
+    UnknownMaterial {
+        /// Index of the solid.
+        solid: usize,
+        /// The name it gives.
+        material: String,
+    },
+    /// A half-space has a zero normal.
+    #[error("scene: solids[{solid}] has a zero normal")]
+    ZeroNormal {
+        /// Index of the solid.
+        solid: usize,
+    },
+    /// The preview sphere needs a fluid to take its material from.
+    #[error("scene: render.preview_sphere needs a fluid for its material")]
+    PreviewWithoutFluid,
+    /// More media than a medium index holds.
+    #[error("scene: {count} media, at most {max}")]
+    TooManyMedia {
+        /// Media in the scene.
+        count: usize,
+        /// The most a medium index can name.
+        max: usize,
+    },
+    /// An area light's edges span no area.
+    #[error("scene: lights[{light}] (area) has zero area")]
+    ZeroAreaLight {
+        /// Index of the light.
+        light: usize,
+    },
+    /// A mesh face names a fluid the scene does not have.
+    #[error("mesh: a face names fluid {fluid}, but the scene has {fluids} fluid(s)")]
+    UnknownFluid {
+        /// The fluid index on the face.
+        fluid: usize,
+        /// Fluids in the scene.
+        fluids: usize,
+    },
+    /// A mesh's arrays disagree in length or index out of range.
+    #[error("mesh: mesh {mesh} is inconsistent (array lengths or indices out of range)")]
+    InconsistentMesh {
+        /// Index of the mesh.
+        mesh: usize,
+    },
+    /// More triangles and solids than the hierarchy numbers.
+    #[error("mesh: too many triangles: {triangles} with {solids} solids (at most 2^30 in all)")]
+    TooManyTriangles {
+        /// Triangles in the meshes.
+        triangles: usize,
+        /// Bounded solids.
+        solids: usize,
+    },
+    /// The image has no pixels.
+    #[error("render job: image size must be at least 1×1, not {width}×{height}")]
+    EmptyImage {
+        /// Width asked for.
+        width: u32,
+        /// Height asked for.
+        height: u32,
+    },
+    /// Samples per pixel out of range.
+    #[error("render job: samples per pixel must lie in 1..={max}, not {spp}")]
+    SamplesOutOfRange {
+        /// Samples asked for.
+        spp: u32,
+        /// The most a pixel takes.
+        max: usize,
+    },
+    /// A zero tile edge.
+    #[error("render job: tile size must be at least 1")]
+    ZeroTile,
+    /// The crop window is empty or leaves the image.
+    #[error("render job: crop window {window:?} is empty or outside the {width}×{height} image")]
+    BadCrop {
+        /// The window `[x0, y0, x1, y1)`.
+        window: [u32; 4],
+        /// Image width.
+        width: u32,
+        /// Image height.
+        height: u32,
+    },
+    /// A pixel asked for lies outside the image.
+    #[error("render job: pixel ({x}, {y}) is outside the {width}×{height} image")]
+    PixelOutside {
+        /// Column.
+        x: u32,
+        /// Row.
+        y: u32,
+        /// Image width.
+        width: u32,
+        /// Image height.
+        height: u32,
+    },
+    /// A render thread panicked (a bug; the partial result is not trusted).
+    #[error("render job: a render thread panicked")]
+    ThreadPanicked,
+    /// An image could not be encoded.
     #[error("image: {0}")]
-    Image(String),
+    Encode(String),
+    /// An image file could not be decoded.
+    #[error("image {}: {message}", path.display())]
+    Decode {
+        /// The file.
+        path: PathBuf,
+        /// The decoder's message.
+        message: String,
+    },
     /// A file could not be read or written.
     #[error("{}: {source}", path.display())]
     Io {

@@ -8,7 +8,8 @@
 //! wrong side, lanes that part) continues in the scalar integrator from the hit found here.
 //! Four lanes on one plane, box or ball with a plain material are shaded together; mixed lanes
 //! are prepared one by one and lit together. Scenes with an absorbing atmosphere, more than a
-//! handful of solids or area lights of more than [`MAX_CELLS`] cells take the scalar path.
+//! handful of solids or area lights of more than [`MAX_CELLS`] cells take the scalar path (the
+//! render driver's [`LanePlan`](crate::plan::LanePlan)).
 //!
 //! The tests `packets_match_scalar_*` render scenes both ways and compare every pixel's bits;
 //! `four_lane_hits_are_the_scalar_hits` compares the intersection lane by lane.
@@ -18,11 +19,12 @@ use glam::{BVec4A, Vec3, Vec4};
 use crate::camera::Camera;
 use crate::geometry::{Analytic, Ray};
 use crate::integrator::{MediumStack, RAY_EPSILON, RayKind, Recorder, Tracer};
+use crate::light::LightSource;
+use crate::plan::MAX_CELLS;
 use crate::sampler::pair;
-use crate::world::{Hit, HitKind, LightSource, Surface, World};
+use crate::world::{Hit, HitKind, Surface, World};
 
 mod glass;
-pub(crate) use glass::glass_eligible;
 
 /// Four 3-vectors, one per lane.
 #[derive(Debug, Clone, Copy)]
@@ -231,29 +233,6 @@ impl Hits4 {
             kind: self.kind[i],
         })
     }
-}
-
-/// Whether the scene allows the four-lane path: few solids tested one by one, air that does not
-/// absorb (every primary ray starts in it), and area lights of at most [`MAX_CELLS`] cells in
-/// all.
-pub(crate) fn eligible(world: &World) -> bool {
-    world.object_bvh.nodes.is_empty()
-        && world.media.first().is_some_and(|m| m.sigma == Vec3::ZERO)
-        && world.settings.max_depth >= 1
-        && world.light_cells <= MAX_CELLS
-}
-
-/// The cells of a scene's multi-sample area lights, all together: the jitters a shading point
-/// draws (kept in [`World`], which the eligibility tests read).
-pub(crate) fn light_cells(world: &World) -> usize {
-    world
-        .lights
-        .iter()
-        .map(|l| match *l {
-            LightSource::Area { gx, gy, .. } if gx * gy > 1 => (gx * gy) as usize,
-            _ => 0,
-        })
-        .sum()
 }
 
 /// As [`World::intersect`] for four rays, each in its lane's `(t_min, t_max)`. The parts tested
@@ -479,7 +458,7 @@ pub(crate) fn primary4<R: Recorder>(
         weight: V3::splat(Vec3::ONE),
         kind: RayKind::Primary,
     };
-    let lanes = if world.glass_lanes && glass::crossing_together(world, &hits) {
+    let lanes = if tracer.plan.glass_lanes && glass::crossing_together(world, &hits) {
         // All four into the same glass ball or liquid: split and refracted together (`glass`).
         glass::after4(tracer, &g, &hits, offsets)
     } else {
@@ -507,7 +486,7 @@ fn shade4<R: Recorder>(
         tracer.rays += u64::from(g.live.count_ones());
         return (V3::splat(world.settings.background * Vec3::ONE), g.live);
     }
-    if world.light_cells > 0 && !all_plain(world, g, hits) {
+    if tracer.plan.light_cells > 0 && !all_plain(world, g, hits) {
         // A lane the scalar integrator takes would draw its light jitters before the plain
         // lanes draw theirs: all four go one by one, in sample order.
         return glass::one_by_one(tracer, g, hits, offsets);
@@ -534,10 +513,6 @@ fn shade4<R: Recorder>(
     }
     out
 }
-
-/// Area-light cells one lane's shading point may draw jitters for (the lights of a scene that
-/// draw more take the scalar path).
-pub(crate) const MAX_CELLS: usize = 64;
 
 /// A hit the four-lane shading takes for a lane of weight `w`: an opaque, non-mirror surface (a
 /// faint mirror too, where this lane's weight does not trace its reflection).
@@ -568,7 +543,7 @@ fn direct4<R: Recorder>(
     offsets: &[[f32; 2]],
     stack: MediumStack,
 ) -> V3 {
-    if tracer.world.light_cells == 0 {
+    if tracer.plan.light_cells == 0 {
         return lights4(tracer, sh, r4, offsets, stack, &[]);
     }
     // The cells' jitters, drawn lane after lane in the order the scalar `local` of each sample
@@ -576,7 +551,7 @@ fn direct4<R: Recorder>(
     let mut jitter = [[[0.0f32; 2]; MAX_CELLS]; 4];
     for (k, cells) in jitter.iter_mut().enumerate() {
         if sh.mask.bitmask() & (1 << k) != 0 {
-            for cell in &mut cells[..tracer.world.light_cells] {
+            for cell in &mut cells[..tracer.plan.light_cells] {
                 *cell = pair(tracer.rng);
             }
         }
@@ -586,6 +561,14 @@ fn direct4<R: Recorder>(
 
 /// [`direct4`] with the lanes' cell jitters drawn (`jitter[k][cell]`; empty without
 /// multi-sample lights).
+///
+/// This is the scalar `Tracer::local` (integrator.rs) over four lanes, kept as a second copy
+/// for speed: the point lights' and area-light cells' terms and their shadow rays run in SSE
+/// lanes, which a per-sample call of the scalar code cannot do (it took the glass-sphere frame
+/// from 375 M to 229 M instructions). The two are pinned together bit for bit by the
+/// `packets_match_scalar_*` tests (every pixel's bits and ray count, four lanes against one by
+/// one, on scenes with point lights, single- and multi-cell area lights, lobes and checkers); a
+/// change to either must be made to both.
 #[inline(always)]
 fn lights4<R: Recorder>(
     tracer: &mut Tracer<'_, R>,
@@ -1047,22 +1030,29 @@ mod tests {
 
     use super::*;
     use crate::mesh_gen::uv_sphere;
-    use crate::render::{RenderJob, RenderOutcome, render};
+    use crate::plan::LanePlan;
+    use crate::render::{RenderJob, RenderOutcome, render_with};
+    use crate::whitted::Whitted;
     use liquidsim_scene::{FaceSides, Mesh, Scene};
 
     /// Renders `world` with and without the four-lane path; every pixel must have the same bits
     /// and the same rays must be counted.
-    fn same_both_ways(mut world: World, size: u32, spp: u32) {
-        assert!(world.packets, "the scene should take the four-lane path");
+    fn same_both_ways(world: World, size: u32, spp: u32) {
+        let plan = LanePlan::new(&world);
+        assert!(plan.packets, "the scene should take the four-lane path");
         let mut job = RenderJob::from_world(&world);
         (job.width, job.height, job.spp) = (size, size, spp);
-        let run = |w: &World| match render(w, &job, None, &|_| {}) {
+        let run = |plan: LanePlan| match render_with(
+            &Whitted::new(&world).with_plan(plan),
+            &job,
+            None,
+            &|_| {},
+        ) {
             Ok(RenderOutcome::Complete { film, rays, .. }) => (film, rays),
             _ => panic!("render failed"),
         };
-        let (fast, fast_rays) = run(&world);
-        world.packets = false;
-        let (slow, slow_rays) = run(&world);
+        let (fast, fast_rays) = run(plan);
+        let (slow, slow_rays) = run(plan.scalar());
         assert_eq!(fast_rays, slow_rays, "rays traced");
         let mut lit = 0;
         for (i, (a, b)) in fast.pixels.iter().zip(&slow.pixels).enumerate() {
@@ -1086,7 +1076,7 @@ mod tests {
             let scene = liquidsim_scene::load_scene(&path).expect("bundled scene loads");
             let world = World::new(&scene, &[]).expect("world");
             assert!(
-                world.glass_lanes,
+                LanePlan::new(&world).glass_lanes,
                 "{name}: lanes should cross the ball together"
             );
             // 6 spp: one lane group of four, then two samples one by one.
@@ -1110,7 +1100,7 @@ mod tests {
             FaceSides::fluid_air(0),
         );
         let world = World::new(&scene, &[ball]).expect("world");
-        assert!(world.glass_lanes);
+        assert!(LanePlan::new(&world).glass_lanes);
         same_both_ways(world, 48, 8);
     }
 
@@ -1126,7 +1116,8 @@ mod tests {
         );
         let scene = liquidsim_scene::parse_scene(&text, &path).expect("parses");
         let world = World::new(&scene, &[]).expect("world");
-        assert!(world.packets && !world.glass_lanes);
+        let plan = LanePlan::new(&world);
+        assert!(plan.packets && !plan.glass_lanes);
         same_both_ways(world, 32, 8);
     }
 
@@ -1296,7 +1287,7 @@ max_depth = 6
         if let liquidsim_scene::Light::Area { sample_density, .. } = &mut scene.lights[0] {
             *sample_density = 256.0;
         }
-        assert!(!World::new(&scene, &meshes).expect("world").packets);
+        assert!(!LanePlan::new(&World::new(&scene, &meshes).expect("world")).packets);
     }
 
     #[test]
@@ -1313,7 +1304,8 @@ max_depth = 6
                 intensity: Vec3::splat(2.0),
             });
             let world = World::new(&scene, &meshes).expect("world");
-            assert!(world.light_cells > 1 && !world.glass_lanes);
+            let plan = LanePlan::new(&world);
+            assert!(plan.light_cells > 1 && !plan.glass_lanes);
             same_both_ways(world, 40, 8);
         }
     }

@@ -14,11 +14,9 @@ use liquidsim_scene::io::atomic_write;
 use crate::RenderError;
 use crate::camera::Camera;
 use crate::film::Film;
-use crate::integrator::{
-    MediumStack, NoRecord, RayKind, RayRecord, Recorder, Tracer, TreeRecorder,
-};
-use crate::packet;
-use crate::sampler::{MAX_SPP, pixel_rng, pixel_samples};
+use crate::integrator::{Integrator, NoRecord, PixelScratch, RayRecord, Recorder, TreeRecorder};
+use crate::sampler::MAX_SPP;
+use crate::whitted::Whitted;
 use crate::world::{Fnv, World};
 
 /// What to render: image size, samples, crop window, tiles and checkpoints.
@@ -62,26 +60,30 @@ impl RenderJob {
     fn window(&self) -> Result<[u32; 4], RenderError> {
         let w = self.crop.unwrap_or([0, 0, self.width, self.height]);
         if w[0] >= w[2] || w[1] >= w[3] || w[2] > self.width || w[3] > self.height {
-            return Err(RenderError::Job(format!(
-                "crop window {w:?} is empty or outside the {}×{} image",
-                self.width, self.height
-            )));
+            return Err(RenderError::BadCrop {
+                window: w,
+                width: self.width,
+                height: self.height,
+            });
         }
         Ok(w)
     }
 
     fn validate(&self) -> Result<(), RenderError> {
         if self.width == 0 || self.height == 0 {
-            return Err(RenderError::Job("image size must be at least 1×1".into()));
+            return Err(RenderError::EmptyImage {
+                width: self.width,
+                height: self.height,
+            });
         }
         if self.spp == 0 || self.spp as usize > MAX_SPP {
-            return Err(RenderError::Job(format!(
-                "samples per pixel must lie in 1..={MAX_SPP}, not {}",
-                self.spp
-            )));
+            return Err(RenderError::SamplesOutOfRange {
+                spp: self.spp,
+                max: MAX_SPP,
+            });
         }
         if self.tile_size == 0 {
-            return Err(RenderError::Job("tile size must be at least 1".into()));
+            return Err(RenderError::ZeroTile);
         }
         self.window().map(|_| ())
     }
@@ -110,9 +112,12 @@ impl RenderJob {
         Ok(out)
     }
 
-    fn key(&self, world: &World) -> u64 {
+    fn key(&self, world: &World, integrator: u64) -> u64 {
         let mut h = Fnv::default();
         h.write(&world.fingerprint.to_le_bytes());
+        if integrator != 0 {
+            h.write(&integrator.to_le_bytes());
+        }
         for v in [self.width, self.height, self.spp, self.tile_size] {
             h.write(&v.to_le_bytes());
         }
@@ -220,71 +225,27 @@ fn decode_tile(key: u64, rect: [u32; 4], b: &[u8]) -> Option<TileData> {
     })
 }
 
-/// Renders one pixel: the mean of its valid samples and whether there was one; rays are counted.
-#[allow(clippy::too_many_arguments)]
-fn render_pixel<R: Recorder>(
-    world: &World,
+fn render_tile<I: Integrator>(
+    integrator: &I,
     camera: &Camera,
     job: &RenderJob,
-    x: u32,
-    y: u32,
-    buf: &mut (Vec<[f32; 2]>, Vec<[f32; 2]>),
-    rays: &mut u64,
-    rec: &mut R,
-) -> (Vec3, bool) {
-    let mut rng = pixel_rng(world.settings.seed, x, y, job.width);
-    let spp = job.spp as usize;
-    pixel_samples(&mut rng, spp, &mut buf.0, &mut buf.1);
-    let mut acc = packet::Accum::default();
-    let mut tracer = Tracer {
-        world,
-        rng: &mut rng,
-        light_offset: [0.5, 0.5],
-        rays: 0,
-        rec,
-    };
-    let mut s = 0;
-    if !R::ON && world.packets {
-        // Four samples at a time (the same values as one by one, see `packet`).
-        while s + 4 <= spp {
-            let (pts, offs) = (&buf.0[s..s + 4], &buf.1[s..s + 4]);
-            packet::primary4(&mut tracer, camera, (x, y), pts, offs, &mut acc);
-            s += 4;
-        }
-    }
-    for s in s..spp {
-        let [jx, jy] = buf.0[s];
-        let ray = camera.ray(x as f32 + jx, y as f32 + jy);
-        tracer.light_offset = buf.1[s];
-        let c = tracer.radiance(
-            &ray,
-            MediumStack::default(),
-            0,
-            Vec3::ONE,
-            RayKind::Primary,
-            None,
-        );
-        acc.add(s, c);
-    }
-    *rays += tracer.rays;
-    let (sum, n) = acc.total();
-    if n > 0 {
-        (sum / n as f32, true)
-    } else {
-        (Vec3::ZERO, false)
-    }
-}
-
-fn render_tile(world: &World, camera: &Camera, job: &RenderJob, rect: [u32; 4]) -> (TileData, u64) {
+    rect: [u32; 4],
+) -> (TileData, u64) {
     let n = ((rect[2] - rect[0]) * (rect[3] - rect[1])) as usize;
     let mut pixels = Vec::with_capacity(n);
     let mut valid = Vec::with_capacity(n);
-    let mut buf = (Vec::new(), Vec::new());
+    let mut buf = PixelScratch::default();
     let mut rays = 0u64;
     for y in rect[1]..rect[3] {
         for x in rect[0]..rect[2] {
-            let (c, ok) =
-                render_pixel(world, camera, job, x, y, &mut buf, &mut rays, &mut NoRecord);
+            let (c, ok) = integrator.pixel(
+                camera,
+                (x, y, job.width),
+                job.spp,
+                &mut buf,
+                &mut rays,
+                &mut NoRecord,
+            );
             pixels.push(c);
             valid.push(ok);
         }
@@ -299,18 +260,30 @@ fn render_tile(world: &World, camera: &Camera, job: &RenderJob, rect: [u32; 4]) 
     )
 }
 
-/// Renders `job` of `world`, in parallel on the current rayon pool, reporting progress after each
-/// tile and stopping early when `cancel` becomes true.
+/// Renders `job` of `world` with the scene's integrator, in parallel on the current rayon pool,
+/// reporting progress after each tile and stopping early when `cancel` becomes true.
 pub fn render(
     world: &World,
     job: &RenderJob,
     cancel: Option<&AtomicBool>,
     progress: &(dyn Fn(Progress) + Sync),
 ) -> Result<RenderOutcome, RenderError> {
+    job.validate()?;
+    render_with(&Whitted::new(world), job, cancel, progress)
+}
+
+/// [`render`] with a given integrator.
+pub fn render_with<I: Integrator>(
+    integrator: &I,
+    job: &RenderJob,
+    cancel: Option<&AtomicBool>,
+    progress: &(dyn Fn(Progress) + Sync),
+) -> Result<RenderOutcome, RenderError> {
     use rayon::prelude::*;
+    let world = integrator.world();
     let tiles = job.tiles()?;
     let camera = Camera::new(&world.camera, job.width, job.height)?;
-    let key = job.key(world);
+    let key = job.key(world, integrator.fingerprint());
     let total = tiles.len();
     let mut results: Vec<Option<TileData>> = vec![None; total];
     if let Some(dir) = &job.checkpoint_dir {
@@ -347,7 +320,7 @@ pub fn render(
             return;
         }
         let (index, rect) = tiles[slot];
-        let (data, n) = render_tile(world, &camera, job, rect);
+        let (data, n) = render_tile(integrator, &camera, job, rect);
         if let Some(dir) = &job.checkpoint_dir {
             let bytes = encode_tile(key, &data);
             if let Err(e) = atomic_write(&tile_path(dir, index), |w| w.write_all(&bytes))
@@ -373,7 +346,7 @@ pub fn render(
     }
     let results = results
         .into_inner()
-        .map_err(|_| RenderError::Job("a render thread panicked".into()))?;
+        .map_err(|_| RenderError::ThreadPanicked)?;
     let done = results.iter().filter(|r| r.is_some()).count();
     if done < total {
         return Ok(RenderOutcome::Incomplete { done, total });
@@ -443,20 +416,20 @@ fn one_pixel<R: Recorder>(
 ) -> Result<Option<Vec3>, RenderError> {
     job.validate()?;
     if x >= job.width || y >= job.height {
-        return Err(RenderError::Job(format!(
-            "pixel ({x}, {y}) is outside the {}×{} image",
-            job.width, job.height
-        )));
+        return Err(RenderError::PixelOutside {
+            x,
+            y,
+            width: job.width,
+            height: job.height,
+        });
     }
     let camera = Camera::new(&world.camera, job.width, job.height)?;
     let mut rays = 0;
-    let (c, ok) = render_pixel(
-        world,
+    let (c, ok) = Whitted::new(world).pixel(
         &camera,
-        job,
-        x,
-        y,
-        &mut (Vec::new(), Vec::new()),
+        (x, y, job.width),
+        job.spp,
+        &mut PixelScratch::default(),
         &mut rays,
         rec,
     );

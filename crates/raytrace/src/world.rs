@@ -1,7 +1,8 @@
 //! The scene prepared for tracing: resolved materials and media, the liquid meshes' triangles
 //! under a BVH (stored in its leaf order beside their media), the scene's bounded solids beside it
 //! (tested one by one when few, else under a BVH of their own), half-spaces as infinite planes,
-//! point and rectangular area lights (SPEC §3).
+//! the lights ([`crate::light`]) (SPEC §3). It depends on nothing above it: how a render traces
+//! the world (four lanes or one, photons or none) is the render driver's plan.
 //!
 //! Media: index 0 is air (n = 1, no absorption); fluid `i` of the scene is medium `1 + i`; each
 //! transparent solid has its own medium from its material. A mesh triangle's [`FaceSides`] name the
@@ -9,13 +10,12 @@
 //! interfaces.
 
 use glam::Vec3;
-use liquidsim_scene::{
-    Checker, FaceSides, Light, Material, Medium, Mesh, RenderSettings, Scene, Shape,
-};
+use liquidsim_scene::{Checker, FaceSides, Material, Medium, Mesh, RenderSettings, Scene, Shape};
 
 use crate::RenderError;
 use crate::bvh::Bvh;
 use crate::geometry::{Analytic, Plane, Ray, TriAccel, slab_hit, sphere_hit};
+use crate::light::LightSource;
 
 /// Up to this many analytic objects are tested one by one; more get their own BVH.
 const SMALL_SCENE: usize = 4;
@@ -177,46 +177,6 @@ impl Direct {
     }
 }
 
-/// A light prepared for sampling.
-#[derive(Debug, Clone, Copy)]
-pub enum LightSource {
-    /// Point light: position and radiant intensity (W/sr).
-    Point {
-        /// Position.
-        position: Vec3,
-        /// Intensity per channel in W/sr.
-        intensity: Vec3,
-    },
-    /// One-sided parallelogram emitting along `normal`.
-    Area {
-        /// Centre.
-        center: Vec3,
-        /// Half edge.
-        u: Vec3,
-        /// Other half edge.
-        v: Vec3,
-        /// Unit normal `u × v`.
-        normal: Vec3,
-        /// Area in m².
-        area: f32,
-        /// Radiance per channel in W/(m²·sr).
-        radiance: Vec3,
-        /// Sample grid columns.
-        gx: u32,
-        /// Sample grid rows.
-        gy: u32,
-        /// `u / |u|²`: a point's offset from the centre dotted with it is its coordinate along
-        /// `u` (±1 at the edges).
-        u_dual: Vec3,
-        /// `v / |v|²`, likewise.
-        v_dual: Vec3,
-        /// Radiance times the area of one grid cell (a sample's weight before geometry).
-        sample_radiance: Vec3,
-        /// `1 / gx`, `1 / gy`.
-        inv_grid: [f32; 2],
-    },
-}
-
 /// A triangle in BVH slot order: all that shading needs of a hit on it, in one cache line (the
 /// hierarchy holds the triangle itself for intersection). Its vertex normals are copied here
 /// rather than looked up through the mesh's index and normal arrays: on a 1 M-triangle mesh
@@ -309,22 +269,13 @@ pub struct World {
     tri_count: u32,
     /// A hash of everything that determines the image (for checkpoint validity).
     pub fingerprint: u64,
-    /// Whether primary rays may be traced four at a time (see `packet`).
-    pub(crate) packets: bool,
-    /// Whether the four-lane path may keep lanes together through glass balls and liquids (no
-    /// random draws below the first hit: see `packet::glass_eligible`).
-    pub(crate) glass_lanes: bool,
-    /// Cells of the multi-sample area lights in all (`packet::light_cells`).
-    pub(crate) light_cells: usize,
 }
 
 fn medium_of(m: Medium, fluids: usize) -> Result<MediumId, RenderError> {
     match m.fluid_index() {
         None => Ok(0),
         Some(i) if i < fluids => Ok(1 + i as MediumId),
-        Some(i) => Err(RenderError::Mesh(format!(
-            "a face names fluid {i}, but the scene has {fluids} fluid(s)"
-        ))),
+        Some(i) => Err(RenderError::UnknownFluid { fluid: i, fluids }),
     }
 }
 
@@ -360,9 +311,16 @@ impl World {
             }
             let mat = match &solid.material {
                 None => None,
-                Some(name) => Some(scene.material(name).ok_or_else(|| {
-                    RenderError::Scene(format!("solids[{i}] names unknown material {name:?}"))
-                })?),
+                Some(name) => {
+                    Some(
+                        scene
+                            .material(name)
+                            .ok_or_else(|| RenderError::UnknownMaterial {
+                                solid: i,
+                                material: name.clone(),
+                            })?,
+                    )
+                }
             };
             let mat_index = match mat {
                 None => 0,
@@ -375,7 +333,7 @@ impl World {
                 Shape::HalfSpace { point, normal } => {
                     let n = normal.normalize_or_zero();
                     if n == Vec3::ZERO {
-                        return Err(RenderError::Scene(format!("solids[{i}] has a zero normal")));
+                        return Err(RenderError::ZeroNormal { solid: i });
                     }
                     planes.push((Plane { point, normal: n }, mat_index));
                 }
@@ -415,9 +373,7 @@ impl World {
         }
         if let Some(ps) = scene.render.preview_sphere {
             if scene.fluids.is_empty() {
-                return Err(RenderError::Scene(
-                    "render.preview_sphere needs a fluid for its material".into(),
-                ));
+                return Err(RenderError::PreviewWithoutFluid);
             }
             objects.push(Object {
                 shape: Analytic::Sphere {
@@ -429,52 +385,18 @@ impl World {
             object_labels.push(format!("preview sphere ({})", scene.fluids[0].name));
         }
         if media.len() > MediumId::MAX as usize {
-            return Err(RenderError::Scene("too many media".into()));
+            return Err(RenderError::TooManyMedia {
+                count: media.len(),
+                max: MediumId::MAX as usize,
+            });
         }
 
-        let mut lights = Vec::new();
-        for l in &scene.lights {
-            match *l {
-                Light::Point {
-                    position,
-                    intensity,
-                } => lights.push(LightSource::Point {
-                    position,
-                    intensity,
-                }),
-                Light::Area {
-                    center,
-                    u,
-                    v,
-                    radiance,
-                    sample_density,
-                } => {
-                    let cross = u.cross(v);
-                    let area = 4.0 * cross.length();
-                    if area <= 0.0 {
-                        return Err(RenderError::Scene("an area light has zero area".into()));
-                    }
-                    let n = (area * sample_density).round().clamp(1.0, 65536.0);
-                    let ratio = (u.length() / v.length().max(1e-12)).clamp(1e-3, 1e3);
-                    let gx = ((n * ratio).sqrt().round() as u32).max(1);
-                    let gy = ((n / gx as f32).round() as u32).max(1);
-                    lights.push(LightSource::Area {
-                        center,
-                        u,
-                        v,
-                        normal: cross.normalize(),
-                        area,
-                        radiance,
-                        gx,
-                        gy,
-                        u_dual: u / u.length_squared(),
-                        v_dual: v / v.length_squared(),
-                        sample_radiance: radiance * (area / (gx * gy) as f32),
-                        inv_grid: [1.0 / gx as f32, 1.0 / gy as f32],
-                    });
-                }
-            }
-        }
+        let lights = scene
+            .lights
+            .iter()
+            .enumerate()
+            .map(|(i, l)| LightSource::new(i, l))
+            .collect::<Result<Vec<_>, _>>()?;
 
         // Concatenate the meshes.
         let mut positions = Vec::new();
@@ -483,9 +405,7 @@ impl World {
         let mut sides = Vec::new();
         for (k, m) in meshes.iter().enumerate() {
             if !m.is_consistent() {
-                return Err(RenderError::Mesh(format!(
-                    "mesh {k} is inconsistent (array lengths or indices out of range)"
-                )));
+                return Err(RenderError::InconsistentMesh { mesh: k });
             }
             let base = positions.len() as u32;
             positions.extend_from_slice(&m.positions);
@@ -498,11 +418,10 @@ impl World {
         let tri_count = triangles.len() as u32;
         // The hierarchy pads every leaf to four slots numbered in 32 bits: fewer than 2³⁰.
         if triangles.len() + objects.len() >= 1 << 30 {
-            return Err(RenderError::Mesh(format!(
-                "too many triangles: {} with {} solids (at most 2^30 in all)",
-                triangles.len(),
-                objects.len()
-            )));
+            return Err(RenderError::TooManyTriangles {
+                triangles: triangles.len(),
+                solids: objects.len(),
+            });
         }
         let bounds: Vec<(Vec3, Vec3)> = {
             use rayon::prelude::*;
@@ -564,14 +483,8 @@ impl World {
             direct,
             tri_count,
             fingerprint: 0,
-            packets: false,
-            glass_lanes: false,
-            light_cells: 0,
         };
         world.fingerprint = world.compute_fingerprint(scene);
-        world.light_cells = crate::packet::light_cells(&world);
-        world.packets = crate::packet::eligible(&world);
-        world.glass_lanes = crate::packet::glass_eligible(&world);
         Ok(world)
     }
 

@@ -23,14 +23,6 @@ use crate::integrator::{
 use crate::optics::transmittance;
 use crate::world::{Hit, HitKind, Surface, World};
 
-/// Whether the scene lets lanes stay together below the first hit: nothing draws a random
-/// number there (no blurred material or medium, no multi-sample area light).
-pub(crate) fn glass_eligible(world: &World) -> bool {
-    world.materials.iter().all(|m| m.blur == 0.0)
-        && world.media.iter().all(|m| m.blur == 0.0)
-        && world.light_cells == 0
-}
-
 /// The analytic ball of a transparent solid every lane in `live` hit: its centre, radius and
 /// surface.
 #[inline(always)]

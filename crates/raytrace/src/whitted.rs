@@ -1,0 +1,101 @@
+//! The distributed Whitted ray tracer as an [`Integrator`]: each camera sample is traced by the
+//! scalar [`Tracer`], or four samples of a pixel at a time by the four-lane path (`packet`)
+//! where the render's [`LanePlan`] allows it, with the same bits either way.
+
+use glam::Vec3;
+
+use crate::camera::Camera;
+use crate::integrator::{Integrator, MediumStack, PixelScratch, RayKind, Recorder, Tracer};
+use crate::packet;
+use crate::plan::LanePlan;
+use crate::sampler::{pixel_rng, pixel_samples};
+use crate::world::World;
+
+/// The Whitted-style integrator of a world.
+#[derive(Debug, Clone)]
+pub struct Whitted<'w> {
+    world: &'w World,
+    plan: LanePlan,
+}
+
+impl<'w> Whitted<'w> {
+    /// The integrator for `world`, with the lane plan the world allows.
+    pub fn new(world: &'w World) -> Whitted<'w> {
+        Whitted {
+            world,
+            plan: LanePlan::new(world),
+        }
+    }
+
+    /// The same integrator with another lane plan (tests compare lanes against scalar).
+    #[cfg(test)]
+    pub(crate) fn with_plan(mut self, plan: LanePlan) -> Whitted<'w> {
+        self.plan = plan;
+        self
+    }
+}
+
+impl Integrator for Whitted<'_> {
+    fn world(&self) -> &World {
+        self.world
+    }
+
+    fn fingerprint(&self) -> u64 {
+        0
+    }
+
+    fn pixel<R: Recorder>(
+        &self,
+        camera: &Camera,
+        (x, y, width): (u32, u32, u32),
+        spp: u32,
+        scratch: &mut PixelScratch,
+        rays: &mut u64,
+        rec: &mut R,
+    ) -> (Vec3, bool) {
+        let world = self.world;
+        let mut rng = pixel_rng(world.settings.seed, x, y, width);
+        let spp = spp as usize;
+        let buf = scratch;
+        pixel_samples(&mut rng, spp, &mut buf.points, &mut buf.offsets);
+        let mut acc = packet::Accum::default();
+        let mut tracer = Tracer {
+            world,
+            rng: &mut rng,
+            light_offset: [0.5, 0.5],
+            rays: 0,
+            rec,
+            plan: self.plan,
+        };
+        let mut s = 0;
+        if !R::ON && self.plan.packets {
+            // Four samples at a time (the same values as one by one, see `packet`).
+            while s + 4 <= spp {
+                let (pts, offs) = (&buf.points[s..s + 4], &buf.offsets[s..s + 4]);
+                packet::primary4(&mut tracer, camera, (x, y), pts, offs, &mut acc);
+                s += 4;
+            }
+        }
+        for s in s..spp {
+            let [jx, jy] = buf.points[s];
+            let ray = camera.ray(x as f32 + jx, y as f32 + jy);
+            tracer.light_offset = buf.offsets[s];
+            let c = tracer.radiance(
+                &ray,
+                MediumStack::default(),
+                0,
+                Vec3::ONE,
+                RayKind::Primary,
+                None,
+            );
+            acc.add(s, c);
+        }
+        *rays += tracer.rays;
+        let (sum, n) = acc.total();
+        if n > 0 {
+            (sum / n as f32, true)
+        } else {
+            (Vec3::ZERO, false)
+        }
+    }
+}
