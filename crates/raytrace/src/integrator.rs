@@ -23,6 +23,7 @@ use liquidsim_scene::rng::Rng;
 use crate::geometry::Ray;
 use crate::light::{LightSource, area_term};
 use crate::optics::{fresnel_dielectric, glossy, reflect, refract, transmittance};
+use crate::photon::CausticMap;
 use crate::plan::LanePlan;
 use crate::sampler::pair;
 use crate::world::{Hit, HitKind, Mat, MediumId, Surface, World};
@@ -331,6 +332,9 @@ pub struct Tracer<'a, R: Recorder> {
     pub rec: &'a mut R,
     /// What the four-lane path may do (read by `packet`).
     pub(crate) plan: LanePlan,
+    /// The caustic photon map, when caustics are on: gathered at every diffuse hit, and shadow
+    /// rays stop at transparent surfaces (their light arrives as photons).
+    pub(crate) caustics: Option<&'a CausticMap>,
 }
 
 #[inline]
@@ -668,6 +672,10 @@ impl<R: Recorder> Tracer<'_, R> {
                 }
             }
         }
+        if let Some(map) = self.caustics {
+            // Light focused through glass and liquid: Lambert × the photons' irradiance.
+            c += diffuse * map.irradiance(p, ng);
+        }
         c
     }
 
@@ -757,7 +765,9 @@ impl<R: Recorder> Tracer<'_, R> {
                     },
                 );
             }
-            let Some(cr) = crossing(surface, front, stack) else {
+            let Some(cr) = crossing(surface, front, stack).filter(|_| self.caustics.is_none())
+            else {
+                // Opaque, or transparent with caustics on (light through it comes as photons).
                 self.rec.finish(id, Some(Vec3::ZERO));
                 return Vec3::ZERO;
             };

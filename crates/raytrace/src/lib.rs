@@ -22,6 +22,8 @@
 //! either way. The layers import downwards only: [`geometry`] and [`bvh`] ← [`light`] and
 //! [`world`] ← [`integrator`] ← `packet` ← [`whitted`] ← [`render`](mod@render).
 //! [`World`] holds the scene prepared for tracing and knows nothing of how it is traced.
+//! Caustics ([`photon`]): a photon map built before the pixels, in a fixed order, and read by
+//! the tracer at every diffuse hit.
 //!
 //! The measurements behind the hot paths (instruction counts, what was tried and not kept) are
 //! in `docs/performance-raytrace.md`; the instruction count of the glass-sphere frame is
@@ -39,6 +41,7 @@ pub mod light;
 pub mod mesh_gen;
 pub mod optics;
 mod packet;
+pub mod photon;
 mod plan;
 pub mod render;
 pub mod sampler;

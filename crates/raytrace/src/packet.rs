@@ -639,6 +639,17 @@ fn lights4<R: Recorder>(
             }
         }
     }
+    if let Some(map) = tracer.caustics {
+        // As the scalar `local`: Lambert × the caustic photons' irradiance, lane by lane.
+        let mut lanes = [Vec3::ZERO; 4];
+        for (k, lane) in lanes.iter_mut().enumerate() {
+            *lane = c.lane(k);
+            if sh.mask.bitmask() & (1 << k) != 0 {
+                *lane += sh.diffuse.lane(k) * map.irradiance(sh.p.lane(k), sh.ng.lane(k));
+            }
+        }
+        c = V3::lanes(lanes);
+    }
     c
 }
 
@@ -726,6 +737,13 @@ fn light_point<R: Recorder>(
                 glass |= 1 << k;
             }
         }
+    }
+    if tracer.caustics.is_some() {
+        // As the scalar shadow ray with caustics on: transparent surfaces stop it.
+        for (k, d) in dark.iter_mut().enumerate() {
+            *d |= glass & (1 << k) != 0;
+        }
+        glass = 0;
     }
     tracer.rays += u64::from((lit_bits & !glass).count_ones());
     let dark = BVec4A::from_array(dark);

@@ -7,6 +7,7 @@ use glam::Vec3;
 use crate::camera::Camera;
 use crate::integrator::{Integrator, MediumStack, PixelScratch, RayKind, Recorder, Tracer};
 use crate::packet;
+use crate::photon::CausticMap;
 use crate::plan::LanePlan;
 use crate::sampler::{pixel_rng, pixel_samples};
 use crate::world::World;
@@ -16,15 +17,24 @@ use crate::world::World;
 pub struct Whitted<'w> {
     world: &'w World,
     plan: LanePlan,
+    caustics: Option<CausticMap>,
 }
 
 impl<'w> Whitted<'w> {
-    /// The integrator for `world`, with the lane plan the world allows.
+    /// The integrator for `world`, with the lane plan the world allows and, when the scene
+    /// asks for caustics and has transparent objects, its caustic photon map (traced here, in
+    /// parallel, the same for any number of threads).
     pub fn new(world: &'w World) -> Whitted<'w> {
         Whitted {
             world,
             plan: LanePlan::new(world),
+            caustics: CausticMap::build(world),
         }
+    }
+
+    /// The caustic photon map, if any.
+    pub fn caustic_map(&self) -> Option<&CausticMap> {
+        self.caustics.as_ref()
     }
 
     /// The same integrator with another lane plan (tests compare lanes against scalar).
@@ -66,6 +76,7 @@ impl Integrator for Whitted<'_> {
             rays: 0,
             rec,
             plan: self.plan,
+            caustics: self.caustics.as_ref(),
         };
         let mut s = 0;
         if !R::ON && self.plan.packets {

@@ -211,3 +211,72 @@ fn absorbing_sphere_tints_like_mitsuba_volpath() {
         assert!((c - 1.0).abs() < 0.15, "channel ratio {ratio:?}");
     }
 }
+
+/// The caustic mask (white = in): floor pixels in the sphere's full shadow where Mitsuba's
+/// 1024-spp path image is bright.
+fn caustic_mask() -> (Vec<bool>, u32, u32) {
+    let img = image::open(root().join("tests/data/mitsuba/glass_sphere_caustic_mask.png"))
+        .expect("caustic mask")
+        .to_luma8();
+    let (w, h) = img.dimensions();
+    (img.pixels().map(|p| p.0[0] > 127).collect(), w, h)
+}
+
+/// Mean absolute relative difference of `img` against `reference` over the 4 × 4-pixel blocks
+/// lying wholly inside `mask`, the relative difference of the total energy in the mask and
+/// the number of such blocks.
+fn caustic_error(img: &Film, reference: &Film, mask: &[bool], w: u32, h: u32) -> (f64, f64, usize) {
+    let (mut abs, mut blocks) = (0.0f64, 0usize);
+    for by in 0..h / 4 {
+        for bx in 0..w / 4 {
+            let idx = |dx: u32, dy: u32| ((4 * by + dy) * w + 4 * bx + dx) as usize;
+            if !(0..16).all(|k| mask[idx(k % 4, k / 4)]) {
+                continue;
+            }
+            let (mut a, mut b) = (0.0f64, 0.0f64);
+            for k in 0..16 {
+                a += lum(img.pixels[idx(k % 4, k / 4)]) as f64;
+                b += lum(reference.pixels[idx(k % 4, k / 4)]) as f64;
+            }
+            abs += ((a - b) / b).abs();
+            blocks += 1;
+        }
+    }
+    let (mut a, mut b) = (0.0f64, 0.0f64);
+    for (i, &m) in mask.iter().enumerate() {
+        if m {
+            a += lum(img.pixels[i]) as f64;
+            b += lum(reference.pixels[i]) as f64;
+        }
+    }
+    (abs / blocks as f64, (a - b) / b, blocks)
+}
+
+#[test]
+fn glass_sphere_caustic_agrees_with_mitsuba() {
+    // The caustic under the ball at the scene's default photon settings: averaged over 4 × 4
+    // blocks inside the mask within 5 % of Mitsuba's 1024-spp path image (Mitsuba's own 64-spp
+    // image: 9.6 %), the mask's total energy within 3 % (Mitsuba 64 spp: 0.4 %).
+    let path = reference("glass_sphere_path_1024spp.exr");
+    let mitsuba64 = reference("glass_sphere_path_64spp.exr");
+    let (mask, w, h) = caustic_mask();
+    assert_eq!((w, h), (path.width, path.height));
+    let (mb, me, blocks) = caustic_error(&mitsuba64, &path, &mask, w, h);
+    println!(
+        "caustic mask: {} pixels, {blocks} whole 4x4 blocks; Mitsuba 64 spp vs 1024: block error {:.2} %, energy {:+.2} %",
+        mask.iter().filter(|&&m| m).count(),
+        100.0 * mb,
+        100.0 * me
+    );
+    let (world, ours) = render_scene("glass_sphere.toml");
+    assert!(world.settings.caustics, "caustics are on by default");
+    let (b, e, _) = caustic_error(&ours, &path, &mask, w, h);
+    println!(
+        "ours vs Mitsuba 1024 path in the caustic: block error {:.2} %, energy {:+.2} %",
+        100.0 * b,
+        100.0 * e
+    );
+    assert!(blocks > 50, "too few blocks: {blocks}");
+    assert!(e.abs() <= 0.03, "caustic energy {:+.2} %", 100.0 * e);
+    assert!(b <= 0.05, "caustic block error {:.2} %", 100.0 * b);
+}

@@ -501,6 +501,19 @@ pub struct RenderSettings {
     /// Optional preview sphere (thesis key `0`).
     #[serde(default)]
     pub preview_sphere: Option<PreviewSphere>,
+    /// Caustics by photon mapping: light focused on diffuse surfaces through glass and liquid.
+    /// When on, shadow rays stop at transparent surfaces and the light that crosses them comes
+    /// from the caustic photon map instead. Default true (no effect in scenes without glass or
+    /// liquid).
+    #[serde(default = "yes")]
+    pub caustics: bool,
+    /// Caustic photons emitted towards the transparent objects per frame. Default 2 000 000.
+    #[serde(default = "default_photons")]
+    pub photons: u32,
+    /// Radius in metres of the disc over which photons are gathered at a diffuse hit (larger:
+    /// smoother, more blurred caustics). Default 0.01 m.
+    #[serde(default = "default_gather_radius")]
+    pub gather_radius: f32,
 }
 
 /// Surface extraction settings.
@@ -528,6 +541,12 @@ pub struct MeshSettings {
     pub clip_solids: bool,
 }
 
+fn default_photons() -> u32 {
+    2_000_000
+}
+fn default_gather_radius() -> f32 {
+    0.01
+}
 fn yes() -> bool {
     true
 }
@@ -638,6 +657,9 @@ impl Default for RenderSettings {
             tile_size: default_tile_size(),
             seed: 0,
             preview_sphere: None,
+            caustics: true,
+            photons: default_photons(),
+            gather_radius: default_gather_radius(),
         }
     }
 }

@@ -622,6 +622,14 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
     if r.tile_size == 0 {
         c.fail("render.tile_size", 0, "must be at least 1");
     }
+    if r.caustics && !(1..=100_000_000).contains(&r.photons) {
+        c.fail(
+            "render.photons",
+            r.photons,
+            "must lie in 1..=100000000 when render.caustics is on",
+        );
+    }
+    c.positive("render.gather_radius", r.gather_radius);
     if let Some(ps) = &r.preview_sphere {
         c.vec("render.preview_sphere.center", ps.center);
         c.positive("render.preview_sphere.radius", ps.radius);
