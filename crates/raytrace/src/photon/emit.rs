@@ -107,7 +107,7 @@ fn pairs(world: &World, targets: &[Target]) -> Vec<Pair> {
         p.prob = p.prob.max(floor);
     }
     let total: f32 = out.iter().map(|p| p.prob).sum();
-    if !(total > 0.0) {
+    if total.is_nan() || total <= 0.0 {
         return Vec::new();
     }
     let mut acc = 0.0;
@@ -335,5 +335,159 @@ mod tests {
         assert!(inside > n * 99 / 100, "{inside} of {n}");
         // From inside a target: the whole sphere of directions.
         assert_eq!(cone(t.center, t).0, -1.0);
+    }
+}
+
+#[cfg(test)]
+mod optics_tests {
+    //! Photon paths against paraxial optics and radiometry on paper.
+    use std::path::Path;
+
+    use super::*;
+    use liquidsim_scene::parse_scene;
+
+    /// A world with `solids` (TOML) over a diffuse floor whose top is at `floor_y`.
+    fn world(floor_y: f32, solids: &str, sigma: &str) -> World {
+        let text = format!(
+            r#"
+name = "optics"
+[simulation]
+frames = 1
+domain = {{ min = [-5.0, -5.0, -5.0], max = [5.0, 5.0, 5.0] }}
+[[fluids]]
+name = "unused"
+spacing = 0.05
+[[materials]]
+name = "floor"
+diffuse = [0.5, 0.5, 0.5]
+[[materials]]
+name = "glass"
+transparent = true
+refractive_index = 1.5
+diffuse = [0.0, 0.0, 0.0]
+{sigma}
+[[solids]]
+shape = {{ kind = "box", min = [-20.0, {lo}, -20.0], max = [20.0, {floor_y}, 20.0] }}
+material = "floor"
+{solids}
+[camera]
+position = [0.0, 1.0, 4.0]
+target = [0.0, 0.0, 0.0]
+[[lights]]
+kind = "point"
+position = [0.0, 50.0, 0.0]
+intensity = [1.0, 1.0, 1.0]
+"#,
+            lo = floor_y - 0.1
+        );
+        let scene = parse_scene(&text, Path::new("optics.toml")).expect("scene parses");
+        World::new(&scene, &[]).expect("world")
+    }
+
+    const BALL: &str = r#"[[solids]]
+shape = { kind = "sphere", center = [0.0, 1.0, 0.0], radius = 0.5 }
+material = "glass""#;
+
+    /// Paraxial rays straight down onto the ball (heights up to `h_max` from the axis, over
+    /// all azimuths), each with its own stream; the photons they leave on the floor.
+    fn paraxial(world: &World, h_max: f32, n: u32) -> (Vec<Photon>, u32) {
+        let mut out = Vec::new();
+        for i in 0..n {
+            let mut rng = Rng::stream(7, i as u64);
+            let h = h_max * ((i % 16) as f32 + 0.5) / 16.0;
+            let phi = 2.0 * std::f32::consts::PI * (i / 16) as f32 / (n / 16) as f32;
+            let o = Vec3::new(h * phi.cos(), 3.0, h * phi.sin());
+            trace(world, Ray::new(o, -Vec3::Y), Vec3::ONE, &mut rng, &mut out);
+        }
+        (out, n)
+    }
+
+    /// The median distance of the photons from the axis (the few that reflected inside the
+    /// ball land far away and do not move it).
+    fn median_radius(ph: &[Photon]) -> f32 {
+        let mut r: Vec<f32> = ph
+            .iter()
+            .map(|p| (p.position.x * p.position.x + p.position.z * p.position.z).sqrt())
+            .collect();
+        r.sort_by(f32::total_cmp);
+        r[r.len() / 2]
+    }
+
+    #[test]
+    fn a_ball_focuses_paraxial_light_where_paraxial_optics_puts_it() {
+        // f = nR / (2(n − 1)) from the centre: 1.5 · 0.5 / 1 = 0.75 m, so the focal plane is
+        // y = 1 − 0.75 = 0.25. Rays within 2 % of R of the axis meet there in a spot (median
+        // distance from the axis) under 10 µm, twenty times smaller than 5 cm above or below.
+        let (n, r) = (1.5f32, 0.5f32);
+        let f = n * r / (2.0 * (n - 1.0));
+        let y_focus = 1.0 - f;
+        let spot = |y: f32| {
+            let (ph, _) = paraxial(&world(y, BALL, ""), 0.02 * r, 1024);
+            assert!(ph.len() > 800, "{} photons reached the floor", ph.len());
+            median_radius(&ph)
+        };
+        let (at, above, below) = (spot(y_focus), spot(y_focus + 0.05), spot(y_focus - 0.05));
+        println!("median spot radius: {at:.2e} m at f, {above:.2e} above, {below:.2e} below");
+        assert!(at < 1e-5, "spot at the focus {at} m");
+        assert!(
+            above > 20.0 * at && below > 20.0 * at,
+            "{above} {at} {below}"
+        );
+    }
+
+    #[test]
+    fn an_absorbing_ball_colours_its_caustic_by_beer_lambert() {
+        // Paraxial chords are 2R long: the focused light keeps e^(−σ·2R) of its power per
+        // channel (the same streams make the same Fresnel choices in both balls).
+        let sigma = Vec3::new(1.2, 0.25, 0.12);
+        let y = 0.25;
+        let clear = world(y, BALL, "");
+        let absorbing = world(
+            y,
+            BALL,
+            "molar_absorptivity = [1.2, 0.25, 0.12]\nconcentration = 1.0",
+        );
+        assert!(absorbing.media.iter().any(|m| m.sigma == sigma), "σ = ε·c");
+        let total = |w: &World| {
+            paraxial(w, 0.01, 1024)
+                .0
+                .iter()
+                .fold(Vec3::ZERO, |a, p| a + p.power)
+        };
+        let ratio = total(&absorbing) / total(&clear);
+        let expected = (-sigma * 2.0 * 0.5).exp();
+        println!("caustic colour {ratio} against e^(-σ 2R) = {expected}");
+        for (a, b) in ratio.to_array().iter().zip(expected.to_array()) {
+            assert!((a / b - 1.0).abs() < 0.002, "{ratio} vs {expected}");
+        }
+    }
+
+    #[test]
+    fn a_clear_slab_passes_two_fresnel_transmissions_to_the_floor() {
+        // A wide 5 cm slab of n = 1.5 under a point light 50 m above: the light meets it within
+        // 2.3° of the normal, where F = ((n − 1)/(n + 1))² = 0.04. The floor receives the
+        // power incident on the slab's top times (1 − F)² (plus 0.2 % from internal
+        // reflections, Σ F^2k).
+        let slab = r#"[[solids]]
+shape = { kind = "box", min = [-2.0, 0.5, -2.0], max = [2.0, 0.55, 2.0] }
+material = "glass""#;
+        let w = world(0.0, slab, "");
+        let count = 400_000;
+        let photons = trace_photons(&w, count, 1);
+        let on_floor: f64 = photons.iter().map(|p| p.power.x as f64).sum();
+        // Power on the top face: I · Ω of a 4 m × 4 m square seen from 49.45 m above its centre.
+        let (a, d) = (2.0f64, 50.0f64 - 0.55);
+        let omega = 4.0 * (a * a / (d * (2.0 * a * a + d * d).sqrt())).atan();
+        let f0 = (0.5f64 / 2.5).powi(2);
+        let t2 = (1.0 - f0).powi(2);
+        let expected = omega * t2 * (1.0 + f0 * f0 / (1.0 - f0 * f0));
+        println!(
+            "slab: {} photons on the floor, {on_floor:.6} W against {expected:.6} W",
+            photons.len()
+        );
+        assert!(
+            (on_floor / expected - 1.0).abs() < 0.01,
+            "{on_floor} W vs {expected} W"
+        );
     }
 }

@@ -72,7 +72,7 @@ impl CausticMap {
     /// the world has no transparent object or no light.
     pub fn build(world: &World) -> Option<CausticMap> {
         let s = &world.settings;
-        if !s.caustics || s.photons == 0 || !(s.gather_radius > 0.0) {
+        if !s.caustics || s.photons == 0 || s.gather_radius.is_nan() || s.gather_radius <= 0.0 {
             return None;
         }
         if super::emit::targets(world).is_empty() || world.lights.is_empty() {
