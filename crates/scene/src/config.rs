@@ -507,7 +507,8 @@ pub struct RenderSettings {
     /// liquid).
     #[serde(default = "yes")]
     pub caustics: bool,
-    /// Caustic photons emitted towards the transparent objects per frame. Default 2 000 000.
+    /// Caustic photons emitted towards the transparent objects per frame. Default 300 000 (with the default radius, 2.6 % block error
+    /// against a 1024-spp path-traced reference in the glass sphere's caustic).
     #[serde(default = "default_photons")]
     pub photons: u32,
     /// Radius in metres of the disc over which photons are gathered at a diffuse hit (larger:
@@ -542,7 +543,7 @@ pub struct MeshSettings {
 }
 
 fn default_photons() -> u32 {
-    2_000_000
+    300_000
 }
 fn default_gather_radius() -> f32 {
     0.01

@@ -1,11 +1,12 @@
 //! The caustic radiance estimate at a diffuse point (Jensen 2001, eq. 7.6 with a disc
 //! kernel): E(x) ≈ Σ Φ_p / (π r²) over the photons within r of x on a surface facing the same
 //! way (normals within 60°, so a corner does not leak light round it); the tracer multiplies E
-//! by the Lambert BRDF ρ/π. The photons of the 27 cells around x are summed in map order.
+//! by the Lambert BRDF ρ/π. The photons of the (at most eight) cells the disc meets are summed
+//! four at a time in map order, each lane into its own partial sum, the four added last.
 
-use glam::Vec3;
+use glam::{Vec3, Vec4};
 
-use super::map::{CausticMap, bucket, cell};
+use super::map::{CausticMap, cell_coord, key};
 
 impl CausticMap {
     /// Caustic irradiance (W/m² per channel) at `p` on a surface of unit normal `n`.
@@ -19,31 +20,61 @@ impl CausticMap {
 
     #[inline(never)]
     fn irradiance_near(&self, p: Vec3, n: Vec3) -> Vec3 {
-        let r2 = self.radius * self.radius;
-        let c = cell(p, self.inv_cell);
-        let mut sum = Vec3::ZERO;
-        // Two cells can share a bucket: each bucket is summed once.
-        let mut seen = [usize::MAX; 27];
-        let mut k = 0;
-        for dz in -1..=1 {
-            for dy in -1..=1 {
-                for dx in -1..=1 {
-                    let b = bucket([c[0] + dx, c[1] + dy, c[2] + dz], self.mask);
-                    if seen[..k].contains(&b) {
+        let r = self.radius;
+        let r2 = r * r;
+        let inv = self.inv_cell;
+        // The cells the disc's bounding box meets: one or two along each axis.
+        let range = |x: f32| (cell_coord(x - r, inv), cell_coord(x + r, inv));
+        let (x, y, z) = (range(p.x), range(p.y), range(p.z));
+        let (px, py, pz) = (Vec4::splat(p.x), Vec4::splat(p.y), Vec4::splat(p.z));
+        let r2v = Vec4::splat(r2);
+        let s = &self.soa;
+        // Four partial sums per channel, one per lane, added in a fixed order at the end.
+        let (mut sr, mut sg, mut sb) = (Vec4::ZERO, Vec4::ZERO, Vec4::ZERO);
+        for k in z.0..=z.1 {
+            for j in y.0..=y.1 {
+                for i in x.0..=x.1 {
+                    let Some(cell) = self.cell(key(i, j, k)) else {
                         continue;
-                    }
-                    seen[k] = b;
-                    k += 1;
-                    let (s, e) = (self.starts[b] as usize, self.starts[b + 1] as usize);
-                    for ph in &self.photons[s..e] {
-                        if (ph.position - p).length_squared() <= r2 && ph.normal.dot(n) > 0.5 {
-                            sum += ph.power;
+                    };
+                    let (a, b) = (cell.start as usize, cell.end as usize);
+                    match cell.normal {
+                        // One surface (a floor): the normal test once for the cell.
+                        Some(m) if m.dot(n) > 0.5 => {}
+                        Some(_) => continue,
+                        None => {
+                            for q in a..b {
+                                let idx = s.index[q];
+                                if idx == u32::MAX {
+                                    continue;
+                                }
+                                let ph = &self.photons[idx as usize];
+                                if (ph.position - p).length_squared() <= r2
+                                    && ph.normal.dot(n) > 0.5
+                                {
+                                    let lane = q % 4;
+                                    sr[lane] += ph.power.x;
+                                    sg[lane] += ph.power.y;
+                                    sb[lane] += ph.power.z;
+                                }
+                            }
+                            continue;
                         }
+                    }
+                    for q in (a..b).step_by(4) {
+                        let dx = Vec4::from_slice(&s.x[q..q + 4]) - px;
+                        let dy = Vec4::from_slice(&s.y[q..q + 4]) - py;
+                        let dz = Vec4::from_slice(&s.z[q..q + 4]) - pz;
+                        let inside = (dx * dx + dy * dy + dz * dz).cmple(r2v);
+                        sr += Vec4::select(inside, Vec4::from_slice(&s.r[q..q + 4]), Vec4::ZERO);
+                        sg += Vec4::select(inside, Vec4::from_slice(&s.g[q..q + 4]), Vec4::ZERO);
+                        sb += Vec4::select(inside, Vec4::from_slice(&s.b[q..q + 4]), Vec4::ZERO);
                     }
                 }
             }
         }
-        sum * (1.0 / (std::f32::consts::PI * r2))
+        let total = |v: Vec4| (v.x + v.y) + (v.z + v.w);
+        Vec3::new(total(sr), total(sg), total(sb)) * (1.0 / (std::f32::consts::PI * r2))
     }
 }
 

@@ -1,8 +1,10 @@
-//! The caustic photon map: photons in a hashed uniform grid of cells one gather radius wide
-//! (Hachisuka & Jensen's hashed grid for photon lookups), so a gather disc meets at most the
-//! 3 × 3 × 3 cells around its centre. The grid is built by a counting sort on the cells' hashes
-//! that keeps photon order inside a cell: the same photons give the same map, and a gather
-//! sums them in the same order, whatever the number of threads.
+//! The caustic photon map: photons in a hashed uniform grid of cells two gather radii wide, so
+//! a gather disc meets at most 2 × 2 × 2 of them (fewer lookups than radius-wide cells, which
+//! meet 27, for 16 r² of photons scanned against 9 r²: the lookups cost more at the default
+//! photon density); the occupied cells sit in an open-addressing
+//! table keyed by their integer coordinates. The grid is built by a stable sort on the cell
+//! keys, which keeps photon order inside a cell: the same photons give the same map, and a
+//! gather sums them in the same order, whatever the number of threads.
 
 use glam::Vec3;
 
@@ -33,15 +35,20 @@ impl Photon {
 /// The caustic map of a frame.
 #[derive(Debug, Clone)]
 pub struct CausticMap {
-    /// Photons sorted by cell hash (photon order within a cell).
+    /// Photons sorted by cell (photon order within a cell).
     pub(crate) photons: Vec<Photon>,
-    /// `starts[h]..starts[h + 1]`: the photons of hash bucket `h`.
-    pub(crate) starts: Vec<u32>,
-    /// Bucket count minus one (a power of two minus one).
+    /// The same photons' positions and powers by component (what a gather reads, four at a
+    /// time), padded with powerless photons so every cell starts at a multiple of four.
+    pub(crate) soa: Soa,
+    /// Open-addressing table of the occupied cells: packed cell key ([`EMPTY`] for a free
+    /// slot), the cell's range in `soa`, and the normal all its photons share (`None` when
+    /// they differ, and each photon's own is tested).
+    pub(crate) table: Vec<Cell>,
+    /// Table size minus one (a power of two minus one).
     pub(crate) mask: u64,
-    /// Gather radius r (also the cell edge) in metres.
+    /// Gather radius r in metres.
     pub(crate) radius: f32,
-    /// 1 / r.
+    /// 1 / (2r): cells are two radii wide, so a gather disc meets at most 2 × 2 × 2 of them.
     pub(crate) inv_cell: f32,
     /// Bounds of the photons, grown by r: a gather outside finds nothing and returns at once.
     pub(crate) lo: Vec3,
@@ -51,20 +58,60 @@ pub struct CausticMap {
     pub emitted: u32,
 }
 
-/// The integer cell of `p`.
-#[inline]
-pub(crate) fn cell(p: Vec3, inv_cell: f32) -> [i64; 3] {
-    let c = p * inv_cell;
-    [c.x.floor() as i64, c.y.floor() as i64, c.z.floor() as i64]
+/// Photon positions and powers by component.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Soa {
+    pub(crate) x: Vec<f32>,
+    pub(crate) y: Vec<f32>,
+    pub(crate) z: Vec<f32>,
+    pub(crate) r: Vec<f32>,
+    pub(crate) g: Vec<f32>,
+    pub(crate) b: Vec<f32>,
+    /// Index of each entry's photon in [`CausticMap::photons`] (`u32::MAX` for padding).
+    pub(crate) index: Vec<u32>,
 }
 
-/// The hash bucket of cell `c`.
+/// An occupied cell: key, range in the component arrays, and its photons' common normal.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Cell {
+    pub(crate) key: u64,
+    pub(crate) start: u32,
+    pub(crate) end: u32,
+    pub(crate) normal: Option<Vec3>,
+}
+
+/// A free slot of the cell table.
+pub(crate) const EMPTY: u64 = u64::MAX;
+
+/// The integer cell coordinate of `x` (cells `1 / inv_cell` wide), clamped to 21 bits.
 #[inline]
-pub(crate) fn bucket(c: [i64; 3], mask: u64) -> usize {
-    let h = (c[0] as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15)
-        ^ (c[1] as u64).wrapping_mul(0xc2b2_ae3d_27d4_eb4f)
-        ^ (c[2] as u64).wrapping_mul(0x1656_67b1_9e37_79f9);
-    (liquidsim_scene::rng::mix(h) & mask) as usize
+pub(crate) fn cell_coord(x: f32, inv_cell: f32) -> i64 {
+    ((x * inv_cell).floor() as i64).clamp(-(1 << 20), (1 << 20) - 1)
+}
+
+/// The packed key of cell `(i, j, k)`.
+#[inline]
+pub(crate) fn key(i: i64, j: i64, k: i64) -> u64 {
+    let b = |v: i64| (v + (1 << 20)) as u64;
+    b(i) | b(j) << 21 | b(k) << 42
+}
+
+/// The first table slot probed for `key`.
+#[inline]
+pub(crate) fn slot(key: u64, mask: u64) -> usize {
+    (liquidsim_scene::rng::mix(key) & mask) as usize
+}
+
+impl Soa {
+    fn push(&mut self, p: Vec3, power: Vec3, index: u32) {
+        self.x.push(p.x);
+        self.y.push(p.y);
+        self.z.push(p.z);
+        self.r.push(power.x);
+        self.g.push(power.y);
+        self.b.push(power.z);
+        self.index.push(index);
+    }
 }
 
 impl CausticMap {
@@ -88,39 +135,93 @@ impl CausticMap {
 
     /// The map of `photons` (emitted `emitted` in all) for gathers of radius `radius`.
     pub fn from_photons(photons: Vec<Photon>, radius: f32, emitted: u32) -> CausticMap {
-        let n = photons.len();
-        let buckets = n.next_power_of_two().max(1);
-        let mask = buckets as u64 - 1;
-        let inv_cell = 1.0 / radius;
-        let keys: Vec<usize> = photons
-            .iter()
-            .map(|p| bucket(cell(p.position, inv_cell), mask))
-            .collect();
-        let mut starts = vec![0u32; buckets + 1];
-        for &k in &keys {
-            starts[k + 1] += 1;
-        }
-        for i in 0..buckets {
-            starts[i + 1] += starts[i];
-        }
-        let mut next = starts.clone();
-        let mut sorted = vec![Photon::new(Vec3::ZERO, Vec3::Y, Vec3::ZERO); n];
+        let inv_cell = 0.5 / radius;
+        let cell_key = |p: Vec3| {
+            key(
+                cell_coord(p.x, inv_cell),
+                cell_coord(p.y, inv_cell),
+                cell_coord(p.z, inv_cell),
+            )
+        };
+        let mut keyed: Vec<(u64, Photon)> =
+            photons.iter().map(|p| (cell_key(p.position), *p)).collect();
+        // A stable sort: photon order within a cell, whatever the threads that traced them.
+        keyed.sort_by_key(|&(k, _)| k);
         let (mut lo, mut hi) = (Vec3::INFINITY, Vec3::NEG_INFINITY);
-        for (p, &k) in photons.iter().zip(&keys) {
-            sorted[next[k] as usize] = *p;
-            next[k] += 1;
+        for p in &photons {
             lo = lo.min(p.position);
             hi = hi.max(p.position);
         }
+        let sorted: Vec<Photon> = keyed.iter().map(|&(_, p)| p).collect();
+        let mut soa = Soa::default();
+        let mut cells: Vec<Cell> = Vec::new();
+        let mut i = 0;
+        while i < keyed.len() {
+            let k = keyed[i].0;
+            let mut j = i;
+            while j < keyed.len() && keyed[j].0 == k {
+                j += 1;
+            }
+            let n0 = sorted[i].normal;
+            let uniform = sorted[i..j].iter().all(|p| p.normal == n0);
+            let start = soa.x.len() as u32;
+            for (idx, p) in sorted.iter().enumerate().take(j).skip(i) {
+                soa.push(p.position, p.power, idx as u32);
+            }
+            while soa.x.len() % 4 != 0 {
+                // Padding: far away and powerless.
+                soa.push(Vec3::splat(f32::MAX), Vec3::ZERO, u32::MAX);
+            }
+            cells.push(Cell {
+                key: k,
+                start,
+                end: soa.x.len() as u32,
+                normal: uniform.then_some(n0),
+            });
+            i = j;
+        }
+        let size = (2 * cells.len()).next_power_of_two().max(2);
+        let mask = size as u64 - 1;
+        let free = Cell {
+            key: EMPTY,
+            start: 0,
+            end: 0,
+            normal: None,
+        };
+        let mut table = vec![free; size];
+        for c in cells {
+            let mut s = slot(c.key, mask);
+            while table[s].key != EMPTY {
+                s = (s + 1) & mask as usize;
+            }
+            table[s] = c;
+        }
         CausticMap {
             photons: sorted,
-            starts,
+            soa,
+            table,
             mask,
             radius,
             inv_cell,
             lo: lo - Vec3::splat(radius),
             hi: hi + Vec3::splat(radius),
             emitted,
+        }
+    }
+
+    /// The occupied cell with key `k`, if any.
+    #[inline]
+    pub(crate) fn cell(&self, k: u64) -> Option<&Cell> {
+        let mut s = slot(k, self.mask);
+        loop {
+            let c = &self.table[s];
+            if c.key == k {
+                return Some(c);
+            }
+            if c.key == EMPTY {
+                return None;
+            }
+            s = (s + 1) & self.mask as usize;
         }
     }
 
@@ -136,7 +237,9 @@ impl CausticMap {
 
     /// Bytes the map holds.
     pub fn bytes(&self) -> usize {
-        self.photons.len() * std::mem::size_of::<Photon>() + self.starts.len() * 4
+        self.photons.len() * std::mem::size_of::<Photon>()
+            + self.soa.x.len() * 28
+            + self.table.len() * std::mem::size_of::<Cell>()
     }
 
     /// Total power of the stored photons per channel in watts.
