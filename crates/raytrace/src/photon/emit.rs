@@ -490,4 +490,30 @@ material = "glass""#;
             "{on_floor} W vs {expected} W"
         );
     }
+
+    #[test]
+    fn the_map_is_the_same_for_any_number_of_threads() {
+        let w = world(0.0, BALL, "");
+        let build = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .expect("pool");
+            pool.install(|| {
+                super::super::CausticMap::from_photons(trace_photons(&w, 50_000, 3), 0.01, 50_000)
+            })
+        };
+        let (one, two) = (build(1), build(2));
+        assert!(one.len() > 10_000, "{} photons stored", one.len());
+        assert_eq!(one.photons(), two.photons());
+        let p = Vec3::new(0.0, 1e-4, 0.0);
+        assert_eq!(
+            one.irradiance(p, Vec3::Y).to_array().map(f32::to_bits),
+            two.irradiance(p, Vec3::Y).to_array().map(f32::to_bits)
+        );
+        assert!(
+            one.irradiance(p, Vec3::Y).x > 0.0,
+            "the focus under the ball is lit"
+        );
+    }
 }
