@@ -279,4 +279,27 @@ fn glass_sphere_caustic_agrees_with_mitsuba() {
     assert!(blocks > 50, "too few blocks: {blocks}");
     assert!(e.abs() <= 0.03, "caustic energy {:+.2} %", 100.0 * e);
     assert!(b <= 0.05, "caustic block error {:.2} %", 100.0 * b);
+
+    // Without the photon map, shadow rays pass straight through the glass: most of the
+    // caustic's light is missing.
+    let mut scene =
+        liquidsim_scene::load_scene(&root().join("scenes/glass_sphere.toml")).expect("scene");
+    scene.render.caustics = false;
+    let world = World::new(&scene, &[]).expect("world");
+    let film = match render(&world, &RenderJob::from_world(&world), None, &|_| {}) {
+        Ok(RenderOutcome::Complete { film, .. }) => film,
+        _ => panic!("render failed"),
+    };
+    let (b_off, e_off, _) = caustic_error(&film, &path, &mask, w, h);
+    println!(
+        "without caustics: block error {:.2} %, energy {:+.2} % ({:.0} % of the reference's)",
+        100.0 * b_off,
+        100.0 * e_off,
+        100.0 * (1.0 + e_off)
+    );
+    assert!(
+        e_off < -0.5,
+        "without caustics the energy is {:+.2} %",
+        100.0 * e_off
+    );
 }
