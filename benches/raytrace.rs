@@ -2,12 +2,12 @@
 //!
 //! - `raytrace/bvh_build/1m_tris`: SAH-binned BVH over a 1 M-triangle sphere (bounds given).
 //! - `raytrace/trace/incoherent/1m_tris`: the glass-sphere scene with the ball as that 1 M-triangle
-//!   liquid mesh, rendered at 256 × 256, 16 spp on all cores; elements per second are rays per
+//!   liquid mesh, rendered at 256 × 256, 16 spp on all cores, caustics off; elements per second are rays per
 //!   second (primary, reflected, refracted and shadow rays, as the renderer traces them).
 //! - `raytrace/trace/random/1m_tris`: closest-hit throughput of random rays (origins around the
 //!   ball, aimed at random points of its box) against the mesh alone.
 //! - `raytrace/frame/glass_sphere/512`: `scenes/glass_sphere.toml` at 512 × 512, 64 spp, one light
-//!   sample per sample, analytic sphere. Set `LIQUIDSIM_BENCH_MITSUBA=1` to time Mitsuba 3's
+//!   sample per sample, analytic sphere, caustics by photon mapping (the scene's defaults). Set `LIQUIDSIM_BENCH_MITSUBA=1` to time Mitsuba 3's
 //!   `llvm_ad_rgb` path integrator on the same scene in the same run (needs `pip install mitsuba`).
 use std::path::Path;
 use std::time::Duration;
@@ -41,6 +41,9 @@ fn mesh_sphere_world() -> World {
     let mut scene = scene_file("glass_sphere.toml");
     scene.solids.truncate(1);
     scene.fluids[0].refractive_index = 1.33;
+    // A ray-throughput bench: the eye and shadow rays alone, as its record was measured (with
+    // caustics the frame would add the photon map's build and stop shadow rays at the ball).
+    scene.render.caustics = false;
     match World::new(&scene, &[million_triangle_ball()]) {
         Ok(w) => w,
         Err(e) => panic!("{e}"),

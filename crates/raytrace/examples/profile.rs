@@ -1,7 +1,8 @@
 //! A small, repeatable workload of each raytrace bench for instruction-count profiling
 //! (`valgrind --tool=callgrind`): `cargo run --release -p liquidsim-raytrace --example profile --
-//! MODE [SIZE] [SPP]`, MODE one of `frame` (the glass-sphere scene, analytic ball), `mesh` (the
-//! same scene with the ball as a 1 M-triangle mesh, as in `raytrace/trace/incoherent`), `random`
+//! MODE [SIZE] [SPP]`, MODE one of `frame` (the glass-sphere scene, analytic ball, at the scene's settings:
+//! caustics on), `mesh` (the same scene with the ball as a 1 M-triangle mesh, caustics off, as
+//! in `raytrace/trace/incoherent`), `random`
 //! (random closest-hit rays against that mesh) and `build` (its BVH). Prints the time, rays and
 //! a checksum of the image so two versions can be compared.
 use std::path::Path;
@@ -40,6 +41,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "mesh" | "random" => {
             scene.solids.truncate(1);
             scene.fluids[0].refractive_index = 1.33;
+            // As `raytrace/trace/incoherent`: the eye and shadow rays alone.
+            scene.render.caustics = false;
             World::new(&scene, &[million_triangle_ball()])?
         }
         "build" => {
