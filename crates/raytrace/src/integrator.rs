@@ -22,11 +22,13 @@ use liquidsim_scene::rng::Rng;
 
 use crate::geometry::Ray;
 use crate::light::{LightSource, area_term};
+use crate::medium::crossing;
+pub use crate::medium::{MediumStack, RAY_EPSILON};
 use crate::optics::{fresnel_dielectric, glossy, reflect, refract, transmittance};
 use crate::photon::CausticMap;
 use crate::plan::LanePlan;
 use crate::sampler::pair;
-use crate::world::{Hit, HitKind, Mat, MediumId, Surface, World};
+use crate::world::{Hit, HitKind, Mat, Surface, World};
 
 /// How a render turns the camera samples of a pixel into radiance: the interface between the
 /// render driver (tiles, threads, checkpoints) and a light transport algorithm. [`Whitted`]
@@ -65,8 +67,6 @@ pub struct PixelScratch {
     pub(crate) offsets: Vec<[f32; 2]>,
 }
 
-/// Offset of secondary ray origins from the surface, in metres.
-pub const RAY_EPSILON: f32 = 1e-4;
 /// How many wrong-side liquid faces a ray may skip before it accepts one anyway.
 const MAX_REJECTIONS: u32 = 4;
 /// How many transparent surfaces a shadow ray passes through at most.
@@ -204,107 +204,6 @@ impl Recorder for TreeRecorder {
     }
     fn finish(&mut self, id: usize, color: Option<Vec3>) {
         self.rays[id].color = color;
-    }
-}
-
-/// A small stack of the media a ray is in (innermost on top); empty means air.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct MediumStack {
-    items: [MediumId; 6],
-    len: u8,
-}
-
-impl MediumStack {
-    /// The medium the ray travels in.
-    #[inline]
-    pub fn top(&self) -> MediumId {
-        if self.len == 0 {
-            0
-        } else {
-            self.items[self.len as usize - 1]
-        }
-    }
-    /// The medium below the top (what surrounds the innermost one).
-    #[inline]
-    fn below(&self) -> MediumId {
-        if self.len < 2 {
-            0
-        } else {
-            self.items[self.len as usize - 2]
-        }
-    }
-    #[inline]
-    fn replace_top(mut self, m: MediumId) -> Self {
-        if self.len == 0 {
-            return self.push(m);
-        }
-        self.items[self.len as usize - 1] = m;
-        self
-    }
-    #[inline]
-    fn push(mut self, m: MediumId) -> Self {
-        if m == 0 && self.len == 0 {
-            return self;
-        }
-        if (self.len as usize) < self.items.len() {
-            self.items[self.len as usize] = m;
-            self.len += 1;
-        } else {
-            self.items[self.items.len() - 1] = m;
-        }
-        self
-    }
-    #[inline]
-    fn pop(mut self) -> Self {
-        self.len = self.len.saturating_sub(1);
-        self
-    }
-}
-
-/// The media on both sides of a transparent crossing and the stack after it.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Crossing {
-    pub(crate) from: MediumId,
-    pub(crate) to: MediumId,
-    pub(crate) after: MediumStack,
-    pub(crate) wrong_side: bool,
-}
-
-#[inline]
-pub(crate) fn crossing(surface: Surface, front: bool, stack: MediumStack) -> Option<Crossing> {
-    match surface {
-        Surface::Opaque { .. } => None,
-        Surface::Interface { front: f, back: b } => {
-            let (from, to) = if front { (f, b) } else { (b, f) };
-            Some(Crossing {
-                from,
-                to,
-                after: stack.replace_top(to),
-                wrong_side: from != stack.top(),
-            })
-        }
-        Surface::Solid { medium, .. } => {
-            if front {
-                Some(Crossing {
-                    from: stack.top(),
-                    to: medium,
-                    after: stack.push(medium),
-                    wrong_side: false,
-                })
-            } else {
-                let (to, after) = if stack.top() == medium {
-                    (stack.below(), stack.pop())
-                } else {
-                    (0, MediumStack::default())
-                };
-                Some(Crossing {
-                    from: medium,
-                    to,
-                    after,
-                    wrong_side: false,
-                })
-            }
-        }
     }
 }
 

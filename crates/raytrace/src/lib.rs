@@ -6,8 +6,12 @@
 //! - [`geometry`], [`bvh`]: rays, primitives and a binned-SAH bounding volume hierarchy;
 //! - [`world`]: the scene prepared for tracing — materials, media, liquid meshes, solids, lights;
 //! - [`camera`], [`sampler`]: the pinhole camera and stratified, per-pixel seeded samples;
+//! - [`light`]: point and area lights, their sampling grids and powers; [`medium`]: the media a
+//!   ray is in and what crossing a transparent surface does to them;
 //! - [`integrator`]: C = C_D + E_R C_R + E_T C_T (3.11) with radiometric Phong direct light, soft
-//!   shadows through transparent media, and the thesis' robustness rules;
+//!   shadows (through transparent media, or stopped by them when caustics are on), and the
+//!   thesis' robustness rules; the [`Integrator`] interface, and [`whitted`], its implementation;
+//! - [`photon`]: caustics by photon mapping (emission, map, gather);
 //! - [`render`](mod@render): parallel tiles with atomic checkpoints, resumable; [`film`]: PNG and EXR output;
 //! - [`mesh_gen`]: tessellated spheres for tests and benches.
 //!
@@ -20,7 +24,9 @@
 //! few light cells, no random draws below the first hit for lane groups through glass), four
 //! samples of a pixel at a time in SSE lanes (`packet`, `packet/glass.rs`), with the same bits
 //! either way. The layers import downwards only: [`geometry`] and [`bvh`] ← [`light`] and
-//! [`world`] ← [`integrator`] ← `packet` ← [`whitted`] ← [`render`](mod@render).
+//! [`world`] ← [`medium`] ← [`photon`] ← [`integrator`] ← `packet` ← [`whitted`] ←
+//! [`render`](mod@render) (`packet` and its child `packet/glass.rs` call each other: a lane group
+//! through glass falls back to the lane shading, which may start a group).
 //! [`World`] holds the scene prepared for tracing and knows nothing of how it is traced.
 //! Caustics ([`photon`]): a photon map built before the pixels, in a fixed order, and read by
 //! the tracer at every diffuse hit.
@@ -38,6 +44,7 @@ pub mod film;
 pub mod geometry;
 pub mod integrator;
 pub mod light;
+pub mod medium;
 pub mod mesh_gen;
 pub mod optics;
 mod packet;

@@ -16,10 +16,8 @@ use glam::{Vec3, Vec4};
 
 use super::{Hits4, Lanes, Ray4, V3, gt_max, intersect4, lane_mask, sqrt4};
 use crate::geometry::Analytic;
-use crate::integrator::{
-    MAX_SHADOW_CROSSINGS, MediumStack, RAY_EPSILON, RayKind, Recorder, ShadowState, Tracer,
-    crossing,
-};
+use crate::integrator::{MAX_SHADOW_CROSSINGS, RayKind, Recorder, ShadowState, Tracer};
+use crate::medium::{MediumStack, RAY_EPSILON, crossing};
 use crate::optics::transmittance;
 use crate::world::{Hit, HitKind, Surface, World};
 

@@ -11,8 +11,8 @@ use liquidsim_scene::rng::Rng;
 use rayon::prelude::*;
 
 use crate::geometry::{Analytic, Ray};
-use crate::integrator::{MediumStack, RAY_EPSILON, crossing};
 use crate::light::LightSource;
+use crate::medium::{MediumStack, RAY_EPSILON, crossing};
 use crate::optics::{fresnel_dielectric, glossy, reflect, refract, transmittance};
 use crate::world::{HitKind, Surface, World};
 
