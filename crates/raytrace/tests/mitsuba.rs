@@ -270,6 +270,17 @@ fn glass_sphere_caustic_agrees_with_mitsuba() {
     );
     let (world, ours) = render_scene("glass_sphere.toml");
     assert!(world.settings.caustics, "caustics are on by default");
+    let whitted = liquidsim_raytrace::Whitted::new(&world);
+    let map = whitted
+        .caustic_map()
+        .expect("the glass sphere has a caustic map");
+    println!(
+        "caustic map: {} of {} photons stored, {:.1} MB",
+        map.len(),
+        map.emitted,
+        map.bytes() as f64 / 1e6
+    );
+    assert!(map.bytes() < 200_000_000, "{} bytes", map.bytes());
     let (b, e, _) = caustic_error(&ours, &path, &mask, w, h);
     println!(
         "ours vs Mitsuba 1024 path in the caustic: block error {:.2} %, energy {:+.2} %",
