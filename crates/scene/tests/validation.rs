@@ -211,3 +211,25 @@ fn syntax_error_has_line_and_column() {
     let e = parse_error("[simulation\n");
     assert!(e.starts_with("bad.toml:1:"), "{e}");
 }
+
+#[test]
+fn photon_settings_are_checked_and_default_on() {
+    let scene = parse_scene(BASE, Path::new("ok.toml")).expect("valid");
+    assert!(scene.render.caustics);
+    assert_eq!(scene.render.photons, 300_000);
+    assert_eq!(scene.render.gather_radius, 0.01);
+    assert_eq!(scene.render.ambient_light, glam::Vec3::ZERO);
+    let text = format!("{BASE}\n[render]\nphotons = 0\ngather_radius = -0.5\n");
+    let p = problems(&text).join("\n");
+    assert!(
+        p.contains("render.photons = 0: must lie in 1..=100000000"),
+        "{p}"
+    );
+    assert!(
+        p.contains("render.gather_radius = -0.5: must be positive"),
+        "{p}"
+    );
+    // No photons are needed with caustics off.
+    let off = format!("{BASE}\n[render]\ncaustics = false\nphotons = 0\n");
+    assert!(parse_scene(&off, Path::new("ok.toml")).is_ok());
+}
