@@ -198,6 +198,18 @@ pub fn summary(scene: &Scene, file: &std::path::Path) -> String {
     );
     let _ = writeln!(
         o,
+        "caustics   {}",
+        if r.caustics {
+            format!(
+                "{} photons, gather radius {} m (where light crosses glass or liquid)",
+                r.photons, r.gather_radius
+            )
+        } else {
+            "off (shadow rays pass straight through glass and liquid)".into()
+        }
+    );
+    let _ = writeln!(
+        o,
         "mesh       cell {} m, kernel radius {} m, iso {}, {} normals",
         scene.mesh_cell_size().unwrap_or(0.0),
         scene.mesh_kernel_radius().unwrap_or(0.0),

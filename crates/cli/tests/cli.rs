@@ -63,6 +63,15 @@ fn check_warns_of_what_is_not_simulated_yet() {
 }
 
 #[test]
+fn summary_names_the_caustic_settings() {
+    let stdout = checked("glass_sphere.toml");
+    assert!(
+        stdout.contains("caustics   300000 photons, gather radius 0.01 m"),
+        "{stdout}"
+    );
+}
+
+#[test]
 fn dam_break_summary_counts_particles() {
     let stdout = checked("dam_break.toml");
     let line = stdout
