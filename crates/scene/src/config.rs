@@ -508,7 +508,8 @@ pub struct RenderSettings {
     #[serde(default = "yes")]
     pub caustics: bool,
     /// Caustic photons emitted towards the transparent objects per frame. Default 300 000 (with the default radius, 2.6 % block error
-    /// against a 1024-spp path-traced reference in the glass sphere's caustic).
+    /// against a 1024-spp path-traced reference in the glass sphere's caustic); at most
+    /// 20 000 000 (a map holds up to 64 bytes a photon).
     #[serde(default = "default_photons")]
     pub photons: u32,
     /// Radius in metres of the disc over which photons are gathered at a diffuse hit (larger:

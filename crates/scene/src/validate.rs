@@ -622,11 +622,11 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
     if r.tile_size == 0 {
         c.fail("render.tile_size", 0, "must be at least 1");
     }
-    if r.caustics && !(1..=100_000_000).contains(&r.photons) {
+    if r.caustics && !(1..=20_000_000).contains(&r.photons) {
         c.fail(
             "render.photons",
             r.photons,
-            "must lie in 1..=100000000 when render.caustics is on",
+            "must lie in 1..=20000000 when render.caustics is on (a photon map holds up to 64 bytes a photon)",
         );
     }
     c.positive("render.gather_radius", r.gather_radius);

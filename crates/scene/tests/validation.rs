@@ -222,7 +222,7 @@ fn photon_settings_are_checked_and_default_on() {
     let text = format!("{BASE}\n[render]\nphotons = 0\ngather_radius = -0.5\n");
     let p = problems(&text).join("\n");
     assert!(
-        p.contains("render.photons = 0: must lie in 1..=100000000"),
+        p.contains("render.photons = 0: must lie in 1..=20000000"),
         "{p}"
     );
     assert!(
