@@ -21,12 +21,52 @@ use glam::Vec3;
 use liquidsim_scene::rng::Rng;
 
 use crate::geometry::Ray;
+use crate::light::{LightSource, area_term};
+use crate::medium::crossing;
+pub use crate::medium::{MediumStack, RAY_EPSILON};
 use crate::optics::{fresnel_dielectric, glossy, reflect, refract, transmittance};
+use crate::photon::CausticMap;
+use crate::plan::LanePlan;
 use crate::sampler::pair;
-use crate::world::{Hit, HitKind, LightSource, Mat, MediumId, Surface, World};
+use crate::world::{Hit, HitKind, Mat, Surface, World};
 
-/// Offset of secondary ray origins from the surface, in metres.
-pub const RAY_EPSILON: f32 = 1e-4;
+/// How a render turns the camera samples of a pixel into radiance: the interface between the
+/// render driver (tiles, threads, checkpoints) and a light transport algorithm. [`Whitted`]
+/// is the distributed ray tracer of this module with its four-lane shortcuts.
+///
+/// [`Whitted`]: crate::whitted::Whitted
+pub trait Integrator: Sync {
+    /// The scene rendered.
+    fn world(&self) -> &World;
+
+    /// A hash of the integrator's settings beyond the world's own fingerprint (for checkpoint
+    /// validity).
+    fn fingerprint(&self) -> u64;
+
+    /// Pixel `(x, y, width)` (column, row, image width) from its `spp` samples: the mean radiance
+    /// of its valid samples and whether there was one. Rays traced are added to `rays`, every
+    /// ray given to `rec`. The result depends on the pixel alone (its own random stream).
+    #[allow(clippy::too_many_arguments)]
+    fn pixel<R: Recorder>(
+        &self,
+        camera: &crate::camera::Camera,
+        pixel: (u32, u32, u32),
+        spp: u32,
+        scratch: &mut PixelScratch,
+        rays: &mut u64,
+        rec: &mut R,
+    ) -> (Vec3, bool);
+}
+
+/// Per-thread buffers a pixel's samples are drawn into.
+#[derive(Debug, Default, Clone)]
+pub struct PixelScratch {
+    /// Sub-pixel points.
+    pub(crate) points: Vec<[f32; 2]>,
+    /// Area-light offsets.
+    pub(crate) offsets: Vec<[f32; 2]>,
+}
+
 /// How many wrong-side liquid faces a ray may skip before it accepts one anyway.
 const MAX_REJECTIONS: u32 = 4;
 /// How many transparent surfaces a shadow ray passes through at most.
@@ -167,129 +207,6 @@ impl Recorder for TreeRecorder {
     }
 }
 
-/// A small stack of the media a ray is in (innermost on top); empty means air.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct MediumStack {
-    items: [MediumId; 6],
-    len: u8,
-}
-
-impl MediumStack {
-    /// The medium the ray travels in.
-    #[inline]
-    pub fn top(&self) -> MediumId {
-        if self.len == 0 {
-            0
-        } else {
-            self.items[self.len as usize - 1]
-        }
-    }
-    /// The medium below the top (what surrounds the innermost one).
-    #[inline]
-    fn below(&self) -> MediumId {
-        if self.len < 2 {
-            0
-        } else {
-            self.items[self.len as usize - 2]
-        }
-    }
-    #[inline]
-    fn replace_top(mut self, m: MediumId) -> Self {
-        if self.len == 0 {
-            return self.push(m);
-        }
-        self.items[self.len as usize - 1] = m;
-        self
-    }
-    #[inline]
-    fn push(mut self, m: MediumId) -> Self {
-        if m == 0 && self.len == 0 {
-            return self;
-        }
-        if (self.len as usize) < self.items.len() {
-            self.items[self.len as usize] = m;
-            self.len += 1;
-        } else {
-            self.items[self.items.len() - 1] = m;
-        }
-        self
-    }
-    #[inline]
-    fn pop(mut self) -> Self {
-        self.len = self.len.saturating_sub(1);
-        self
-    }
-}
-
-/// The media on both sides of a transparent crossing and the stack after it.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Crossing {
-    pub(crate) from: MediumId,
-    pub(crate) to: MediumId,
-    pub(crate) after: MediumStack,
-    pub(crate) wrong_side: bool,
-}
-
-#[inline]
-pub(crate) fn crossing(surface: Surface, front: bool, stack: MediumStack) -> Option<Crossing> {
-    match surface {
-        Surface::Opaque { .. } => None,
-        Surface::Interface { front: f, back: b } => {
-            let (from, to) = if front { (f, b) } else { (b, f) };
-            Some(Crossing {
-                from,
-                to,
-                after: stack.replace_top(to),
-                wrong_side: from != stack.top(),
-            })
-        }
-        Surface::Solid { medium, .. } => {
-            if front {
-                Some(Crossing {
-                    from: stack.top(),
-                    to: medium,
-                    after: stack.push(medium),
-                    wrong_side: false,
-                })
-            } else {
-                let (to, after) = if stack.top() == medium {
-                    (stack.below(), stack.pop())
-                } else {
-                    (0, MediumStack::default())
-                };
-                Some(Crossing {
-                    from: medium,
-                    to,
-                    after,
-                    wrong_side: false,
-                })
-            }
-        }
-    }
-}
-
-/// The unshadowed contribution of an area-light point at offset `l` from the shaded point:
-/// direction, distance and radiance × geometry × BRDF; `None` when either side faces away.
-#[inline(always)]
-fn area_term(
-    l: Vec3,
-    normal: Vec3,
-    ns: Vec3,
-    ng: Vec3,
-    scale: Vec3,
-    brdf: &impl Fn(Vec3) -> Vec3,
-) -> Option<(Vec3, f32, Vec3)> {
-    let d2 = l.length_squared();
-    let d = d2.sqrt();
-    let ldir = l / d;
-    let cos_l = -ldir.dot(normal);
-    let cos_i = ldir.dot(ns);
-    if cos_l <= 0.0 || cos_i <= 0.0 || ldir.dot(ng) <= 0.0 {
-        return None;
-    }
-    Some((ldir, d, scale * (cos_l * cos_i / d2) * brdf(ldir)))
-}
-
 /// A shadow ray between two crossings: its transmittance so far, the parameter it goes on from,
 /// the media it is in and how many crossings it may still make.
 #[derive(Debug, Clone, Copy)]
@@ -312,6 +229,11 @@ pub struct Tracer<'a, R: Recorder> {
     pub rays: u64,
     /// Ray-tree recorder.
     pub rec: &'a mut R,
+    /// What the four-lane path may do (read by `packet`).
+    pub(crate) plan: LanePlan,
+    /// The caustic photon map, when caustics are on: gathered at every diffuse hit, and shadow
+    /// rays stop at transparent surfaces (their light arrives as photons).
+    pub(crate) caustics: Option<&'a CausticMap>,
 }
 
 #[inline]
@@ -552,6 +474,8 @@ impl<R: Recorder> Tracer<'_, R> {
     }
 
     /// Direct light (Phong eq. 3.4, radiometric) and ambient at `p` seen from direction `v`.
+    /// The four-lane path has a copy of this for speed (`packet::lights4`), pinned to it bit
+    /// for bit by tests; change both together.
     #[allow(clippy::too_many_arguments)]
     fn local(
         &mut self,
@@ -647,6 +571,10 @@ impl<R: Recorder> Tracer<'_, R> {
                 }
             }
         }
+        if let Some(map) = self.caustics {
+            // Light focused through glass and liquid: Lambert × the photons' irradiance.
+            c += diffuse * map.irradiance(p, ng);
+        }
         c
     }
 
@@ -736,7 +664,9 @@ impl<R: Recorder> Tracer<'_, R> {
                     },
                 );
             }
-            let Some(cr) = crossing(surface, front, stack) else {
+            let Some(cr) = crossing(surface, front, stack).filter(|_| self.caustics.is_none())
+            else {
+                // Opaque, or transparent with caustics on (light through it comes as photons).
                 self.rec.finish(id, Some(Vec3::ZERO));
                 return Vec3::ZERO;
             };

@@ -16,20 +16,10 @@ use glam::{Vec3, Vec4};
 
 use super::{Hits4, Lanes, Ray4, V3, gt_max, intersect4, lane_mask, sqrt4};
 use crate::geometry::Analytic;
-use crate::integrator::{
-    MAX_SHADOW_CROSSINGS, MediumStack, RAY_EPSILON, RayKind, Recorder, ShadowState, Tracer,
-    crossing,
-};
+use crate::integrator::{MAX_SHADOW_CROSSINGS, RayKind, Recorder, ShadowState, Tracer};
+use crate::medium::{MediumStack, RAY_EPSILON, crossing};
 use crate::optics::transmittance;
 use crate::world::{Hit, HitKind, Surface, World};
-
-/// Whether the scene lets lanes stay together below the first hit: nothing draws a random
-/// number there (no blurred material or medium, no multi-sample area light).
-pub(crate) fn glass_eligible(world: &World) -> bool {
-    world.materials.iter().all(|m| m.blur == 0.0)
-        && world.media.iter().all(|m| m.blur == 0.0)
-        && world.light_cells == 0
-}
 
 /// The analytic ball of a transparent solid every lane in `live` hit: its centre, radius and
 /// surface.
