@@ -18,6 +18,9 @@
 //! - [`pairs`]: the fluid–fluid table (several fluids, below);
 //! - [`emit`]: emitters and bodies inserted later;
 //! - [`scope`]: what a scene may ask of the solver;
+//! - `particles`: the particle store (structure of arrays in cell order, ids, deterministic
+//!   append and removal);
+//! - [`timestep`]: the time-step rule;
 //! - [`state`] — checkpoints;
 //! - [`error`]: typed failures naming frame, time, particle count and likely cause.
 //!
@@ -169,11 +172,13 @@ mod kernels;
 mod lanes;
 pub mod pairs;
 pub mod params;
+mod particles;
 mod plates;
 pub mod scope;
 pub mod solver;
 pub mod springs;
 pub mod state;
+pub mod timestep;
 
 pub use error::{Cause, SimError};
 pub use params::{FluidParams, LatticeSums, lattice_sums};

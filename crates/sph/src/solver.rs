@@ -41,8 +41,10 @@ use crate::kernels::{BoundaryCtx, NbrCell, RelaxCtx, Scratch, ViscosityCtx, wide
 use crate::lanes::Soa;
 use crate::pairs::PairTable;
 use crate::params::FluidParams;
+use crate::particles::Particles;
 use crate::plates::Plates;
 use crate::springs::{Spring, SpringStore, plastic_update};
+use crate::timestep::{self, StepRule};
 
 /// Mean density error (fraction) beyond which a run is declared exploded.
 pub const DENSITY_ERROR_LIMIT: f64 = 0.5;
@@ -134,21 +136,13 @@ pub struct Solver {
     wall_friction: f32,
     colliders: Vec<Collider>,
     base_dt: f64,
-    adaptive: bool,
-    cfl: f64,
-    min_dt: f64,
+    step_rule: StepRule,
     fps: f64,
     use_springs: bool,
     use_relaxation: bool,
     use_viscosity: bool,
-    // Particle state, in cell order.
-    pos: Vec<Vec3A>,
-    vel: Vec<Vec3A>,
-    prev: Vec<Vec3A>,
-    fluid: Vec<u16>,
-    id: Vec<u32>,
-    index_of: Vec<u32>,
-    rho: Vec<f32>,
+    /// The fluid particles, in cell order.
+    p: Particles,
     /// Positions and velocities as structures of arrays during the colour sweeps.
     sp: Soa,
     sv: Soa,
@@ -277,20 +271,12 @@ impl Solver {
             wall_friction: sim.wall_friction,
             colliders,
             base_dt,
-            adaptive: sim.adaptive_step,
-            cfl: sim.cfl,
-            min_dt: sim.min_time_step,
+            step_rule: StepRule::new(sim),
             fps: sim.fps,
             use_springs: sim.springs,
             use_relaxation: sim.density_relaxation,
             use_viscosity: sim.viscosity,
-            pos: frame.positions.iter().map(|&p| Vec3A::from(p)).collect(),
-            vel: frame.velocities.iter().map(|&v| Vec3A::from(v)).collect(),
-            prev: vec![Vec3A::ZERO; n],
-            fluid: frame.fluid_ids.clone(),
-            id: (0..n as u32).collect(),
-            index_of: (0..n as u32).collect(),
-            rho: vec![0.0; n],
+            p: Particles::from_frame(frame),
             sp: Soa::default(),
             sv: Soa::default(),
             springs,
@@ -325,7 +311,7 @@ impl Solver {
 
     /// Number of fluid particles.
     pub fn particle_count(&self) -> usize {
-        self.pos.len()
+        self.p.pos.len()
     }
 
     /// Chooses the neighbour kernels: the wide ones (`true`, the default; AVX2, where the CPU
@@ -391,8 +377,7 @@ impl Solver {
 
     /// Approximate heap bytes held by the solver (particles, grid, boundary, springs).
     pub fn memory_bytes(&self) -> usize {
-        let n = self.pos.capacity();
-        n * (16 * 3 + 2 + 4 + 4 + 4)
+        self.p.heap_bytes()
             + self.coords.capacity() * 12
             + self.perm.capacity() * 4
             + self.scratch3.capacity() * 16
@@ -413,28 +398,15 @@ impl Solver {
 
     /// The current particles in id order, as an output frame.
     pub fn frame(&self) -> ParticleFrame {
-        let n = self.pos.len();
-        let mut f = ParticleFrame {
-            frame: self.frame,
-            time: self.time,
-            positions: Vec::with_capacity(n),
-            velocities: Vec::with_capacity(n),
-            fluid_ids: Vec::with_capacity(n),
-        };
-        for &i in &self.index_of {
-            let i = i as usize;
-            f.positions.push(Vec3::from(self.pos[i]));
-            f.velocities.push(Vec3::from(self.vel[i]));
-            f.fluid_ids.push(self.fluid[i]);
-        }
-        f
+        self.p.frame(self.frame, self.time)
     }
 
     /// Each particle's density ρ_i at the last relaxation (kernel units, eq. 2.5), in id order.
     pub fn densities(&self) -> Vec<f32> {
-        self.index_of
+        self.p
+            .index_of
             .iter()
-            .map(|&i| self.rho[i as usize])
+            .map(|&i| self.p.rho[i as usize])
             .collect()
     }
 
@@ -442,6 +414,7 @@ impl Solver {
     pub fn stats(&self) -> FrameStats {
         let chunk = 8192;
         let parts: Vec<(f64, f64, f64, f64, f64)> = self
+            .p
             .pos
             .par_chunks(chunk)
             .enumerate()
@@ -450,11 +423,11 @@ impl Solver {
                     (0f64, 0f64, 0f64, 0f64, f64::NEG_INFINITY);
                 for (k, p) in ps.iter().enumerate() {
                     let i = c * chunk + k;
-                    let fp = &self.fluids[self.fluid[i] as usize];
-                    let e = ((self.rho[i] / fp.rest_density) as f64 - 1.0).max(0.0);
+                    let fp = &self.fluids[self.p.fluid[i] as usize];
+                    let e = ((self.p.rho[i] / fp.rest_density) as f64 - 1.0).max(0.0);
                     err += e;
                     emax = emax.max(e);
-                    let v2 = self.vel[i].length_squared() as f64;
+                    let v2 = self.p.vel[i].length_squared() as f64;
                     vmax = vmax.max(v2);
                     let m = fp.mass as f64 * REFERENCE_DENSITY * (fp.spacing as f64).powi(3);
                     ke += 0.5 * m * v2;
@@ -466,7 +439,7 @@ impl Solver {
         let mut s = FrameStats {
             time: self.time,
             steps: self.steps,
-            particles: self.pos.len(),
+            particles: self.p.pos.len(),
             leading_edge_x: f64::NEG_INFINITY,
             ..Default::default()
         };
@@ -477,8 +450,8 @@ impl Solver {
             s.kinetic_energy += ke;
             s.leading_edge_x = s.leading_edge_x.max(xmax);
         }
-        if !self.pos.is_empty() {
-            s.mean_density_error /= self.pos.len() as f64;
+        if !self.p.pos.is_empty() {
+            s.mean_density_error /= self.p.pos.len() as f64;
         } else {
             s.leading_edge_x = 0.0;
         }
@@ -487,7 +460,8 @@ impl Solver {
     }
 
     fn max_speed(&self) -> f32 {
-        self.vel
+        self.p
+            .vel
             .par_iter()
             .with_min_len(8192)
             .map(|v| v.length_squared())
@@ -517,27 +491,18 @@ impl Solver {
     /// The step the solver would take now: the base step, or with `adaptive_step` the CFL step
     /// cfl·h/v_max capped by the base step. Errors when it falls below `min_time_step`.
     pub fn next_time_step(&self) -> Result<f64, SimError> {
-        if !self.adaptive {
-            return Ok(self.base_dt);
-        }
-        let vmax = self.max_speed();
-        let dt = if vmax > 0.0 {
-            (self.cfl * self.h as f64 / vmax as f64).min(self.base_dt)
-        } else {
-            self.base_dt
-        };
-        if dt < self.min_dt || !dt.is_finite() {
-            return Err(SimError::StepTooSmall {
+        let rule = &self.step_rule;
+        let vmax = if rule.adaptive { self.max_speed() } else { 0.0 };
+        rule.step(self.h, vmax)
+            .map_err(|dt| SimError::StepTooSmall {
                 frame: self.frame + 1,
                 time: self.time,
                 dt,
-                min: self.min_dt,
+                min: rule.min,
                 speed: vmax,
-                total: self.pos.len(),
+                total: self.p.len(),
                 cause: self.cause(dt),
-            });
-        }
-        Ok(dt)
+            })
     }
 
     /// Advances to simulated time `t` seconds in steps no longer than [`Self::next_time_step`],
@@ -546,9 +511,8 @@ impl Solver {
         in_pool(|| {
             while self.time < t - 1e-12 {
                 let dt = self.next_time_step()?;
-                let remaining = t - self.time;
-                let n = (remaining / dt - 1e-9).ceil().max(1.0);
-                self.step_dt(remaining / n)?;
+                let (_, dt) = timestep::split(t - self.time, dt);
+                self.step_dt(dt)?;
             }
             if self.time < t {
                 self.time = t;
@@ -584,7 +548,7 @@ impl Solver {
         if !self.arrivals.is_empty() {
             self.add_arrivals(dt)?;
         }
-        if self.pos.is_empty() {
+        if self.p.is_empty() {
             self.time += dt;
             self.steps += 1;
             return Ok(());
@@ -592,7 +556,8 @@ impl Solver {
         let dtf = dt as f32;
         let t0 = Instant::now();
         let g = self.gravity * dtf;
-        self.vel
+        self.p
+            .vel
             .par_iter_mut()
             .with_min_len(4096)
             .for_each(|v| *v += g);
@@ -600,16 +565,17 @@ impl Solver {
         self.neighbour_search(dtf);
         let t2 = Instant::now();
         if self.use_viscosity && self.fluids.iter().any(|f| f.sigma > 0.0 || f.beta > 0.0) {
-            self.sp.fill_from(&self.pos);
-            self.sv.fill_from(&self.vel);
+            self.sp.fill_from(&self.p.pos);
+            self.sv.fill_from(&self.p.vel);
             self.viscosity(dtf);
-            self.sv.write_to(&mut self.vel);
+            self.sv.write_to(&mut self.p.vel);
         }
         let t3 = Instant::now();
-        self.prev.clone_from(&self.pos);
-        self.pos
+        self.p.prev.clone_from(&self.p.pos);
+        self.p
+            .pos
             .par_iter_mut()
-            .zip(self.vel.par_iter())
+            .zip(self.p.vel.par_iter())
             .with_min_len(4096)
             .for_each(|(x, v)| *x += *v * dtf);
         let t4 = Instant::now();
@@ -618,19 +584,20 @@ impl Solver {
         }
         let t5 = Instant::now();
         if self.use_relaxation {
-            self.sp.fill_from(&self.pos);
+            self.sp.fill_from(&self.p.pos);
             self.boundary_pressures();
             self.relax(dtf);
-            self.sp.write_to(&mut self.pos);
+            self.sp.write_to(&mut self.p.pos);
         }
         let t6 = Instant::now();
         let escaped = self.collide(dtf);
         self.time += dt;
         self.steps += 1;
         let bad = self
+            .p
             .pos
             .par_iter()
-            .zip(self.vel.par_iter())
+            .zip(self.p.vel.par_iter())
             .with_min_len(8192)
             .filter(|(p, v)| !p.is_finite() || !v.is_finite())
             .count();
@@ -641,7 +608,7 @@ impl Solver {
         self.times.springs += (t5 - t4).as_secs_f64();
         self.times.relaxation += (t6 - t5).as_secs_f64();
         self.times.collisions += (t7 - t6).as_secs_f64();
-        let total = self.pos.len();
+        let total = self.p.pos.len();
         if bad > 0 {
             return Err(SimError::NonFinite {
                 frame: self.frame + 1,
@@ -686,22 +653,14 @@ impl Solver {
         };
         let mut a = Arrived::default();
         self.arrivals
-            .arrive(scene, self.time, dt, &self.pos, &mut a)
+            .arrive(scene, self.time, dt, &self.p.pos, &mut a)
             .map_err(|e| SimError::Scene(format!("t = {:.6} s: {e}", self.time)))?;
         if a.pos.is_empty() {
             return Ok(());
         }
-        let n = self.pos.len() as u32;
-        let m = a.pos.len() as u32;
-        self.pos.extend(a.pos.iter().map(|&p| Vec3A::from(p)));
-        self.vel.extend(a.vel.iter().map(|&v| Vec3A::from(v)));
-        self.prev.resize(self.pos.len(), Vec3A::ZERO);
-        self.fluid.extend_from_slice(&a.fluid);
-        self.id.extend(n..n + m);
-        self.index_of.extend(n..n + m);
-        self.rho.resize(self.pos.len(), 0.0);
+        self.p.append(&a.pos, &a.vel, &a.fluid);
         if self.use_springs {
-            self.springs.ensure_particles(self.pos.len());
+            self.springs.ensure_particles(self.p.pos.len());
         }
         Ok(())
     }
@@ -717,6 +676,36 @@ impl Solver {
         }
     }
 
+    /// Removes the particles for which `remove(position, fluid)` holds. The survivors keep
+    /// their order and are renumbered in increasing order of their ids (the same for any
+    /// number of threads); their springs follow them.
+    pub fn remove_where(&mut self, remove: impl Fn(Vec3, u16) -> bool) {
+        let (pos, fluid) = (self.p.pos.clone(), self.p.fluid.clone());
+        let new_id = self
+            .p
+            .retain(|slot| !remove(Vec3::from(pos[slot]), fluid[slot]));
+        if self.springs.lists().is_empty() {
+            return;
+        }
+        let mut lists: Vec<Vec<Spring>> = vec![Vec::new(); self.p.len()];
+        for (owner, list) in self.springs.lists().iter().enumerate() {
+            let Some(&o) = new_id.get(owner).filter(|&&o| o != u32::MAX) else {
+                continue;
+            };
+            lists[o as usize] = list
+                .iter()
+                .filter_map(|sp| {
+                    let other = *new_id.get(sp.other as usize)?;
+                    (other != u32::MAX).then_some(Spring {
+                        other,
+                        rest: sp.rest,
+                    })
+                })
+                .collect();
+        }
+        self.springs.set_lists(lists);
+    }
+
     /// Particles created so far by each emitter.
     pub fn emitted(&self) -> &[u64] {
         &self.arrivals.emitted
@@ -726,6 +715,7 @@ impl Solver {
     fn density_error(&self) -> (f64, usize) {
         let chunk = 8192;
         let parts: Vec<(f64, usize)> = self
+            .p
             .rho
             .par_chunks(chunk)
             .enumerate()
@@ -733,7 +723,7 @@ impl Solver {
                 let mut s = 0f64;
                 let mut k = 0usize;
                 for (o, &rho) in r.iter().enumerate() {
-                    let fp = &self.fluids[self.fluid[c * chunk + o] as usize];
+                    let fp = &self.fluids[self.p.fluid[c * chunk + o] as usize];
                     let e = ((rho / fp.rest_density) as f64 - 1.0).max(0.0);
                     s += e;
                     k += (e > DENSITY_ERROR_LIMIT) as usize;
@@ -744,29 +734,30 @@ impl Solver {
         let (s, k) = parts
             .into_iter()
             .fold((0.0, 0), |(a, b), (c, d)| (a + c, b + d));
-        (s / self.rho.len().max(1) as f64, k)
+        (s / self.p.rho.len().max(1) as f64, k)
     }
 
     /// Builds the grid on the predicted positions, reorders the particle arrays into cell order
     /// and gathers each cell's neighbour ranges.
     fn neighbour_search(&mut self, dt: f32) {
         let inv_h = self.inv_h;
-        let n = self.pos.len();
+        let n = self.p.pos.len();
         self.coords.resize(n, IVec3::ZERO);
         self.coords
             .par_iter_mut()
-            .zip(self.pos.par_iter().zip(self.vel.par_iter()))
+            .zip(self.p.pos.par_iter().zip(self.p.vel.par_iter()))
             .with_min_len(4096)
             .for_each(|(c, (p, v))| *c = cell_of(*p + *v * dt, inv_h));
         self.grid
-            .build(&self.coords, Some(&self.index_of), &mut self.perm);
+            .build(&self.coords, Some(&self.p.index_of), &mut self.perm);
         let perm = &self.perm;
-        permute(&mut self.pos, perm, &mut self.scratch3);
-        permute(&mut self.vel, perm, &mut self.scratch3);
-        permute(&mut self.fluid, perm, &mut self.scratch_u16);
-        permute(&mut self.id, perm, &mut self.scratch_u32);
-        let idx = SharedMut(self.index_of.as_mut_ptr());
-        self.id
+        permute(&mut self.p.pos, perm, &mut self.scratch3);
+        permute(&mut self.p.vel, perm, &mut self.scratch3);
+        permute(&mut self.p.fluid, perm, &mut self.scratch_u16);
+        permute(&mut self.p.id, perm, &mut self.scratch_u32);
+        let idx = SharedMut(self.p.index_of.as_mut_ptr());
+        self.p
+            .id
             .par_iter()
             .enumerate()
             .with_min_len(8192)
@@ -774,7 +765,7 @@ impl Solver {
                 // SAFETY: `id` is a permutation of 0..n, so every slot is written once.
                 unsafe { *idx.at(id as usize) = k as u32 };
             });
-        self.rho.resize(n, 0.0);
+        self.p.rho.resize(n, 0.0);
         self.colours.build(&self.grid);
         let cells = self.grid.cells();
         if self.use_springs {
@@ -795,7 +786,7 @@ impl Solver {
         self.neighbour_cells();
         if !self.pairs.is_trivial() {
             self.mark_mixed_cells();
-            let (fluids, fluid) = (&self.fluids, &self.fluid);
+            let (fluids, fluid) = (&self.fluids, &self.p.fluid);
             self.mass.clear();
             self.mass
                 .extend(fluid.iter().map(|&f| fluids[f as usize].mass));
@@ -811,7 +802,7 @@ impl Solver {
     /// Marks the cells whose neighbour ranges hold particles of more than one fluid.
     fn mark_mixed_cells(&mut self) {
         self.mixed.resize(self.grid.cells(), false);
-        let (nbr, fluid) = (&self.nbr, &self.fluid);
+        let (nbr, fluid) = (&self.nbr, &self.p.fluid);
         self.mixed
             .par_iter_mut()
             .zip(nbr.par_iter())
@@ -969,7 +960,7 @@ impl Solver {
             half_dt: 0.5 * dt,
             grid: &self.grid,
             nbr: &self.nbr,
-            fluid: &self.fluid,
+            fluid: &self.p.fluid,
             fluids: &self.fluids,
             pos: self.sp.ptr(),
             vel: self.sv.ptr(),
@@ -993,13 +984,13 @@ impl Solver {
     fn springs_step(&mut self, dt: f32) {
         let h = self.h;
         let h2 = h * h;
-        let n = self.pos.len();
+        let n = self.p.pos.len();
         self.springs.ensure_particles(n);
         {
-            let pos = &self.pos;
-            let id = &self.id;
-            let index_of = &self.index_of;
-            let fluid = &self.fluid;
+            let pos = &self.p.pos;
+            let id = &self.p.id;
+            let index_of = &self.p.index_of;
+            let fluid = &self.p.fluid;
             let fluids = &self.fluids;
             let nbr = &self.nbr;
             let slot_cell = &self.slot_cell;
@@ -1055,23 +1046,23 @@ impl Solver {
             if list.is_empty() {
                 continue;
             }
-            let i = self.index_of[owner] as usize;
-            let ki = self.fluids[self.fluid[i] as usize].spring_stiffness;
+            let i = self.p.index_of[owner] as usize;
+            let ki = self.fluids[self.p.fluid[i] as usize].spring_stiffness;
             for s in list {
-                let Some(&j) = self.index_of.get(s.other as usize) else {
+                let Some(&j) = self.p.index_of.get(s.other as usize) else {
                     continue;
                 };
                 let j = j as usize;
-                let kj = self.fluids[self.fluid[j] as usize].spring_stiffness;
-                let d = self.pos[j] - self.pos[i];
+                let kj = self.fluids[self.p.fluid[j] as usize].spring_stiffness;
+                let d = self.p.pos[j] - self.p.pos[i];
                 let rl = d.length();
                 if rl <= 0.0 {
                     continue;
                 }
                 let k = 0.5 * (ki + kj);
                 let dd = d * (dt2 * k * (1.0 - s.rest * inv_h) * (s.rest - rl) / rl * 0.5);
-                self.pos[i] -= dd;
-                self.pos[j] += dd;
+                self.p.pos[i] -= dd;
+                self.p.pos[j] += dd;
             }
         }
     }
@@ -1139,7 +1130,7 @@ impl Solver {
             bd: &self.boundary,
             grid: &self.grid,
             pos: self.sp.ptr(),
-            fluid: &self.fluid,
+            fluid: &self.p.fluid,
             fluids: &self.fluids,
             bp: SharedMut(self.b_p.as_mut_ptr()),
             bpn: SharedMut(self.b_pn.as_mut_ptr()),
@@ -1177,7 +1168,7 @@ impl Solver {
             near: self.fluids.iter().any(|f| !f.clamp_pressure),
             grid: &self.grid,
             nbr: &self.nbr,
-            fluid: &self.fluid,
+            fluid: &self.p.fluid,
             fluids: &self.fluids,
             bd,
             bpos: bd.soa_ptr(),
@@ -1185,7 +1176,7 @@ impl Solver {
             b_pn: &self.b_pn,
             b_m: &self.b_m,
             pos: self.sp.ptr(),
-            rho_out: SharedMut(self.rho.as_mut_ptr()),
+            rho_out: SharedMut(self.p.rho.as_mut_ptr()),
             rev: self.steps % 2 == 1,
             wide: self.wide,
             pairs: (!self.pairs.is_trivial()).then_some(&self.pairs),
@@ -1207,7 +1198,7 @@ impl Solver {
         let wall_mu = self.wall_friction;
         let colliders = &self.colliders;
         let fluids = &self.fluids;
-        let fluid = &self.fluid;
+        let fluid = &self.p.fluid;
         let plates = &self.plates;
         let plate_colliders: Vec<&Collider> = colliders
             .iter()
@@ -1215,10 +1206,11 @@ impl Solver {
             .collect();
         let escape = ESCAPE_DEPTH_IN_H * self.h;
         let eps = 1e-3 * self.h;
-        self.pos
+        self.p
+            .pos
             .par_iter_mut()
-            .zip(self.vel.par_iter_mut())
-            .zip(self.prev.par_iter())
+            .zip(self.p.vel.par_iter_mut())
+            .zip(self.p.prev.par_iter())
             .enumerate()
             .with_min_len(2048)
             .map(|(i, ((x, v), xp))| {
@@ -1269,21 +1261,7 @@ impl Solver {
         springs: Vec<Vec<Spring>>,
     ) {
         let n = particles.len();
-        self.pos = particles
-            .positions
-            .iter()
-            .map(|&p| Vec3A::from(p))
-            .collect();
-        self.vel = particles
-            .velocities
-            .iter()
-            .map(|&v| Vec3A::from(v))
-            .collect();
-        self.fluid = particles.fluid_ids;
-        self.prev = vec![Vec3A::ZERO; n];
-        self.id = (0..n as u32).collect();
-        self.index_of = (0..n as u32).collect();
-        self.rho = vec![0.0; n];
+        self.p = Particles::from_frame(&particles);
         self.frame = frame;
         self.time = time;
         self.steps = steps;

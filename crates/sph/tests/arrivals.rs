@@ -234,3 +234,32 @@ fn a_later_body_appears_at_its_time_and_fills_only_free_space() {
     }
     assert!(closest > 0.5 * 0.01, "{closest}");
 }
+
+#[test]
+fn removed_particles_leave_the_rest_in_id_order_for_any_thread_count() {
+    let scene = pool_scene();
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("pool");
+        pool.install(|| {
+            let mut s = Solver::new(&scene).expect("solver");
+            s.advance_to(0.03).expect("simulates");
+            let before = s.frame();
+            s.remove_where(|p, _| p.x > 0.15);
+            let after = s.frame();
+            let kept: Vec<Vec3> = before
+                .positions
+                .iter()
+                .copied()
+                .filter(|p| p.x <= 0.15)
+                .collect();
+            assert_eq!(after.positions, kept);
+            assert!(after.len() < before.len());
+            s.advance_to(0.06).expect("simulates");
+            s.state_bytes()
+        })
+    };
+    assert!(run(1) == run(3));
+}
