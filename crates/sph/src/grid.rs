@@ -203,7 +203,7 @@ impl Grid {
     pub fn build(&mut self, coords: &[IVec3], visit: Option<&[u32]>, perm: &mut Vec<u32>) {
         let n = coords.len();
         perm.clear();
-        perm.resize(n, 0);
+        crate::particles::resize_tight(perm, n, 0);
         self.cell_coord.clear();
         self.cell_start.clear();
         if n == 0 {
@@ -244,7 +244,7 @@ impl Grid {
 
         let mut buckets = std::mem::take(&mut self.buckets);
         buckets.clear();
-        buckets.resize(n, 0);
+        crate::particles::resize_tight(&mut buckets, n, 0);
         {
             let this = &*self;
             buckets

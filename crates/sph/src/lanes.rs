@@ -26,7 +26,7 @@ impl Soa {
     /// Copies `v` into the three arrays.
     pub fn fill_from(&mut self, v: &[Vec3A]) {
         for a in [&mut self.x, &mut self.y, &mut self.z] {
-            a.resize(v.len(), 0.0);
+            crate::particles::resize_tight(a, v.len(), 0.0);
         }
         self.x
             .par_iter_mut()

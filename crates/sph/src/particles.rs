@@ -9,6 +9,16 @@
 use glam::{Vec3, Vec3A};
 use liquidsim_scene::ParticleFrame;
 
+/// Resizes `v` to `n`, growing its capacity by a sixteenth beyond `n` rather than doubling it:
+/// a run whose emitters add a few particles a step keeps its memory per particle.
+pub(crate) fn resize_tight<T: Clone>(v: &mut Vec<T>, n: usize, fill: T) {
+    if n > v.capacity() {
+        let headroom = if v.capacity() == 0 { 0 } else { n / 16 };
+        v.reserve_exact(n + headroom - v.len());
+    }
+    v.resize(n, fill);
+}
+
 /// The fluid particles, in cell order.
 #[derive(Debug, Default, Clone)]
 pub(crate) struct Particles {
@@ -50,15 +60,29 @@ impl Particles {
     pub fn append(&mut self, pos: &[Vec3], vel: &[Vec3], fluid: &[u16]) {
         let n = self.len() as u32;
         let m = pos.len().min(vel.len()).min(fluid.len()) as u32;
+        let len = (n + m) as usize;
+        if len > self.pos.capacity() {
+            let headroom = if self.pos.capacity() == 0 {
+                0
+            } else {
+                len / 16
+            };
+            let extra = len + headroom - n as usize;
+            self.pos.reserve_exact(extra);
+            self.vel.reserve_exact(extra);
+            self.fluid.reserve_exact(extra);
+            self.id.reserve_exact(extra);
+            self.index_of.reserve_exact(extra);
+        }
         self.pos
             .extend(pos[..m as usize].iter().map(|&p| Vec3A::from(p)));
         self.vel
             .extend(vel[..m as usize].iter().map(|&v| Vec3A::from(v)));
-        self.prev.resize(self.pos.len(), Vec3A::ZERO);
+        resize_tight(&mut self.prev, len, Vec3A::ZERO);
         self.fluid.extend_from_slice(&fluid[..m as usize]);
         self.id.extend(n..n + m);
         self.index_of.extend(n..n + m);
-        self.rho.resize(self.pos.len(), 0.0);
+        resize_tight(&mut self.rho, len, 0.0);
     }
 
     /// Keeps the particles for which `keep(slot)` holds; the survivors keep their order and

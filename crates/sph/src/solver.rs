@@ -41,7 +41,7 @@ use crate::kernels::{BoundaryCtx, NbrCell, RelaxCtx, Scratch, ViscosityCtx, wide
 use crate::lanes::Soa;
 use crate::pairs::PairTable;
 use crate::params::FluidParams;
-use crate::particles::Particles;
+use crate::particles::{Particles, resize_tight};
 use crate::plates::Plates;
 use crate::springs::{Spring, SpringStore, plastic_update};
 use crate::timestep::{self, StepRule};
@@ -258,6 +258,11 @@ impl Solver {
         }
         let arrivals = Arrivals::new(scene);
         Ok(Solver {
+            b_m: if PairTable::new(&fluids).is_trivial() {
+                Vec::new()
+            } else {
+                vec![1.0; nb]
+            },
             pairs: PairTable::new(&fluids),
             mixed: Vec::new(),
             mass: Vec::new(),
@@ -287,7 +292,6 @@ impl Solver {
             boundary,
             b_p: vec![0.0; nb],
             b_pn: vec![0.0; nb],
-            b_m: vec![1.0; nb],
             b_slot: vec![u32::MAX; bcells],
             b_active: Vec::new(),
             b_fluid_start: Vec::new(),
@@ -742,7 +746,7 @@ impl Solver {
     fn neighbour_search(&mut self, dt: f32) {
         let inv_h = self.inv_h;
         let n = self.p.pos.len();
-        self.coords.resize(n, IVec3::ZERO);
+        resize_tight(&mut self.coords, n, IVec3::ZERO);
         self.coords
             .par_iter_mut()
             .zip(self.p.pos.par_iter().zip(self.p.vel.par_iter()))
@@ -765,11 +769,11 @@ impl Solver {
                 // SAFETY: `id` is a permutation of 0..n, so every slot is written once.
                 unsafe { *idx.at(id as usize) = k as u32 };
             });
-        self.p.rho.resize(n, 0.0);
+        resize_tight(&mut self.p.rho, n, 0.0);
         self.colours.build(&self.grid);
         let cells = self.grid.cells();
         if self.use_springs {
-            self.slot_cell.resize(n, 0);
+            resize_tight(&mut self.slot_cell, n, 0);
             let sc = SharedMut(self.slot_cell.as_mut_ptr());
             let grid = &self.grid;
             (0..cells as u32)
@@ -801,7 +805,7 @@ impl Solver {
 
     /// Marks the cells whose neighbour ranges hold particles of more than one fluid.
     fn mark_mixed_cells(&mut self) {
-        self.mixed.resize(self.grid.cells(), false);
+        resize_tight(&mut self.mixed, self.grid.cells(), false);
         let (nbr, fluid) = (&self.nbr, &self.p.fluid);
         self.mixed
             .par_iter_mut()
@@ -824,7 +828,7 @@ impl Solver {
     /// Each cell's neighbour ranges: fluid point ranges merged where contiguous, boundary cells.
     fn neighbour_cells(&mut self) {
         let cells = self.grid.cells();
-        self.nbr.resize(cells, NbrCell::default());
+        resize_tight(&mut self.nbr, cells, NbrCell::default());
         let grid = &self.grid;
         let bgrid = &self.boundary.grid;
         let has_boundary = self.boundary.len() > 0;
@@ -1296,7 +1300,7 @@ fn in_pool<R: Send>(f: impl FnOnce() -> R + Send) -> R {
 
 /// Reorders `v` so that `v[k] = old v[perm[k]]`.
 fn permute<T: Copy + Send + Sync + Default>(v: &mut Vec<T>, perm: &[u32], scratch: &mut Vec<T>) {
-    scratch.resize(v.len(), T::default());
+    resize_tight(scratch, v.len(), T::default());
     let src = &*v;
     scratch
         .par_iter_mut()
