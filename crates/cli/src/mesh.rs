@@ -1,4 +1,4 @@
-//! `liquidsim mesh`: surfaces of particle frames by sparse marching cubes (SPEC §2, issue 4).
+//! `liquidsim mesh`: surfaces of particle frames by sparse marching cubes (SPEC §2).
 //!
 //! Two modes: a run directory (`meshes/NNNNNN.ply` for every selected frame, with the scene's
 //! `[mesh]` settings, solids and walls; frames already meshed are skipped unless `--force`), or a
@@ -13,7 +13,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use anyhow::{Context, anyhow};
 use clap::Args;
 use liquidsim_mcubes::{MeshParams, estimate_spacing, mesh_particles};
-use liquidsim_scene::{Aabb, Shape, io};
+use liquidsim_scene::{Aabb, Scene, Shape, io};
 use rayon::prelude::*;
 
 use crate::rundir::{FrameSelection, RunDir};
@@ -22,8 +22,9 @@ use crate::{CliError, Globals, progress};
 /// Arguments of `liquidsim mesh`.
 #[derive(Debug, Args)]
 pub struct MeshArgs {
-    /// Run directory made by `liquidsim simulate` (holds `scene.toml` and `frames/`).
-    #[arg(required_unless_present = "particles", conflicts_with = "particles")]
+    /// Run directory made by `liquidsim simulate` (holds `scene.toml` and `frames/`). Default:
+    /// the current directory when it is one, else the only run directory under `out/`.
+    #[arg(conflicts_with = "particles")]
     pub run_dir: Option<PathBuf>,
     /// Mesh only this frame.
     #[arg(long, value_name = "N", conflicts_with = "frames")]
@@ -86,12 +87,15 @@ pub fn run(args: &MeshArgs, globals: Globals) -> Result<(), CliError> {
 
 /// Runs `liquidsim mesh`, drawing its progress in `display`.
 pub fn run_in(args: &MeshArgs, display: &progress::Display) -> Result<(), CliError> {
-    match (&args.particles, &args.output, &args.run_dir) {
-        (Some(input), Some(output), _) => mesh_file(args, input, output),
-        (None, _, Some(dir)) => mesh_run(args, dir, display),
-        _ => Err(CliError::invalid(anyhow!(
-            "give a run directory, or --particles FILE -o OUT.ply"
+    match (&args.particles, &args.output) {
+        (Some(input), Some(output)) => mesh_file(args, input, output),
+        (Some(_), None) => Err(CliError::invalid(anyhow!(
+            "--particles FILE needs -o OUT.ply, the mesh to write"
         ))),
+        (None, _) => {
+            let run = RunDir::resolve_here(args.run_dir.as_deref()).map_err(CliError::invalid)?;
+            mesh_run(args, &run, display)
+        }
     }
 }
 
@@ -129,22 +133,45 @@ fn mesh_file(args: &MeshArgs, input: &Path, output: &Path) -> Result<(), CliErro
     Ok(())
 }
 
+/// What meshing a run's frames needs: the mesher's settings and the shapes to clip against.
+pub struct MeshPlan {
+    params: MeshParams,
+    solids: Vec<Shape>,
+    domain: Option<Aabb>,
+}
+
+impl MeshPlan {
+    /// The scene's `[mesh]` settings, solids and walls, with `args`' overrides when given (`None`
+    /// is exactly what a plain `liquidsim mesh DIR` uses).
+    pub fn new(scene: &Scene, args: Option<&MeshArgs>) -> Result<MeshPlan, CliError> {
+        let base = MeshParams::from_scene(scene)
+            .ok_or_else(|| CliError::invalid(anyhow!("the scene has no fluids to mesh")))?;
+        let params = match args {
+            Some(a) => a.apply(base),
+            None => base,
+        };
+        params.validate().map_err(CliError::invalid)?;
+        let clip = scene.mesh.clip_solids && !args.is_some_and(|a| a.no_clip);
+        let (solids, domain) = if clip {
+            (
+                scene.solids.iter().map(|s| s.shape).collect(),
+                Some(scene.simulation.domain),
+            )
+        } else {
+            (Vec::new(), None)
+        };
+        Ok(MeshPlan {
+            params,
+            solids,
+            domain,
+        })
+    }
+}
+
 /// A run directory: every selected frame to `meshes/NNNNNN.ply`.
-fn mesh_run(args: &MeshArgs, dir: &Path, display: &progress::Display) -> Result<(), CliError> {
-    let run = RunDir::new(dir);
+fn mesh_run(args: &MeshArgs, run: &RunDir, display: &progress::Display) -> Result<(), CliError> {
     let scene = run.load_scene().map_err(CliError::invalid)?;
-    let base = MeshParams::from_scene(&scene)
-        .ok_or_else(|| CliError::invalid(anyhow!("the scene has no fluids to mesh")))?;
-    let params = args.apply(base);
-    params.validate().map_err(CliError::invalid)?;
-    let (solids, domain): (Vec<Shape>, Option<Aabb>) = if scene.mesh.clip_solids && !args.no_clip {
-        (
-            scene.solids.iter().map(|s| s.shape).collect(),
-            Some(scene.simulation.domain),
-        )
-    } else {
-        (Vec::new(), None)
-    };
+    let plan = MeshPlan::new(&scene, Some(args))?;
     let selection = FrameSelection::from_options(args.frame, args.frames.as_deref())
         .map_err(CliError::invalid)?;
     let available = run.complete_frames();
@@ -156,17 +183,51 @@ fn mesh_run(args: &MeshArgs, dir: &Path, display: &progress::Display) -> Result<
             available.len()
         )));
     }
+    let done = mesh_frames(run, &plan, &chosen, args.force, display)?;
+    display.suspend(|| {
+        println!(
+            "meshed {} frames into {} ({} already meshed, skipped; {} triangles in all)",
+            done.meshed,
+            run.meshes_dir().display(),
+            done.skipped,
+            done.triangles
+        )
+    });
+    Ok(())
+}
+
+/// What [`mesh_frames`] did.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Meshed {
+    /// Frames meshed now.
+    pub meshed: usize,
+    /// Frames skipped because their mesh existed.
+    pub skipped: usize,
+    /// Triangles of the frames meshed now.
+    pub triangles: usize,
+}
+
+/// Meshes the frames `chosen` of `run` (those without a mesh, or all with `force`) under the
+/// "mesh" stage bar of `display`. Frames run in parallel and each frame also splits its cells
+/// over the pool (rayon nests the two); Ctrl-C stops between frames with every finished mesh
+/// kept. `liquidsim mesh` and `liquidsim render` (for frames it finds unmeshed) share it.
+pub fn mesh_frames(
+    run: &RunDir,
+    plan: &MeshPlan,
+    chosen: &[u64],
+    force: bool,
+    display: &progress::Display,
+) -> Result<Meshed, CliError> {
     let todo: Vec<u64> = chosen
         .iter()
         .copied()
-        .filter(|&n| args.force || !run.mesh_path(n).exists())
+        .filter(|&n| force || !run.mesh_path(n).exists())
         .collect();
     let skipped = chosen.len() - todo.len();
     let pb = display.stage("mesh", chosen.len() as u64);
     pb.set_position(skipped as u64);
     let triangles = AtomicUsize::new(0);
     let done = AtomicUsize::new(0);
-    // Frames in parallel; each frame also splits its cells over the pool (rayon nests the two).
     let result: Result<(), CliError> = todo.par_iter().try_for_each(|&n| {
         if progress::interrupted() {
             return Err(CliError::runtime(anyhow!(
@@ -176,9 +237,8 @@ fn mesh_run(args: &MeshArgs, dir: &Path, display: &progress::Display) -> Result<
         }
         let path = run.frame_path(n, "lsf");
         let frame = io::read_particles(&path)
-            .with_context(|| format!("cannot read frame {n}"))
-            .map_err(CliError::runtime)?;
-        let mesh = mesh_particles(&frame, &params, &solids, domain)
+            .map_err(|e| crate::rundir::read_failure(e, format!("cannot read frame {n}")))?;
+        let mesh = mesh_particles(&frame, &plan.params, &plan.solids, plan.domain)
             .with_context(|| format!("cannot mesh frame {n}"))
             .map_err(CliError::runtime)?;
         io::write_mesh(&run.mesh_path(n), &mesh)
@@ -199,14 +259,9 @@ fn mesh_run(args: &MeshArgs, dir: &Path, display: &progress::Display) -> Result<
         );
     }
     result?;
-    display.suspend(|| {
-        println!(
-            "meshed {} frames into {} ({} already meshed, skipped; {} triangles in all)",
-            todo.len(),
-            run.meshes_dir().display(),
-            skipped,
-            triangles.load(Ordering::Relaxed)
-        )
-    });
-    Ok(())
+    Ok(Meshed {
+        meshed: todo.len(),
+        skipped,
+        triangles: triangles.load(Ordering::Relaxed),
+    })
 }

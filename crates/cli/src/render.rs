@@ -1,6 +1,7 @@
 //! `liquidsim render`: ray-trace frames of a run directory (`meshes/NNNNNN.ply` →
 //! `images/NNNNNN.png`, and `.exr` on request), or a scene file with no fluid straight to an image
-//! (`--scene`). Tiles render in parallel and are checkpointed under `tiles/NNNNNN/`, so a killed
+//! (`--scene`). Frames that have particles but no mesh yet are meshed first, exactly as
+//! `liquidsim mesh` would mesh them. Tiles render in parallel and are checkpointed under `tiles/NNNNNN/`, so a killed
 //! render resumes where it stopped with the identical image. `--trace-pixel X,Y` prints that
 //! pixel's ray tree instead (the thesis' ray-debug mode).
 
@@ -22,8 +23,10 @@ use crate::{CliError, Globals};
 /// Arguments of `liquidsim render`.
 #[derive(Debug, Args)]
 pub struct RenderArgs {
-    /// Run directory with `scene.toml` and `meshes/` (from `liquidsim simulate` and `mesh`).
-    #[arg(required_unless_present = "scene", conflicts_with = "scene")]
+    /// Run directory with `scene.toml` and `frames/` or `meshes/` (from `liquidsim simulate`;
+    /// frames without a mesh are meshed first). Default: the current directory when it is one,
+    /// else the only run directory under `out/`.
+    #[arg(conflicts_with = "scene")]
     pub run_dir: Option<PathBuf>,
     /// Render this scene file directly, objects only (no fluid), to the image given by `-o`
     /// (or, with `--trace-pixel`, print one pixel's ray tree).
@@ -35,7 +38,7 @@ pub struct RenderArgs {
     /// Render only this frame.
     #[arg(long, value_name = "N", conflicts_with = "frames")]
     pub frame: Option<u64>,
-    /// Render an inclusive range of frames, `A..B` (default: every meshed frame).
+    /// Render an inclusive range of frames, `A..B` (default: every simulated or meshed frame).
     #[arg(long, value_name = "A..B")]
     pub frames: Option<String>,
     /// Image size, overriding the scene's `render.resolution`.
@@ -167,34 +170,63 @@ pub fn run_in(
         println!("wrote {}", out.display());
         return Ok(());
     }
-    let Some(root) = &args.run_dir else {
-        return Err(CliError::invalid(anyhow!(
-            "give a run directory or --scene"
-        )));
-    };
-    let run = RunDir::new(root);
+    let run = RunDir::resolve_here(args.run_dir.as_deref()).map_err(CliError::invalid)?;
     let scene = run.load_scene().map_err(CliError::invalid)?;
     let selection = FrameSelection::from_options(args.frame, args.frames.as_deref())
         .map_err(CliError::invalid)?;
-    let available = run.meshed_frames();
+    // A frame can be rendered when it has a mesh, or particles to mesh now.
+    let mut available = run.meshed_frames();
+    available.extend(run.complete_frames());
+    available.sort_unstable();
+    available.dedup();
     let frames = selection.pick(&available);
     if frames.is_empty() {
         return Err(CliError::invalid(anyhow!(
-            "no meshed frame to render in {} ({selection}; run `liquidsim mesh` first)",
-            run.meshes_dir().display()
+            "no frame to render in {} ({selection}: no mesh in meshes/ and no particles in \
+             frames/; run `liquidsim simulate` first)",
+            run.root().display()
         )));
     }
     // A bad --resolution, --spp or --crop is an error even when every frame is already
     // rendered and would be skipped.
     check_options(args, &scene)?;
+    let mut outputs = scene.render.outputs.clone();
+    if args.exr && !outputs.contains(&ImageFormat::Exr) {
+        outputs.push(ImageFormat::Exr);
+    }
+    let rendered = |n: u64| {
+        outputs.iter().all(|f| match f {
+            ImageFormat::Png => run.image_path(n, "png").exists(),
+            ImageFormat::Exr => run.image_path(n, "exr").exists(),
+        })
+    };
+    let wanted: Vec<u64> = if args.trace_pixel.is_some() {
+        vec![frames[0]]
+    } else {
+        frames
+            .iter()
+            .copied()
+            .filter(|&n| args.force || !rendered(n))
+            .collect()
+    };
+    let unmeshed: Vec<u64> = wanted
+        .into_iter()
+        .filter(|&n| !run.mesh_path(n).exists())
+        .collect();
+    if !unmeshed.is_empty() {
+        let plan = crate::mesh::MeshPlan::new(&scene, None)?;
+        let done = crate::mesh::mesh_frames(&run, &plan, &unmeshed, false, display)?;
+        display.println(format!(
+            "meshed {} frame(s) first into {} ({} triangles)",
+            done.meshed,
+            run.meshes_dir().display(),
+            done.triangles
+        ));
+    }
     if let Some(p) = &args.trace_pixel {
         let world = world_for_frame(&scene, &run, frames[0])?;
         let job = job_for(&world, args)?;
         return print_trace(&world, &job, p);
-    }
-    let mut outputs = scene.render.outputs.clone();
-    if args.exr && !outputs.contains(&ImageFormat::Exr) {
-        outputs.push(ImageFormat::Exr);
     }
     let stage = display.stage("render", frames.len() as u64);
     let start = Instant::now();
@@ -202,11 +234,7 @@ pub fn run_in(
     for &n in &frames {
         let png = run.image_path(n, "png");
         let exr = run.image_path(n, "exr");
-        let done = outputs.iter().all(|f| match f {
-            ImageFormat::Png => png.exists(),
-            ImageFormat::Exr => exr.exists(),
-        });
-        if done && !args.force {
+        if rendered(n) && !args.force {
             if !globals.quiet {
                 display.println(format!(
                     "frame {n}: already rendered ({}; --force re-renders)",
@@ -248,9 +276,7 @@ pub fn run_in(
 fn world_for_frame(scene: &Scene, run: &RunDir, n: u64) -> Result<World, CliError> {
     let path = run.mesh_path(n);
     let mesh: Mesh = liquidsim_scene::io::read_mesh(&path).map_err(|e| {
-        CliError::invalid(
-            anyhow::Error::new(e).context(format!("cannot read the mesh of frame {n}")),
-        )
+        crate::rundir::read_failure(e, format!("cannot read the mesh of frame {n}"))
     })?;
     World::new(scene, &[mesh]).map_err(CliError::invalid)
 }

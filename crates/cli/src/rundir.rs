@@ -33,6 +33,49 @@ impl RunDir {
         RunDir::new(Path::new("out").join(&scene.name))
     }
 
+    /// The run directory a subcommand works on: `given` when the user named one; otherwise `cwd`
+    /// when it is a run directory (holds `scene.toml`); otherwise the only run directory under
+    /// `cwd/out/`. With none or several there, the error lists what was found.
+    pub fn resolve(given: Option<&Path>, cwd: &Path) -> anyhow::Result<RunDir> {
+        if let Some(dir) = given {
+            return Ok(RunDir::new(dir));
+        }
+        if cwd.join("scene.toml").is_file() {
+            return Ok(RunDir::new("."));
+        }
+        let out = Path::new("out");
+        let mut found: Vec<PathBuf> = std::fs::read_dir(cwd.join(out))
+            .into_iter()
+            .flatten()
+            .flatten()
+            .filter(|e| e.path().join("scene.toml").is_file())
+            .map(|e| out.join(e.file_name()))
+            .collect();
+        found.sort();
+        match found.len() {
+            1 => Ok(RunDir::new(found.remove(0))),
+            0 => anyhow::bail!(
+                "no run directory given, the current directory is not one (no scene.toml) and \
+                 out/ holds none: run `liquidsim simulate SCENE.toml` first, or name the directory"
+            ),
+            _ => anyhow::bail!(
+                "no run directory given and out/ holds {} of them; name one: {}",
+                found.len(),
+                found
+                    .iter()
+                    .map(|p| p.display().to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        }
+    }
+
+    /// [`RunDir::resolve`] against the process's current directory.
+    pub fn resolve_here(given: Option<&Path>) -> anyhow::Result<RunDir> {
+        let cwd = std::env::current_dir().unwrap_or_else(|_| PathBuf::from("."));
+        RunDir::resolve(given, &cwd)
+    }
+
     /// The directory itself.
     pub fn root(&self) -> &Path {
         &self.root
@@ -110,6 +153,19 @@ impl RunDir {
     /// Frame numbers that have a mesh, in increasing order.
     pub fn meshed_frames(&self) -> Vec<u64> {
         numbered_files(&self.meshes_dir(), ".ply")
+    }
+}
+
+/// A file of a run directory that could not be read: a corrupt or foreign file is invalid input
+/// (exit 2; the message names the file and the byte offset), an OS failure a runtime one.
+pub fn read_failure(e: liquidsim_scene::io::IoError, what: String) -> crate::CliError {
+    use liquidsim_scene::io::IoError;
+    let invalid = matches!(e, IoError::Corrupt { .. } | IoError::UnknownFormat { .. });
+    let e = anyhow::Error::new(e).context(what);
+    if invalid {
+        crate::CliError::invalid(e)
+    } else {
+        crate::CliError::runtime(e)
     }
 }
 
@@ -219,6 +275,37 @@ mod tests {
         assert_eq!(shown("7.."), "frames 7..");
         assert_eq!(FrameSelection::One(9).to_string(), "frame 9");
         assert_eq!(FrameSelection::All.to_string(), "every frame");
+    }
+
+    #[test]
+    fn the_run_directory_defaults_to_cwd_then_to_the_only_one_under_out() {
+        let tmp = tempfile::tempdir().unwrap();
+        let cwd = tmp.path();
+        let given = Path::new("elsewhere");
+        assert_eq!(
+            RunDir::resolve(Some(given), cwd).unwrap().root(),
+            given,
+            "a named directory wins"
+        );
+        let none = RunDir::resolve(None, cwd).unwrap_err().to_string();
+        assert!(none.contains("holds none"), "{none}");
+        std::fs::create_dir_all(cwd.join("out/dam_break")).unwrap();
+        std::fs::write(cwd.join("out/dam_break/scene.toml"), "").unwrap();
+        // A folder without a scene copy is not a run directory.
+        std::fs::create_dir_all(cwd.join("out/junk")).unwrap();
+        assert_eq!(
+            RunDir::resolve(None, cwd).unwrap().root(),
+            Path::new("out/dam_break")
+        );
+        std::fs::create_dir_all(cwd.join("out/honey")).unwrap();
+        std::fs::write(cwd.join("out/honey/scene.toml"), "").unwrap();
+        let two = RunDir::resolve(None, cwd).unwrap_err().to_string();
+        assert!(
+            two.contains("out/dam_break, out/honey") && two.contains("2 of them"),
+            "{two}"
+        );
+        std::fs::write(cwd.join("scene.toml"), "").unwrap();
+        assert_eq!(RunDir::resolve(None, cwd).unwrap().root(), Path::new("."));
     }
 
     #[test]

@@ -156,3 +156,71 @@ fn renders_a_meshed_frame_of_a_run_directory_and_skips_it_next_time() {
     }
     assert_eq!(std::fs::read(&png).unwrap(), first);
 }
+
+/// `liquidsim simulate SCENE` then `liquidsim render --frame 12`, typed as a user types them in
+/// one folder: render finds the only run directory under `out/` and meshes the frame it needs,
+/// byte for byte as `liquidsim mesh` does; inside the run directory no name is needed at all.
+#[test]
+fn render_after_simulate_needs_neither_a_directory_nor_a_mesh_step() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(root().join("scenes/dam_break.toml")).unwrap();
+    // The bundled dam break, coarser and shorter so the test stays quick: 2 cm particles,
+    // 13 frames (0.42 s), a small image.
+    let text = text
+        .replace("spacing = 0.01", "spacing = 0.02")
+        .replace("duration = 2.0", "duration = 0.42")
+        .replace("resolution = [480, 270]", "resolution = [48, 27]")
+        .replace("supersamples = 16", "supersamples = 1");
+    std::fs::create_dir_all(dir.path().join("scenes")).unwrap();
+    std::fs::write(dir.path().join("scenes/dam_break.toml"), text).unwrap();
+    let bin = |args: &[&str], cwd: &Path| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_liquidsim"))
+            .args(args)
+            .current_dir(cwd)
+            .output()
+            .unwrap();
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let here = dir.path();
+    // Before any run there is nothing to default to: exit 2, saying so.
+    let (code, err) = bin(&["render", "--frame", "12"], here);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("out/ holds none"), "{err}");
+    let (code, err) = bin(&["--quiet", "simulate", "scenes/dam_break.toml"], here);
+    assert_eq!(code, Some(0), "{err}");
+    let run = here.join("out/dam_break");
+    assert!(!run.join("meshes/000012.ply").exists());
+    let (code, err) = bin(&["--quiet", "render", "--frame", "12"], here);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(run.join("images/000012.png").exists());
+    let auto = std::fs::read(run.join("meshes/000012.ply")).unwrap();
+    assert!(
+        !run.join("meshes/000011.ply").exists(),
+        "only the frame asked for is meshed"
+    );
+    // The same bytes as `liquidsim mesh`, here run from inside the run directory.
+    let (code, err) = bin(&["--quiet", "mesh", "--frame", "12", "--force"], &run);
+    assert_eq!(code, Some(0), "{err}");
+    assert_eq!(std::fs::read(run.join("meshes/000012.ply")).unwrap(), auto);
+    // Two run directories: render names both and asks for one.
+    std::fs::create_dir_all(here.join("out/other")).unwrap();
+    std::fs::copy(run.join("scene.toml"), here.join("out/other/scene.toml")).unwrap();
+    let (code, err) = bin(&["render", "--frame", "12"], here);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("out/dam_break, out/other"), "{err}");
+    // A corrupt frame inside the run directory is invalid input naming the file and offset.
+    let frame = run.join("frames/000011.lsf");
+    let mut bytes = std::fs::read(&frame).unwrap();
+    let mid = bytes.len() / 2;
+    bytes[mid] ^= 0xff;
+    std::fs::write(&frame, bytes).unwrap();
+    let (code, err) = bin(&["render", "--frame", "11"], &run);
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("000011.lsf") && err.contains("at byte"),
+        "{err}"
+    );
+}
