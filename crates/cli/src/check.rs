@@ -16,14 +16,14 @@ pub struct CheckArgs {
     /// The scene file (TOML). Every problem is reported at once, each with file:line:column,
     /// the key path, the value and the reason; the exit code is then 2.
     pub scene: PathBuf,
+    /// Overrides of scene settings.
+    #[command(flatten)]
+    pub overrides: crate::SceneOverrides,
 }
 
 /// Runs `liquidsim check`.
 pub fn run(args: &CheckArgs, _globals: Globals) -> Result<(), CliError> {
-    let scene = liquidsim_scene::load_scene(&args.scene).map_err(|e| match e {
-        liquidsim_scene::SceneError::Read { .. } => CliError::invalid(e),
-        other => CliError::invalid(anyhow::anyhow!("{other}")),
-    })?;
+    let scene = crate::read_scene(&args.scene, &args.overrides)?.scene;
     print!("{}", summary(&scene, &args.scene));
     Ok(())
 }

@@ -6,6 +6,7 @@
 //! 0 success, 1 runtime failure, 2 invalid input (a bad scene, a bad option, an unreadable file).
 
 use std::fmt;
+use std::path::Path;
 
 use clap::{Parser, Subcommand};
 
@@ -88,6 +89,42 @@ impl fmt::Display for CliError {
 impl From<anyhow::Error> for CliError {
     fn from(error: anyhow::Error) -> Self {
         CliError::runtime(error)
+    }
+}
+
+/// The `--set key.path=value` options of every subcommand that reads a scene file.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct SceneOverrides {
+    /// Override a scene setting (repeatable), e.g. `--set simulation.duration=0.5 --set
+    /// render.resolution=[320,180]`. The key path is the one validation messages print
+    /// (`fluids[0].spacing`); the value is TOML, a bare word a string. Checked as the file's own
+    /// values are, and recorded in the run directory's copy of the scene.
+    #[arg(long = "set", value_name = "KEY.PATH=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// A scene read from its file with the overrides applied.
+#[derive(Debug, Clone)]
+pub struct LoadedScene {
+    /// The validated scene.
+    pub scene: liquidsim_scene::Scene,
+    /// The scene text after the overrides: what a run directory records.
+    pub text: String,
+}
+
+/// Reads, overrides and validates the scene at `path`; every failure is invalid input (exit 2).
+pub fn read_scene(path: &Path, overrides: &SceneOverrides) -> Result<LoadedScene, CliError> {
+    let parsed: Vec<liquidsim_scene::Override> = overrides
+        .set
+        .iter()
+        .map(|s| liquidsim_scene::Override::parse(s))
+        .collect::<Result<_, _>>()
+        .map_err(CliError::invalid)?;
+    match liquidsim_scene::load_scene_with(path, &parsed) {
+        Ok((scene, text)) => Ok(LoadedScene { scene, text }),
+        Err(e @ liquidsim_scene::SceneError::Read { .. }) => Err(CliError::invalid(e)),
+        // The message already holds the file, line, column and key: no cause chain below it.
+        Err(other) => Err(CliError::invalid(anyhow::anyhow!("{other}"))),
     }
 }
 

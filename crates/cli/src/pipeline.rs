@@ -7,7 +7,6 @@
 
 use std::path::PathBuf;
 
-use anyhow::Context;
 use clap::Args;
 
 use crate::progress::Display;
@@ -34,15 +33,14 @@ pub struct RunArgs {
     /// Start over: simulate from frame 0 and re-mesh and re-render every frame.
     #[arg(long)]
     pub fresh: bool,
+    /// Overrides of scene settings (recorded in the run directory's `scene.toml`).
+    #[command(flatten)]
+    pub overrides: crate::SceneOverrides,
 }
 
 /// Runs `liquidsim run`.
 pub fn run(args: &RunArgs, globals: Globals) -> Result<(), CliError> {
-    let text = std::fs::read_to_string(&args.scene)
-        .with_context(|| format!("cannot read scene file {}", args.scene.display()))
-        .map_err(CliError::invalid)?;
-    let scene = liquidsim_scene::parse_scene(&text, &args.scene)
-        .map_err(|e| CliError::invalid(anyhow::anyhow!("{e}")))?;
+    let crate::LoadedScene { scene, text } = crate::read_scene(&args.scene, &args.overrides)?;
     let root = args
         .output
         .clone()
@@ -60,6 +58,7 @@ pub fn run(args: &RunArgs, globals: Globals) -> Result<(), CliError> {
         exr: args.exr,
         force: args.fresh,
         trace_pixel: None,
+        overrides: Default::default(),
     };
     // A bad --resolution or --spp is found now, not after the simulation.
     render::check_options(&render_args, &scene)?;
@@ -87,6 +86,7 @@ pub fn run(args: &RunArgs, globals: Globals) -> Result<(), CliError> {
             scene: args.scene.clone(),
             output: Some(root.clone()),
             resume,
+            overrides: args.overrides.clone(),
         },
         &display,
     )?;

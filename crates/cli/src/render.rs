@@ -60,6 +60,9 @@ pub struct RenderArgs {
     /// write no image.
     #[arg(long, value_name = "X,Y")]
     pub trace_pixel: Option<String>,
+    /// Overrides of the settings of the `--scene` file.
+    #[command(flatten)]
+    pub overrides: crate::SceneOverrides,
 }
 
 fn parse_list<const N: usize>(text: &str, sep: char, what: &str) -> Result<[u32; N], CliError> {
@@ -142,7 +145,7 @@ pub fn run_in(
     display: &progress::Display,
 ) -> Result<(), CliError> {
     if let Some(scene_path) = &args.scene {
-        let scene = liquidsim_scene::load_scene(scene_path).map_err(CliError::invalid)?;
+        let scene = crate::read_scene(scene_path, &args.overrides)?.scene;
         let world = World::new(&scene, &[]).map_err(CliError::invalid)?;
         let job = job_for(&world, args)?;
         if let Some(p) = &args.trace_pixel {
@@ -169,6 +172,12 @@ pub fn run_in(
         }
         println!("wrote {}", out.display());
         return Ok(());
+    }
+    if !args.overrides.set.is_empty() {
+        return Err(CliError::invalid(anyhow!(
+            "--set applies to a scene file (--scene, or `liquidsim simulate`/`run`): a run \
+             directory's frames were made with its own scene.toml"
+        )));
     }
     let run = RunDir::resolve_here(args.run_dir.as_deref()).map_err(CliError::invalid)?;
     let scene = run.load_scene().map_err(CliError::invalid)?;

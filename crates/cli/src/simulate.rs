@@ -30,6 +30,9 @@ pub struct SimulateArgs {
     /// checkpoint of the same scene). The frames written are exactly those of an uninterrupted run.
     #[arg(long)]
     pub resume: bool,
+    /// Overrides of scene settings (recorded in the run directory's `scene.toml`).
+    #[command(flatten)]
+    pub overrides: crate::SceneOverrides,
 }
 
 /// Header of `stats.csv`; wall-clock columns are seconds spent in each phase during the frame.
@@ -156,11 +159,10 @@ pub fn run(args: &SimulateArgs, globals: Globals) -> Result<(), CliError> {
 
 /// Runs `liquidsim simulate`, drawing its progress in `display`.
 pub fn run_in(args: &SimulateArgs, display: &progress::Display) -> Result<(), CliError> {
-    let scene_text = std::fs::read_to_string(&args.scene)
-        .with_context(|| format!("cannot read scene file {}", args.scene.display()))
-        .map_err(CliError::invalid)?;
-    let scene = liquidsim_scene::parse_scene(&scene_text, &args.scene)
-        .map_err(|e| CliError::invalid(anyhow!("{e}")))?;
+    let crate::LoadedScene {
+        scene,
+        text: scene_text,
+    } = crate::read_scene(&args.scene, &args.overrides)?;
     let run = args
         .output
         .clone()
@@ -182,8 +184,13 @@ pub fn run_in(args: &SimulateArgs, display: &progress::Display) -> Result<(), Cl
             .map_err(CliError::invalid)?;
         if copy != scene_text {
             return Err(CliError::invalid(anyhow!(
-                "cannot resume: {} differs from the scene the run in {} was started with",
+                "cannot resume: {}{} differs from the scene the run in {} was started with",
                 args.scene.display(),
+                if args.overrides.set.is_empty() {
+                    ""
+                } else {
+                    " with these --set overrides"
+                },
                 run.root().display()
             )));
         }

@@ -222,3 +222,103 @@ fn quiet_run_still_prints_summaries() {
         assert!(dir.join(format!("images/{n:06}.png")).exists());
     }
 }
+
+#[test]
+fn set_overrides_are_validated_like_the_file_and_recorded_in_the_run() {
+    let scene = repo().join("scenes/dam_break.toml");
+    let s = scene.to_str().unwrap();
+    // Each bad override is exit 2, named as `--set key=value: reason`, for every subcommand
+    // that reads a scene.
+    for (sub, set, reason) in [
+        (
+            "check",
+            "render.resolution=[0,180]",
+            "--set render.resolution=[0,180]: width and height must be at least 1",
+        ),
+        (
+            "simulate",
+            "render.resolution=320",
+            "--set render.resolution=320: invalid type: integer `320`, expected an array",
+        ),
+        (
+            "run",
+            "simulation.durration=1",
+            "--set simulation.durration=1: unknown field `durration`",
+        ),
+        (
+            "check",
+            "fluids[2].spacing=0.1",
+            "--set fluids[2].spacing=0.1: fluids[2] does not exist: the file has 1 fluids",
+        ),
+        (
+            "check",
+            "simulation.duration",
+            "--set simulation.duration: expected key.path=value",
+        ),
+    ] {
+        let out = liquidsim(&[sub, s, "--set", set]);
+        assert_eq!(out.status.code(), Some(2), "{sub} --set {set}");
+        let err = text(&out.stderr);
+        assert!(err.contains(reason), "{sub} --set {set}: {err}");
+    }
+    let out = liquidsim(&[
+        "render",
+        "--scene",
+        s,
+        "-o",
+        "x.png",
+        "--set",
+        "camera.fov_y=200",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("--set camera.fov_y=200: must lie strictly between"));
+    // Good overrides change what check reports; the last of two wins.
+    let out = liquidsim(&[
+        "check",
+        s,
+        "--set",
+        "simulation.duration=1.0",
+        "--set",
+        "simulation.duration=0.5",
+        "--set",
+        "render.resolution=[320, 180]",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let summary = text(&out.stdout);
+    assert!(
+        summary.contains("15 frames at 30 fps = 0.500 s"),
+        "{summary}"
+    );
+    assert!(summary.contains("render     320x180"), "{summary}");
+    // simulate records them in the run directory's scene copy, which mesh and render read.
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    let out = liquidsim(&[
+        "--quiet",
+        "simulate",
+        s,
+        "-o",
+        run.to_str().unwrap(),
+        "--set",
+        "simulation.duration=0.07",
+        "--set",
+        "fluids[0].spacing=0.04",
+    ]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let copy = liquidsim_scene::load_scene(&run.join("scene.toml")).unwrap();
+    assert_eq!(copy.simulation.duration, 0.07);
+    assert_eq!(copy.fluids[0].spacing, 0.04);
+    assert!(run.join("frames/000002.lsf").exists() && !run.join("frames/000003.lsf").exists());
+    // --resume with other overrides than the run was started with is refused.
+    let out = liquidsim(&[
+        "simulate",
+        s,
+        "-o",
+        run.to_str().unwrap(),
+        "--resume",
+        "--set",
+        "simulation.duration=0.1",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("with these --set overrides differs"));
+}

@@ -3,6 +3,7 @@
 //! - [`config`]: the scene file schema (TOML), every setting with unit and default;
 //! - [`validate`]: loading a scene file and reporting every problem with file, line, column, key
 //!   path, value and reason;
+//! - [`overrides`]: `--set key.path=value` overrides applied before validation;
 //! - [`shape`]: solid shapes with signed distance;
 //! - [`frame`], [`mesh`]: particle frames and tagged surface meshes;
 //! - [`io`]: their file formats (`.lsf`, VTK, PLY, OBJ), all written atomically;
@@ -12,6 +13,7 @@ pub mod config;
 pub mod frame;
 pub mod io;
 pub mod mesh;
+pub mod overrides;
 pub mod populate;
 pub mod rng;
 pub mod shape;
@@ -24,5 +26,8 @@ pub use config::{
 };
 pub use frame::ParticleFrame;
 pub use mesh::{FaceSides, Medium, Mesh};
+pub use overrides::{Override, OverrideError};
 pub use shape::{Aabb, Shape};
-pub use validate::{Diagnostic, SceneError, load_scene, parse_scene};
+pub use validate::{
+    Diagnostic, SceneError, load_scene, load_scene_with, parse_scene, parse_scene_with,
+};

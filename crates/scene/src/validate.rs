@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 use glam::Vec3;
 
 use crate::config::{BodyShape, Light, Scene};
+use crate::overrides::{self, Override, OverrideError};
 use crate::shape::{Aabb, Shape};
 
 /// One problem found in a scene file.
@@ -26,10 +27,16 @@ pub struct Diagnostic {
     pub value: String,
     /// Why it is wrong.
     pub reason: String,
+    /// The `--set key.path=value` override the value came from, if it did not come from the
+    /// file (then `line` and `column` are 0).
+    pub set: Option<String>,
 }
 
 impl fmt::Display for Diagnostic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(set) = &self.set {
+            return write!(f, "--set {set}: {}", self.reason);
+        }
         write!(
             f,
             "{}:{}:{}: {} = {}: {}",
@@ -74,6 +81,9 @@ pub enum SceneError {
         /// Every problem found.
         problems: Vec<Diagnostic>,
     },
+    /// A `--set` override is malformed, or the value it gives has the wrong type or key.
+    #[error(transparent)]
+    Override(#[from] OverrideError),
 }
 
 fn list(problems: &[Diagnostic]) -> String {
@@ -86,20 +96,50 @@ fn list(problems: &[Diagnostic]) -> String {
 
 /// Reads, parses and validates the scene file at `path`.
 pub fn load_scene(path: &Path) -> Result<Scene, SceneError> {
+    load_scene_with(path, &[]).map(|(scene, _)| scene)
+}
+
+/// Reads the scene file at `path`, applies `overrides` (`--set key.path=value`) and parses and
+/// validates the result; returns the scene and the edited text (what a run directory records).
+pub fn load_scene_with(path: &Path, overrides: &[Override]) -> Result<(Scene, String), SceneError> {
     let text = std::fs::read_to_string(path).map_err(|source| SceneError::Read {
         file: path.to_path_buf(),
         source,
     })?;
-    parse_scene(&text, path)
+    parse_scene_with(&text, path, overrides)
 }
 
 /// Parses and validates scene text; `file` names it in messages and supplies the default name.
 pub fn parse_scene(text: &str, file: &Path) -> Result<Scene, SceneError> {
-    let mut scene: Scene = toml::from_str(text).map_err(|e| {
+    parse_scene_with(text, file, &[]).map(|(scene, _)| scene)
+}
+
+/// Applies `overrides` to scene text, then parses and validates it; returns the scene and the
+/// edited text. A problem in a value that an override gave is reported as
+/// `--set key.path=value: reason`; every other problem at its line and column of `text`.
+pub fn parse_scene_with(
+    text: &str,
+    file: &Path,
+    overrides: &[Override],
+) -> Result<(Scene, String), SceneError> {
+    let edited = overrides::apply(text, overrides)?;
+    // The last override of a key is the one that counts.
+    let origin = |path: &str| overrides.iter().rev().find(|o| o.covers(path));
+    let mut scene: Scene = toml::from_str(&edited).map_err(|e| {
         let at = e.span().map_or(0, |s| s.start);
-        let (line, column) = line_col(text, at);
-        let path = SpanIndex::new(text).path_at(at);
+        let path = SpanIndex::new(&edited).path_at(at);
         let message = e.message().trim().to_string();
+        if let Some(o) = origin(&path) {
+            return SceneError::Override(OverrideError {
+                given: o.to_string(),
+                reason: message,
+            });
+        }
+        let (line, column) = if overrides.is_empty() || path.is_empty() {
+            line_col(&edited, at)
+        } else {
+            SpanIndex::new(text).locate(&path, text)
+        };
         SceneError::Parse {
             file: file.to_path_buf(),
             line,
@@ -119,13 +159,17 @@ pub fn parse_scene(text: &str, file: &Path) -> Result<Scene, SceneError> {
     }
     let problems = check(&scene);
     if problems.is_empty() {
-        return Ok(scene);
+        return Ok((scene, edited));
     }
     let spans = SpanIndex::new(text);
     let problems = problems
         .into_iter()
         .map(|p| {
-            let (line, column) = spans.locate(&p.path, text);
+            let set = origin(&p.path).map(|o| o.to_string());
+            let (line, column) = match set {
+                Some(_) => (0, 0),
+                None => spans.locate(&p.path, text),
+            };
             Diagnostic {
                 file: file.to_path_buf(),
                 line,
@@ -133,6 +177,7 @@ pub fn parse_scene(text: &str, file: &Path) -> Result<Scene, SceneError> {
                 path: p.path,
                 value: p.value,
                 reason: p.reason,
+                set,
             }
         })
         .collect();
