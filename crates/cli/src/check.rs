@@ -4,9 +4,10 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use clap::Args;
+use liquidsim_scene::Scene;
 use liquidsim_scene::config::Light;
+use liquidsim_scene::limits::{Bytes, estimate, machine_memory};
 use liquidsim_scene::populate::body_particle_count;
-use liquidsim_scene::{Scene, Shape};
 
 use crate::{CliError, Globals};
 
@@ -30,35 +31,17 @@ pub fn run(args: &CheckArgs, _globals: Globals) -> Result<(), CliError> {
 
 /// Boundary particles the solver will place, estimated from the lined surface areas.
 pub fn boundary_particle_estimate(scene: &Scene) -> u64 {
-    let sim = &scene.simulation;
-    if !sim.boundary_particles {
-        return 0;
-    }
-    let (Some(s), Some(h)) = (
-        scene.min_spacing(),
-        scene.fluids.iter().map(|f| f.h()).reduce(f32::max),
-    ) else {
-        return 0;
-    };
-    let bs = sim.boundary_spacing.unwrap_or(1.0) * s;
-    let layers = (2.0 * h / bs).ceil().max(1.0);
-    let size = sim.domain.size();
-    let face_areas = [size.y * size.z, size.x * size.z, size.x * size.y];
-    let mut area = 0.0f64;
-    if sim.wall_boundary_particles {
-        area += 2.0 * face_areas.iter().map(|&a| a as f64).sum::<f64>();
-    }
-    for solid in scene.solids.iter().filter(|s| s.boundary_particles) {
-        area += match solid.shape {
-            Shape::HalfSpace { normal, .. } => {
-                let n = normal.normalize_or_zero().abs();
-                let k = n.max_position();
-                (face_areas[k] / n[k].max(1e-6)) as f64
-            }
-            other => other.surface_area().unwrap_or(0.0) as f64,
-        };
-    }
-    (area * layers as f64 / (bs as f64 * bs as f64)).round() as u64
+    liquidsim_scene::limits::boundary_particle_estimate(scene) as u64
+}
+
+/// What `check` and `simulate` warn about: settings the rest of the scene makes ineffective,
+/// then features that validate but are not simulated yet.
+pub fn warnings(scene: &Scene) -> Vec<String> {
+    liquidsim_scene::validate::ineffective(scene)
+        .into_iter()
+        .map(|p| format!("{} = {}: {}", p.path, p.value, p.reason))
+        .chain(crate::simulate::unsupported(scene))
+        .collect()
 }
 
 /// The text `check` prints.
@@ -213,8 +196,22 @@ pub fn summary(scene: &Scene, file: &std::path::Path) -> String {
         "run dir    out/{}/ (frames/, meshes/, images/)",
         scene.name
     );
-    // What `simulate` will warn about: settings that validate but are not simulated yet.
-    for w in crate::simulate::unsupported(scene) {
+    let memory = estimate(scene);
+    let stages: Vec<String> = memory
+        .stages
+        .iter()
+        .map(|st| format!("{} {}", st.stage, Bytes(st.bytes())))
+        .collect();
+    let _ = writeln!(
+        o,
+        "memory     about {} (estimate){}",
+        stages.join(", "),
+        machine_memory()
+            .map(|m| format!(", {} available", Bytes(m as f64)))
+            .unwrap_or_default()
+    );
+    // What `simulate` will warn about.
+    for w in warnings(scene) {
         let _ = writeln!(o, "warning    {w}");
     }
     o

@@ -110,6 +110,36 @@ fn save_checkpoint(run: &RunDir, solver: &Solver) -> Result<(), CliError> {
     Ok(())
 }
 
+/// Where a checkpoint's envelope is damaged, as a byte offset and a reason: too short, a wrong
+/// magic (`LSPHSTAT`), or content that does not match the CRC-32 in its last four bytes.
+pub fn checkpoint_damage(bytes: &[u8]) -> Option<(usize, String)> {
+    let magic = liquidsim_sph::state::STATE_MAGIC;
+    if let Some(at) = (0..magic.len().min(bytes.len())).find(|&i| bytes[i] != magic[i]) {
+        return Some((at, "not a LiquidSim solver checkpoint (wrong magic)".into()));
+    }
+    if bytes.len() < 16 {
+        return Some((
+            bytes.len(),
+            format!(
+                "truncated: {} bytes, a checkpoint has at least 16",
+                bytes.len()
+            ),
+        ));
+    }
+    let (body, tail) = bytes.split_at(bytes.len() - 4);
+    let stored = u32::from_le_bytes([tail[0], tail[1], tail[2], tail[3]]);
+    let computed = crc32fast::hash(body);
+    (stored != computed).then(|| {
+        (
+            body.len(),
+            format!(
+                "checksum mismatch: stored {stored:#010x}, content {computed:#010x} (the file is \
+                 corrupt or truncated)"
+            ),
+        )
+    })
+}
+
 /// Scene features the solver does not simulate yet, each as a sentence naming the keys.
 pub fn unsupported(scene: &liquidsim_scene::Scene) -> Vec<String> {
     let mut out = Vec::new();
@@ -209,9 +239,17 @@ pub fn run_in(args: &SimulateArgs, display: &progress::Display) -> Result<(), Cl
         let bytes = std::fs::read(&path)
             .with_context(|| format!("cannot read {}", path.display()))
             .map_err(CliError::runtime)?;
+        if let Some((offset, reason)) = checkpoint_damage(&bytes) {
+            return Err(CliError::invalid(anyhow!(
+                "cannot resume: {}: {reason} (at byte {offset}); delete it to resume from an \
+                 older checkpoint, or start again without --resume",
+                path.display()
+            )));
+        }
+        // An intact checkpoint that does not fit the scene is bad input too.
         let solver = Solver::from_state_bytes(&scene, &bytes)
             .with_context(|| format!("cannot resume from {}", path.display()))
-            .map_err(CliError::runtime)?;
+            .map_err(CliError::invalid)?;
         let old = std::fs::read_to_string(run.stats_path()).unwrap_or_default();
         let mut stats = String::from(STATS_HEADER);
         stats.push('\n');
@@ -254,7 +292,7 @@ pub fn run_in(args: &SimulateArgs, display: &progress::Display) -> Result<(), Cl
             solver.courant_number()
         ));
     }
-    for w in unsupported(&scene) {
+    for w in crate::check::warnings(&scene) {
         display.println(format!("warning: {w}"));
     }
     let start = solver.frame_index();

@@ -3,6 +3,7 @@
 //! - [`config`]: the scene file schema (TOML), every setting with unit and default;
 //! - [`validate`]: loading a scene file and reporting every problem with file, line, column, key
 //!   path, value and reason;
+//! - [`limits`]: the stages' limits and a scene's memory estimate, which validation applies;
 //! - [`overrides`]: `--set key.path=value` overrides applied before validation;
 //! - [`shape`]: solid shapes with signed distance;
 //! - [`frame`], [`mesh`]: particle frames and tagged surface meshes;
@@ -12,6 +13,7 @@
 pub mod config;
 pub mod frame;
 pub mod io;
+pub mod limits;
 pub mod mesh;
 pub mod overrides;
 pub mod populate;

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use glam::Vec3;
 
-use crate::config::{BodyShape, Light, Scene};
+use crate::config::{BodyShape, Camera, Light, Scene};
 use crate::overrides::{self, Override, OverrideError};
 use crate::shape::{Aabb, Shape};
 
@@ -303,8 +303,29 @@ pub fn fmt_vec(v: Vec3) -> String {
     format!("[{}, {}, {}]", v.x, v.y, v.z)
 }
 
-/// Every semantic problem of a parsed scene (empty when it is valid).
+/// Every semantic problem of a parsed scene (empty when it is valid), including the stages'
+/// limits and whether the scene fits in this machine's memory ([`crate::limits`]).
 pub fn check(scene: &Scene) -> Vec<Problem> {
+    check_with_memory(scene, crate::limits::machine_memory())
+}
+
+/// [`check`] against `available` bytes of memory (`None`: no memory check).
+pub fn check_with_memory(scene: &Scene, available: Option<u64>) -> Vec<Problem> {
+    let mut problems = check_values(scene);
+    // The limits and the estimate are arithmetic on values already known to be sound.
+    if problems.is_empty() {
+        for (path, value, reason) in crate::limits::check(scene, available) {
+            problems.push(Problem {
+                path,
+                value,
+                reason,
+            });
+        }
+    }
+    problems
+}
+
+fn check_values(scene: &Scene) -> Vec<Problem> {
     let mut c = Checker {
         problems: Vec::new(),
     };
@@ -698,6 +719,162 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
         );
     }
     c.problems
+}
+
+/// Settings of a valid scene that the rest of the scene makes ineffective, each as a problem
+/// naming the key, its value and what overrides it (`check` and `simulate` print them as
+/// warnings). Keys at their default are not reported: only what a user wrote and would expect
+/// to matter.
+pub fn ineffective(scene: &Scene) -> Vec<Problem> {
+    let mut out = Vec::new();
+    let mut warn = |path: String, value: String, reason: String| {
+        out.push(Problem {
+            path,
+            value,
+            reason,
+        })
+    };
+    let sim = &scene.simulation;
+    for (i, f) in scene.fluids.iter().enumerate() {
+        let p = |k: &str| format!("fluids[{i}].{k}");
+        if f.pressure == crate::config::PressureModel::Water && f.near_stiffness != 0.0 {
+            warn(
+                p("near_stiffness"),
+                f.near_stiffness.to_string(),
+                "has no effect under pressure = \"water\" (no near pressure); set pressure = \
+                 \"cohesive\" to use it"
+                    .into(),
+            );
+        }
+        if let (Some(k), Some(c)) = (f.stiffness, f.speed_of_sound) {
+            warn(
+                p("speed_of_sound"),
+                c.to_string(),
+                format!("has no effect: stiffness = {k} is given and wins; give one of the two"),
+            );
+        }
+        if !sim.springs {
+            for (key, value, default) in [
+                ("spring_stiffness", f.spring_stiffness, 0.0),
+                ("plasticity", f.plasticity, 0.0),
+                ("yield_ratio", f.yield_ratio, 0.1),
+            ] {
+                if value != default {
+                    warn(
+                        p(key),
+                        value.to_string(),
+                        "has no effect while simulation.springs is off; set simulation.springs \
+                         = true to use it"
+                            .into(),
+                    );
+                }
+            }
+        }
+        if !sim.viscosity {
+            for (key, value) in [
+                ("linear_viscosity", f.linear_viscosity),
+                ("quadratic_viscosity", f.quadratic_viscosity),
+            ] {
+                if value != 0.0 {
+                    warn(
+                        p(key),
+                        value.to_string(),
+                        "has no effect while simulation.viscosity is off".into(),
+                    );
+                }
+            }
+        }
+        if !sim.density_relaxation {
+            for (key, value) in [
+                ("stiffness", f.stiffness),
+                ("speed_of_sound", f.speed_of_sound),
+                ("rest_density", f.rest_density),
+            ] {
+                if let Some(v) = value {
+                    warn(
+                        p(key),
+                        v.to_string(),
+                        "has no effect while simulation.density_relaxation is off".into(),
+                    );
+                }
+            }
+            if f.near_stiffness != 0.0 && f.pressure != crate::config::PressureModel::Water {
+                warn(
+                    p("near_stiffness"),
+                    f.near_stiffness.to_string(),
+                    "has no effect while simulation.density_relaxation is off".into(),
+                );
+            }
+        }
+    }
+    if !sim.adaptive_step {
+        if sim.cfl != 0.4 {
+            warn(
+                "simulation.cfl".into(),
+                sim.cfl.to_string(),
+                "has no effect while simulation.adaptive_step is off".into(),
+            );
+        }
+        if sim.min_time_step != 1e-6 {
+            warn(
+                "simulation.min_time_step".into(),
+                sim.min_time_step.to_string(),
+                "has no effect while simulation.adaptive_step is off".into(),
+            );
+        }
+    }
+    if sim.frames.is_some() && sim.duration != 2.0 {
+        warn(
+            "simulation.duration".into(),
+            sim.duration.to_string(),
+            "has no effect: simulation.frames is given and wins".into(),
+        );
+    }
+    if !sim.boundary_particles {
+        if let Some(b) = sim.boundary_spacing {
+            warn(
+                "simulation.boundary_spacing".into(),
+                b.to_string(),
+                "has no effect while simulation.boundary_particles is off".into(),
+            );
+        }
+    } else if !sim.wall_boundary_particles
+        && scene.solids.iter().all(|s| !s.boundary_particles)
+        && let Some(b) = sim.boundary_spacing
+    {
+        warn(
+            "simulation.boundary_spacing".into(),
+            b.to_string(),
+            "has no effect: neither the walls nor any solid get boundary particles".into(),
+        );
+    }
+    for (i, b) in scene.bodies.iter().enumerate() {
+        if b.arrangement == crate::config::Arrangement::Lattice && b.jitter != 0.1 {
+            warn(
+                format!("bodies[{i}].jitter"),
+                b.jitter.to_string(),
+                "has no effect with arrangement = \"lattice\"; set arrangement = \"jittered\""
+                    .into(),
+            );
+        }
+    }
+    for (i, s) in scene.solids.iter().enumerate() {
+        if s.material.is_some() && !s.visible {
+            warn(
+                format!("solids[{i}].material"),
+                format!("{:?}", s.material.as_deref().unwrap_or_default()),
+                "has no effect: the solid is not drawn (visible = false)".into(),
+            );
+        }
+    }
+    if scene.camera.view_plane.is_some() && scene.camera.fov_y != Camera::default().fov_y {
+        warn(
+            "camera.fov_y".into(),
+            scene.camera.fov_y.to_string(),
+            "has no effect: camera.view_plane is given and sets the field of view".into(),
+        );
+    }
+    out
 }
 
 fn check_shape(c: &mut Checker, path: &str, s: &Shape) {

@@ -1,0 +1,510 @@
+//! What a scene may ask of the machine: the hard limits of every stage and an estimate of the
+//! memory each stage needs. Validation refuses a scene past a limit, or one whose estimate does
+//! not fit in the machine's memory, so `check` refuses exactly what a later stage would refuse
+//! and no stage starts a run it cannot finish for want of memory.
+//!
+//! The estimate is arithmetic on the scene (nothing is allocated, so a scene asking for 10¹⁵
+//! particles is refused in microseconds). Its per-item costs are the measured peaks of the
+//! stages (bytes per fluid particle with and without springs, per boundary particle, per meshed
+//! particle, per pixel and per sample in flight), rounded up.
+
+use std::fmt;
+
+use crate::config::{BodyShape, Scene};
+use crate::shape::Shape;
+
+/// Most samples per pixel the renderer takes (its per-pixel sample buffers are fixed-size).
+pub const MAX_SUPERSAMPLES: u32 = 4096;
+/// Most particles the solver holds (indices are `u32`, one value reserved).
+pub const MAX_PARTICLES: u64 = u32::MAX as u64 - 1;
+/// Most boundary particles the solver places on solids and walls.
+pub const MAX_BOUNDARY_PARTICLES: u64 = 200_000_000;
+/// Most marching-cubes cells along one axis of the mesher's grid (cell coordinates are packed
+/// into 20 bits per axis).
+pub const MAX_MESH_CELLS_PER_AXIS: f64 = (1u64 << 20) as f64;
+/// Largest mesher kernel radius in cells.
+pub const MAX_MESH_KERNEL_CELLS: f32 = 256.0;
+/// Margin in cells the mesher keeps around the particles (kernel radius plus two blocks).
+const MESH_MARGIN_BLOCKS: f64 = 2.0 * (32.0 + 4.0);
+
+/// Solver bytes per fluid particle without springs (measured: 247 B at 1 M particles).
+pub const BYTES_PER_PARTICLE: f64 = 256.0;
+/// Extra solver bytes per fluid particle with springs on (a 1 M-particle honey cube peaks at
+/// 580 MB: its springs to about 20 neighbours).
+pub const BYTES_PER_PARTICLE_SPRINGS: f64 = 340.0;
+/// Solver bytes per boundary particle (position, volume, grid entry).
+pub const BYTES_PER_BOUNDARY_PARTICLE: f64 = 40.0;
+/// Mesher bytes per particle of a frame at the default cell size (half the spacing): the frame,
+/// the sparse field and the mesh (measured: 49 MB peak at 100 k particles).
+pub const BYTES_PER_MESHED_PARTICLE: f64 = 500.0;
+/// Renderer bytes per pixel of the image (film, PNG and EXR buffers).
+pub const BYTES_PER_PIXEL: f64 = 48.0;
+/// Renderer bytes per sample of a pixel in flight (sub-pixel and light offsets, radiance).
+pub const BYTES_PER_SAMPLE: f64 = 32.0;
+/// Renderer bytes per triangle of a fluid surface (vertices, normals, hierarchy).
+pub const BYTES_PER_TRIANGLE: f64 = 120.0;
+
+/// Particles of `body` at `spacing`, estimated without placing them (exact for boxes).
+pub fn body_particle_estimate(shape: &BodyShape, spacing: f32) -> f64 {
+    if !(spacing.is_finite() && spacing > 0.0) {
+        return 0.0;
+    }
+    let s = spacing as f64;
+    match *shape {
+        BodyShape::Box { min, max } => {
+            let c = ((max - min).as_dvec3() / s).floor().max(glam::DVec3::ZERO);
+            c.x * c.y * c.z
+        }
+        BodyShape::Sphere { radius, .. } => {
+            let r = radius.max(0.0) as f64;
+            4.0 / 3.0 * std::f64::consts::PI * r * r * r / (s * s * s)
+        }
+    }
+}
+
+/// Boundary particles the solver will place, estimated from the lined surface areas.
+pub fn boundary_particle_estimate(scene: &Scene) -> f64 {
+    let sim = &scene.simulation;
+    if !sim.boundary_particles {
+        return 0.0;
+    }
+    let (Some(s), Some(h)) = (
+        scene.min_spacing(),
+        scene.fluids.iter().map(|f| f.h()).reduce(f32::max),
+    ) else {
+        return 0.0;
+    };
+    let bs = (sim.boundary_spacing.unwrap_or(1.0) * s) as f64;
+    if !(bs.is_finite() && bs > 0.0) {
+        return 0.0;
+    }
+    let layers = (2.0 * h as f64 / bs).ceil().max(1.0);
+    let size = sim.domain.size().as_dvec3();
+    let face_areas = [size.y * size.z, size.x * size.z, size.x * size.y];
+    let mut area = 0.0f64;
+    if sim.wall_boundary_particles {
+        area += 2.0 * face_areas.iter().sum::<f64>();
+    }
+    for solid in scene.solids.iter().filter(|s| s.boundary_particles) {
+        area += match solid.shape {
+            Shape::HalfSpace { normal, .. } => {
+                let n = normal.normalize_or_zero().abs();
+                let k = n.max_position();
+                face_areas[k] / (n[k].max(1e-6) as f64)
+            }
+            other => other.surface_area().unwrap_or(0.0) as f64,
+        };
+    }
+    (area * layers / (bs * bs)).round()
+}
+
+/// One part of a stage's memory: what it is, its bytes, and the key that drives it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Part {
+    /// What the memory holds, with its count (`2.5e13 fluid particles × 256 B`).
+    pub what: String,
+    /// Bytes.
+    pub bytes: f64,
+    /// Key path that drives it (`fluids[0].spacing`).
+    pub key: String,
+    /// The value of that key as written in messages.
+    pub value: String,
+    /// What to change to need less.
+    pub advice: String,
+}
+
+/// The memory one stage (`simulate`, `mesh`, `render`) needs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StageMemory {
+    /// The stage.
+    pub stage: &'static str,
+    /// Its parts.
+    pub parts: Vec<Part>,
+}
+
+impl StageMemory {
+    /// Total bytes.
+    pub fn bytes(&self) -> f64 {
+        self.parts.iter().map(|p| p.bytes).sum()
+    }
+
+    /// The largest part.
+    pub fn largest(&self) -> Option<&Part> {
+        self.parts.iter().max_by(|a, b| a.bytes.total_cmp(&b.bytes))
+    }
+}
+
+/// The memory a scene needs, stage by stage (the stages run one after another).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MemoryEstimate {
+    /// Fluid particles at the end of the run (bodies, and emitters at their full rate).
+    pub particles: f64,
+    /// Boundary particles.
+    pub boundary_particles: f64,
+    /// Every stage's needs.
+    pub stages: Vec<StageMemory>,
+}
+
+impl MemoryEstimate {
+    /// The stage that needs the most.
+    pub fn peak(&self) -> Option<&StageMemory> {
+        self.stages
+            .iter()
+            .max_by(|a, b| a.bytes().total_cmp(&b.bytes()))
+    }
+}
+
+/// Bytes in binary units, e.g. `1.5 GiB`.
+pub struct Bytes(pub f64);
+
+impl fmt::Display for Bytes {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let units = ["B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"];
+        let mut v = self.0.max(0.0);
+        let mut u = 0;
+        while v >= 1024.0 && u + 1 < units.len() {
+            v /= 1024.0;
+            u += 1;
+        }
+        if u == 0 {
+            write!(f, "{v:.0} B")
+        } else if v >= 1024.0 {
+            write!(f, "{v:.2e} {}", units[u])
+        } else {
+            write!(f, "{v:.1} {}", units[u])
+        }
+    }
+}
+
+/// A count for messages: exact below a million, else in scientific notation.
+fn count(n: f64) -> String {
+    if n < 1e6 {
+        format!("{n:.0}")
+    } else {
+        format!("{n:.2e}")
+    }
+}
+
+/// Worker threads whose buffers exist at once (the machine's cores).
+fn threads() -> f64 {
+    std::thread::available_parallelism().map_or(1, |n| n.get()) as f64
+}
+
+/// The memory `scene` needs, stage by stage; never allocates.
+pub fn estimate(scene: &Scene) -> MemoryEstimate {
+    let sim = &scene.simulation;
+    let steps_per_second = 1.0 / sim.base_time_step().max(1e-12);
+    // Fluid particles by their source, each with the key that drives it.
+    let mut sources: Vec<(f64, String, String, String)> = Vec::new();
+    for (i, b) in scene.bodies.iter().enumerate() {
+        if let Some(k) = scene.fluid_index(&b.fluid) {
+            let s = scene.fluids[k].spacing;
+            sources.push((
+                body_particle_estimate(&b.shape, s),
+                format!("fluids[{k}].spacing"),
+                s.to_string(),
+                format!("raise fluids[{k}].spacing or shrink bodies[{i}].shape"),
+            ));
+        }
+    }
+    for (i, e) in scene.emitters.iter().enumerate() {
+        let stop = e.stop.unwrap_or(sim.end_time()).min(sim.end_time());
+        let seconds = (stop - e.start).max(0.0);
+        sources.push((
+            e.particles_per_step as f64 * seconds * steps_per_second,
+            format!("emitters[{i}].particles_per_step"),
+            e.particles_per_step.to_string(),
+            format!("lower emitters[{i}].particles_per_step or stop the emitter sooner"),
+        ));
+    }
+    let particles: f64 = sources.iter().map(|s| s.0).sum();
+    let driver = sources
+        .iter()
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .cloned()
+        .unwrap_or((0.0, "bodies".into(), "[]".into(), String::new()));
+    let fluid_part = |per: f64, label: &str| Part {
+        what: format!("{} {label} × {per:.0} B", count(particles)),
+        bytes: particles * per,
+        key: driver.1.clone(),
+        value: driver.2.clone(),
+        advice: driver.3.clone(),
+    };
+
+    let mut simulate = vec![fluid_part(BYTES_PER_PARTICLE, "fluid particles")];
+    if sim.springs {
+        simulate.push(Part {
+            what: format!(
+                "springs of {} particles × {BYTES_PER_PARTICLE_SPRINGS:.0} B",
+                count(particles)
+            ),
+            bytes: particles * BYTES_PER_PARTICLE_SPRINGS,
+            key: "simulation.springs".into(),
+            value: "true".into(),
+            advice: format!("{}, or turn simulation.springs off", driver.3),
+        });
+    }
+    let boundary = boundary_particle_estimate(scene);
+    simulate.push(Part {
+        what: format!(
+            "{} boundary particles × {BYTES_PER_BOUNDARY_PARTICLE:.0} B",
+            count(boundary)
+        ),
+        bytes: boundary * BYTES_PER_BOUNDARY_PARTICLE,
+        key: "simulation.boundary_spacing".into(),
+        value: sim
+            .boundary_spacing
+            .map_or("(default)".into(), |b| b.to_string()),
+        advice: "raise simulation.boundary_spacing, or set boundary_particles = false on large \
+                 solids (or simulation.wall_boundary_particles = false)"
+            .into(),
+    });
+
+    // The mesher holds one frame per worker thread; finer cells than the default cost with the
+    // surface, i.e. with the square of the refinement.
+    let cell_m = scene.mesh_cell_size().unwrap_or(1.0);
+    let cell = cell_m as f64;
+    let default_cell = 0.5 * scene.min_spacing().unwrap_or(2.0) as f64;
+    let refine = (default_cell / cell).max(1.0).powi(2);
+    let per_frame = particles.min(MAX_PARTICLES as f64);
+    let meshed = per_frame * threads().min(sim.frame_count().max(1) as f64);
+    let mesh = vec![Part {
+        what: format!(
+            "{} particles of the frames meshed at once × {:.0} B (cell {} m)",
+            count(meshed),
+            BYTES_PER_MESHED_PARTICLE * refine,
+            cell_m
+        ),
+        bytes: meshed * BYTES_PER_MESHED_PARTICLE * refine,
+        key: if scene.mesh.cell_size.is_some() {
+            "mesh.cell_size".into()
+        } else {
+            driver.1.clone()
+        },
+        value: scene
+            .mesh
+            .cell_size
+            .map_or(driver.2.clone(), |c| c.to_string()),
+        advice: if refine > 1.0 {
+            "raise mesh.cell_size".into()
+        } else {
+            driver.3.clone()
+        },
+    }];
+
+    let r = &scene.render;
+    let pixels = r.resolution[0] as f64 * r.resolution[1] as f64;
+    let tile = r.tile_size as f64 * r.tile_size as f64;
+    let tile_pixels = tile.min(pixels) * threads();
+    // A fluid surface has about as many triangles as a frame has surface cells: a few per
+    // particle on the surface; count two per particle, the worst case of a thin sheet.
+    let triangles = 2.0 * per_frame * refine;
+    let render = vec![
+        Part {
+            what: format!(
+                "{}×{} image × {BYTES_PER_PIXEL:.0} B",
+                r.resolution[0], r.resolution[1]
+            ),
+            bytes: pixels * BYTES_PER_PIXEL,
+            key: "render.resolution".into(),
+            value: format!("[{}, {}]", r.resolution[0], r.resolution[1]),
+            advice: "lower render.resolution".into(),
+        },
+        Part {
+            what: format!(
+                "tile buffers: {} pixels in flight × {} samples × {BYTES_PER_SAMPLE:.0} B",
+                count(tile_pixels),
+                r.supersamples
+            ),
+            bytes: tile_pixels * r.supersamples as f64 * BYTES_PER_SAMPLE,
+            key: "render.tile_size".into(),
+            value: r.tile_size.to_string(),
+            advice: "lower render.tile_size or render.supersamples".into(),
+        },
+        Part {
+            what: format!(
+                "up to {} surface triangles × {BYTES_PER_TRIANGLE:.0} B",
+                count(triangles)
+            ),
+            bytes: triangles * BYTES_PER_TRIANGLE,
+            key: driver.1.clone(),
+            value: driver.2.clone(),
+            advice: driver.3.clone(),
+        },
+    ];
+    MemoryEstimate {
+        particles,
+        boundary_particles: boundary,
+        stages: vec![
+            StageMemory {
+                stage: "simulate",
+                parts: simulate,
+            },
+            StageMemory {
+                stage: "mesh",
+                parts: mesh,
+            },
+            StageMemory {
+                stage: "render",
+                parts: render,
+            },
+        ],
+    }
+}
+
+/// Memory this machine can give a run, in bytes: `MemAvailable` from `/proc/meminfo` (else
+/// `MemTotal`); `None` where there is no such file.
+pub fn machine_memory() -> Option<u64> {
+    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let field = |name: &str| {
+        text.lines()
+            .find_map(|l| l.strip_prefix(name))
+            .and_then(|rest| {
+                rest.trim()
+                    .trim_end_matches("kB")
+                    .trim()
+                    .parse::<u64>()
+                    .ok()
+            })
+            .map(|kb| kb * 1024)
+    };
+    field("MemAvailable:").or_else(|| field("MemTotal:"))
+}
+
+/// A limit or memory problem: key path, value and reason (validation locates it in the file).
+pub type LimitProblem = (String, String, String);
+
+/// Every limit the scene passes, and whether its estimate fits in `available` bytes (no memory
+/// check when `None`).
+pub fn check(scene: &Scene, available: Option<u64>) -> Vec<LimitProblem> {
+    let mut out: Vec<LimitProblem> = Vec::new();
+    let r = &scene.render;
+    if r.supersamples > MAX_SUPERSAMPLES {
+        out.push((
+            "render.supersamples".into(),
+            r.supersamples.to_string(),
+            format!("the renderer takes at most {MAX_SUPERSAMPLES} samples per pixel"),
+        ));
+    }
+    if let (Some(cell), Some(radius)) = (scene.mesh_cell_size(), scene.mesh_kernel_radius())
+        && cell.is_finite()
+        && cell > 0.0
+        && radius.is_finite()
+    {
+        if radius / cell > MAX_MESH_KERNEL_CELLS {
+            out.push((
+                "mesh.kernel_radius".into(),
+                radius.to_string(),
+                format!(
+                    "is {:.0} cells of {cell} m; the mesher allows at most {MAX_MESH_KERNEL_CELLS}: \
+                     raise mesh.cell_size",
+                    radius / cell
+                ),
+            ));
+        }
+        let extent = scene.simulation.domain.size().max_element() as f64;
+        let cells = extent / cell as f64 + 2.0 * (radius / cell) as f64 + 2.0 * MESH_MARGIN_BLOCKS;
+        if cells.is_finite() && cells >= MAX_MESH_CELLS_PER_AXIS {
+            out.push((
+                if scene.mesh.cell_size.is_some() {
+                    "mesh.cell_size".into()
+                } else {
+                    "fluids[0].spacing".into()
+                },
+                cell.to_string(),
+                format!(
+                    "the {extent} m domain is {cells:.3e} mesh cells across; the mesher's grid \
+                     holds at most {MAX_MESH_CELLS_PER_AXIS:.0}: raise mesh.cell_size"
+                ),
+            ));
+        }
+    }
+    let e = estimate(scene);
+    if e.particles > MAX_PARTICLES as f64 {
+        let p = &e.stages[0].parts[0];
+        out.push((
+            p.key.clone(),
+            p.value.clone(),
+            format!(
+                "the scene asks for {} fluid particles; the solver holds at most {MAX_PARTICLES}: {}",
+                count(e.particles),
+                p.advice
+            ),
+        ));
+    }
+    if e.boundary_particles > MAX_BOUNDARY_PARTICLES as f64 {
+        out.push((
+            "simulation.boundary_particles".into(),
+            "true".into(),
+            format!(
+                "the solids and walls need about {} boundary particles; the solver places at \
+                 most {MAX_BOUNDARY_PARTICLES}: raise simulation.boundary_spacing or set \
+                 boundary_particles = false on large solids",
+                count(e.boundary_particles)
+            ),
+        ));
+    }
+    if let (Some(avail), Some(peak)) = (available, e.peak())
+        && peak.bytes() > avail as f64
+        && let Some(big) = peak.largest()
+    {
+        let parts: Vec<String> = peak
+            .parts
+            .iter()
+            .filter(|p| p.bytes > 0.0)
+            .map(|p| format!("{} = {}", p.what, Bytes(p.bytes)))
+            .collect();
+        out.push((
+            big.key.clone(),
+            big.value.clone(),
+            format!(
+                "`{}` would need about {} of memory ({}), more than the {} this machine has \
+                 available; {}",
+                peak.stage,
+                Bytes(peak.bytes()),
+                parts.join("; "),
+                Bytes(avail as f64),
+                big.advice
+            ),
+        ));
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bytes_read_in_binary_units() {
+        assert_eq!(Bytes(512.0).to_string(), "512 B");
+        assert_eq!(Bytes(1536.0).to_string(), "1.5 KiB");
+        assert_eq!(Bytes(3.0 * 1024f64.powi(3)).to_string(), "3.0 GiB");
+        assert_eq!(count(25_000.0), "25000");
+        assert_eq!(count(2.5e13), "2.50e13");
+    }
+
+    #[test]
+    fn box_and_sphere_counts_match_the_lattice() {
+        let b = BodyShape::Box {
+            min: glam::Vec3::ZERO,
+            max: glam::Vec3::new(0.25, 0.5, 0.2),
+        };
+        assert_eq!(body_particle_estimate(&b, 0.01), 25.0 * 50.0 * 20.0);
+        let s = BodyShape::Sphere {
+            center: glam::Vec3::ZERO,
+            radius: 1.0,
+        };
+        let n = body_particle_estimate(&s, 0.1);
+        assert!((n - 4188.8).abs() < 1.0, "{n}");
+        assert_eq!(body_particle_estimate(&s, 0.0), 0.0);
+    }
+
+    #[test]
+    fn machine_memory_is_read_where_proc_exists() {
+        if std::path::Path::new("/proc/meminfo").exists() {
+            let m = machine_memory().expect("MemAvailable or MemTotal");
+            assert!(m > 1 << 20, "{m}");
+        }
+    }
+}
