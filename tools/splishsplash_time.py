@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Times SPlisHSPlasH (pysplishsplash) on its bundled DamBreakModel at the particle radius of
-issue 3 (0.015 m, 32 768 particles), for the side-by-side comparison with
-`scenes/splishsplash_dam_break.toml`. Not part of CI.
+`scenes/splishsplash_dam_break.toml` (0.015 m, 32 768 particles), for the side-by-side
+comparison with that scene. Not part of CI.
 
     pip install pysplishsplash
     python3 tools/splishsplash_time.py [STOP_AT_SECONDS] [PARTICLE_RADIUS]

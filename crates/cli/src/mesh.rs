@@ -1,4 +1,4 @@
-//! `liquidsim mesh`: surfaces of particle frames by sparse marching cubes (SPEC §2).
+//! `liquidsim mesh`: surfaces of particle frames by sparse marching cubes.
 //!
 //! Two modes: a run directory (`meshes/NNNNNN.ply` for every selected frame, with the scene's
 //! `[mesh]` settings, solids and walls; frames already meshed are skipped unless `--force`), or a

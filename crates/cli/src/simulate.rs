@@ -162,7 +162,7 @@ pub fn unsupported(scene: &liquidsim_scene::Scene) -> Vec<String> {
         .count();
     if plates > 0 {
         out.push(format!(
-            "the thin-plate visibility rule (SPEC §1.3) is not applied yet: the {plates} \
+            "the thin-plate visibility rule is not applied yet: the {plates} \
              plate(s) collide, but particles within h on opposite sides still interact through them"
         ));
     }

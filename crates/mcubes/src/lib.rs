@@ -1,4 +1,5 @@
-//! `liquidsim-mcubes`: the LiquidSim surface extractor (SPEC §2, thesis §3.3 and §4.2.1).
+//! `liquidsim-mcubes`: the LiquidSim surface extractor (thesis §3.3 and §4.2.1; the kernel and the
+//! algorithm are written up in `docs/surface.md`).
 //!
 //! Particles become a scalar field on a sparse grid, marching cubes (Lorensen & Cline 1987) turns
 //! the field into a welded, indexed triangle mesh, and every triangle is tagged with the media on its
@@ -38,7 +39,7 @@
 //! fluid keeps its own triangles, tagged against air, except those both fluids draw alike, which are
 //! kept once as their interface. Every fluid's region (its triangles with `back == i` or
 //! `front == i`) is a closed surface, and where the two fluids' own triangles overlap, the overlap
-//! stays inside those cells. (This is the "choice" the issue asks to document: per-fluid indicator
+//! stays inside those cells. (The design choice: per-fluid indicator
 //! marching cubes sharing the vertices, rather than a multi-material case table.)
 //!
 //! # Walls (thesis §4.2.1, "problém hranic")

@@ -1,4 +1,4 @@
-//! Radiometric agreement with Mitsuba 3 on the shared glass-sphere scene (issue 5, item 4).
+//! Radiometric agreement with Mitsuba 3 on the shared glass-sphere scene.
 //!
 //! Mask: the directly lit floor, the pixels where Mitsuba's 1024-spp path and direct references
 //! agree within 2 % (there only direct light reaches). On it our 64-spp render must have a mean

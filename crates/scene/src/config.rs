@@ -138,7 +138,7 @@ pub enum ParticleFormat {
     Ply,
 }
 
-/// How a fluid's pressure behaves (SPEC §4).
+/// How a fluid's pressure behaves.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum PressureModel {
@@ -178,7 +178,7 @@ pub struct Fluid {
     /// Pressure regime. Default `"water"`.
     #[serde(default)]
     pub pressure: PressureModel,
-    /// Target speed of sound c in m/s, from which the stiffness k is derived (SPEC §4).
+    /// Target speed of sound c in m/s, from which the stiffness k is derived.
     /// Used when `stiffness` is absent. Default 25 m/s.
     #[serde(default)]
     pub speed_of_sound: Option<f32>,
