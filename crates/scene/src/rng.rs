@@ -51,14 +51,56 @@ mod tests {
     use super::*;
 
     #[test]
-    fn reproducible_and_uniform() {
-        let a: Vec<u64> = (0..4).map(|_| Rng::new(7).next_u64()).collect();
-        assert!(a.windows(2).all(|w| w[0] == w[1]));
+    fn matches_the_reference_splitmix64() {
+        // The first outputs of Vigna's reference splitmix64.c for seed 1234567 (the values other
+        // implementations test against, e.g. rand_xoshiro's SplitMix64).
+        let mut r = Rng::new(1234567);
+        let got: Vec<u64> = (0..5).map(|_| r.next_u64()).collect();
+        assert_eq!(
+            got,
+            [
+                6457827717110365317,
+                3203168211198807973,
+                9817491932198370423,
+                4593380528125082431,
+                16408922859458223821
+            ]
+        );
+    }
+
+    #[test]
+    fn floats_are_uniform_and_neighbouring_streams_uncorrelated() {
+        // χ² over 16 equal bins of 160 000 draws: 15 degrees of freedom, 99.9 % quantile 37.7.
         let mut r = Rng::stream(1, 2);
-        let n = 100_000;
-        let mean: f64 = (0..n).map(|_| r.next_f32() as f64).sum::<f64>() / n as f64;
-        assert!((mean - 0.5).abs() < 0.005, "mean {mean}");
+        let n = 160_000;
+        let mut bins = [0u32; 16];
+        for _ in 0..n {
+            bins[(r.next_f32() * 16.0) as usize] += 1;
+        }
+        let expected = n as f64 / 16.0;
+        let chi2: f64 = bins
+            .iter()
+            .map(|&b| (b as f64 - expected).powi(2) / expected)
+            .sum();
+        assert!(chi2 < 37.7, "chi² {chi2} over {bins:?}");
+        // Streams of neighbouring keys (adjacent pixels) are uncorrelated: the mean product of
+        // their draws is 1/4 within 4 standard errors (σ of a product ≈ 0.18, over 40 000 keys).
+        let keys = 40_000u64;
+        let mean_product: f64 = (0..keys)
+            .map(|k| {
+                let a = Rng::stream(9, k).next_f32() as f64;
+                let b = Rng::stream(9, k + 1).next_f32() as f64;
+                a * b
+            })
+            .sum::<f64>()
+            / keys as f64;
+        assert!(
+            (mean_product - 0.25).abs() < 4.0 * 0.18 / (keys as f64).sqrt(),
+            "mean product {mean_product}"
+        );
+        // Different seeds and keys start different streams.
         assert_ne!(Rng::stream(1, 2).next_u64(), Rng::stream(1, 3).next_u64());
+        assert_ne!(Rng::stream(1, 2).next_u64(), Rng::stream(2, 2).next_u64());
     }
 
     #[test]

@@ -1,4 +1,4 @@
-//! Determinism: byte-identical results for 1 and 2 threads, and a resumed run equal to an
+//! Determinism: byte-identical results for 1, 2, 3 and 8 threads, and a resumed run equal to an
 //! uninterrupted one (springs and all state included).
 mod common;
 
@@ -19,12 +19,18 @@ fn run(scene: &liquidsim_scene::Scene, frames: u64, threads: usize) -> Vec<u8> {
 }
 
 #[test]
-fn same_bytes_for_one_and_two_threads() {
+fn same_bytes_for_one_two_three_and_eight_threads() {
+    // 3 threads split work unevenly and 8 oversubscribe the machine: both reorder the work far
+    // more than 2 do, which is what a fixed reduction order must survive.
     for springs in [false, true] {
         let scene = common::small_dam(springs);
-        let a = run(&scene, 4, 1);
-        let b = run(&scene, 4, 2);
-        assert!(a == b, "springs {springs}: 1 and 2 threads differ");
+        let one = run(&scene, 4, 1);
+        for threads in [2, 3, 8] {
+            assert!(
+                run(&scene, 4, threads) == one,
+                "springs {springs}: 1 and {threads} threads differ"
+            );
+        }
     }
 }
 
@@ -109,6 +115,19 @@ shape = { kind = "sphere", center = [0.22, 0.0, 0.05], radius = 0.04 }
 
 #[test]
 fn wide_and_portable_kernels_agree() {
+    // Without AVX2 the "wide" run falls back to the portable kernels and the comparison would
+    // compare the portable kernels with themselves: say so instead of passing silently.
+    #[cfg(target_arch = "x86_64")]
+    let avx2 = std::arch::is_x86_feature_detected!("avx2");
+    #[cfg(not(target_arch = "x86_64"))]
+    let avx2 = false;
+    if !avx2 {
+        eprintln!(
+            "SKIPPED wide_and_portable_kernels_agree: this CPU has no AVX2, so only the portable \
+             kernels can run"
+        );
+        return;
+    }
     let run = |scene: &liquidsim_scene::Scene, wide: bool| {
         let mut s = Solver::new(scene).expect("solver");
         s.set_wide_kernels(wide);
