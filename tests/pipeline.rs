@@ -43,8 +43,10 @@ fn files(dir: &Path, sub: &str) -> Vec<(String, Vec<u8>)> {
 fn run_produces_every_stage_and_is_thread_count_independent() {
     let one = tempfile::tempdir().unwrap();
     let two = tempfile::tempdir().unwrap();
+    let three = tempfile::tempdir().unwrap();
     run_pipeline(one.path(), "1");
     run_pipeline(two.path(), "2");
+    run_pipeline(three.path(), "3");
 
     // Frames 0..=3 at every stage.
     for (sub, ext) in [("frames", "lsf"), ("meshes", "ply"), ("images", "png")] {
@@ -56,15 +58,39 @@ fn run_produces_every_stage_and_is_thread_count_independent() {
             files(two.path(), sub),
             "{sub} differ between 1 and 2 threads"
         );
+        assert_eq!(
+            files(one.path(), sub),
+            files(three.path(), sub),
+            "{sub} differ between 1 and 3 threads"
+        );
     }
 
-    // Particles are conserved and stay in the domain.
+    // Particles are conserved, and none was pushed through a wall: the collision would have
+    // clamped it onto the wall's plane, and the boundary particles keep the liquid off it.
     let first = liquidsim_scene::io::read_particles(&one.path().join("frames/000000.lsf")).unwrap();
     let last = liquidsim_scene::io::read_particles(&one.path().join("frames/000003.lsf")).unwrap();
     assert_eq!(first.len(), 216);
     assert_eq!(last.len(), first.len());
     let domain = liquidsim_scene::Aabb::new(glam::Vec3::ZERO, glam::Vec3::splat(0.2));
-    assert!(last.positions.iter().all(|&p| domain.contains(p)));
+    let gap = |p: glam::Vec3| {
+        (p - domain.min)
+            .min_element()
+            .min((domain.max - p).min_element())
+    };
+    for f in 0..=3 {
+        let frame =
+            liquidsim_scene::io::read_particles(&one.path().join(format!("frames/{f:06}.lsf")))
+                .unwrap();
+        let closest = frame
+            .positions
+            .iter()
+            .map(|&p| gap(p))
+            .fold(f32::MAX, f32::min);
+        assert!(
+            closest > 0.02 * 0.02,
+            "frame {f}: a particle {closest} m from a wall (0.02 spacings at most)"
+        );
+    }
     // The block has fallen.
     let mean_y = |f: &liquidsim_scene::ParticleFrame| {
         f.positions.iter().map(|p| p.y).sum::<f32>() / f.len() as f32
