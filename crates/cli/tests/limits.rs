@@ -236,3 +236,38 @@ fn a_corrupt_checkpoint_is_invalid_input_named_with_its_offset() {
     std::fs::write(&state, &good).unwrap();
     assert_eq!(liquidsim(&args).status.code(), Some(0));
 }
+
+#[test]
+fn runs_that_would_never_end_are_refused() {
+    let scene = repo().join("scenes/dam_break.toml");
+    let s = scene.to_str().unwrap();
+    for (set, reason) in [
+        (
+            "simulation.duration=1e30",
+            "--set simulation.duration=1e30: asks for 3.00e31 frames at 30 fps; a run holds at most 999999",
+        ),
+        (
+            "simulation.frames=4000000000",
+            "--set simulation.frames=4000000000: asks for 4.00e9 frames",
+        ),
+        (
+            "simulation.time_step=1e-12",
+            "--set simulation.time_step=1e-12: the run would take 2.00e12 solver steps (at most 1e9)",
+        ),
+    ] {
+        for sub in ["check", "simulate", "run"] {
+            let out = liquidsim(&[sub, s, "-o", "/nonexistent/never", "--set", set]);
+            let out = if sub == "check" {
+                liquidsim(&[sub, s, "--set", set])
+            } else {
+                out
+            };
+            assert_eq!(out.status.code(), Some(2), "{sub} {set}: {}", stderr(&out));
+            assert!(
+                stderr(&out).contains(reason),
+                "{sub} {set}: {}",
+                stderr(&out)
+            );
+        }
+    }
+}

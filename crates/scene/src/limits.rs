@@ -22,6 +22,10 @@ pub const MAX_BOUNDARY_PARTICLES: u64 = 200_000_000;
 /// Most marching-cubes cells along one axis of the mesher's grid (cell coordinates are packed
 /// into 20 bits per axis).
 pub const MAX_MESH_CELLS_PER_AXIS: f64 = (1u64 << 20) as f64;
+/// Most output frames after frame 0 (frame files are named with six digits, `000042.lsf`).
+pub const MAX_FRAMES: f64 = 999_999.0;
+/// Most solver steps a run may ask for (10⁹ steps of even 10 000 particles take weeks).
+pub const MAX_STEPS: f64 = 1e9;
 /// Largest mesher kernel radius in cells.
 pub const MAX_MESH_KERNEL_CELLS: f32 = 256.0;
 /// Margin in cells the mesher keeps around the particles (kernel radius plus two blocks).
@@ -378,6 +382,46 @@ pub type LimitProblem = (String, String, String);
 /// check when `None`).
 pub fn check(scene: &Scene, available: Option<u64>) -> Vec<LimitProblem> {
     let mut out: Vec<LimitProblem> = Vec::new();
+    let sim = &scene.simulation;
+    // The frame count before it is rounded into a u32 (which would saturate silently).
+    let (frames, frames_key, frames_value) = match sim.frames {
+        Some(n) => (n as f64, "simulation.frames", n.to_string()),
+        None => (
+            (sim.duration * sim.fps).round(),
+            "simulation.duration",
+            sim.duration.to_string(),
+        ),
+    };
+    if frames > MAX_FRAMES {
+        out.push((
+            frames_key.into(),
+            frames_value.clone(),
+            format!(
+                "asks for {} frames at {} fps; a run holds at most {MAX_FRAMES} (six-digit frame \
+                 files): shorten the run or lower simulation.fps",
+                count(frames),
+                sim.fps
+            ),
+        ));
+    } else {
+        let steps = frames / sim.fps / sim.base_time_step();
+        if steps.is_finite() && steps > MAX_STEPS {
+            out.push((
+                if sim.time_step.is_some() {
+                    "simulation.time_step".into()
+                } else {
+                    "simulation.substeps".into()
+                },
+                sim.time_step
+                    .map_or_else(|| format!("{:?}", sim.substeps), |t| t.to_string()),
+                format!(
+                    "the run would take {} solver steps (at most {MAX_STEPS:.0e}): raise the \
+                     time step or shorten the run ({frames_key} = {frames_value})",
+                    count(steps)
+                ),
+            ));
+        }
+    }
     let r = &scene.render;
     if r.supersamples > MAX_SUPERSAMPLES {
         out.push((
