@@ -30,6 +30,9 @@ pub struct SimulateArgs {
     /// checkpoint of the same scene). The frames written are exactly those of an uninterrupted run.
     #[arg(long)]
     pub resume: bool,
+    /// Overrides of scene settings (recorded in the run directory's `scene.toml`).
+    #[command(flatten)]
+    pub overrides: crate::SceneOverrides,
 }
 
 /// Header of `stats.csv`; wall-clock columns are seconds spent in each phase during the frame.
@@ -107,6 +110,36 @@ fn save_checkpoint(run: &RunDir, solver: &Solver) -> Result<(), CliError> {
     Ok(())
 }
 
+/// Where a checkpoint's envelope is damaged, as a byte offset and a reason: too short, a wrong
+/// magic (`LSPHSTAT`), or content that does not match the CRC-32 in its last four bytes.
+pub fn checkpoint_damage(bytes: &[u8]) -> Option<(usize, String)> {
+    let magic = liquidsim_sph::state::STATE_MAGIC;
+    if let Some(at) = (0..magic.len().min(bytes.len())).find(|&i| bytes[i] != magic[i]) {
+        return Some((at, "not a LiquidSim solver checkpoint (wrong magic)".into()));
+    }
+    if bytes.len() < 16 {
+        return Some((
+            bytes.len(),
+            format!(
+                "truncated: {} bytes, a checkpoint has at least 16",
+                bytes.len()
+            ),
+        ));
+    }
+    let (body, tail) = bytes.split_at(bytes.len() - 4);
+    let stored = u32::from_le_bytes([tail[0], tail[1], tail[2], tail[3]]);
+    let computed = crc32fast::hash(body);
+    (stored != computed).then(|| {
+        (
+            body.len(),
+            format!(
+                "checksum mismatch: stored {stored:#010x}, content {computed:#010x} (the file is \
+                 corrupt or truncated)"
+            ),
+        )
+    })
+}
+
 /// Scene settings that validate but are not simulated, each as a sentence naming the keys (the
 /// solver crate decides: `liquidsim_sph::scope`).
 pub fn unsupported(scene: &liquidsim_scene::Scene) -> Vec<String> {
@@ -120,11 +153,10 @@ pub fn run(args: &SimulateArgs, globals: Globals) -> Result<(), CliError> {
 
 /// Runs `liquidsim simulate`, drawing its progress in `display`.
 pub fn run_in(args: &SimulateArgs, display: &progress::Display) -> Result<(), CliError> {
-    let scene_text = std::fs::read_to_string(&args.scene)
-        .with_context(|| format!("cannot read scene file {}", args.scene.display()))
-        .map_err(CliError::invalid)?;
-    let scene = liquidsim_scene::parse_scene(&scene_text, &args.scene)
-        .map_err(|e| CliError::invalid(anyhow!("{e}")))?;
+    let crate::LoadedScene {
+        scene,
+        text: scene_text,
+    } = crate::read_scene(&args.scene, &args.overrides)?;
     let run = args
         .output
         .clone()
@@ -146,8 +178,13 @@ pub fn run_in(args: &SimulateArgs, display: &progress::Display) -> Result<(), Cl
         }
         if !run.holds_scene_copy(&scene_copy) {
             return Err(CliError::invalid(anyhow!(
-                "cannot resume: {} (or a file its bodies name) differs from the scene the run in {} was started with",
+                "cannot resume: {}{} (or a file its bodies name) differs from the scene the run in {} was started with",
                 args.scene.display(),
+                if args.overrides.set.is_empty() {
+                    ""
+                } else {
+                    " with these --set overrides"
+                },
                 run.root().display()
             )));
         }
@@ -166,9 +203,17 @@ pub fn run_in(args: &SimulateArgs, display: &progress::Display) -> Result<(), Cl
         let bytes = std::fs::read(&path)
             .with_context(|| format!("cannot read {}", path.display()))
             .map_err(CliError::runtime)?;
+        if let Some((offset, reason)) = checkpoint_damage(&bytes) {
+            return Err(CliError::invalid(anyhow!(
+                "cannot resume: {}: {reason} (at byte {offset}); delete it to resume from an \
+                 older checkpoint, or start again without --resume",
+                path.display()
+            )));
+        }
+        // An intact checkpoint that does not fit the scene is bad input too.
         let solver = Solver::from_state_bytes(&scene, &bytes)
             .with_context(|| format!("cannot resume from {}", path.display()))
-            .map_err(CliError::runtime)?;
+            .map_err(CliError::invalid)?;
         let old = std::fs::read_to_string(run.stats_path()).unwrap_or_default();
         let mut stats = String::from(STATS_HEADER);
         stats.push('\n');
@@ -213,7 +258,7 @@ pub fn run_in(args: &SimulateArgs, display: &progress::Display) -> Result<(), Cl
             solver.courant_number()
         ));
     }
-    for w in unsupported(&scene) {
+    for w in crate::check::warnings(&scene) {
         display.println(format!("warning: {w}"));
     }
     let start = solver.frame_index();

@@ -3,6 +3,8 @@
 //! - [`config`]: the scene file schema (TOML), every setting with unit and default;
 //! - [`validate`]: loading a scene file and reporting every problem with file, line, column, key
 //!   path, value and reason;
+//! - [`limits`]: the stages' limits and a scene's memory estimate, which validation applies;
+//! - [`overrides`]: `--set key.path=value` overrides applied before validation;
 //! - [`shape`]: solid shapes with signed distance;
 //! - [`frame`], [`mesh`]: particle frames and tagged surface meshes;
 //! - [`io`]: their file formats (`.lsf`, VTK, PLY, OBJ), all written atomically;
@@ -11,7 +13,9 @@
 pub mod config;
 pub mod frame;
 pub mod io;
+pub mod limits;
 pub mod mesh;
+pub mod overrides;
 pub mod populate;
 pub mod rng;
 pub mod shape;
@@ -24,5 +28,9 @@ pub use config::{
 };
 pub use frame::ParticleFrame;
 pub use mesh::{FaceSides, Medium, Mesh};
+pub use overrides::{Override, OverrideError};
 pub use shape::{Aabb, Shape};
-pub use validate::{Diagnostic, SceneError, load_scene, parse_scene, with_body_paths};
+pub use validate::{
+    Diagnostic, SceneError, load_scene, load_scene_with, parse_scene, parse_scene_with,
+    with_body_paths,
+};

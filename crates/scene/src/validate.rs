@@ -8,8 +8,9 @@ use std::path::{Path, PathBuf};
 
 use glam::Vec3;
 
-use crate::config::{Arrangement, BodyShape, Light, Scene};
+use crate::config::{Arrangement, BodyShape, Camera, Light, Scene};
 use crate::io;
+use crate::overrides::{self, Override, OverrideError};
 use crate::populate::{ClosedMesh, PopulateError};
 use crate::shape::{Aabb, Shape};
 
@@ -28,10 +29,16 @@ pub struct Diagnostic {
     pub value: String,
     /// Why it is wrong.
     pub reason: String,
+    /// The `--set key.path=value` override the value came from, if it did not come from the
+    /// file (then `line` and `column` are 0).
+    pub set: Option<String>,
 }
 
 impl fmt::Display for Diagnostic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(set) = &self.set {
+            return write!(f, "--set {set}: {}", self.reason);
+        }
         write!(
             f,
             "{}:{}:{}: {} = {}: {}",
@@ -76,6 +83,9 @@ pub enum SceneError {
         /// Every problem found.
         problems: Vec<Diagnostic>,
     },
+    /// A `--set` override is malformed, or the value it gives has the wrong type or key.
+    #[error(transparent)]
+    Override(#[from] OverrideError),
 }
 
 fn list(problems: &[Diagnostic]) -> String {
@@ -88,21 +98,51 @@ fn list(problems: &[Diagnostic]) -> String {
 
 /// Reads, parses and validates the scene file at `path`.
 pub fn load_scene(path: &Path) -> Result<Scene, SceneError> {
+    load_scene_with(path, &[]).map(|(scene, _)| scene)
+}
+
+/// Reads the scene file at `path`, applies `overrides` (`--set key.path=value`) and parses and
+/// validates the result; returns the scene and the edited text (what a run directory records).
+pub fn load_scene_with(path: &Path, overrides: &[Override]) -> Result<(Scene, String), SceneError> {
     let text = std::fs::read_to_string(path).map_err(|source| SceneError::Read {
         file: path.to_path_buf(),
         source,
     })?;
-    parse_scene(&text, path)
+    parse_scene_with(&text, path, overrides)
 }
 
 /// Parses and validates scene text; `file` names it in messages, supplies the default name, and
 /// its directory is where the relative paths of mesh and particle bodies start.
 pub fn parse_scene(text: &str, file: &Path) -> Result<Scene, SceneError> {
-    let mut scene: Scene = toml::from_str(text).map_err(|e| {
+    parse_scene_with(text, file, &[]).map(|(scene, _)| scene)
+}
+
+/// Applies `overrides` to scene text, then parses and validates it; returns the scene and the
+/// edited text. A problem in a value that an override gave is reported as
+/// `--set key.path=value: reason`; every other problem at its line and column of `text`.
+pub fn parse_scene_with(
+    text: &str,
+    file: &Path,
+    overrides: &[Override],
+) -> Result<(Scene, String), SceneError> {
+    let edited = overrides::apply(text, overrides)?;
+    // The last override of a key is the one that counts.
+    let origin = |path: &str| overrides.iter().rev().find(|o| o.covers(path));
+    let mut scene: Scene = toml::from_str(&edited).map_err(|e| {
         let at = e.span().map_or(0, |s| s.start);
-        let (line, column) = line_col(text, at);
-        let path = SpanIndex::new(text).path_at(at);
+        let path = SpanIndex::new(&edited).path_at(at);
         let message = e.message().trim().to_string();
+        if let Some(o) = origin(&path) {
+            return SceneError::Override(OverrideError {
+                given: o.to_string(),
+                reason: message,
+            });
+        }
+        let (line, column) = if overrides.is_empty() || path.is_empty() {
+            line_col(&edited, at)
+        } else {
+            SpanIndex::new(text).locate(&path, text)
+        };
         SceneError::Parse {
             file: file.to_path_buf(),
             line,
@@ -123,13 +163,17 @@ pub fn parse_scene(text: &str, file: &Path) -> Result<Scene, SceneError> {
     }
     let problems = check(&scene);
     if problems.is_empty() {
-        return Ok(scene);
+        return Ok((scene, edited));
     }
     let spans = SpanIndex::new(text);
     let problems = problems
         .into_iter()
         .map(|p| {
-            let (line, column) = spans.locate(&p.path, text);
+            let set = origin(&p.path).map(|o| o.to_string());
+            let (line, column) = match set {
+                Some(_) => (0, 0),
+                None => spans.locate(&p.path, text),
+            };
             Diagnostic {
                 file: file.to_path_buf(),
                 line,
@@ -137,6 +181,7 @@ pub fn parse_scene(text: &str, file: &Path) -> Result<Scene, SceneError> {
                 path: p.path,
                 value: p.value,
                 reason: p.reason,
+                set,
             }
         })
         .collect();
@@ -322,8 +367,29 @@ pub fn fmt_vec(v: Vec3) -> String {
     format!("[{}, {}, {}]", v.x, v.y, v.z)
 }
 
-/// Every semantic problem of a parsed scene (empty when it is valid).
+/// Every semantic problem of a parsed scene (empty when it is valid), including the stages'
+/// limits and whether the scene fits in this machine's memory ([`crate::limits`]).
 pub fn check(scene: &Scene) -> Vec<Problem> {
+    check_with_memory(scene, crate::limits::machine_memory())
+}
+
+/// [`check`] against `available` bytes of memory (`None`: no memory check).
+pub fn check_with_memory(scene: &Scene, available: Option<u64>) -> Vec<Problem> {
+    let mut problems = check_values(scene);
+    // The limits and the estimate are arithmetic on values already known to be sound.
+    if problems.is_empty() {
+        for (path, value, reason) in crate::limits::check(scene, available) {
+            problems.push(Problem {
+                path,
+                value,
+                reason,
+            });
+        }
+    }
+    problems
+}
+
+fn check_values(scene: &Scene) -> Vec<Problem> {
     let mut c = Checker {
         problems: Vec::new(),
     };
@@ -787,6 +853,162 @@ pub fn check(scene: &Scene) -> Vec<Problem> {
         );
     }
     c.problems
+}
+
+/// Settings of a valid scene that the rest of the scene makes ineffective, each as a problem
+/// naming the key, its value and what overrides it (`check` and `simulate` print them as
+/// warnings). Keys at their default are not reported: only what a user wrote and would expect
+/// to matter.
+pub fn ineffective(scene: &Scene) -> Vec<Problem> {
+    let mut out = Vec::new();
+    let mut warn = |path: String, value: String, reason: String| {
+        out.push(Problem {
+            path,
+            value,
+            reason,
+        })
+    };
+    let sim = &scene.simulation;
+    for (i, f) in scene.fluids.iter().enumerate() {
+        let p = |k: &str| format!("fluids[{i}].{k}");
+        if f.pressure == crate::config::PressureModel::Water && f.near_stiffness != 0.0 {
+            warn(
+                p("near_stiffness"),
+                f.near_stiffness.to_string(),
+                "has no effect under pressure = \"water\" (no near pressure); set pressure = \
+                 \"cohesive\" to use it"
+                    .into(),
+            );
+        }
+        if let (Some(k), Some(c)) = (f.stiffness, f.speed_of_sound) {
+            warn(
+                p("speed_of_sound"),
+                c.to_string(),
+                format!("has no effect: stiffness = {k} is given and wins; give one of the two"),
+            );
+        }
+        if !sim.springs {
+            for (key, value, default) in [
+                ("spring_stiffness", f.spring_stiffness, 0.0),
+                ("plasticity", f.plasticity, 0.0),
+                ("yield_ratio", f.yield_ratio, 0.1),
+            ] {
+                if value != default {
+                    warn(
+                        p(key),
+                        value.to_string(),
+                        "has no effect while simulation.springs is off; set simulation.springs \
+                         = true to use it"
+                            .into(),
+                    );
+                }
+            }
+        }
+        if !sim.viscosity {
+            for (key, value) in [
+                ("linear_viscosity", f.linear_viscosity),
+                ("quadratic_viscosity", f.quadratic_viscosity),
+            ] {
+                if value != 0.0 {
+                    warn(
+                        p(key),
+                        value.to_string(),
+                        "has no effect while simulation.viscosity is off".into(),
+                    );
+                }
+            }
+        }
+        if !sim.density_relaxation {
+            for (key, value) in [
+                ("stiffness", f.stiffness),
+                ("speed_of_sound", f.speed_of_sound),
+                ("rest_density", f.rest_density),
+            ] {
+                if let Some(v) = value {
+                    warn(
+                        p(key),
+                        v.to_string(),
+                        "has no effect while simulation.density_relaxation is off".into(),
+                    );
+                }
+            }
+            if f.near_stiffness != 0.0 && f.pressure != crate::config::PressureModel::Water {
+                warn(
+                    p("near_stiffness"),
+                    f.near_stiffness.to_string(),
+                    "has no effect while simulation.density_relaxation is off".into(),
+                );
+            }
+        }
+    }
+    if !sim.adaptive_step {
+        if sim.cfl != 0.4 {
+            warn(
+                "simulation.cfl".into(),
+                sim.cfl.to_string(),
+                "has no effect while simulation.adaptive_step is off".into(),
+            );
+        }
+        if sim.min_time_step != 1e-6 {
+            warn(
+                "simulation.min_time_step".into(),
+                sim.min_time_step.to_string(),
+                "has no effect while simulation.adaptive_step is off".into(),
+            );
+        }
+    }
+    if sim.frames.is_some() && sim.duration != 2.0 {
+        warn(
+            "simulation.duration".into(),
+            sim.duration.to_string(),
+            "has no effect: simulation.frames is given and wins".into(),
+        );
+    }
+    if !sim.boundary_particles {
+        if let Some(b) = sim.boundary_spacing {
+            warn(
+                "simulation.boundary_spacing".into(),
+                b.to_string(),
+                "has no effect while simulation.boundary_particles is off".into(),
+            );
+        }
+    } else if !sim.wall_boundary_particles
+        && scene.solids.iter().all(|s| !s.boundary_particles)
+        && let Some(b) = sim.boundary_spacing
+    {
+        warn(
+            "simulation.boundary_spacing".into(),
+            b.to_string(),
+            "has no effect: neither the walls nor any solid get boundary particles".into(),
+        );
+    }
+    for (i, b) in scene.bodies.iter().enumerate() {
+        if b.arrangement == crate::config::Arrangement::Lattice && b.jitter != 0.1 {
+            warn(
+                format!("bodies[{i}].jitter"),
+                b.jitter.to_string(),
+                "has no effect with arrangement = \"lattice\"; set arrangement = \"jittered\""
+                    .into(),
+            );
+        }
+    }
+    for (i, s) in scene.solids.iter().enumerate() {
+        if s.material.is_some() && !s.visible {
+            warn(
+                format!("solids[{i}].material"),
+                format!("{:?}", s.material.as_deref().unwrap_or_default()),
+                "has no effect: the solid is not drawn (visible = false)".into(),
+            );
+        }
+    }
+    if scene.camera.view_plane.is_some() && scene.camera.fov_y != Camera::default().fov_y {
+        warn(
+            "camera.fov_y".into(),
+            scene.camera.fov_y.to_string(),
+            "has no effect: camera.view_plane is given and sets the field of view".into(),
+        );
+    }
+    out
 }
 
 fn check_shape(c: &mut Checker, path: &str, s: &Shape) {
