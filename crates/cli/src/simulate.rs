@@ -178,7 +178,7 @@ pub fn run_in(args: &SimulateArgs, display: &progress::Display) -> Result<(), Cl
         }
         if !run.holds_scene_copy(&scene_copy) {
             return Err(CliError::invalid(anyhow!(
-                "cannot resume: {}{} (or a file its bodies name) differs from the scene the run in {} was started with",
+                "cannot resume: {}{} differs from the scene the run in {} was started with (or a file its bodies name does)",
                 args.scene.display(),
                 if args.overrides.set.is_empty() {
                     ""

@@ -32,7 +32,7 @@
 //! the tracer at every diffuse hit.
 //!
 //! The measurements behind the hot paths (instruction counts, what was tried and not kept) are
-//! in `docs/performance-raytrace.md`; the instruction count of the glass-sphere frame is
+//! in `docs/performance.md ("Renderer log")`; the instruction count of the glass-sphere frame is
 //! `valgrind --tool=callgrind target/release/examples/profile frame 64 64` on one thread
 //! (`RAYON_NUM_THREADS=1`).
 

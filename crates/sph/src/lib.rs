@@ -67,39 +67,7 @@
 //!   viscosity follows the prefix of chunks before i as i walks its cell; a boundary cell
 //!   takes its fluid cells from the fluid cells' lists (the relation is symmetric) instead of
 //!   27 hash look-ups; cell lists are merged as they are listed.
-//!   Instructions per step (callgrind, 1 thread, `examples/step.rs` on the bench scene,
-//!   `--toggle-collect='*step_dt_here*'`, 400 steps in at 10k, 100 at 100k, 5 at 1m): 10k
-//!   72.8 M (four-lane solver) → 34.4 M → 31.1 M (5 steps in, where criterion starts:
-//!   28.5 → 25.3 M); 100k 623 M → 304 M → 268 M; 1m 3.25 G → 2.94 G.
-//!   At 10k (now): relaxation 13.6 M (its scan of 24 fluid chunks per
-//!   particle, 30 instructions each, 6.6 M), viscosity 7.8 M, boundary pass 2.0 M, grid,
-//!   sort, colouring and cell lists 5 M. Every change keeps the state's bytes (`step`'s
-//!   checksum, 1 and 2 threads, AVX2 and portable).
-//!   Per-step costs that do not shrink with N weigh most at 10k: the forty loops' hand-offs
-//!   (a step runs on a worker) and the 16 colour barriers with few blocks per class; under
-//!   load a descheduled thread stalls every barrier, and two threads can be slower than one.
-//!   Criterion in a quiet window (three runs): 10k 2.9–3.6 ms, 100k 25.7–26.7 ms, 1m
-//!   280–307 ms on 2 threads (4.17 / 35.2 / 380 ms before the changes above).
-//!   Memory is unchanged (`memory_bytes`: 453 / 311 / 247 B per particle).
-//!   Tried and not kept: full (unmasked) loads and stores for full chunks (a branch per
-//!   chunk: slower), the viscosity branch-free (slower), i's velocity fixed over its
-//!   neighbours (no gain: the viscosity is not bound by that dependency), the boundary pass's
-//!   27 look-ups done row by row with `find_after` (more instructions), the
-//!   viscosity's neighbour velocities loaded after 1/r (more spills), the cells' start
-//!   indices collected sequentially (no fewer instructions), colour sweeps of small grids
-//!   without barriers (a block runs once its adjacent blocks of earlier classes are done:
-//!   the same partial order, so the same bytes; in the history, reverted: in a quiet window
-//!   `step 1e4 5 400` took 2.40–2.48 ms a step against 2.32–2.47 ms with barriers).
-//!   Not tried yet: cells sorted by x with rows cut to the particle's x-window (at 10k a row
-//!   of 3 cells holds ~18 candidates, so a 2h window saves ~6 of 24 chunks, but the chunks
-//!   become per particle and the relaxation needs a drift bound and a fallback: estimated at
-//!   only a few per cent), a cheaper portable path (its tails are scalar: about twice the
-//!   AVX2 time).
-//!   The SPlisHSPlasH DamBreakModel geometry (`scenes/splishsplash_dam_break.toml`, 32 768
-//!   particles, 2.5 ms steps, 1 s simulated by the probe below):
-//!   0.204–0.211 simulated s per wall s (11.8–12.3 ms a step), mean density error ≤ 0.94 % in
-//!   every frame (the largest single particle's compression reaches 22 % in the splash);
-//!   SPlisHSPlasH 2.19 DFSPH in the same window 0.034 (56.5–57.8 ms a step of 1.95 ms).
+//!   Measured figures, what was tried and not kept: `docs/performance.md` ("Solver log").
 //! - Run the throughput measurement with
 //!   `cargo run --release -p liquidsim-sph --example probe -- scenes/splishsplash_dam_break.toml 25`,
 //!   and one bench step with `--example step -- 1e4 400 50 /tmp/warm.state` (wall and CPU
