@@ -1,5 +1,5 @@
 //! The `liquidsim` command: `check`, `convert`, `simulate`, `mesh`, `render`, `run`, `view`,
-//! `cluster` and `video`.
+//! `cluster`, `video` and `export`.
 //!
 //! A thin library around the stage crates so that tests run the very pipeline the binary runs,
 //! in-process. Each subcommand lives in its own module with its clap `Args` and a `run` function;
@@ -13,6 +13,7 @@ use clap::{Parser, Subcommand};
 pub mod check;
 pub mod cluster;
 pub mod convert;
+pub mod export;
 pub mod farm;
 pub mod mesh;
 pub mod pipeline;
@@ -63,6 +64,9 @@ pub enum Command {
     /// Assemble the rendered images of a run directory into a film with ffmpeg (H.264 MP4).
     #[command(long_about = video::ABOUT)]
     Video(video::VideoArgs),
+    /// Export one frame (camera, lights, solids, materials, the liquid split by interface) as a
+    /// Mitsuba 3 scene: scene.xml and PLY meshes.
+    Export(export::ExportArgs),
 }
 
 /// A failure with the exit code it maps to.
@@ -125,6 +129,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::View(args) => view::run(&args, globals),
         Command::Cluster(args) => cluster::run(&args, globals),
         Command::Video(args) => video::run(&args, globals),
+        Command::Export(args) => export::run(&args, globals),
     };
     match cli.threads {
         Some(n) => {
