@@ -1,0 +1,366 @@
+//! `liquidsim export --mitsuba`: the written Mitsuba scene's structure (every referenced file
+//! exists, the liquid's per-interface PLYs hold all of the frame's faces, the indices of
+//! refraction and absorption are the fluids'), and real Mitsuba 3 (`scalar_rgb`) rendering the
+//! exports against our own images. The Mitsuba tests skip, saying so, where `import mitsuba`
+//! fails; `.ci/run` installs it and sets `LIQUIDSIM_REQUIRE_MITSUBA`, so there they cannot skip.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> &'static Path {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+}
+
+fn liquidsim(args: &[&str]) -> std::process::Output {
+    let out = Command::new(env!("CARGO_BIN_EXE_liquidsim"))
+        .arg("--quiet")
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "liquidsim {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
+/// Two fluids stacked in a small tank (water, absorbing, under a clear oil), on a checker floor,
+/// with a capsule and a plate, lit by an area and a point light.
+const TWO_LAYERS: &str = r#"
+name = "two_layers"
+[simulation]
+frames = 1
+fps = 30
+time_step = 0.002
+domain = { min = [-0.15, 0.0, -0.15], max = [0.15, 0.3, 0.15] }
+[[fluids]]
+name = "water"
+spacing = 0.02
+refractive_index = 1.33
+molar_absorptivity = [8.0, 2.0, 1.0]
+concentration = 0.5
+[[fluids]]
+name = "oil"
+spacing = 0.02
+refractive_index = 1.47
+tint = [1.0, 0.9, 0.6]
+[[bodies]]
+fluid = "water"
+shape = { kind = "box", min = [-0.15, 0.0, -0.15], max = [0.15, 0.06, 0.15] }
+[[bodies]]
+fluid = "oil"
+shape = { kind = "box", min = [-0.15, 0.06, -0.15], max = [0.15, 0.1, 0.15] }
+[[materials]]
+name = "tiles"
+diffuse = [0.7, 0.7, 0.7]
+checker = { color = [0.3, 0.35, 0.4], size = 0.05 }
+[[materials]]
+name = "red"
+diffuse = [0.7, 0.2, 0.2]
+[[solids]]
+shape = { kind = "half_space", point = [0.0, 0.0, 0.0], normal = [0.0, 1.0, 0.0] }
+material = "tiles"
+boundary_particles = false
+[[solids]]
+shape = { kind = "capsule", a = [-0.25, 0.05, -0.25], b = [-0.25, 0.2, -0.25], radius = 0.04 }
+material = "red"
+boundary_particles = false
+[[solids]]
+shape = { kind = "plate", center = [0.25, 0.1, -0.25], u = [0.05, 0.0, 0.0], v = [0.0, 0.1, 0.0], thickness = 0.01 }
+boundary_particles = false
+[camera]
+position = [0.0, 0.45, 0.7]
+target = [0.0, 0.05, 0.0]
+fov_y = 45.0
+[[lights]]
+kind = "area"
+center = [0.2, 0.8, 0.3]
+u = [0.1, 0.0, 0.0]
+v = [0.0, 0.0, 0.1]
+radiance = [30.0, 30.0, 30.0]
+[[lights]]
+kind = "point"
+position = [-0.3, 0.6, 0.3]
+intensity = [0.5, 0.5, 0.5]
+[render]
+resolution = [64, 48]
+supersamples = 4
+"#;
+
+/// A run directory of `TWO_LAYERS` simulated, meshed and rendered (64 × 48, EXR), frames 0–1.
+fn two_layer_run(dir: &Path) -> PathBuf {
+    let scene = dir.join("two_layers.toml");
+    std::fs::write(&scene, TWO_LAYERS).unwrap();
+    let run = dir.join("run");
+    liquidsim(&[
+        "run",
+        scene.to_str().unwrap(),
+        "-o",
+        run.to_str().unwrap(),
+        "--resolution",
+        "64x48",
+        "--exr",
+    ]);
+    run
+}
+
+/// `name="filename" value="..."` values of an XML text.
+fn filenames(xml: &str) -> Vec<String> {
+    let key = "<string name=\"filename\" value=\"";
+    xml.match_indices(key)
+        .map(|(i, _)| {
+            let rest = &xml[i + key.len()..];
+            rest[..rest.find('"').unwrap()].to_string()
+        })
+        .collect()
+}
+
+/// (vertices, faces) from a PLY header.
+fn ply_counts(path: &Path) -> (usize, usize) {
+    let bytes = std::fs::read(path).unwrap();
+    let end = bytes
+        .windows(11)
+        .position(|w| w == b"end_header\n")
+        .unwrap();
+    let header = std::str::from_utf8(&bytes[..end]).unwrap();
+    let count = |what: &str| -> usize {
+        header
+            .lines()
+            .find_map(|l| l.strip_prefix(&format!("element {what} ")))
+            .unwrap()
+            .trim()
+            .parse()
+            .unwrap()
+    };
+    let (v, f) = (count("vertex"), count("face"));
+    let uv = header.contains("property float u");
+    let expect = v * 4 * if uv { 8 } else { 6 } + f * 13 + end + 11;
+    assert_eq!(
+        bytes.len(),
+        expect,
+        "{} has the size its header says",
+        path.display()
+    );
+    (v, f)
+}
+
+/// The `<shape ...> ... </shape>` block with `id`.
+fn shape_block<'a>(xml: &'a str, id: &str) -> &'a str {
+    let at = xml.find(&format!("id=\"{id}\"")).unwrap();
+    let start = xml[..at].rfind("<shape").unwrap();
+    let end = start + xml[start..].find("</shape>").unwrap();
+    &xml[start..end]
+}
+
+fn float_value(block: &str, name: &str) -> f32 {
+    let key = format!("<float name=\"{name}\" value=\"");
+    let i = block.find(&key).unwrap() + key.len();
+    block[i..i + block[i..].find('"').unwrap()].parse().unwrap()
+}
+
+#[test]
+fn export_of_a_liquid_frame_splits_the_mesh_by_interface_with_the_fluids_optics() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = two_layer_run(dir.path());
+    let out = dir.path().join("mitsuba");
+    liquidsim(&[
+        "export",
+        run.to_str().unwrap(),
+        "--frame",
+        "1",
+        "--mitsuba",
+        out.to_str().unwrap(),
+    ]);
+    let xml = std::fs::read_to_string(out.join("scene.xml")).unwrap();
+    // Camera and lights carried over with our conventions and units.
+    assert!(xml.contains("<float name=\"fov\" value=\"45\"/>"), "{xml}");
+    assert!(xml.contains("<string name=\"fov_axis\" value=\"y\"/>"));
+    assert!(xml.contains("<default name=\"resx\" value=\"64\"/>"));
+    assert!(xml.contains("<default name=\"spp\" value=\"4\"/>"));
+    assert!(xml.contains("<rgb name=\"radiance\" value=\"30 30 30\"/>"));
+    assert!(xml.contains("<rgb name=\"intensity\" value=\"0.5 0.5 0.5\"/>"));
+    // u = 0.1 x, v = 0.1 z: u × v = −y, the rectangle's local +z.
+    assert!(xml.contains("<matrix value=\"0.1 0 0 0.2 0 0 -1 0.8 0 0.1 0 0.3 0 0 0 1\"/>"));
+    // Beer–Lambert of the water: ε·c per metre; the clear oil has no medium.
+    assert!(xml.contains("<rgb name=\"sigma_t\" value=\"4 1 0.5\"/>"));
+    assert_eq!(xml.matches("<medium ").count(), 1);
+
+    let files = filenames(&xml);
+    for f in &files {
+        assert!(out.join(f).is_file(), "{f} is referenced and written");
+    }
+    let mesh = liquidsim_scene::io::read_mesh(&run.join("meshes/000001.ply")).unwrap();
+    let mut want: BTreeMap<String, usize> = BTreeMap::new();
+    for s in &mesh.sides {
+        let name = |m: liquidsim_scene::Medium| {
+            m.fluid_index()
+                .map_or("air".to_string(), |k| format!("fluid{k}"))
+        };
+        *want
+            .entry(format!("liquid_{}_{}", name(s.front), name(s.back)))
+            .or_default() += 1;
+    }
+    assert!(
+        want.len() >= 3,
+        "the frame has air–water, air–oil and water–oil faces: {want:?}"
+    );
+    let ior = [1.33f32, 1.47];
+    let mut total = 0;
+    for (id, &faces) in &want {
+        let file = format!("meshes/{id}.ply");
+        assert!(files.contains(&file), "{file} is in the scene");
+        let (_, f) = ply_counts(&out.join(&file));
+        assert_eq!(f, faces, "{file} holds the faces of its interface");
+        total += f;
+        // ext_ior is the front side's (where the normals point), int_ior the back's.
+        let block = shape_block(&xml, id);
+        let side = |s: &str| match s {
+            "air" => 1.0,
+            f => ior[f.trim_start_matches("fluid").parse::<usize>().unwrap()],
+        };
+        let parts: Vec<&str> = id.trim_start_matches("liquid_").split('_').collect();
+        assert_eq!(float_value(block, "ext_ior"), side(parts[0]), "{id}");
+        assert_eq!(float_value(block, "int_ior"), side(parts[1]), "{id}");
+        // The water's medium on its side; the oil's tint (with air: √t at each crossing).
+        assert_eq!(
+            block.contains("<ref name=\"exterior\" id=\"fluid0_medium\"/>"),
+            parts[0] == "fluid0"
+        );
+        assert_eq!(
+            block.contains("<ref name=\"interior\" id=\"fluid0_medium\"/>"),
+            parts[1] == "fluid0"
+        );
+        assert_eq!(
+            block.contains("specular_transmittance"),
+            id.contains("fluid1"),
+            "{id}"
+        );
+    }
+    assert_eq!(
+        total,
+        mesh.triangle_count(),
+        "every face of the frame is exported once"
+    );
+    // The capsule is a generated mesh, the checkered floor a mesh with texture coordinates, the
+    // plate a cube in its own frame.
+    assert!(files.contains(&"meshes/solid1.ply".to_string()));
+    assert!(ply_counts(&out.join("meshes/solid0.ply")).1 == 2);
+    assert!(shape_block(&xml, "solid2").contains("type=\"cube\""));
+}
+
+#[test]
+fn export_refuses_a_frame_that_is_not_meshed() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    std::fs::create_dir_all(&run).unwrap();
+    std::fs::copy(
+        root().join("scenes/green_blob.toml"),
+        run.join("scene.toml"),
+    )
+    .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_liquidsim"))
+        .args(["export", run.to_str().unwrap(), "--frame", "3", "--mitsuba"])
+        .arg(dir.path().join("m"))
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("frame 3 is not meshed"), "{err}");
+}
+
+/// Whether Mitsuba 3 imports; where it does not, says so (and fails where it is required).
+fn have_mitsuba() -> bool {
+    let ok = Command::new("python3")
+        .args(["-c", "import mitsuba, numpy"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !ok {
+        assert!(
+            std::env::var_os("LIQUIDSIM_REQUIRE_MITSUBA").is_none(),
+            "Mitsuba 3 is required here (LIQUIDSIM_REQUIRE_MITSUBA) but `import mitsuba, numpy` fails"
+        );
+        eprintln!("SKIPPED: Mitsuba 3 is not installed (pip install mitsuba numpy; .ci/run does)");
+    }
+    ok
+}
+
+/// Renders `xml` with Mitsuba's `scalar_rgb` variant at `w`×`h`, `spp` samples, and returns the
+/// mean radiance (over the three channels) of rows `rows` of Mitsuba's image and of `ours` (EXR).
+fn mitsuba_vs_ours(
+    xml: &Path,
+    ours: &Path,
+    w: u32,
+    h: u32,
+    spp: u32,
+    rows: [u32; 2],
+) -> (f64, f64) {
+    let script = format!(
+        "import mitsuba as mi, numpy as np\n\
+         mi.set_variant('scalar_rgb')\n\
+         s = mi.load_file({xml:?}, resx={w}, resy={h}, spp={spp})\n\
+         a = np.array(mi.render(s, seed=1))[{r0}:{r1}, :, :3]\n\
+         b = np.array(mi.Bitmap({ours:?}))[{r0}:{r1}, :, :3]\n\
+         assert b.shape == a.shape, (a.shape, b.shape)\n\
+         print(a.mean(), b.mean())\n",
+        xml = xml.to_str().unwrap(),
+        ours = ours.to_str().unwrap(),
+        r0 = rows[0],
+        r1 = rows[1],
+    );
+    let out = Command::new("python3")
+        .args(["-c", &script])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "Mitsuba failed on {}: {}",
+        xml.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    let v: Vec<f64> = text
+        .split_whitespace()
+        .map(|t| t.parse().unwrap())
+        .collect();
+    (v[0], v[1])
+}
+
+#[test]
+fn mitsuba_renders_the_exported_glass_sphere_like_ours_on_the_lit_floor() {
+    if !have_mitsuba() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let scene = root().join("scenes/glass_sphere.toml");
+    let out = dir.path().join("mitsuba");
+    let ours = dir.path().join("ours.exr");
+    liquidsim(&[
+        "export",
+        "--scene",
+        scene.to_str().unwrap(),
+        "--mitsuba",
+        out.to_str().unwrap(),
+    ]);
+    liquidsim(&[
+        "render",
+        "--scene",
+        scene.to_str().unwrap(),
+        "-o",
+        ours.to_str().unwrap(),
+        "--resolution",
+        "128x128",
+        "--spp",
+        "64",
+    ]);
+    // The bottom eighth of the image: floor between z ≈ 2.1 m and 2.5 m, directly lit, far from
+    // the sphere and its shadow, across several checker squares.
+    let (theirs, mine) = mitsuba_vs_ours(&out.join("scene.xml"), &ours, 128, 128, 64, [112, 128]);
+    let rel = mine / theirs - 1.0;
+    eprintln!(
+        "glass sphere, lit floor: Mitsuba path {theirs:.5}, ours {mine:.5} ({:+.2}%)",
+        100.0 * rel
+    );
+    assert!(rel.abs() < 0.03, "Mitsuba {theirs}, ours {mine}");
+}
