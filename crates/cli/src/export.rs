@@ -557,10 +557,13 @@ fn dielectric(int_ior: f32, ext_ior: f32, transmittance: Vec3) -> String {
 }
 
 /// A purely absorbing medium: Beer–Lambert with σt per metre (our scene units are metres).
+/// Mitsuba reads an RGB σt as a reflectance (each channel at most 1): it gets σt / max σt and
+/// `scale` = max σt.
 fn medium_xml(id: &str, sigma_t: Vec3) -> String {
+    let scale = sigma_t.max_element().max(f32::MIN_POSITIVE);
     format!(
-        "\n    <medium type=\"homogeneous\" id=\"{id}\">\n        <rgb name=\"sigma_t\" value=\"{}\"/>\n        <float name=\"albedo\" value=\"0\"/>\n    </medium>\n",
-        rgb(sigma_t)
+        "\n    <medium type=\"homogeneous\" id=\"{id}\">\n        <rgb name=\"sigma_t\" value=\"{}\"/>\n        <float name=\"scale\" value=\"{scale}\"/>\n        <rgb name=\"albedo\" value=\"0 0 0\"/>\n    </medium>\n",
+        rgb(sigma_t / scale)
     )
 }
 

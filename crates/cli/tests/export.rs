@@ -89,7 +89,8 @@ resolution = [64, 48]
 supersamples = 4
 "#;
 
-/// A run directory of `TWO_LAYERS` simulated, meshed and rendered (64 × 48, EXR), frames 0–1.
+/// A run directory of `TWO_LAYERS` simulated, meshed and rendered (64 × 48, 64 spp, EXR),
+/// frames 0–1.
 fn two_layer_run(dir: &Path) -> PathBuf {
     let scene = dir.join("two_layers.toml");
     std::fs::write(&scene, TWO_LAYERS).unwrap();
@@ -101,6 +102,8 @@ fn two_layer_run(dir: &Path) -> PathBuf {
         run.to_str().unwrap(),
         "--resolution",
         "64x48",
+        "--spp",
+        "64",
         "--exr",
     ]);
     run
@@ -184,7 +187,9 @@ fn export_of_a_liquid_frame_splits_the_mesh_by_interface_with_the_fluids_optics(
     // u = 0.1 x, v = 0.1 z: u × v = −y, the rectangle's local +z.
     assert!(xml.contains("<matrix value=\"0.1 0 0 0.2 0 0 -1 0.8 0 0.1 0 0.3 0 0 0 1\"/>"));
     // Beer–Lambert of the water: ε·c per metre; the clear oil has no medium.
-    assert!(xml.contains("<rgb name=\"sigma_t\" value=\"4 1 0.5\"/>"));
+    // (Mitsuba's RGB σt is at most 1 a channel: σt / 4 with a scale of 4.)
+    assert!(xml.contains("<rgb name=\"sigma_t\" value=\"1 0.25 0.125\"/>"));
+    assert!(xml.contains("<float name=\"scale\" value=\"4\"/>"));
     assert_eq!(xml.matches("<medium ").count(), 1);
 
     let files = filenames(&xml);
@@ -363,4 +368,42 @@ fn mitsuba_renders_the_exported_glass_sphere_like_ours_on_the_lit_floor() {
         100.0 * rel
     );
     assert!(rel.abs() < 0.03, "Mitsuba {theirs}, ours {mine}");
+}
+
+#[test]
+fn mitsuba_renders_the_exported_liquid_frame_like_ours() {
+    if !have_mitsuba() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let run = two_layer_run(dir.path());
+    let out = dir.path().join("mitsuba");
+    liquidsim(&[
+        "export",
+        run.to_str().unwrap(),
+        "--frame",
+        "1",
+        "--mitsuba",
+        out.to_str().unwrap(),
+    ]);
+    let xml = out.join("scene.xml");
+    let ours = run.join("images/000001.exr");
+    // The bottom quarter: the checker floor in front of the tank, lit directly and seen through
+    // nothing. Ours has no light bounced between diffuse surfaces, Mitsuba's volpath has: the
+    // whole image (floor, tank of two liquids, solids) may differ by a little more.
+    let (theirs, mine) = mitsuba_vs_ours(&xml, &ours, 64, 48, 256, [36, 48]);
+    let floor = mine / theirs - 1.0;
+    let (theirs_all, mine_all) = mitsuba_vs_ours(&xml, &ours, 64, 48, 256, [0, 48]);
+    let all = mine_all / theirs_all - 1.0;
+    eprintln!(
+        "two-layer liquid frame: floor Mitsuba volpath {theirs:.5}, ours {mine:.5} ({:+.2}%); \
+         whole image {theirs_all:.5} vs {mine_all:.5} ({:+.2}%)",
+        100.0 * floor,
+        100.0 * all
+    );
+    assert!(floor.abs() < 0.03, "floor: Mitsuba {theirs}, ours {mine}");
+    assert!(
+        all.abs() < 0.05,
+        "whole image: Mitsuba {theirs_all}, ours {mine_all}"
+    );
 }
