@@ -13,7 +13,8 @@
 //!   solid is always a PLY whose texture coordinates are the two world coordinates our checker
 //!   reads, over twice the square size, so Mitsuba's `checkerboard` picks the same squares;
 //! - materials: opaque ones as two-sided `diffuse` (a `blendbsdf` with a mirror for
-//!   `reflectivity`); transparent ones as `dielectric` with an absorbing `homogeneous` medium
+//!   `reflectivity`, whose diffuse part is divided by 1 − r as ours adds the mirror to the full
+//!   diffuse shading); transparent ones as `dielectric` with an absorbing `homogeneous` medium
 //!   inside, σt = ε·c per metre;
 //! - the liquid: Mitsuba's PLY reader ignores our per-face `front`/`back` tags, so the mesh is
 //!   split into one PLY per (front, back) pair, each a `dielectric` with `ext_ior` the front
@@ -323,21 +324,45 @@ impl Writer {
                 m.name
             ));
         }
+        // Ours adds `reflectivity` × the mirrored ray to the full diffuse shading; Mitsuba's
+        // blend of weight r takes (1 − r) of its diffuse part and r of a perfect mirror, so the
+        // diffuse colours are divided by 1 − r (exact while they stay at most 1).
+        let r = m.reflectivity.clamp(0.0, 1.0);
+        let k = if r > 0.0 {
+            1.0 / (1.0 - r).max(1e-6)
+        } else {
+            1.0
+        };
+        let mut clamped = false;
+        let mut colour = |c: Vec3| {
+            let c = c * k;
+            clamped |= c.max_element() > 1.0;
+            rgb(c.min(Vec3::ONE))
+        };
         let tex = match m.checker {
-            None => rgb_tex(m.diffuse),
+            None => format!(
+                "<rgb name=\"reflectance\" value=\"{}\"/>",
+                colour(m.diffuse)
+            ),
             // The PLY's texture coordinates are world coordinates over 2·size (see `checker_uv`):
             // Mitsuba's color0 (where ⌊2u⌋ + ⌊2v⌋ is even) is our `diffuse`.
             Some(ch) => format!(
                 "<texture type=\"checkerboard\" name=\"reflectance\">\n                <rgb name=\"color0\" value=\"{}\"/>\n                <rgb name=\"color1\" value=\"{}\"/>\n            </texture>",
-                rgb(m.diffuse),
-                rgb(ch.color)
+                colour(m.diffuse),
+                colour(ch.color)
             ),
         };
+        if clamped {
+            self.notes.push(format!(
+                "material {:?}: diffuse + reflectivity exceed 1, which Mitsuba's blend cannot \
+                 hold: its diffuse part is clamped",
+                m.name
+            ));
+        }
         let diffuse = diffuse_bsdf(&tex);
-        if m.reflectivity > 0.0 {
+        if r > 0.0 {
             let bsdf = format!(
-                "<bsdf type=\"blendbsdf\">\n        <float name=\"weight\" value=\"{}\"/>\n        {diffuse}\n        <bsdf type=\"conductor\"/>\n        </bsdf>",
-                m.reflectivity.clamp(0.0, 1.0)
+                "<bsdf type=\"blendbsdf\">\n        <float name=\"weight\" value=\"{r}\"/>\n        {diffuse}\n        <bsdf type=\"conductor\"/>\n        </bsdf>"
             );
             return (bsdf, None);
         }

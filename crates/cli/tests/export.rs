@@ -27,7 +27,7 @@ fn liquidsim(args: &[&str]) -> std::process::Output {
 }
 
 /// Two fluids stacked in a small tank (water, absorbing, under a clear oil), on a checker floor,
-/// with a capsule and a plate, lit by an area and a point light.
+/// with a capsule and a half-mirror plate, lit by an area and a point light.
 const TWO_LAYERS: &str = r#"
 name = "two_layers"
 [simulation]
@@ -67,8 +67,13 @@ boundary_particles = false
 shape = { kind = "capsule", a = [-0.25, 0.05, -0.25], b = [-0.25, 0.2, -0.25], radius = 0.04 }
 material = "red"
 boundary_particles = false
+[[materials]]
+name = "half_mirror"
+diffuse = [0.3, 0.3, 0.3]
+reflectivity = 0.5
 [[solids]]
 shape = { kind = "plate", center = [0.25, 0.1, -0.25], u = [0.05, 0.0, 0.0], v = [0.0, 0.1, 0.0], thickness = 0.01 }
+material = "half_mirror"
 boundary_particles = false
 [camera]
 position = [0.0, 0.45, 0.7]
@@ -252,7 +257,18 @@ fn export_of_a_liquid_frame_splits_the_mesh_by_interface_with_the_fluids_optics(
     // plate a cube in its own frame.
     assert!(files.contains(&"meshes/solid1.ply".to_string()));
     assert!(ply_counts(&out.join("meshes/solid0.ply")).1 == 2);
-    assert!(shape_block(&xml, "solid2").contains("type=\"cube\""));
+    let plate = shape_block(&xml, "solid2");
+    assert!(plate.contains("type=\"cube\""));
+    // Ours: the full diffuse 0.3 plus half the mirrored ray; Mitsuba's blend: half of a
+    // diffuse 0.6 and half a mirror.
+    assert!(
+        plate.contains("<float name=\"weight\" value=\"0.5\"/>"),
+        "{plate}"
+    );
+    assert!(
+        plate.contains("<rgb name=\"reflectance\" value=\"0.6 0.6 0.6\"/>"),
+        "{plate}"
+    );
 }
 
 #[test]
