@@ -423,3 +423,70 @@ fn mitsuba_renders_the_exported_liquid_frame_like_ours() {
         "whole image: Mitsuba {theirs_all}, ours {mine_all}"
     );
 }
+
+#[test]
+fn mitsuba_renders_the_exported_absorbing_sphere_in_our_colour() {
+    if !have_mitsuba() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let scene = root().join("scenes/glass_sphere_absorbing.toml");
+    let out = dir.path().join("mitsuba");
+    let ours = dir.path().join("ours.exr");
+    liquidsim(&[
+        "export",
+        "--scene",
+        scene.to_str().unwrap(),
+        "--mitsuba",
+        out.to_str().unwrap(),
+    ]);
+    liquidsim(&[
+        "render",
+        "--scene",
+        scene.to_str().unwrap(),
+        "-o",
+        ours.to_str().unwrap(),
+        "--resolution",
+        "128x128",
+        "--spp",
+        "64",
+    ]);
+    // Rows 40–70, columns 50–78: the sphere, seen through its absorbing inside (σa per metre
+    // from ε·c, as Mitsuba's homogeneous medium), per channel.
+    let script = format!(
+        "import mitsuba as mi, numpy as np\n\
+         mi.set_variant('scalar_rgb')\n\
+         s = mi.load_file({xml:?}, resx=128, resy=128, spp=256)\n\
+         a = np.array(mi.render(s, seed=1))[40:70, 50:78, :3].reshape(-1, 3).mean(0)\n\
+         b = np.array(mi.Bitmap({ours:?}))[40:70, 50:78, :3].reshape(-1, 3).mean(0)\n\
+         print(*a, *b)\n",
+        xml = out.join("scene.xml").to_str().unwrap(),
+        ours = ours.to_str().unwrap(),
+    );
+    let run = Command::new("python3")
+        .args(["-c", &script])
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let v: Vec<f64> = String::from_utf8_lossy(&run.stdout)
+        .split_whitespace()
+        .map(|t| t.parse().unwrap())
+        .collect();
+    let (theirs, mine) = (&v[..3], &v[3..]);
+    eprintln!("absorbing sphere: Mitsuba volpath {theirs:.4?}, ours {mine:.4?}");
+    // Red is absorbed most: the colour itself says the medium is there.
+    assert!(theirs[0] < 0.6 * theirs[2], "{theirs:?}");
+    for c in 0..3 {
+        let rel = mine[c] / theirs[c] - 1.0;
+        assert!(
+            rel.abs() < 0.04,
+            "channel {c}: Mitsuba {}, ours {}",
+            theirs[c],
+            mine[c]
+        );
+    }
+}
