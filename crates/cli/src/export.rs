@@ -48,10 +48,15 @@ pub struct ExportArgs {
     #[arg(long, value_name = "SCENE.toml")]
     pub scene: Option<PathBuf>,
     /// The meshed frame of the run directory to export.
-    #[arg(long, value_name = "N", required_unless_present = "scene")]
+    #[arg(
+        long,
+        value_name = "N",
+        required_unless_present = "scene",
+        conflicts_with = "scene"
+    )]
     pub frame: Option<u64>,
     /// Write a Mitsuba 3 scene here: `scene.xml` and `meshes/*.ply` (the folder is created;
-    /// files of an earlier export are replaced). Render it with `mitsuba OUT_DIR/scene.xml`.
+    /// files of the same names are replaced). Render it with `mitsuba OUT_DIR/scene.xml`.
     #[arg(long, value_name = "OUT_DIR", required = true)]
     pub mitsuba: PathBuf,
 }
