@@ -89,7 +89,8 @@ fn the_seeds_are_every_bundled_scene_and_each_validates() {
         })
         .count();
     assert_eq!(on_disk, SEEDS.len(), "add the new scene to SEEDS");
+    // As if each stood in scenes/, where the files their bodies name are.
     for s in SEEDS {
-        assert!(parse_scene(s, Path::new("seed.toml")).is_ok());
+        assert!(parse_scene(s, &dir.join("seed.toml")).is_ok());
     }
 }

@@ -2,7 +2,7 @@
 //! other tests name (a scene removed or renamed fails here, it is never silently skipped).
 use std::path::Path;
 
-const BUNDLED: [&str; 9] = [
+const BUNDLED: [&str; 10] = [
     "dam_break",
     "four_layers",
     "glass_sphere",
@@ -11,6 +11,7 @@ const BUNDLED: [&str; 9] = [
     "honey",
     "red_fountain",
     "splishsplash_dam_break",
+    "torus_drop",
     "water_surface",
 ];
 
