@@ -11,6 +11,14 @@ fn check(text: &str, sets: &[String]) -> u8 {
     let dir = tempfile::tempdir().expect("tempdir");
     let path = dir.path().join("scene.toml");
     std::fs::write(&path, text).expect("write");
+    // The files bundled scenes' bodies name stand beside them.
+    let scenes = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes");
+    for entry in std::fs::read_dir(&scenes).expect("scenes/").flatten() {
+        let p = entry.path();
+        if p.extension().is_some_and(|x| x == "obj") {
+            std::fs::copy(&p, dir.path().join(entry.file_name())).expect("copy");
+        }
+    }
     let mut args = vec![
         "liquidsim".to_string(),
         "--quiet".into(),

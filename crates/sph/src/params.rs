@@ -178,13 +178,17 @@ mod tests {
         assert!((l.near_density - 1.071).abs() < 1e-3, "{}", l.near_density);
     }
 
+    // That the stiffness gives the asked speed of sound is tested by its consequence, the
+    // hydrostatic compression of a column (`tests/rest.rs`).
     #[test]
-    fn stiffness_reproduces_speed_of_sound() {
+    fn water_regime_clamps_pressure_and_has_no_near_pressure() {
         let mut f = Fluid::new("w", 0.01);
         f.speed_of_sound = Some(30.0);
+        f.near_stiffness = 5.0;
         let p = FluidParams::from_fluid(&f, 0).unwrap();
-        assert!((p.speed_of_sound - 30.0).abs() < 1e-3);
         assert_eq!(p.near_stiffness, 0.0);
         assert!(p.clamp_pressure);
+        assert_eq!(p.pressures(p.rest_density - 0.1, 1.0), (0.0, 0.0));
+        assert!(p.pressures(p.rest_density + 0.1, 1.0).0 > 0.0);
     }
 }

@@ -325,6 +325,12 @@ impl Solver {
         self.wide = on && wide_available();
     }
 
+    /// Whether the neighbour kernels run on AVX2 (else the portable ones).
+    #[doc(hidden)]
+    pub fn wide_kernels(&self) -> bool {
+        self.wide
+    }
+
     /// Number of boundary particles.
     pub fn boundary_count(&self) -> usize {
         self.boundary.len()

@@ -131,6 +131,11 @@ fn wide_and_portable_kernels_agree() {
     let run = |scene: &liquidsim_scene::Scene, wide: bool| {
         let mut s = Solver::new(scene).expect("solver");
         s.set_wide_kernels(wide);
+        assert_eq!(
+            s.wide_kernels(),
+            wide,
+            "the kernels asked for are the ones that run"
+        );
         for _ in 0..3 {
             s.advance_frame().expect("step");
         }
@@ -140,10 +145,55 @@ fn wide_and_portable_kernels_agree() {
         ("water", common::small_dam(false)),
         ("cohesive with springs", common::small_dam(true)),
         ("two fluids", two_fluids()),
+        (
+            "fluids of different mass beside a plate",
+            masses_and_plate(),
+        ),
     ] {
         assert!(
             run(&scene, true) == run(&scene, false),
             "{name}: wide and portable kernels differ"
         );
     }
+}
+
+/// Two fluids of different mass and repulsion stacked upside down on either side of a thin
+/// plate: the pair loop of mixed cells and the plate's hidden lanes.
+fn masses_and_plate() -> liquidsim_scene::Scene {
+    common::scene(
+        r#"
+[simulation]
+time_step = 0.0005
+fps = 100
+domain = { min = [0, 0, 0], max = [0.2, 0.2, 0.04] }
+
+[[fluids]]
+name = "light"
+spacing = 0.01
+speed_of_sound = 10.0
+quadratic_viscosity = 0.5
+
+[[fluids]]
+name = "heavy"
+spacing = 0.01
+speed_of_sound = 10.0
+quadratic_viscosity = 0.5
+mass = 3.0
+repulsion = 0.05
+diffusibility = 0.5
+
+[[bodies]]
+fluid = "light"
+arrangement = "jittered"
+shape = { kind = "box", min = [0, 0, 0], max = [0.2, 0.05, 0.04] }
+
+[[bodies]]
+fluid = "heavy"
+arrangement = "jittered"
+shape = { kind = "box", min = [0, 0.05, 0], max = [0.2, 0.1, 0.04] }
+
+[[solids]]
+shape = { kind = "plate", center = [0.1, 0.1, 0.02], u = [0, 0.1, 0], v = [0, 0, 0.02], thickness = 0.004 }
+"#,
+    )
 }

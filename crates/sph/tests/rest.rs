@@ -131,3 +131,48 @@ fn boundary_spacing_experiment() {
         }
     }
 }
+
+/// The stiffness derived from a speed of sound gives that speed in the fluid: a water column
+/// at rest is compressed by the hydrostatic load, ρ/ρ0 − 1 = g·depth/c², so its mean
+/// compression is g·H/(2c²) (an independent consequence of c, not the formula that made k).
+#[test]
+fn hydrostatic_compression_follows_the_speed_of_sound() {
+    let compression = |c: f32| {
+        let text = format!(
+            r#"
+[simulation]
+time_step = 0.0005
+fps = 50
+domain = {{ min = [0, 0, 0], max = [0.12, 0.4, 0.04] }}
+
+[[fluids]]
+name = "water"
+spacing = 0.01
+speed_of_sound = {c}
+quadratic_viscosity = 0.5
+linear_viscosity = 0.5
+
+[[bodies]]
+fluid = "water"
+shape = {{ kind = "box", min = [0, 0, 0], max = [0.12, 0.2, 0.04] }}
+"#
+        );
+        let scene = common::scene(&text);
+        let mut s = liquidsim_sph::Solver::new(&scene).expect("solver");
+        s.advance_to(1.5).expect("settles");
+        let f = s.frame();
+        let height = 2.0 * f.positions.iter().map(|p| p.y as f64).sum::<f64>() / f.len() as f64;
+        (
+            s.stats().mean_density_error,
+            9.81 * height / (2.0 * (c as f64).powi(2)),
+        )
+    };
+    for c in [5.0, 7.0] {
+        let (measured, expected) = compression(c);
+        eprintln!("c = {c} m/s: mean compression {measured:.4}, g·H/(2c²) = {expected:.4}");
+        assert!(
+            (measured / expected - 1.0).abs() < 0.15,
+            "c = {c}: {measured} against {expected}"
+        );
+    }
+}
