@@ -350,7 +350,7 @@ impl BoundaryCtx<'_> {
     ///
     /// # Safety
     /// Fluid positions must be unwritten during the pass, and `bc` handled by this call only.
-    pub unsafe fn cell(&self, bc: u32, around: &[u32], chunks: &mut Vec<Chunk>) {
+    pub unsafe fn cell(&self, bc: u32, around: &[u32], bufs: &mut (Vec<Chunk>, Vec<Chunk>)) {
         // One water-like fluid (no near density, no nearest-fluid search) gets its own copy.
         use crate::lanes::Pair;
         if !self.near && self.fluids.len() == 1 && self.plates.is_none() {
@@ -358,14 +358,14 @@ impl BoundaryCtx<'_> {
                 self.wide,
                 boundary_avx2::<true>,
                 boundary_cell::<Pair, true>,
-                (self, bc, around, chunks)
+                (self, bc, around, bufs)
             )
         } else {
             dispatch!(
                 self.wide,
                 boundary_avx2::<false>,
                 boundary_cell::<Pair, false>,
-                (self, bc, around, chunks)
+                (self, bc, around, bufs)
             )
         }
     }
@@ -377,10 +377,10 @@ unsafe fn boundary_avx2<const PLAIN: bool>(
     c: &BoundaryCtx,
     bc: u32,
     around: &[u32],
-    chunks: &mut Vec<Chunk>,
+    bufs: &mut (Vec<Chunk>, Vec<Chunk>),
 ) {
     // SAFETY: forwarded.
-    unsafe { boundary_cell::<crate::lanes::Avx, PLAIN>(c, bc, around, chunks) }
+    unsafe { boundary_cell::<crate::lanes::Avx, PLAIN>(c, bc, around, bufs) }
 }
 
 /// Static part plus fluid part of each boundary particle's density, and its pressures from the
@@ -390,8 +390,9 @@ unsafe fn boundary_cell<W: Wide, const PLAIN: bool>(
     c: &BoundaryCtx,
     bc: u32,
     around: &[u32],
-    chunks: &mut Vec<Chunk>,
+    bufs: &mut (Vec<Chunk>, Vec<Chunk>),
 ) {
+    let (chunks, seen) = (&mut bufs.0, &mut bufs.1);
     let bd = c.bd;
     let h2 = W::splat(c.h2);
     let inv_h = W::splat(c.inv_h);
@@ -408,13 +409,12 @@ unsafe fn boundary_cell<W: Wide, const PLAIN: bool>(
         c.plates
             .filter(|p| p.near_cell(bd.grid.cell_coord[bc as usize], c.h2.sqrt()))
     };
-    let mut seen = Vec::new();
     for b in s as usize..e as usize {
         let pb = bd.pos[b];
         let p8 = P8::<W>::splat(pb);
         if let Some(pl) = plates {
             // SAFETY: the lanes of the chunks are in range.
-            unsafe { hide(chunks, &mut seen, c.pos, pb, pl) };
+            unsafe { hide(chunks, seen, c.pos, pb, pl) };
         }
         let (mut rho8, mut rhon8) = (zero, zero);
         let mut nearest = (f32::MAX, 0u16);
@@ -464,7 +464,7 @@ unsafe fn boundary_cell<W: Wide, const PLAIN: bool>(
             }
         }
         if plates.is_some() {
-            chunks.copy_from_slice(&seen);
+            chunks.copy_from_slice(seen);
         }
     }
 }

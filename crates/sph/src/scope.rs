@@ -18,7 +18,8 @@ pub fn warnings(_scene: &Scene) -> Vec<String> {
 }
 
 /// Fluid particles the run will hold at simulated time `t`: the bodies present at the start,
-/// those inserted by then, and what the emitters' schedules bring (a blocked nozzle lags).
+/// those inserted by then, and what the emitters' schedules bring (the most it can be: a
+/// blocked nozzle lags, and a later body leaves out where fluid is already there).
 pub fn particles_at(scene: &Scene, t: f64) -> u64 {
     let bodies: u64 = scene
         .bodies

@@ -230,8 +230,8 @@ impl Solver {
         let h = fluids.iter().map(|f| f.h).fold(0f32, f32::max);
         let min_s = fluids.iter().map(|f| f.spacing).fold(f32::MAX, f32::min);
         let bs = min_s * sim.boundary_spacing.unwrap_or(DEFAULT_BOUNDARY_SPACING);
-        let boundary =
-            Boundary::build(scene, bs, h, &Plates::new(scene, h)).map_err(SimError::Scene)?;
+        let plates = Plates::new(scene, h);
+        let boundary = Boundary::build(scene, bs, h, &plates).map_err(SimError::Scene)?;
         let base_dt = sim.base_time_step();
         if base_dt.is_nan() || base_dt <= 0.0 || !base_dt.is_finite() {
             return Err(SimError::Scene(format!(
@@ -257,16 +257,17 @@ impl Solver {
             return Err(SimError::Scene(format!("{}: {}", p.key, p.message)));
         }
         let arrivals = Arrivals::new(scene);
+        let pairs = PairTable::new(&fluids);
         Ok(Solver {
-            b_m: if PairTable::new(&fluids).is_trivial() {
+            b_m: if pairs.is_trivial() {
                 Vec::new()
             } else {
                 vec![1.0; nb]
             },
-            pairs: PairTable::new(&fluids),
+            pairs,
             mixed: Vec::new(),
             mass: Vec::new(),
-            plates: Plates::new(scene, h),
+            plates,
             near_plate: Vec::new(),
             fluids,
             h,
@@ -690,10 +691,10 @@ impl Solver {
     /// their order and are renumbered in increasing order of their ids (the same for any
     /// number of threads); their springs follow them.
     pub fn remove_where(&mut self, remove: impl Fn(Vec3, u16) -> bool) {
-        let (pos, fluid) = (self.p.pos.clone(), self.p.fluid.clone());
-        let new_id = self
-            .p
-            .retain(|slot| !remove(Vec3::from(pos[slot]), fluid[slot]));
+        let keep: Vec<bool> = (self.p.pos.iter().zip(&self.p.fluid))
+            .map(|(&x, &f)| !remove(Vec3::from(x), f))
+            .collect();
+        let new_id = self.p.retain(|slot| keep[slot]);
         if self.springs.lists().is_empty() {
             return;
         }
@@ -1157,9 +1158,9 @@ impl Solver {
             .with_min_len(16)
             // SAFETY: boundary cells in `b_active` are distinct; fluid positions are only
             // read in this phase.
-            .for_each_init(Vec::new, |chunks, (k, &bc)| unsafe {
+            .for_each_init(Default::default, |bufs, (k, &bc)| unsafe {
                 let cells = &around[start[k] as usize..start[k + 1] as usize];
-                ctx.cell(bc, cells, chunks)
+                ctx.cell(bc, cells, bufs)
             });
         for &b in &self.b_active {
             self.b_slot[b as usize] = u32::MAX;
