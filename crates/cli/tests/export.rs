@@ -348,15 +348,11 @@ fn mitsuba_vs_ours(
     (v[0], v[1])
 }
 
-#[test]
-fn mitsuba_renders_the_exported_glass_sphere_like_ours_on_the_lit_floor() {
-    if !have_mitsuba() {
-        return;
-    }
-    let dir = tempfile::tempdir().unwrap();
-    let scene = root().join("scenes/glass_sphere.toml");
-    let out = dir.path().join("mitsuba");
-    let ours = dir.path().join("ours.exr");
+/// Exports the bundled scene `scene` (solids, lights, camera) into `dir/mitsuba` and renders
+/// it ourselves at 128 × 128, 64 samples, into `dir/ours.exr`; returns both paths.
+fn export_and_render(scene: &Path, dir: &Path) -> (PathBuf, PathBuf) {
+    let out = dir.join("mitsuba");
+    let ours = dir.join("ours.exr");
     liquidsim(&[
         "export",
         "--scene",
@@ -375,6 +371,16 @@ fn mitsuba_renders_the_exported_glass_sphere_like_ours_on_the_lit_floor() {
         "--spp",
         "64",
     ]);
+    (out, ours)
+}
+
+#[test]
+fn mitsuba_renders_the_exported_glass_sphere_like_ours_on_the_lit_floor() {
+    if !have_mitsuba() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let (out, ours) = export_and_render(&root().join("scenes/glass_sphere.toml"), dir.path());
     // The bottom eighth of the image: floor between z ≈ 2.1 m and 2.5 m, directly lit, far from
     // the sphere and its shadow, across several checker squares.
     let (theirs, mine) = mitsuba_vs_ours(&out.join("scene.xml"), &ours, 128, 128, 64, [112, 128]);
@@ -430,27 +436,10 @@ fn mitsuba_renders_the_exported_absorbing_sphere_in_our_colour() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
-    let scene = root().join("scenes/glass_sphere_absorbing.toml");
-    let out = dir.path().join("mitsuba");
-    let ours = dir.path().join("ours.exr");
-    liquidsim(&[
-        "export",
-        "--scene",
-        scene.to_str().unwrap(),
-        "--mitsuba",
-        out.to_str().unwrap(),
-    ]);
-    liquidsim(&[
-        "render",
-        "--scene",
-        scene.to_str().unwrap(),
-        "-o",
-        ours.to_str().unwrap(),
-        "--resolution",
-        "128x128",
-        "--spp",
-        "64",
-    ]);
+    let (out, ours) = export_and_render(
+        &root().join("scenes/glass_sphere_absorbing.toml"),
+        dir.path(),
+    );
     // Rows 40–70, columns 50–78: the sphere, seen through its absorbing inside (σa per metre
     // from ε·c, as Mitsuba's homogeneous medium), per channel.
     let script = format!(
