@@ -83,8 +83,7 @@ fn particles_leave_at_the_given_speed_and_direction_without_overlap() {
 
 #[test]
 fn an_emitter_faster_than_its_nozzle_is_refused() {
-    let scene = jet("").clone();
-    let mut fast = scene;
+    let mut fast = jet("");
     fast.emitters[0].particles_per_step = 40;
     let p = liquidsim_sph::emit::problems(&fast);
     assert_eq!(p.len(), 1);
@@ -97,7 +96,7 @@ fn the_sweep_moves_the_nozzle_as_specified() {
     // Offset 0.1 m along z, period 0.2 s; the newest particles sit at the nozzle's centre.
     let scene = jet("sweep = { offset = [0, 0, 0.1], period = 0.2 }\n");
     let mut s = Solver::new(&scene).expect("solver");
-    for (t, z) in [(0.05, 0.3), (0.1, 0.2), (0.15, 0.1), (0.2, 0.2)] {
+    for t in [0.05, 0.1, 0.15, 0.2] {
         s.advance_to(t).expect("simulates");
         let f = s.frame();
         // Particles of the last step: the two highest ids, emitted at t − dt.
@@ -109,7 +108,6 @@ fn the_sweep_moves_the_nozzle_as_specified() {
             (mean - expected).abs() <= 0.02 + 1e-4,
             "t {t}: {mean} vs {expected}"
         );
-        let _ = z;
     }
 }
 
@@ -119,11 +117,7 @@ fn tri(phase: f64) -> f64 {
 }
 
 fn bytes(scene: &liquidsim_scene::Scene, t: f64, threads: usize) -> Vec<u8> {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .expect("pool");
-    pool.install(|| {
+    common::on_threads(threads, || {
         let mut s = Solver::new(scene).expect("solver");
         s.advance_to(t).expect("simulates");
         s.state_bytes()
@@ -239,11 +233,7 @@ fn a_later_body_appears_at_its_time_and_fills_only_free_space() {
 fn removed_particles_leave_the_rest_in_id_order_for_any_thread_count() {
     let scene = pool_scene();
     let run = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .expect("pool");
-        pool.install(|| {
+        common::on_threads(threads, || {
             let mut s = Solver::new(&scene).expect("solver");
             s.advance_to(0.03).expect("simulates");
             let before = s.frame();

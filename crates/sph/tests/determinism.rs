@@ -5,11 +5,7 @@ mod common;
 use liquidsim_sph::Solver;
 
 fn run(scene: &liquidsim_scene::Scene, frames: u64, threads: usize) -> Vec<u8> {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .expect("pool");
-    pool.install(|| {
+    common::on_threads(threads, || {
         let mut s = Solver::new(scene).expect("solver");
         for _ in 0..frames {
             s.advance_frame().expect("step");

@@ -102,3 +102,12 @@ shape = {{ kind = "box", min = [0.12, 0.0, 0.0], max = [0.14, 0.02, 0.1] }}
 "#
     ))
 }
+
+/// Runs `f` on a rayon pool of `threads` threads (results must not depend on the count).
+pub fn on_threads<R: Send>(threads: usize, f: impl FnOnce() -> R + Send) -> R {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("pool")
+        .install(f)
+}
