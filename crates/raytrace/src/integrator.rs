@@ -25,7 +25,7 @@ use crate::light::{LightSource, area_term};
 use crate::medium::crossing;
 pub use crate::medium::{MediumStack, RAY_EPSILON};
 use crate::optics::{fresnel_dielectric, glossy, reflect, refract, transmittance};
-use crate::photon::CausticMap;
+use crate::photon::{CausticMap, GlobalMap};
 use crate::plan::LanePlan;
 use crate::sampler::pair;
 use crate::world::{Hit, HitKind, Mat, Surface, World};
@@ -234,6 +234,11 @@ pub struct Tracer<'a, R: Recorder> {
     /// The caustic photon map, when caustics are on: gathered at every diffuse hit, and shadow
     /// rays stop at transparent surfaces (their light arrives as photons).
     pub(crate) caustics: Option<&'a CausticMap>,
+    /// The global photon map, when indirect light is on: final-gather rays from every diffuse
+    /// hit read it.
+    pub(crate) indirect: Option<&'a GlobalMap>,
+    /// Final-gather rays per diffuse hit of this pixel's samples.
+    pub(crate) gather_rays: u32,
 }
 
 #[inline]
@@ -574,6 +579,14 @@ impl<R: Recorder> Tracer<'_, R> {
         if let Some(map) = self.caustics {
             // Light focused through glass and liquid: Lambert × the photons' irradiance.
             c += diffuse * map.irradiance(p, ng);
+        }
+        if let Some(g) = self.indirect
+            && albedo != Vec3::ZERO
+        {
+            // Light bounced from other surfaces: ρ/π × π × the gather rays' mean radiance.
+            c += diffuse
+                * (std::f32::consts::PI * g.incident(world, p, ng, stack, self.gather_rays));
+            self.rays += u64::from(self.gather_rays);
         }
         c
     }

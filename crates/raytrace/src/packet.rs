@@ -650,6 +650,26 @@ fn lights4<R: Recorder>(
         }
         c = V3::lanes(lanes);
     }
+    if let Some(g) = tracer.indirect {
+        // As the scalar `local`: the gather rays of each lane's point, one lane at a time.
+        let mut lanes = [Vec3::ZERO; 4];
+        for (k, lane) in lanes.iter_mut().enumerate() {
+            *lane = c.lane(k);
+            let diffuse = sh.diffuse.lane(k);
+            if sh.mask.bitmask() & (1 << k) != 0 && diffuse != Vec3::ZERO {
+                let e = g.incident(
+                    world,
+                    sh.p.lane(k),
+                    sh.ng.lane(k),
+                    stack,
+                    tracer.gather_rays,
+                );
+                *lane += diffuse * (std::f32::consts::PI * e);
+                tracer.rays += u64::from(tracer.gather_rays);
+            }
+        }
+        c = V3::lanes(lanes);
+    }
     c
 }
 

@@ -7,7 +7,7 @@ use glam::Vec3;
 use crate::camera::Camera;
 use crate::integrator::{Integrator, MediumStack, PixelScratch, RayKind, Recorder, Tracer};
 use crate::packet;
-use crate::photon::CausticMap;
+use crate::photon::{CausticMap, GlobalMap};
 use crate::plan::LanePlan;
 use crate::sampler::{pixel_rng, pixel_samples};
 use crate::world::World;
@@ -18,6 +18,7 @@ pub struct Whitted<'w> {
     world: &'w World,
     plan: LanePlan,
     caustics: Option<CausticMap>,
+    indirect: Option<GlobalMap>,
 }
 
 impl<'w> Whitted<'w> {
@@ -29,7 +30,13 @@ impl<'w> Whitted<'w> {
             world,
             plan: LanePlan::new(world),
             caustics: CausticMap::build(world),
+            indirect: GlobalMap::build(world),
         }
+    }
+
+    /// The global photon map (light bounced between diffuse surfaces), if any.
+    pub fn global_map(&self) -> Option<&GlobalMap> {
+        self.indirect.as_ref()
     }
 
     /// The caustic photon map, if any.
@@ -77,6 +84,8 @@ impl Integrator for Whitted<'_> {
             rec,
             plan: self.plan,
             caustics: self.caustics.as_ref(),
+            indirect: self.indirect.as_ref(),
+            gather_rays: world.settings.gather_rays.div_ceil(spp as u32).max(1),
         };
         let mut s = 0;
         if !R::ON && self.plan.packets {

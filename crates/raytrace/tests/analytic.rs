@@ -137,6 +137,8 @@ sample_density = 256.0
 [render]
 resolution = [1, 1]
 supersamples = 16
+# Direct light only: the visible fraction on paper counts no light bounced off the floor.
+indirect = false
 "#,
             h - 1e-4,
             a / 2.0,

@@ -578,6 +578,23 @@ pub struct RenderSettings {
     /// smoother, more blurred caustics). Default 0.01 m.
     #[serde(default = "default_gather_radius")]
     pub gather_radius: f32,
+    /// Light bounced between diffuse surfaces (a global photon map read by final-gather rays
+    /// from every diffuse point an eye ray reaches). Default true. The thesis' constant
+    /// `ambient_light` stays available beside it (zero by default).
+    #[serde(default = "yes")]
+    pub indirect: bool,
+    /// Photons emitted from the lights in all directions for the global map, per frame.
+    /// Default 200 000; at most 20 000 000.
+    #[serde(default = "default_global_photons")]
+    pub global_photons: u32,
+    /// Radius in metres over which the global map's irradiance is estimated (and the size of
+    /// the cells it is precomputed in). Default 0.05 m.
+    #[serde(default = "default_global_radius")]
+    pub global_radius: f32,
+    /// Final-gather rays per pixel at each diffuse point the pixel's eye rays reach, shared
+    /// among its samples (each sample casts ⌈gather_rays / supersamples⌉). Default 64.
+    #[serde(default = "default_gather_rays")]
+    pub gather_rays: u32,
 }
 
 /// Surface extraction settings.
@@ -610,6 +627,15 @@ fn default_photons() -> u32 {
 }
 fn default_gather_radius() -> f32 {
     0.01
+}
+fn default_global_photons() -> u32 {
+    200_000
+}
+fn default_global_radius() -> f32 {
+    0.05
+}
+fn default_gather_rays() -> u32 {
+    64
 }
 fn yes() -> bool {
     true
@@ -724,6 +750,10 @@ impl Default for RenderSettings {
             caustics: true,
             photons: default_photons(),
             gather_radius: default_gather_radius(),
+            indirect: true,
+            global_photons: default_global_photons(),
+            global_radius: default_global_radius(),
+            gather_rays: default_gather_rays(),
         }
     }
 }

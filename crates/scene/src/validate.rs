@@ -822,6 +822,23 @@ fn check_values(scene: &Scene) -> Vec<Problem> {
         );
     }
     c.positive("render.gather_radius", r.gather_radius);
+    if r.indirect {
+        if !(1..=20_000_000).contains(&r.global_photons) {
+            c.fail(
+                "render.global_photons",
+                r.global_photons,
+                "must lie in 1..=20000000 when render.indirect is on (a photon map holds up to 64 bytes a photon)",
+            );
+        }
+        if !(1..=4096).contains(&r.gather_rays) {
+            c.fail(
+                "render.gather_rays",
+                r.gather_rays,
+                "must lie in 1..=4096 when render.indirect is on",
+            );
+        }
+    }
+    c.positive("render.global_radius", r.global_radius);
     if let Some(ps) = &r.preview_sphere {
         c.vec("render.preview_sphere.center", ps.center);
         c.positive("render.preview_sphere.radius", ps.radius);

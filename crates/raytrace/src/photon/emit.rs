@@ -12,18 +12,14 @@ use rayon::prelude::*;
 
 use crate::geometry::{Analytic, Ray};
 use crate::light::LightSource;
-use crate::medium::{MediumStack, RAY_EPSILON, crossing};
-use crate::optics::{fresnel_dielectric, glossy, reflect, refract, transmittance};
-use crate::world::{HitKind, Surface, World};
+use crate::medium::MediumStack;
+use crate::world::{Surface, World};
 
 use super::map::Photon;
+use super::walk::{Step, Walk};
 
 /// Salt of the photon streams (kept apart from the pixels' streams of the same seed).
 const PHOTON_STREAM: u64 = 0x70686f74_6f6e7321;
-/// Specular bounces a photon follows at most.
-const MAX_BOUNCES: u32 = 32;
-/// Wrong-side liquid faces a photon skips at most (as the eye rays, see `integrator`).
-const MAX_REJECTIONS: u32 = 4;
 /// Photons traced per parallel work item (the unit whose results are concatenated in order).
 const CHUNK: u32 = 4096;
 
@@ -213,101 +209,22 @@ fn emit(world: &World, pairs: &[Pair], count: u32, rng: &mut Rng) -> Option<(Ray
 
 /// Follows one photon from `ray` with `power`, storing it at each diffuse surface it reaches
 /// after at least one specular bounce.
-fn trace(world: &World, mut ray: Ray, mut power: Vec3, rng: &mut Rng, out: &mut Vec<Photon>) {
-    let mut stack = MediumStack::default();
-    let mut specular = 0u32;
-    let mut rejected = 0u32;
-    let mut t_min = 0.0f32;
-    while specular <= MAX_BOUNCES {
-        let medium = stack.top();
-        let Some(hit) = world.intersect(&ray, t_min, f32::INFINITY, false) else {
+fn trace(world: &World, ray: Ray, power: Vec3, rng: &mut Rng, out: &mut Vec<Photon>) {
+    let mut walk = Walk::new(ray, MediumStack::default(), power);
+    while let Step::Landed(at) = walk.next(world, rng) {
+        let mat = &world.materials[at.material as usize];
+        if walk.bounces > 0 && mat.albedo(at.p_out, at.n_face) != Vec3::ZERO {
+            out.push(Photon::new(at.p_out, at.n_face, walk.power));
+        }
+        if mat.reflectivity <= 0.0 {
             return;
-        };
-        if let HitKind::Triangle { slot, .. } = hit.kind
-            && rejected < MAX_REJECTIONS
-        {
-            let front = ray.dir.dot(world.triangle_normal(slot)) < 0.0;
-            let (f, b) = world.triangle_sides(slot);
-            if (if front { f } else { b }) != medium {
-                rejected += 1;
-                t_min = hit.t + 1e-5;
-                continue;
-            }
         }
-        power *= transmittance(world.media[medium as usize].sigma, hit.t);
-        let p = ray.at(hit.t);
-        let (ng, ns, surface) = world.surface_at(&hit, p);
-        let front = ray.dir.dot(ng) < 0.0;
-        let n_face = if front { ng } else { -ng };
-        let mut ns_face = if front { ns } else { -ns };
-        if ns_face.dot(ray.dir) >= 0.0 {
-            ns_face = n_face;
-        }
-        let p_out = p + n_face * RAY_EPSILON;
-        let p_in = p - n_face * RAY_EPSILON;
-        rejected = 0;
-        t_min = 0.0;
-        match crossing(surface, front, stack) {
-            None => {
-                let Surface::Opaque { material } = surface else {
-                    return;
-                };
-                let mat = &world.materials[material as usize];
-                if specular > 0 && mat.albedo(p, n_face) != Vec3::ZERO {
-                    out.push(Photon::new(p_out, n_face, power));
-                }
-                if mat.reflectivity <= 0.0 {
-                    return;
-                }
-                // A mirror: the photon goes on with the reflected share of its power.
-                power *= mat.reflectivity;
-                ray = Ray::new(p_out, mirror(ray.dir, ns_face, n_face));
-            }
-            Some(cr) => {
-                let m_from = &world.media[cr.from as usize];
-                let m_to = &world.media[cr.to as usize];
-                let (n1, n2) = (m_from.ior, m_to.ior);
-                let blur = m_from.blur.max(m_to.blur);
-                let mut t_dir = refract(ray.dir, ns_face, n1 / n2);
-                let mut n_used = ns_face;
-                if t_dir.is_some_and(|t| t.dot(n_face) >= 0.0) {
-                    t_dir = refract(ray.dir, n_face, n1 / n2);
-                    n_used = n_face;
-                }
-                let f = match t_dir {
-                    None => 1.0,
-                    Some(_) => fresnel_dielectric(-ray.dir.dot(n_used), n1, n2),
-                };
-                // Russian roulette on the Fresnel split keeps a photon's power unchanged.
-                let choice = rng.next_f32();
-                match t_dir {
-                    Some(t) if choice >= f => {
-                        let mut d = t;
-                        if blur > 0.0 {
-                            let g = glossy(t, blur, rng.next_f32(), rng.next_f32());
-                            if g.dot(n_face) < 0.0 {
-                                d = g;
-                            }
-                        }
-                        power *= m_to.tint;
-                        stack = cr.after;
-                        ray = Ray::new(p_in, d);
-                    }
-                    _ => ray = Ray::new(p_out, mirror(ray.dir, ns_face, n_face)),
-                }
-            }
-        }
-        specular += 1;
-        if power.max_element() <= 0.0 || !power.is_finite() {
+        // A mirror: the photon goes on with the reflected share of its power.
+        walk.mirror_from(&at, mat.reflectivity);
+        if walk.power.max_element() <= 0.0 || !walk.power.is_finite() {
             return;
         }
     }
-}
-
-/// Mirror direction about the shading normal, kept above the surface.
-fn mirror(d: Vec3, ns: Vec3, ng: Vec3) -> Vec3 {
-    let r = reflect(d, ns);
-    if r.dot(ng) <= 0.0 { reflect(d, ng) } else { r }
 }
 
 #[cfg(test)]

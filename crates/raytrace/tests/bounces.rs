@@ -1,0 +1,102 @@
+//! Light bounced between diffuse surfaces, against answers on paper.
+//!
+//! The white furnace: inside a closed diffuse sphere of albedo a, radius R, with a point light
+//! of intensity I at its centre, every point of the wall receives E₀ = I / R² directly, and
+//! because a sphere's inside sends each point's reflected light evenly over the whole wall
+//! (any two wall points see each other with the same form factor), every bounce adds a times
+//! the last: E = E₀ (1 + a + a² + …) = E₀ / (1 − a). The wall's radiance is a E / π everywhere.
+
+use std::path::Path;
+
+use glam::Vec3;
+use liquidsim_raytrace::{Film, RenderJob, RenderOutcome, World, render};
+use liquidsim_scene::{Light, Scene};
+
+fn furnace(albedo: f32, indirect: bool) -> Scene {
+    let text = format!(
+        r#"
+name = "furnace"
+[simulation]
+frames = 1
+domain = {{ min = [-2.0, -2.0, -2.0], max = [2.0, 2.0, 2.0] }}
+[[fluids]]
+name = "unused"
+spacing = 0.05
+[[materials]]
+name = "wall"
+diffuse = [{albedo}, {albedo}, {albedo}]
+[[solids]]
+shape = {{ kind = "sphere", center = [0.0, 0.0, 0.0], radius = 1.0 }}
+material = "wall"
+[camera]
+position = [0.0, 0.2, 0.5]
+target = [0.3, -0.2, -1.0]
+fov_y = 70.0
+[[lights]]
+kind = "point"
+position = [0.0, 0.0, 3.0]
+intensity = [1.0, 1.0, 1.0]
+[render]
+resolution = [24, 18]
+supersamples = 16
+indirect = {indirect}
+"#
+    );
+    let mut scene =
+        liquidsim_scene::parse_scene(&text, Path::new("furnace.toml")).expect("furnace parses");
+    // Into the sphere's centre (a scene file may not put a light inside a solid: the room
+    // is hollow only here, where the camera is inside too).
+    scene.lights[0] = Light::Point {
+        position: Vec3::ZERO,
+        intensity: Vec3::ONE,
+    };
+    scene
+}
+
+fn image(scene: &Scene) -> Film {
+    let world = World::new(scene, &[]).expect("world");
+    match render(&world, &RenderJob::from_world(&world), None, &|_| {}).expect("render") {
+        RenderOutcome::Complete { film, .. } => film,
+        RenderOutcome::Incomplete { .. } => panic!("incomplete"),
+    }
+}
+
+/// Mean radiance of the image (first channel) and the largest pixel's deviation from it.
+fn mean_and_spread(film: &Film) -> (f64, f64) {
+    let px: Vec<f64> = film.pixels.iter().map(|p| p.x as f64).collect();
+    let mean = px.iter().sum::<f64>() / px.len() as f64;
+    let spread = px
+        .iter()
+        .map(|p| (p / mean - 1.0).abs())
+        .fold(0.0, f64::max);
+    (mean, spread)
+}
+
+#[test]
+fn a_white_furnace_converges_to_the_geometric_series_of_bounces() {
+    let e0 = 1.0f64; // I / R²
+    for a in [0.3f32, 0.5, 0.8] {
+        let a64 = a as f64;
+        let (direct, _) = mean_and_spread(&image(&furnace(a, false)));
+        let (all, spread) = mean_and_spread(&image(&furnace(a, true)));
+        let want_direct = a64 * e0 / std::f64::consts::PI;
+        let want_all = want_direct / (1.0 - a64);
+        println!(
+            "albedo {a}: direct {direct:.5} (paper {want_direct:.5}), with bounces {all:.5} \
+             (paper {want_all:.5}, {:+.2} %), pixels within {:.2} % of their mean",
+            100.0 * (all / want_all - 1.0),
+            100.0 * spread
+        );
+        assert!((direct / want_direct - 1.0).abs() < 1e-3, "direct {direct}");
+        assert!(
+            (all / want_all - 1.0).abs() < 0.02,
+            "albedo {a}: {all} against {want_all}"
+        );
+        // Every point of the wall is equally bright: no blotches from the photon map.
+        assert!(
+            spread < 0.06,
+            "albedo {a}: a pixel {:.1} % off",
+            100.0 * spread
+        );
+    }
+}
