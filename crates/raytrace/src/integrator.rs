@@ -237,8 +237,8 @@ pub struct Tracer<'a, R: Recorder> {
     /// The global photon map, when indirect light is on: final-gather rays from every diffuse
     /// hit read it.
     pub(crate) indirect: Option<&'a GlobalMap>,
-    /// Final-gather rays per diffuse hit of this pixel's samples.
-    pub(crate) gather_rays: u32,
+    /// Final-gather rays per diffuse hit of this pixel's samples, on average.
+    pub(crate) gather_rays: f32,
 }
 
 #[inline]
@@ -586,7 +586,7 @@ impl<R: Recorder> Tracer<'_, R> {
             // Light bounced from other surfaces: ρ/π × π × the gather rays' mean radiance.
             c += diffuse
                 * (std::f32::consts::PI * g.incident(world, p, ng, stack, self.gather_rays));
-            self.rays += u64::from(self.gather_rays);
+            self.rays += self.gather_rays.ceil() as u64;
         }
         c
     }

@@ -665,7 +665,7 @@ fn lights4<R: Recorder>(
                     tracer.gather_rays,
                 );
                 *lane += diffuse * (std::f32::consts::PI * e);
-                tracer.rays += u64::from(tracer.gather_rays);
+                tracer.rays += tracer.gather_rays.ceil() as u64;
             }
         }
         c = V3::lanes(lanes);

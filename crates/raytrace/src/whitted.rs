@@ -85,7 +85,7 @@ impl Integrator for Whitted<'_> {
             plan: self.plan,
             caustics: self.caustics.as_ref(),
             indirect: self.indirect.as_ref(),
-            gather_rays: world.settings.gather_rays.div_ceil(spp as u32).max(1),
+            gather_rays: world.settings.gather_rays as f32 / spp as f32,
         };
         let mut s = 0;
         if !R::ON && self.plan.packets {

@@ -584,7 +584,8 @@ pub struct RenderSettings {
     #[serde(default = "yes")]
     pub indirect: bool,
     /// Photons emitted from the lights in all directions for the global map, per frame.
-    /// Default 200 000; at most 20 000 000.
+    /// Default 200 000; at most 2 000 000 (each is stored at every diffuse surface it reaches,
+    /// up to 33).
     #[serde(default = "default_global_photons")]
     pub global_photons: u32,
     /// Radius in metres over which the global map's irradiance is estimated (and the size of
@@ -592,7 +593,8 @@ pub struct RenderSettings {
     #[serde(default = "default_global_radius")]
     pub global_radius: f32,
     /// Final-gather rays per pixel at each diffuse point the pixel's eye rays reach, shared
-    /// among its samples (each sample casts ⌈gather_rays / supersamples⌉). Default 64.
+    /// among its samples (each sample casts gather_rays / supersamples on average, the
+    /// fraction by a coin). Default 16.
     #[serde(default = "default_gather_rays")]
     pub gather_rays: u32,
 }
@@ -635,7 +637,7 @@ fn default_global_radius() -> f32 {
     0.05
 }
 fn default_gather_rays() -> u32 {
-    64
+    16
 }
 fn yes() -> bool {
     true

@@ -13,6 +13,12 @@ use std::fmt;
 use crate::config::{BodyShape, Scene};
 use crate::shape::Shape;
 
+/// Bytes a caustic photon takes in its map (the photon, its components and its cell).
+const BYTES_PER_CAUSTIC_PHOTON: f64 = 70.0;
+/// Surfaces a global photon is stored at, planned for (walls of albedo 0.75 keep it for four).
+const STORES_PER_GLOBAL_PHOTON: f64 = 4.0;
+/// Bytes one stored global photon takes (as a caustic one, plus its precomputed irradiance).
+const BYTES_PER_GLOBAL_STORE: f64 = 100.0;
 /// Most samples per pixel the renderer takes (its per-pixel sample buffers are fixed-size).
 pub const MAX_SUPERSAMPLES: u32 = 4096;
 /// Most particles the solver holds (indices are `u32`, one value reserved).
@@ -351,6 +357,31 @@ pub fn estimate(scene: &Scene) -> MemoryEstimate {
             advice: driver.3.clone(),
         },
     ];
+    let mut render = render;
+    if r.caustics {
+        render.push(Part {
+            what: format!(
+                "caustic photon map: {} photons × {BYTES_PER_CAUSTIC_PHOTON:.0} B",
+                count(r.photons as f64)
+            ),
+            bytes: r.photons as f64 * BYTES_PER_CAUSTIC_PHOTON,
+            key: "render.photons".into(),
+            value: r.photons.to_string(),
+            advice: "lower render.photons".into(),
+        });
+    }
+    if r.indirect {
+        render.push(Part {
+            what: format!(
+                "global photon map: {} photons × {STORES_PER_GLOBAL_PHOTON:.0} surfaces × {BYTES_PER_GLOBAL_STORE:.0} B",
+                count(r.global_photons as f64)
+            ),
+            bytes: r.global_photons as f64 * STORES_PER_GLOBAL_PHOTON * BYTES_PER_GLOBAL_STORE,
+            key: "render.global_photons".into(),
+            value: r.global_photons.to_string(),
+            advice: "lower render.global_photons".into(),
+        });
+    }
     MemoryEstimate {
         particles,
         boundary_particles: boundary,

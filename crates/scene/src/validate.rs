@@ -823,11 +823,11 @@ fn check_values(scene: &Scene) -> Vec<Problem> {
     }
     c.positive("render.gather_radius", r.gather_radius);
     if r.indirect {
-        if !(1..=20_000_000).contains(&r.global_photons) {
+        if !(1..=2_000_000).contains(&r.global_photons) {
             c.fail(
                 "render.global_photons",
                 r.global_photons,
-                "must lie in 1..=20000000 when render.indirect is on (a photon map holds up to 64 bytes a photon)",
+                "must lie in 1..=2000000 when render.indirect is on (each photon is stored at up to 33 surfaces, 100 bytes each)",
             );
         }
         if !(1..=4096).contains(&r.gather_rays) {

@@ -115,7 +115,7 @@ impl GlobalMap {
             .enumerate()
             .map(|(i, p)| (cell_of(p.position), group(p.normal), i))
             .collect();
-        keyed.sort_by_key(|&(k, g, _)| (k, g));
+        keyed.sort_unstable();
         let mut runs = Vec::new();
         let mut i = 0;
         while i < keyed.len() {
@@ -195,21 +195,34 @@ impl GlobalMap {
         self.map.irradiance(p, n)
     }
 
-    /// The mean, over `rays` cosine-distributed gather rays from `p` (on a surface of normal
-    /// `n` facing the side the rays leave to, in the media `stack`), of the radiance other
-    /// surfaces send to `p`: ρ(x) times it is the diffuse light bounced to `p`.
-    pub fn incident(&self, world: &World, p: Vec3, n: Vec3, stack: MediumStack, rays: u32) -> Vec3 {
-        let bits = |v: Vec3| {
-            let [x, y, z] = v.to_array().map(f32::to_bits);
-            mix(u64::from(x) | u64::from(y) << 32) ^ mix(u64::from(z) | u64::from(x) << 32)
-        };
-        let mut rng = Rng::stream(world.settings.seed ^ GATHER_STREAM, bits(p) ^ mix(bits(n)));
+    /// The radiance other surfaces send to `p` (on a surface of normal `n` facing the side the
+    /// rays leave to, in the media `stack`), estimated by ⌊k⌋ or ⌈k⌉ cosine-distributed gather
+    /// rays, k = `rays` on average (the fraction decided by a coin of the point's own
+    /// stream), their sum divided by k: unbiased for any k > 0. ρ(x) times it is the
+    /// diffuse light bounced to `p`.
+    pub fn incident(&self, world: &World, p: Vec3, n: Vec3, stack: MediumStack, rays: f32) -> Vec3 {
+        if rays.is_nan() || rays <= 0.0 {
+            return Vec3::ZERO;
+        }
+        // The point's own stream, from the bits of the point and its normal (two hashes: this
+        // runs at every diffuse hit, most of which cast no ray when rays < 1).
+        let [x, y, z] = p.to_array().map(f32::to_bits);
+        let [a, b, c] = n.to_array().map(f32::to_bits);
+        let h = mix((u64::from(x) | u64::from(y) << 32) ^ world.settings.seed ^ GATHER_STREAM);
+        let h = mix(h ^ (u64::from(z) | u64::from(a ^ b.rotate_left(11) ^ c.rotate_left(22)) << 32));
+        let whole = rays.floor();
+        let coin = (h >> 40) as f32 * (1.0 / (1u64 << 24) as f32);
+        let count = whole as u32 + u32::from(coin < rays - whole);
+        if count == 0 {
+            return Vec3::ZERO;
+        }
+        let mut rng = Rng::new(h);
         let mut sum = Vec3::ZERO;
-        for _ in 0..rays {
+        for _ in 0..count {
             let dir = cosine_dir(n, rng.next_f32(), rng.next_f32());
             sum += self.gather(world, Ray::new(p, dir), stack, &mut rng);
         }
-        sum / rays.max(1) as f32
+        sum / rays
     }
 
     /// One gather ray: the radiance arriving along `ray` from the first opaque point it

@@ -143,16 +143,20 @@ impl CausticMap {
                 cell_coord(p.z, inv_cell),
             )
         };
-        let mut keyed: Vec<(u64, Photon)> =
-            photons.iter().map(|p| (cell_key(p.position), *p)).collect();
-        // A stable sort: photon order within a cell, whatever the threads that traced them.
-        keyed.sort_by_key(|&(k, _)| k);
+        // Sorted by cell, then by photon index: photon order within a cell, whatever the
+        // threads that traced them (an unstable sort of unique pairs is a stable sort by cell).
+        let mut keyed: Vec<(u64, u32)> = photons
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (cell_key(p.position), i as u32))
+            .collect();
+        keyed.sort_unstable();
         let (mut lo, mut hi) = (Vec3::INFINITY, Vec3::NEG_INFINITY);
         for p in &photons {
             lo = lo.min(p.position);
             hi = hi.max(p.position);
         }
-        let sorted: Vec<Photon> = keyed.iter().map(|&(_, p)| p).collect();
+        let sorted: Vec<Photon> = keyed.iter().map(|&(_, i)| photons[i as usize]).collect();
         let mut soa = Soa::default();
         let mut cells: Vec<Cell> = Vec::new();
         let mut i = 0;
