@@ -479,3 +479,96 @@ fn mitsuba_renders_the_exported_absorbing_sphere_in_our_colour() {
         );
     }
 }
+
+/// The bundled dam break at 0.4 s (frame 12), its floor one colour (the checker's squares
+/// given the floor's own colour) and the walls' Phong lobe off (the export carries neither),
+/// at 128 × 96: a liquid frame whose three regions are each wide and smooth enough for a mean.
+/// `tools/volpath_time.py` makes the same frame.
+const DAM_BREAK_PLAIN: [&str; 4] = [
+    "simulation.duration=0.4",
+    "materials[0].checker.color=[0.75, 0.75, 0.72]",
+    "materials[1].specular=[0, 0, 0]",
+    "render.resolution=[128, 96]",
+];
+
+#[test]
+fn dam_break_frame_matches_mitsuba_volpath_on_the_floor_walls_and_liquid() {
+    if !have_mitsuba() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    let mut args = vec![
+        "simulate".to_string(),
+        root().join("scenes/dam_break.toml").display().to_string(),
+        "-o".into(),
+        run.display().to_string(),
+    ];
+    for s in DAM_BREAK_PLAIN {
+        args.extend(["--set".to_string(), s.to_string()]);
+    }
+    liquidsim(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    let run_s = run.to_str().unwrap();
+    liquidsim(&["render", run_s, "--frame", "12", "--spp", "64", "--exr"]);
+    let out = dir.path().join("mitsuba");
+    liquidsim(&[
+        "export",
+        run_s,
+        "--frame",
+        "12",
+        "--mitsuba",
+        out.to_str().unwrap(),
+    ]);
+    // Regions by what each pixel's primary rays hit (all 16 test rays the same region; border
+    // pixels belong to none): the floor, the two walls, the liquid (and what is seen through
+    // it). Mitsuba's volpath at 4096 spp: the region means' own noise, from eight 256-spp
+    // renders, is 0.05 % (floor), 0.1 % (walls) and 1.7 % (liquid, whose paths through the
+    // water to the light are rare) at 256 spp, so 0.4 % at most here.
+    let py = Command::new("python3")
+        .arg(root().join("tools/volpath_regions.py"))
+        .arg(out.join("scene.xml"))
+        .args(["--spp", "4096", "--ours"])
+        .arg(run.join("images/000012.exr"))
+        .output()
+        .unwrap();
+    assert!(
+        py.status.success(),
+        "tools/volpath_regions.py failed: {}",
+        String::from_utf8_lossy(&py.stderr)
+    );
+    let text = String::from_utf8_lossy(&py.stdout);
+    let mut failed = Vec::new();
+    let mut report = String::from(
+        "dam_break at 0.4 s, 128×96: region, pixels, Mitsuba volpath 4096 spp, ours 64 spp\n",
+    );
+    for (region, least) in [("floor", 3000), ("walls", 1500), ("liquid", 500)] {
+        let line = text
+            .lines()
+            .find(|l| l.starts_with(&format!("{region} ")))
+            .unwrap_or_else(|| panic!("no {region} line in {text}"));
+        let v: Vec<f64> = line
+            .split_whitespace()
+            .skip(1)
+            .map(|t| t.parse().unwrap())
+            .collect();
+        let (pixels, theirs, mine) = (v[0] as usize, v[1], v[2]);
+        assert!(
+            pixels >= least,
+            "{region}: {pixels} pixels, expected at least {least} (the camera sees it whole)"
+        );
+        let rel = mine / theirs - 1.0;
+        report += &format!(
+            "  {region:6} {pixels:5}  Mitsuba {theirs:.5}  ours {mine:.5}  ({:+.1} %)\n",
+            100.0 * rel
+        );
+        if rel.abs() >= 0.03 {
+            failed.push(format!("{region} {:+.1} %", 100.0 * rel));
+        }
+    }
+    eprint!("{report}{}", String::from_utf8_lossy(&py.stderr));
+    assert!(
+        failed.is_empty(),
+        "region means more than 3 % from Mitsuba's volpath: {}\n{report}",
+        failed.join(", ")
+    );
+}
