@@ -9,17 +9,21 @@
 1. Simulates, meshes and exports the frame (`target/release/liquidsim`, into a temporary run
    directory; `--run DIR` reuses one made by an earlier call with `--keep`).
 2. Renders Mitsuba's reference at `--ref-spp` (variant `llvm_ad_rgb` where LLVM loads, else
-   `scalar_rgb`), then every spp of the ladder twice with other seeds, timing each render
-   (wall seconds of `mi.render` alone, the scene loaded and its kernels compiled beforehand;
-   the faster of the two counts, their errors are averaged).
+   `scalar_rgb`).
 3. Renders ours at each `--ours-spp` (`liquidsim render`, wall seconds of the whole process:
-   loading, hierarchy, photon maps, rendering, writing).
+   loading, hierarchy, photon maps, rendering, writing), then Mitsuba at every spp of the
+   ladder, twice with other seeds (wall seconds of `mi.render` alone, the scene loaded
+   beforehand; the faster of the two counts, as the first may compile kernels; their errors
+   are averaged). The ladder goes on doubling until Mitsuba's block error is below our best
+   in every region, or reaches a quarter of the reference's samples.
 4. Errors against the reference, per region (floor, walls, liquid: the pixels whose primary
    rays all hit that region, see `volpath_regions.py`):
    - block: mean over the 4×4-pixel blocks wholly inside the region of
      |mean(image) / mean(reference) − 1| — noise and bias both count;
    - mean: |region mean / reference region mean − 1| — bias only, noise averages out.
-   The frame's error is the largest of its three regions'.
+   The frame's error is the largest of its three regions'. Both renderers are measured
+   against the same reference, whose own noise is a floor under either's block error
+   (about 2.5 % on the liquid at 4096 spp, 0.4 % on the walls, 0.2 % on the floor).
 5. For each of our renders: our time and error, the time Mitsuba needs to reach that error
    (interpolated on the ladder, log time against log error; below the ladder's first rung it
    is at most that rung's time, beyond its last one extrapolated as error ∝ time^−½), and the
@@ -129,30 +133,14 @@ def main():
         print(f"dam_break frame {FRAME} (0.4 s), 128×96; region pixels: "
               + ", ".join(f"{r} {int(masks[r].sum())}" for r in vr.REGIONS))
         scene = vr.mi.load_file(xml)
-        vr.render(xml, 1, seed=99, scene=scene)  # compiles the kernels
         ref, ref_secs = vr.render(xml, a.ref_spp, seed=0, scene=scene)
         print(f"Mitsuba {variant} volpath reference: {a.ref_spp} spp in {ref_secs:.1f} s; "
               "region means " + ", ".join(f"{r} {vr.region_mean(ref, masks[r]):.5f}"
                                           for r in vr.REGIONS))
 
-        ladder = []  # (spp, seconds, {region: (block, mean)})
-        print("\nMitsuba volpath ladder (errors against the reference, block / mean):")
-        for spp in [int(s) for s in a.ladder.split(",")]:
-            secs, errs = [], []
-            vr.render(xml, spp, seed=1000 + spp, scene=scene)  # this size's kernels compiled
-            for k in range(2):
-                img, t = vr.render(xml, spp, seed=2000 + 2 * spp + k, scene=scene)
-                secs.append(t)
-                errs.append(errors(img, ref, masks))
-            e = {r: tuple(sum(x[r][i] for x in errs) / len(errs) for i in range(2))
-                 for r in vr.REGIONS}
-            ladder.append((spp, min(secs), e))
-            print(f"  {spp:5d} spp {min(secs):7.3f} s  " + "  ".join(
-                f"{r} {100 * e[r][0]:6.2f}% / {100 * e[r][1]:5.2f}%" for r in vr.REGIONS))
-
-        print("\nOurs (liquidsim render, whole process) against the same reference:")
+        print("\nOurs (liquidsim render, whole process) against the reference (block / mean):")
         exr = os.path.join(run, "images", f"{FRAME:06d}.exr")
-        rows = []
+        rows = []  # (spp, seconds, {region: (block, mean)})
         for spp in [int(s) for s in a.ours_spp.split(",")]:
             t = time.perf_counter()
             out = liquidsim(a.liquidsim, "render", run, "--frame", str(FRAME), "--spp",
@@ -169,6 +157,30 @@ def main():
                 f"{r} {100 * e[r][0]:6.2f}% / {100 * e[r][1]:5.2f}%" for r in vr.REGIONS))
             print("        signed region means against the reference: " + ", ".join(
                 f"{r} {100 * d:+.1f}%" for r, d in zip(vr.REGIONS, signed)))
+
+        # The ladder goes on doubling until Mitsuba's block error in every region is below
+        # our best there (or a quarter of the reference's samples: beyond it the reference's
+        # own noise dominates the error).
+        best = {r: min(e[r][0] for _, _, e in rows) for r in vr.REGIONS}
+        ladder = []  # (spp, seconds, {region: (block, mean)})
+        print("\nMitsuba volpath ladder against the reference (block / mean):")
+        spps = [int(s) for s in a.ladder.split(",")]
+        while spps:
+            spp = spps.pop(0)
+            secs, errs = [], []
+            # Twice, with other seeds: the first may include compiling kernels of this size.
+            for k in range(2):
+                img, t = vr.render(xml, spp, seed=1000 + 2 * spp + k, scene=scene)
+                secs.append(t)
+                errs.append(errors(img, ref, masks))
+            e = {r: tuple(sum(x[r][i] for x in errs) / len(errs) for i in range(2))
+                 for r in vr.REGIONS}
+            ladder.append((spp, min(secs), e))
+            print(f"  {spp:5d} spp {min(secs):7.3f} s  " + "  ".join(
+                f"{r} {100 * e[r][0]:6.2f}% / {100 * e[r][1]:5.2f}%" for r in vr.REGIONS))
+            if (not spps and 2 * spp <= a.ref_spp // 4
+                    and any(e[r][0] > best[r] for r in vr.REGIONS)):
+                spps.append(2 * spp)
 
         for i, kind in enumerate(("block", "mean")):
             print(f"\nTime to the same {kind} error (Mitsuba interpolated on its ladder):")
