@@ -1,7 +1,8 @@
 //! `liquidsim export --mitsuba`: the written Mitsuba scene's structure (every referenced file
 //! exists, the liquid's per-interface PLYs hold all of the frame's faces, the indices of
 //! refraction and absorption are the fluids'), and real Mitsuba 3 (`scalar_rgb`) rendering the
-//! exports against our own images. The Mitsuba tests skip, saying so, where `import mitsuba`
+//! exports against our own images, down to the floor, walls and liquid of a dam-break frame
+//! (`tools/volpath_regions.py`). The Mitsuba tests skip, saying so, where `import mitsuba`
 //! fails; `.ci/run` installs it and sets `LIQUIDSIM_REQUIRE_MITSUBA`, so there they cannot skip.
 
 use std::collections::BTreeMap;
@@ -491,6 +492,10 @@ const DAM_BREAK_PLAIN: [&str; 4] = [
     "render.resolution=[128, 96]",
 ];
 
+/// A liquid frame's light against Mitsuba's `volpath` at 4096 spp (`llvm_ad_rgb` where LLVM
+/// loads, else `scalar_rgb`; fixed seeds): the mean radiance of the floor, the walls and the
+/// liquid each within 3 %. Beyond the direct light, the walls and what is seen through the
+/// water are lit mostly by light bounced off the floor and each other. About 40 s on 2 cores.
 #[test]
 fn dam_break_frame_matches_mitsuba_volpath_on_the_floor_walls_and_liquid() {
     if !have_mitsuba() {
