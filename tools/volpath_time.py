@@ -7,7 +7,8 @@
     python3 tools/volpath_time.py [--ref-spp 4096] [--ladder 1,2,4,...,256] [--ours-spp 16,64,256]
 
 1. Simulates, meshes and exports the frame (`target/release/liquidsim`, into a temporary run
-   directory; `--run DIR` reuses one made by an earlier call with `--keep`).
+   directory; `--keep DIR` keeps it, and `--run DIR` reuses it and the reference rendered
+   there, `DIR/mitsuba/reference_*.exr`, after a change to our renderer).
 2. Renders Mitsuba's reference at `--ref-spp` (variant `llvm_ad_rgb` where LLVM loads, else
    `scalar_rgb`).
 3. Renders ours at each `--ours-spp` (`liquidsim render`, wall seconds of the whole process:
@@ -85,8 +86,8 @@ def errors(img, ref, masks):
 
 
 def time_to(err, ladder):
-    """(Mitsuba's seconds to reach `err`, how found) on a ladder of (seconds, error) sorted by
-    seconds."""
+    """(Mitsuba's seconds to reach `err`, how found) on a ladder of (seconds, error) in
+    rising samples."""
     pts = [(t, e) for t, e in ladder if e > 0 and t > 0]
     if err >= pts[0][1]:
         return pts[0][0], "at most (first rung)"
@@ -133,14 +134,22 @@ def main():
         print(f"dam_break frame {FRAME} (0.4 s), 128×96; region pixels: "
               + ", ".join(f"{r} {int(masks[r].sum())}" for r in vr.REGIONS))
         scene = vr.mi.load_file(xml)
-        ref, ref_secs = vr.render(xml, a.ref_spp, seed=0, scene=scene)
+        # A kept run directory keeps its reference too (delete it after changing the export).
+        cached = os.path.join(run, "mitsuba", f"reference_{variant}_{a.ref_spp}spp.exr")
+        if (a.run or a.keep) and os.path.exists(cached):
+            ref, ref_secs = vr.read_exr(cached), float("nan")
+            print(f"# reference read from {cached}")
+        else:
+            ref, ref_secs = vr.render(xml, a.ref_spp, seed=0, scene=scene)
+            if a.run or a.keep:
+                vr.mi.Bitmap(ref.astype("float32")).write(cached)
         print(f"Mitsuba {variant} volpath reference: {a.ref_spp} spp in {ref_secs:.1f} s; "
               "region means " + ", ".join(f"{r} {vr.region_mean(ref, masks[r]):.5f}"
                                           for r in vr.REGIONS))
 
         print("\nOurs (liquidsim render, whole process) against the reference (block / mean):")
         exr = os.path.join(run, "images", f"{FRAME:06d}.exr")
-        rows = []  # (spp, seconds, {region: (block, mean)})
+        rows = []  # (spp, seconds, seconds rendering, {region: (block, mean)})
         for spp in [int(s) for s in a.ours_spp.split(",")]:
             t = time.perf_counter()
             out = liquidsim(a.liquidsim, "render", run, "--frame", str(FRAME), "--spp",
@@ -150,7 +159,7 @@ def main():
             inner = float(m.group(1)) if m else float("nan")
             img = vr.read_exr(exr)
             e = errors(img, ref, masks)
-            rows.append((spp, secs, e))
+            rows.append((spp, secs, inner, e))
             signed = [vr.region_mean(img, masks[r]) / vr.region_mean(ref, masks[r]) - 1.0
                       for r in vr.REGIONS]
             print(f"  {spp:5d} spp {secs:7.3f} s ({inner:.2f} s rendering)  " + "  ".join(
@@ -161,7 +170,7 @@ def main():
         # The ladder goes on doubling until Mitsuba's block error in every region is below
         # our best there (or a quarter of the reference's samples: beyond it the reference's
         # own noise dominates the error).
-        best = {r: min(e[r][0] for _, _, e in rows) for r in vr.REGIONS}
+        best = {r: min(e[r][0] for _, _, _, e in rows) for r in vr.REGIONS}
         ladder = []  # (spp, seconds, {region: (block, mean)})
         print("\nMitsuba volpath ladder against the reference (block / mean):")
         spps = [int(s) for s in a.ladder.split(",")]
@@ -184,7 +193,7 @@ def main():
 
         for i, kind in enumerate(("block", "mean")):
             print(f"\nTime to the same {kind} error (Mitsuba interpolated on its ladder):")
-            for spp, secs, e in rows:
+            for spp, secs, inner, e in rows:
                 for r in (*vr.REGIONS, "frame"):
                     if r == "frame":
                         err = max(e[q][i] for q in vr.REGIONS)
@@ -194,7 +203,8 @@ def main():
                         lad = [(t, le[r][i]) for _, t, le in ladder]
                     mt, how = time_to(err, lad)
                     print(f"  ours {spp:4d} spp {r:6s}: {100 * err:6.2f}% in {secs:6.2f} s; "
-                          f"Mitsuba {mt:7.3f} s ({how}); ours/Mitsuba {secs / mt:7.2f}")
+                          f"Mitsuba {mt:7.3f} s ({how}); ours/Mitsuba {secs / mt:7.2f} "
+                          f"({inner / mt:.2f} rendering alone)")
     finally:
         if tmp:
             shutil.rmtree(tmp, ignore_errors=True)
