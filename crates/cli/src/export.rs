@@ -214,7 +214,10 @@ impl Writer {
     <default name="spp" value="{spp}"/>
     <default name="resx" value="{resx}"/>
     <default name="resy" value="{resy}"/>
-    <default name="max_depth" value="{depth}"/>
+    <!-- Paths of any length (-1; Russian roulette ends them): LiquidSim's photons and gather
+         rays follow light through any number of bounces; render.max_depth = {depth} bounds only
+         its eye rays' tree of reflections and refractions. -->
+    <default name="max_depth" value="-1"/>
 
     <integrator type="volpath">
         <integer name="max_depth" value="$max_depth"/>

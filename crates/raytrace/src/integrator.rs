@@ -414,7 +414,11 @@ impl<R: Recorder> Tracer<'_, R> {
                     color += f * c;
                 }
                 if let Some(t) = t_dir {
-                    let e_t = (1.0 - f) * m_to.tint;
+                    // Radiance crossing into a denser medium is spread over a wider cone on the
+                    // eye's side: the ray carries (n₁/n₂)² of it (radiance over n² is what a ray
+                    // keeps). A ray that leaves again gets it back, so glass in air is unchanged;
+                    // a floor under water looks darker by 1/n², as a path tracer shows it.
+                    let e_t = (m_to.tint * (eta * eta)) * (1.0 - f);
                     if max3(w * e_t) >= min_energy {
                         let mut tg = t;
                         if blur > 0.0 {

@@ -228,16 +228,62 @@ supersamples = 1
     assert!((1.333 * sin(into_a.dir) - 1.6 * sin(into_b.dir)).abs() < 1e-4);
     let hit = into_a.hit.as_ref().expect("a hits the interface");
     assert_eq!(hit.media, ("a".to_string(), "b".to_string()));
-    // Energy after two crossings: (1 − F_air→a)(1 − F_a→b).
+    // Weight after two crossings: (1 − F_air→a)(n_air/n_a)² · (1 − F_a→b)(n_a/n_b)², the
+    // Fresnel transmissions times the radiance factor 1/n_b² (radiance over n² is what a ray
+    // keeps, so a ray in b carries 1/n_b² of the radiance it sees there).
     let cos0 = -primary.dir.z;
     let cos1 = -into_a.dir.z;
-    let e =
-        (1.0 - fresnel_dielectric(cos0, 1.0, 1.333)) * (1.0 - fresnel_dielectric(cos1, 1.333, 1.6));
+    let e = (1.0 - fresnel_dielectric(cos0, 1.0, 1.333))
+        * (1.0 - fresnel_dielectric(cos1, 1.333, 1.6))
+        / (1.6 * 1.6);
     assert!(
         (into_b.energy.x - e).abs() < 1e-4,
         "{} vs {e}",
         into_b.energy.x
     );
+}
+
+#[test]
+fn a_surface_under_water_looks_darker_by_one_over_n_squared() {
+    // A floor of constant radiance L (its ambient term, no light) seen straight down through a
+    // flat water surface: the camera receives L · (1 − F(0)) / n² — the floor's light leaves
+    // the water spread over the whole half-space above, so its radiance drops by n². Without
+    // the water, L itself.
+    let s = scene(
+        r#"
+[[materials]]
+name = "glow"
+ambient = [1.0, 1.0, 1.0]
+diffuse = [0.0, 0.0, 0.0]
+[[solids]]
+shape = { kind = "half_space", point = [0.0, 0.0, 0.0], normal = [0.0, 0.0, 1.0] }
+material = "glow"
+[camera]
+position = [0.0, 0.0, 3.0]
+target = [0.0, 0.0, 0.0]
+up = [0.0, 1.0, 0.0]
+fov_y = 0.01
+[render]
+resolution = [1, 1]
+supersamples = 4
+ambient_light = [1.0, 1.0, 1.0]
+"#,
+    );
+    let n = 1.333f32;
+    let seen = |meshes: &[Mesh]| {
+        let world = World::new(&s, meshes).unwrap();
+        let job = RenderJob::from_world(&world);
+        render_single_pixel(&world, &job, 0, 0)
+            .unwrap()
+            .expect("valid")
+            .x
+    };
+    let dry = seen(&[]);
+    let wet = seen(&[quad(1.0, FaceSides::fluid_air(0), 1.0)]);
+    let expect = (1.0 - fresnel_dielectric(1.0, 1.0, n)) / (n * n);
+    println!("floor radiance: dry {dry}, under water {wet} (paper {expect})");
+    assert!((dry - 1.0).abs() < 1e-5, "{dry}");
+    assert!((wet - expect).abs() < 1e-4, "{wet} against {expect}");
 }
 
 #[test]

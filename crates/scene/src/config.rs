@@ -589,7 +589,7 @@ pub struct RenderSettings {
     #[serde(default = "default_global_photons")]
     pub global_photons: u32,
     /// Radius in metres over which the global map's irradiance is estimated (and the size of
-    /// the cells it is precomputed in). Default 0.05 m.
+    /// the cells it is precomputed in). Default 0.03 m.
     #[serde(default = "default_global_radius")]
     pub global_radius: f32,
     /// Final-gather rays per pixel at each diffuse point the pixel's eye rays reach, shared
@@ -634,7 +634,7 @@ fn default_global_photons() -> u32 {
     200_000
 }
 fn default_global_radius() -> f32 {
-    0.05
+    0.03
 }
 fn default_gather_rays() -> u32 {
     16

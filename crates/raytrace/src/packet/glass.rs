@@ -283,7 +283,8 @@ pub(super) fn after4<R: Recorder>(
         valid &= !(reflect & !ok);
         color = color.add(c.scale(f)).select(lane_mask(reflect & ok), color);
     }
-    let e_t = V3::splat(m_to.tint).scale(one - f);
+    // As the scalar tracer: the tint and the radiance factor (n₁/n₂)², times 1 − F.
+    let e_t = V3::splat(m_to.tint * (eta * eta)).scale(one - f);
     let we = w.mul(e_t);
     let refract = max4(we).cmpge(min_energy).bitmask() & valid & !tir.bitmask();
     if refract != 0 {

@@ -209,7 +209,8 @@ impl GlobalMap {
         let [x, y, z] = p.to_array().map(f32::to_bits);
         let [a, b, c] = n.to_array().map(f32::to_bits);
         let h = mix((u64::from(x) | u64::from(y) << 32) ^ world.settings.seed ^ GATHER_STREAM);
-        let h = mix(h ^ (u64::from(z) | u64::from(a ^ b.rotate_left(11) ^ c.rotate_left(22)) << 32));
+        let h =
+            mix(h ^ (u64::from(z) | u64::from(a ^ b.rotate_left(11) ^ c.rotate_left(22)) << 32));
         let whole = rays.floor();
         let coin = (h >> 40) as f32 * (1.0 / (1u64 << 24) as f32);
         let count = whole as u32 + u32::from(coin < rays - whole);
@@ -228,7 +229,7 @@ impl GlobalMap {
     /// One gather ray: the radiance arriving along `ray` from the first opaque point it
     /// reaches through glass and liquid.
     fn gather(&self, world: &World, ray: Ray, stack: MediumStack, rng: &mut Rng) -> Vec3 {
-        let mut walk = Walk::new(ray, stack, Vec3::ONE);
+        let mut walk = Walk::gather(ray, stack);
         loop {
             match walk.next(world, rng) {
                 Step::Landed(at) => {

@@ -40,6 +40,9 @@ pub(crate) struct Walk {
     pub(crate) power: Vec3,
     /// Bounces so far (specular and mirror; the caller counts its own).
     pub(crate) bounces: u32,
+    /// Whether the walk carries radiance back to where it started (a gather ray) rather than
+    /// power forward (a photon): a refraction then scales it by (n₁/n₂)², as the eye rays.
+    pub(crate) radiance: bool,
 }
 
 /// What the next step of a walk found.
@@ -54,13 +57,22 @@ pub(crate) enum Step {
 }
 
 impl Walk {
-    /// A walk along `ray` in `stack` carrying `power`.
+    /// A photon's walk along `ray` in `stack` carrying `power`.
     pub(crate) fn new(ray: Ray, stack: MediumStack, power: Vec3) -> Walk {
         Walk {
             ray,
             stack,
             power,
             bounces: 0,
+            radiance: false,
+        }
+    }
+
+    /// A gather ray's walk along `ray` in `stack` (throughput one).
+    pub(crate) fn gather(ray: Ray, stack: MediumStack) -> Walk {
+        Walk {
+            radiance: true,
+            ..Walk::new(ray, stack, Vec3::ONE)
         }
     }
 
@@ -136,6 +148,10 @@ impl Walk {
                         }
                     }
                     self.power *= m_to.tint;
+                    if self.radiance {
+                        let eta = n1 / n2;
+                        self.power *= eta * eta;
+                    }
                     self.stack = cr.after;
                     self.ray = Ray::new(p_in, d);
                 }
