@@ -40,6 +40,7 @@ intensity = [1.0, 1.0, 1.0]
 resolution = [24, 18]
 supersamples = 16
 indirect = {indirect}
+gather_rays = 64
 "#
     );
     let mut scene =
@@ -94,9 +95,35 @@ fn a_white_furnace_converges_to_the_geometric_series_of_bounces() {
         );
         // Every point of the wall is equally bright: no blotches from the photon map.
         assert!(
-            spread < 0.06,
+            spread < 0.04,
             "albedo {a}: a pixel {:.1} % off",
             100.0 * spread
         );
     }
+}
+
+#[test]
+fn the_global_map_of_a_closed_room_stays_small_and_keeps_the_lights_power() {
+    // Albedo 0.8: every photon is stored 1 / (1 − 0.8) = 5 times on average, the most any
+    // bundled scene asks; the stored power is Φ / (1 − a) = 4π · 5.
+    let world = World::new(&furnace(0.8, true), &[]).expect("world");
+    let whitted = liquidsim_raytrace::Whitted::new(&world);
+    let map = whitted.global_map().expect("indirect is on by default");
+    let emitted = world.settings.global_photons as f64;
+    let power = map.total_power().x as f64;
+    let want = 4.0 * std::f64::consts::PI / (1.0 - 0.8);
+    println!(
+        "global map: {} stores of {emitted} photons ({:.2} a photon), {:.1} MB; power {power:.3} W \
+         against {want:.3} W",
+        map.len(),
+        map.len() as f64 / emitted,
+        map.bytes() as f64 / 1e6
+    );
+    assert!(
+        (map.len() as f64 / emitted - 5.0).abs() < 0.1,
+        "{} stores",
+        map.len()
+    );
+    assert!((power / want - 1.0).abs() < 0.01, "{power} W");
+    assert!(map.bytes() < 200_000_000, "{} bytes", map.bytes());
 }

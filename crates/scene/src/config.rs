@@ -584,7 +584,7 @@ pub struct RenderSettings {
     #[serde(default = "yes")]
     pub indirect: bool,
     /// Photons emitted from the lights in all directions for the global map, per frame.
-    /// Default 200 000; at most 2 000 000 (each is stored at every diffuse surface it reaches,
+    /// Default 100 000; at most 2 000 000 (each is stored at every diffuse surface it reaches,
     /// up to 33).
     #[serde(default = "default_global_photons")]
     pub global_photons: u32,
@@ -631,7 +631,7 @@ fn default_gather_radius() -> f32 {
     0.01
 }
 fn default_global_photons() -> u32 {
-    200_000
+    100_000
 }
 fn default_global_radius() -> f32 {
     0.03

@@ -15,10 +15,12 @@ use crate::shape::Shape;
 
 /// Bytes a caustic photon takes in its map (the photon, its components and its cell).
 const BYTES_PER_CAUSTIC_PHOTON: f64 = 70.0;
-/// Surfaces a global photon is stored at, planned for (walls of albedo 0.75 keep it for four).
+/// Surfaces a global photon is stored at, planned for (walls of albedo 0.75 keep it for four;
+/// 1 / (1 − a) in general).
 const STORES_PER_GLOBAL_PHOTON: f64 = 4.0;
-/// Bytes one stored global photon takes (as a caustic one, plus its precomputed irradiance).
-const BYTES_PER_GLOBAL_STORE: f64 = 100.0;
+/// Bytes one stored global photon takes (as a caustic one, plus its share of the groups; 71
+/// measured).
+const BYTES_PER_GLOBAL_STORE: f64 = 75.0;
 /// Most samples per pixel the renderer takes (its per-pixel sample buffers are fixed-size).
 pub const MAX_SUPERSAMPLES: u32 = 4096;
 /// Most particles the solver holds (indices are `u32`, one value reserved).

@@ -827,7 +827,7 @@ fn check_values(scene: &Scene) -> Vec<Problem> {
             c.fail(
                 "render.global_photons",
                 r.global_photons,
-                "must lie in 1..=2000000 when render.indirect is on (each photon is stored at up to 33 surfaces, 100 bytes each)",
+                "must lie in 1..=2000000 when render.indirect is on (each photon is stored at up to 33 surfaces, about 75 bytes each)",
             );
         }
         if !(1..=4096).contains(&r.gather_rays) {

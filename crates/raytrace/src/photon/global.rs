@@ -12,8 +12,9 @@
 //!
 //! **Precomputed irradiance.** The stored photons are grouped by cubic cell one gather radius
 //! wide and by the axis their normal points along (six groups a cell at most); each group's
-//! irradiance E is the disc estimate Σ Φ_p / (π r²) at its photons' centroid, computed once.
-//! A lookup is then one table probe.
+//! irradiance E is the disc estimate Σ Φ_p / (π r²) at its photons' centroid, computed once,
+//! the first time a gather ray lands in the group (a pure function of the photons, so the
+//! same whichever thread computes it). A lookup is then one table probe.
 //!
 //! **Final gathering.** At a diffuse point x of an eye path the light arriving from other
 //! surfaces is estimated with `k` cosine-distributed gather rays: each walks through glass and
@@ -27,6 +28,8 @@
 //! Every photon and every gather ray draws from a random stream of its own (a photon's from
 //! its index, a gather's from the bits of its point and direction), so the map, the image and
 //! the four-lane path's lanes are the same whatever the threads.
+
+use std::sync::OnceLock;
 
 use glam::Vec3;
 use liquidsim_scene::rng::{Rng, mix};
@@ -52,12 +55,24 @@ const CHUNK: u32 = 4096;
 pub struct GlobalMap {
     /// The photons, for the disc estimates.
     map: CausticMap,
-    /// Cells one radius wide: packed key, and the irradiance of each normal group.
-    table: Vec<(u64, [Option<Vec3>; 6])>,
+    /// Cells one radius wide: packed key, and the index in `groups` of each normal group's
+    /// photons (`u32::MAX`: none).
+    table: Vec<(u64, [u32; 6])>,
+    /// The groups: their photons' centroid and mean normal, and the irradiance there once a
+    /// gather has asked for it.
+    groups: Vec<Group>,
     mask: u64,
     inv_cell: f32,
     /// Background radiance a gather ray that leaves the scene returns.
     background: Vec3,
+}
+
+/// The photons of one cell facing one way.
+#[derive(Debug, Clone)]
+struct Group {
+    centroid: Vec3,
+    normal: Vec3,
+    irradiance: OnceLock<Vec3>,
 }
 
 /// The normal group of unit vector `n`: the axis it points along most, and its sign.
@@ -127,7 +142,7 @@ impl GlobalMap {
             i = j;
         }
         // Each group's centroid and mean normal, before the photons move into the map.
-        let points: Vec<(Vec3, Vec3)> = runs
+        let groups: Vec<Group> = runs
             .iter()
             .map(|&(a, b)| {
                 let (mut c, mut n) = (glam::DVec3::ZERO, Vec3::ZERO);
@@ -135,14 +150,14 @@ impl GlobalMap {
                     c += photons[idx].position.as_dvec3();
                     n += photons[idx].normal;
                 }
-                ((c / (b - a) as f64).as_vec3(), n.normalize_or(Vec3::Y))
+                Group {
+                    centroid: (c / (b - a) as f64).as_vec3(),
+                    normal: n.normalize_or(Vec3::Y),
+                    irradiance: OnceLock::new(),
+                }
             })
             .collect();
         let map = CausticMap::from_photons(photons, radius, emitted);
-        let estimates: Vec<Vec3> = points
-            .par_iter()
-            .map(|&(c, n)| map.irradiance(c, n))
-            .collect();
         let cells = runs
             .iter()
             .enumerate()
@@ -150,19 +165,20 @@ impl GlobalMap {
             .count();
         let size = (2 * cells).next_power_of_two().max(2);
         let mask = size as u64 - 1;
-        let mut table = vec![(EMPTY, [None; 6]); size];
-        for (&(a, _), e) in runs.iter().zip(estimates) {
+        let mut table = vec![(EMPTY, [u32::MAX; 6]); size];
+        for (gi, &(a, _)) in runs.iter().enumerate() {
             let (k, g, _) = keyed[a];
             let mut s = slot(k, mask);
             while table[s].0 != EMPTY && table[s].0 != k {
                 s = (s + 1) & mask as usize;
             }
             table[s].0 = k;
-            table[s].1[g] = Some(e);
+            table[s].1[g] = gi as u32;
         }
         GlobalMap {
             map,
             table,
+            groups,
             mask,
             inv_cell,
             background,
@@ -182,10 +198,12 @@ impl GlobalMap {
         loop {
             let (ck, groups) = &self.table[s];
             if *ck == k {
-                if let Some(e) = groups[group(n)] {
-                    return e;
-                }
-                break;
+                let Some(g) = self.groups.get(groups[group(n)] as usize) else {
+                    break;
+                };
+                return *g
+                    .irradiance
+                    .get_or_init(|| self.map.irradiance(g.centroid, g.normal));
             }
             if *ck == EMPTY {
                 break;
@@ -264,7 +282,9 @@ impl GlobalMap {
 
     /// Bytes the map and its precomputed irradiance hold.
     pub fn bytes(&self) -> usize {
-        self.map.bytes() + self.table.len() * std::mem::size_of::<(u64, [Option<Vec3>; 6])>()
+        self.map.bytes()
+            + self.table.len() * std::mem::size_of::<(u64, [u32; 6])>()
+            + self.groups.len() * std::mem::size_of::<Group>()
     }
 
     /// Total power of the stored photons per channel in watts.
