@@ -588,9 +588,9 @@ impl<R: Recorder> Tracer<'_, R> {
             && albedo != Vec3::ZERO
         {
             // Light bounced from other surfaces: ρ/π × π × the gather rays' mean radiance.
-            c += diffuse
-                * (std::f32::consts::PI * g.incident(world, p, ng, stack, self.gather_rays));
-            self.rays += self.gather_rays.ceil() as u64;
+            let (e, cast) = g.incident(world, p, ng, stack, self.gather_rays);
+            c += diffuse * (std::f32::consts::PI * e);
+            self.rays += u64::from(cast);
         }
         c
     }

@@ -657,7 +657,7 @@ fn lights4<R: Recorder>(
             *lane = c.lane(k);
             let diffuse = sh.diffuse.lane(k);
             if sh.mask.bitmask() & (1 << k) != 0 && diffuse != Vec3::ZERO {
-                let e = g.incident(
+                let (e, cast) = g.incident(
                     world,
                     sh.p.lane(k),
                     sh.ng.lane(k),
@@ -665,7 +665,7 @@ fn lights4<R: Recorder>(
                     tracer.gather_rays,
                 );
                 *lane += diffuse * (std::f32::consts::PI * e);
-                tracer.rays += tracer.gather_rays.ceil() as u64;
+                tracer.rays += u64::from(cast);
             }
         }
         c = V3::lanes(lanes);

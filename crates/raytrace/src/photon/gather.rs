@@ -61,14 +61,24 @@ impl CausticMap {
                             continue;
                         }
                     }
-                    for q in (a..b).step_by(4) {
-                        let dx = Vec4::from_slice(&s.x[q..q + 4]) - px;
-                        let dy = Vec4::from_slice(&s.y[q..q + 4]) - py;
-                        let dz = Vec4::from_slice(&s.z[q..q + 4]) - pz;
+                    // Whole chunks of four (cells are padded to them): no bounds check inside.
+                    let four = |v: &[f32]| Vec4::from_slice(v);
+                    let pos = s.x[a..b]
+                        .chunks_exact(4)
+                        .zip(s.y[a..b].chunks_exact(4))
+                        .zip(s.z[a..b].chunks_exact(4));
+                    let pow = s.r[a..b]
+                        .chunks_exact(4)
+                        .zip(s.g[a..b].chunks_exact(4))
+                        .zip(s.b[a..b].chunks_exact(4));
+                    for (((x4, y4), z4), ((r4, g4), b4)) in pos.zip(pow) {
+                        let dx = four(x4) - px;
+                        let dy = four(y4) - py;
+                        let dz = four(z4) - pz;
                         let inside = (dx * dx + dy * dy + dz * dz).cmple(r2v);
-                        sr += Vec4::select(inside, Vec4::from_slice(&s.r[q..q + 4]), Vec4::ZERO);
-                        sg += Vec4::select(inside, Vec4::from_slice(&s.g[q..q + 4]), Vec4::ZERO);
-                        sb += Vec4::select(inside, Vec4::from_slice(&s.b[q..q + 4]), Vec4::ZERO);
+                        sr += Vec4::select(inside, four(r4), Vec4::ZERO);
+                        sg += Vec4::select(inside, four(g4), Vec4::ZERO);
+                        sb += Vec4::select(inside, four(b4), Vec4::ZERO);
                     }
                 }
             }

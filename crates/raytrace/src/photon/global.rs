@@ -217,10 +217,17 @@ impl GlobalMap {
     /// rays leave to, in the media `stack`), estimated by ⌊k⌋ or ⌈k⌉ cosine-distributed gather
     /// rays, k = `rays` on average (the fraction decided by a coin of the point's own
     /// stream), their sum divided by k: unbiased for any k > 0. ρ(x) times it is the
-    /// diffuse light bounced to `p`.
-    pub fn incident(&self, world: &World, p: Vec3, n: Vec3, stack: MediumStack, rays: f32) -> Vec3 {
+    /// diffuse light bounced to `p`. Also returns the number of gather rays cast.
+    pub fn incident(
+        &self,
+        world: &World,
+        p: Vec3,
+        n: Vec3,
+        stack: MediumStack,
+        rays: f32,
+    ) -> (Vec3, u32) {
         if rays.is_nan() || rays <= 0.0 {
-            return Vec3::ZERO;
+            return (Vec3::ZERO, 0);
         }
         // The point's own stream, from the bits of the point and its normal (two hashes: this
         // runs at every diffuse hit, most of which cast no ray when rays < 1).
@@ -233,7 +240,7 @@ impl GlobalMap {
         let coin = (h >> 40) as f32 * (1.0 / (1u64 << 24) as f32);
         let count = whole as u32 + u32::from(coin < rays - whole);
         if count == 0 {
-            return Vec3::ZERO;
+            return (Vec3::ZERO, 0);
         }
         let mut rng = Rng::new(h);
         let mut sum = Vec3::ZERO;
@@ -241,7 +248,7 @@ impl GlobalMap {
             let dir = cosine_dir(n, rng.next_f32(), rng.next_f32());
             sum += self.gather(world, Ray::new(p, dir), stack, &mut rng);
         }
-        sum / rays
+        (sum / rays, count)
     }
 
     /// One gather ray: the radiance arriving along `ray` from the first opaque point it

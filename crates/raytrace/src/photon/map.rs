@@ -86,7 +86,11 @@ pub(crate) const EMPTY: u64 = u64::MAX;
 /// The integer cell coordinate of `x` (cells `1 / inv_cell` wide), clamped to 21 bits.
 #[inline]
 pub(crate) fn cell_coord(x: f32, inv_cell: f32) -> i64 {
-    ((x * inv_cell).floor() as i64).clamp(-(1 << 20), (1 << 20) - 1)
+    // ⌊t⌋ without `floor` (a library call on x86-64 without SSE4.1): truncate, then step down
+    // for negative non-integers. The cast saturates, and NaN gives 0.
+    let t = x * inv_cell;
+    let i = t as i64;
+    (i - i64::from(t < i as f32)).clamp(-(1 << 20), (1 << 20) - 1)
 }
 
 /// The packed key of cell `(i, j, k)`.
