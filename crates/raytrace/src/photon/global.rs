@@ -218,6 +218,7 @@ impl GlobalMap {
     /// rays, k = `rays` on average (the fraction decided by a coin of the point's own
     /// stream), their sum divided by k: unbiased for any k > 0. ρ(x) times it is the
     /// diffuse light bounced to `p`. Also returns the number of gather rays cast.
+    #[inline]
     pub fn incident(
         &self,
         world: &World,
@@ -229,26 +230,42 @@ impl GlobalMap {
         if rays.is_nan() || rays <= 0.0 {
             return (Vec3::ZERO, 0);
         }
-        // The point's own stream, from the bits of the point and its normal (two hashes: this
-        // runs at every diffuse hit, most of which cast no ray when rays < 1).
+        // The point's own stream, from the bits of the point and its normal in one hash: this
+        // runs at every diffuse hit, most of which cast no ray when rays < 1.
         let [x, y, z] = p.to_array().map(f32::to_bits);
         let [a, b, c] = n.to_array().map(f32::to_bits);
-        let h = mix((u64::from(x) | u64::from(y) << 32) ^ world.settings.seed ^ GATHER_STREAM);
-        let h =
-            mix(h ^ (u64::from(z) | u64::from(a ^ b.rotate_left(11) ^ c.rotate_left(22)) << 32));
-        let whole = rays.floor();
+        let key = (u64::from(x) << 32 | u64::from(y))
+            ^ u64::from(z) << 11
+            ^ u64::from(a ^ b.rotate_left(11) ^ c.rotate_left(22)) << 29;
+        let h = mix(key ^ world.settings.seed ^ GATHER_STREAM);
+        // rays > 0, so the cast is its floor.
+        let whole = rays as u32;
         let coin = (h >> 40) as f32 * (1.0 / (1u64 << 24) as f32);
-        let count = whole as u32 + u32::from(coin < rays - whole);
+        let count = whole + u32::from(coin < rays - whole as f32);
         if count == 0 {
             return (Vec3::ZERO, 0);
         }
+        (self.gathers(world, p, n, stack, count, h) / rays, count)
+    }
+
+    /// The sum of `count` gather rays from `p` drawn from the stream seeded `h`.
+    #[inline(never)]
+    fn gathers(
+        &self,
+        world: &World,
+        p: Vec3,
+        n: Vec3,
+        stack: MediumStack,
+        count: u32,
+        h: u64,
+    ) -> Vec3 {
         let mut rng = Rng::new(h);
         let mut sum = Vec3::ZERO;
         for _ in 0..count {
             let dir = cosine_dir(n, rng.next_f32(), rng.next_f32());
             sum += self.gather(world, Ray::new(p, dir), stack, &mut rng);
         }
-        (sum / rays, count)
+        sum
     }
 
     /// One gather ray: the radiance arriving along `ray` from the first opaque point it
