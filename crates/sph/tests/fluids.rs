@@ -24,6 +24,18 @@ const JIT: f32 = 0.3;
 /// Fluids `fluids` in layers of `layer` metres, stacked bottom-up in the order `order` (indices
 /// into `fluids`), in a closed box `W × (height) × D`.
 fn layered(fluids: &[F], order: &[usize], layer: f32, height: f32) -> liquidsim_scene::Scene {
+    layered_with(fluids, order, layer, height, None)
+}
+
+/// [`layered`] with the interaction radius `h` in metres (`None`: the default 2·spacing).
+fn layered_with(
+    fluids: &[F],
+    order: &[usize],
+    layer: f32,
+    height: f32,
+    h: Option<f32>,
+) -> liquidsim_scene::Scene {
+    let radius = h.map_or(String::new(), |h| format!("interaction_radius = {h}"));
     let mut t = format!(
         r#"
 [simulation]
@@ -38,6 +50,7 @@ domain = {{ min = [0, 0, 0], max = [{W}, {height}, {D}] }}
 [[fluids]]
 name = "f{k}"
 spacing = {S}
+{radius}
 speed_of_sound = {C}
 quadratic_viscosity = 0.5
 linear_viscosity = 0.3
@@ -137,15 +150,27 @@ fn in_band_fractions(s: &Solver, masses: &[f32]) -> Vec<f32> {
         .collect()
 }
 
+/// Interaction radius of the four-fluid scenes in spacings. At the default 2 spacings the
+/// particles jam before every one has reached its layer (a random mixture leaves 5–10 % of the
+/// two heavier fluids out of their bands, a stack with some layers inverted keeps a pocket of a
+/// lighter fluid on the floor); at 2.5 every order settles (crate docs, "Several fluids").
+const FOUR_H: f32 = 2.5;
+/// The repulsion ξ' of each of the four fluids (ξ = 0.04 between two), as the bundled
+/// `four_layers` scene.
+const FOUR_XI: f32 = 0.02;
+/// Settling time of the four-fluid scenes in seconds: every order measured is in its layers
+/// by 2.5 s.
+const FOUR_T: f64 = 3.0;
+
 fn four(order: &[usize]) -> liquidsim_scene::Scene {
     let fluids: Vec<F> = (1..=4)
         .map(|m| F {
             mass: m as f32,
             phi: 1.0,
-            xi: std::env::var("XI").map_or(0.05, |x| x.parse().unwrap()),
+            xi: FOUR_XI,
         })
         .collect();
-    layered(&fluids, order, 0.05, 0.3)
+    layered_with(&fluids, order, 0.05, 0.3, Some(FOUR_H * S))
 }
 
 /// The scene's particles with their fluids drawn at random (a reproducible xorshift stream).
@@ -161,6 +186,8 @@ fn shuffled(scene: &liquidsim_scene::Scene, fluids: u64) -> Solver {
     Solver::from_frame(scene, &f).expect("solver")
 }
 
+/// Mean heights strictly ordered by mass and at least 95 % of each fluid's particles in the
+/// band its volume fills in the ideal layering.
 fn assert_layered(s: &Solver, what: &str) {
     let h = mean_heights(s, 4);
     let band = in_band_fractions(s, &[1.0, 2.0, 3.0, 4.0]);
@@ -171,22 +198,25 @@ fn assert_layered(s: &Solver, what: &str) {
 
 #[test]
 fn four_fluids_stacked_upside_down_settle_into_four_layers() {
-    let s = run(&four(&[3, 2, 1, 0]), 7.0);
+    // Masses 4, 3, 2, 1 from the floor up.
+    let s = run(&four(&[3, 2, 1, 0]), FOUR_T);
     assert_layered(&s, "heaviest on top");
 }
 
 #[test]
-fn four_fluids_mixed_sort_by_mass() {
-    // From a random mixture the fluids separate in the order of their masses; the lattice jams
-    // before every particle reaches its layer (see the crate docs), so the bands are not
-    // asserted here.
+fn four_fluids_partly_inverted_settle_into_four_layers() {
+    // Masses 2, 4, 1, 3 from the floor up: the lightest between two heavier layers, a light
+    // layer on the floor under the heaviest.
+    let s = run(&four(&[1, 3, 0, 2]), FOUR_T);
+    assert_layered(&s, "masses 2, 4, 1, 3 from the floor");
+}
+
+#[test]
+fn four_fluids_mixed_settle_into_four_layers() {
+    // Every particle's fluid drawn at random.
     let mut s = shuffled(&four(&[0, 1, 2, 3]), 4);
-    s.advance_to(4.0).expect("simulates");
-    let h = mean_heights(&s, 4);
-    let band = in_band_fractions(&s, &[1.0, 2.0, 3.0, 4.0]);
-    eprintln!("mixed: mean heights {h:?}, in band {band:?}");
-    assert!(h[0] > h[1] && h[1] > h[2] && h[2] > h[3], "{h:?}");
-    assert!(band.iter().all(|&b| b >= 0.5), "{band:?}");
+    s.advance_to(FOUR_T).expect("simulates");
+    assert_layered(&s, "random mixture");
 }
 
 /// Fraction of all particles that have a neighbour of another fluid closer than h, among those
