@@ -96,8 +96,8 @@
 //! Why these and not others: gravity accelerates every particle alike, so buoyancy must come
 //! from how mass enters the relaxation. Counting neighbours by number and scaling only the
 //! pressure by mass also sorts the fluids, but it left single light particles locked into the
-//! heavy layer; with the mass density above, a four-fluid column stacked upside down settles
-//! into four layers with every particle in its band (`tests/fluids.rs`). The symmetric φ keeps
+//! heavy layer; with the mass density above, four fluids of mass 1–4 settle into four layers
+//! ordered by mass from every start measured (below, `tests/fluids.rs`). The symmetric φ keeps
 //! the pair's push mutual, so Φ ≠ 1 lets the fluids pass through each other (a mixing index
 //! rises from 0.15 to 0.50 for Φ = 0.25) while Φ = 1 keeps it constant.
 //! Boundary particles (SPEC §1.3) take, each step, the fluid of their nearest fluid particle,
@@ -108,11 +108,53 @@
 //! Cells whose 3×3×3 neighbourhood holds one fluid run the one-fluid loop; mixed cells run the
 //! pair loop with per-lane coefficients. Fluids alike (equal mass, diffusibility, no repulsion)
 //! keep the pair table trivial and give the one-fluid scene's bytes.
-//! Known limit: the particle lattice can jam before every particle has reached its layer. From
-//! a random mixture of four fluids the mean heights order by mass within 4 s, but 30–45 % of
-//! the two heavier fluids' particles stay out of their bands; a stack with only some layers
-//! inverted (masses 2, 4, 1, 3 from the floor) stalls with 93 % in band at c = 8 m/s and
-//! freezes at c = 20 m/s. Softer fluids (lower speed of sound) jam less.
+//!
+//! ## Settling into layers: the interaction radius
+//! Sorting by mass has two stages: a large-scale overturn (Rayleigh–Taylor fingers, sinking
+//! blobs), then single particles and small pockets making their way to their layers. At the
+//! default interaction radius h = 2 s the second stage stops: the particles jam, and what is
+//! out of place when the overturn has died down stays there (in the bundled `four_layers`
+//! scene the fractions change by less than 1 % between 4.5 and 6 s). At h = 2.5 s it completes. The test scenes: four fluids of
+//! mass 1, 2, 3, 4, 240 particles each (s = 1 cm, layers 5 cm deep in a 12 × 30 × 4 cm box),
+//! c = 8 m/s, σ = 0.3 1/s, β = 0.5 1/m, ξ' = 0.02 each, lattices jittered by 0.3 s. Smallest
+//! fraction of the four fluids in its ideal band after 3 s (`tests/fluids.rs` asserts the
+//! first, the partly inverted and the upside-down start, at h = 2.5 s, ≥ 95 % and strictly
+//! ordered mean heights):
+//!
+//! | start (masses from the floor up)   | h = 2 s                        | h = 2.5 s                      |
+//! |------------------------------------|--------------------------------|--------------------------------|
+//! | random mixture, five draws         | 0.93, 0.85, 0.96, 0.77, 0.78   | 0.98, 0.98, 1.00, 1.00, 0.99   |
+//! | 2, 4, 1, 3                         | 0.89                           | 1.00                           |
+//! | 3, 1, 4, 2                         | 0.975                          | 0.98                           |
+//! | 4, 3, 2, 1 (upside down)           | 1.00                           | 1.00                           |
+//!
+//! What stays out of place at h = 2 s: single particles of the mass-3 fluid inside the
+//! mass-4 layer (the weakest contrast, buoyancy g/3) from a mixture, and pockets of the mass-2
+//! fluid in the floor's corners under the mass-4 layer from the 2, 4, 1, 3 stack. With 80
+//! lattice neighbours within h instead of 26 the density a particle reads varies less with
+//! its place among its neighbours, and a misplaced particle keeps moving; we have measured
+//! this, not derived it. The other suspects, measured at h = 2 s on the same scenes:
+//! - near pressure: not involved, these fluids are in the water regime (no near density);
+//! - viscosity: σ = β = 0 changes the mixture's fractions of the two heavier fluids after
+//!   4 s (ξ = 0) from 0.91/0.95 to 0.91/0.94;
+//! - speed of sound: softer helps the mixture (c = 4 m/s: 0.99) but not the 2, 4, 1, 3 stack
+//!   (0.89 at c = 4 and 6 m/s); at h = 2.5 s, c = 20 m/s still settles without repulsion
+//!   (0.98) but not with ξ' = 0.05 (0.58);
+//! - repulsion: ξ acts as an interfacial tension, which holds small pockets and drops in
+//!   place. At h = 2 s, ξ' = 0.05 (ξ = 0.1) freezes the 2, 4, 1, 3 stack outright (the mass-2
+//!   layer stays on the floor) and leaves a mixture at 0.55; at h = 2.5 s, ξ' = 0.05 settles
+//!   the three stacks and three of four mixtures (≥ 0.98), but one mixture keeps a drop of 27
+//!   mass-4 particles in the mass-3 layer (0.88); ξ' = 0.02 settles all;
+//! - the mass density and the mass shares: Solenthaler and Pajarola's density-contrast form
+//!   (ρ_i = m_i·Σ W, the number density; the push of i's pressure moving j by m_i/m_j of it
+//!   and i by all of it) gave, at h = 2 s, ξ = 0, c = 8 m/s, 0.95 from the mixture (against
+//!   0.91), 0.96 from the 2, 4, 1, 3 stack (0.93) and 0.99 upside down (1.00); with the
+//!   boundary particles counted by number as well the mixture fell to 0.83. Not kept: the
+//!   gain is small next to the radius', and at h = 2.5 s the form above settles every start.
+//!
+//! h = 2.5 s costs about twice as much per step (80 lattice neighbours against 26; the test
+//! scene's 3 s take 7.5 s of one core against 3.5 s), so it is a scene setting
+//! (`interaction_radius`), not the default. The bundled `four_layers` scene uses it.
 //!
 //! # Particles that come and go
 //! Emitters and bodies inserted later ([`emit`]): the schedule, how exits avoid overlap, and

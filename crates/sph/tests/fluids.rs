@@ -16,7 +16,7 @@ struct F {
 const W: f32 = 0.12;
 const D: f32 = 0.04;
 const S: f32 = 0.01;
-/// Speed of sound of the test fluids in m/s (soft enough that the lattice does not jam).
+/// Speed of sound of the test fluids in m/s.
 const C: f32 = 8.0;
 /// Jitter of the bodies' lattices (a fraction of the spacing).
 const JIT: f32 = 0.3;
@@ -151,15 +151,15 @@ fn in_band_fractions(s: &Solver, masses: &[f32]) -> Vec<f32> {
 }
 
 /// Interaction radius of the four-fluid scenes in spacings. At the default 2 spacings the
-/// particles jam before every one has reached its layer (a random mixture leaves 5–10 % of the
-/// two heavier fluids out of their bands, a stack with some layers inverted keeps a pocket of a
-/// lighter fluid on the floor); at 2.5 every order settles (crate docs, "Several fluids").
+/// particles jam before every one has reached its layer (random mixtures leave 4–23 % of the
+/// two heavier fluids out of their bands, the stack 2, 4, 1, 3 keeps a pocket of the mass-2
+/// fluid on the floor); at 2.5 every start measured settles (crate docs, "Several fluids").
 const FOUR_H: f32 = 2.5;
 /// The repulsion ξ' of each of the four fluids (ξ = 0.04 between two), as the bundled
 /// `four_layers` scene.
 const FOUR_XI: f32 = 0.02;
-/// Settling time of the four-fluid scenes in seconds: every order measured is in its layers
-/// by 2.5 s.
+/// Settling time of the four-fluid scenes in seconds: by then every start measured (five
+/// mixtures, three stacks) has at least 97.8 % of each fluid in its band.
 const FOUR_T: f64 = 3.0;
 
 fn four(order: &[usize]) -> liquidsim_scene::Scene {

@@ -19,9 +19,10 @@ const GAP: f32 = 0.02;
 /// The largest fraction of a cohesive scene's particles that may lie on a wall or solid.
 const COHESIVE_TOUCHING: f64 = 0.02;
 /// The same for a soft fluid (speed of sound below `SOFT` m/s) filling a box to its walls: its
-/// lining holds it less firmly. `four_layers` (8 m/s, so that its stack can turn over) has at
-/// most 81 of its 6 000 particles on a wall in its first two frames (measured); the same box
-/// with one fluid of the same softness touches too, so it is the softness, not the mixture.
+/// lining holds it less firmly. `four_layers` (9.5 m/s, so that its stack can turn over) has at
+/// most 99 of its 6 000 particles on a wall in its first two frames (measured), and up to 207
+/// at 0.2 s while its light fluid lies at the bottom under the three heavier ones (the same box
+/// with one fluid at 8 m/s: at most 18 in its first 0.2 s); settled, at most 9.
 const SOFT_TOUCHING: f64 = 0.02;
 /// Below this speed of sound (m/s) a fluid counts as soft for the wall check.
 const SOFT: f32 = 10.0;
