@@ -152,9 +152,10 @@
 //!   boundary particles counted by number as well the mixture fell to 0.83. Not kept: the
 //!   gain is small next to the radius', and at h = 2.5 s the form above settles every start.
 //!
-//! h = 2.5 s costs about twice as much per step (80 lattice neighbours against 26; the test
-//! scene's 3 s take 7.5 s of one core against 3.5 s), so it is a scene setting
-//! (`interaction_radius`), not the default. The bundled `four_layers` scene uses it.
+//! h = 2.5 s has three times the lattice neighbours (80 against 26) and cost 1.2–1.6 times the
+//! time per step here (the test scene's 3 s: 6.8 s against 4.2 s; the bundled `four_layers`
+//! scene's 6 s: 59 s against 50 s; wall time on a shared 2-core machine), so it is a scene
+//! setting (`interaction_radius`), not the default. The bundled `four_layers` scene uses it.
 //!
 //! # Particles that come and go
 //! Emitters and bodies inserted later ([`emit`]): the schedule, how exits avoid overlap, and
