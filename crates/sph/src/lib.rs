@@ -97,7 +97,8 @@
 //! from how mass enters the relaxation. Counting neighbours by number and scaling only the
 //! pressure by mass also sorts the fluids, but it left single light particles locked into the
 //! heavy layer; with the mass density above, four fluids of mass 1–4 settle into four layers
-//! ordered by mass from every start measured (below, `tests/fluids.rs`). The symmetric φ keeps
+//! ordered by mass from every start measured, at an interaction radius of 2.5 spacings
+//! (below, `tests/fluids.rs`). The symmetric φ keeps
 //! the pair's push mutual, so Φ ≠ 1 lets the fluids pass through each other (a mixing index
 //! rises from 0.15 to 0.50 for Φ = 0.25) while Φ = 1 keeps it constant.
 //! Boundary particles (SPEC §1.3) take, each step, the fluid of their nearest fluid particle,
@@ -112,45 +113,55 @@
 //! ## Settling into layers: the interaction radius
 //! Sorting by mass has two stages: a large-scale overturn (Rayleigh–Taylor fingers, sinking
 //! blobs), then single particles and small pockets making their way to their layers. At the
-//! default interaction radius h = 2 s the second stage stops: the particles jam, and what is
-//! out of place when the overturn has died down stays there (in the bundled `four_layers`
-//! scene the fractions change by less than 1 % between 4.5 and 6 s). At h = 2.5 s it completes. The test scenes: four fluids of
-//! mass 1, 2, 3, 4, 240 particles each (s = 1 cm, layers 5 cm deep in a 12 × 30 × 4 cm box),
-//! c = 8 m/s, σ = 0.3 1/s, β = 0.5 1/m, ξ' = 0.02 each, lattices jittered by 0.3 s. Smallest
-//! fraction of the four fluids in its ideal band after 3 s (`tests/fluids.rs` asserts the
-//! first, the partly inverted and the upside-down start, at h = 2.5 s, ≥ 95 % and strictly
-//! ordered mean heights):
+//! default interaction radius h = 2 s either can stop: the particles jam, and what is out of
+//! place stays there. At h = 2.5 s both complete (in 3 s, one order in 4 s). The test scenes:
+//! four fluids of mass 1, 2, 3, 4, 240 particles each (s = 1 cm, layers 5 cm deep in a
+//! 12 × 30 × 4 cm box), c = 8 m/s, σ = 0.3 1/s, β = 0.5 1/m, no repulsion, lattices
+//! jittered by 0.3 s. Smallest fraction of the four fluids in its ideal band after 3 s (stacks
+//! named by their masses from the floor up; `tests/fluids.rs` asserts ≥ 95 % and strictly
+//! ordered mean heights for a mixture, 2, 4, 1, 3 and 1, 2, 3, 4 at h = 2.5 s):
 //!
-//! | start (masses from the floor up)   | h = 2 s                        | h = 2.5 s                      |
-//! |------------------------------------|--------------------------------|--------------------------------|
-//! | random mixture, five draws         | 0.93, 0.85, 0.96, 0.77, 0.78   | 0.98, 0.98, 1.00, 1.00, 0.99   |
-//! | 2, 4, 1, 3                         | 0.89                           | 1.00                           |
-//! | 3, 1, 4, 2                         | 0.975                          | 0.98                           |
-//! | 4, 3, 2, 1 (upside down)           | 1.00                           | 1.00                           |
+//! | start                    | h = 2 s                       | h = 2.5 s                     |
+//! |--------------------------|-------------------------------|-------------------------------|
+//! | random mixture, 5 draws  | 0.884 0.909 0.926 0.935 0.953 | 0.996 0.987 1.000 0.991 0.996 |
+//! | 2, 4, 1, 3               | 0.929                         | 0.996                         |
+//! | 1, 2, 3, 4 (upside down) | 0.329                         | 0.996                         |
 //!
-//! What stays out of place at h = 2 s: single particles of the mass-3 fluid inside the
-//! mass-4 layer (the weakest contrast, buoyancy g/3) from a mixture, and pockets of the mass-2
-//! fluid in the floor's corners under the mass-4 layer from the 2, 4, 1, 3 stack. With 80
-//! lattice neighbours within h instead of 26 the density a particle reads varies less with
-//! its place among its neighbours, and a misplaced particle keeps moving; we have measured
-//! this, not derived it. The other suspects, measured at h = 2 s on the same scenes:
+//! Over all 24 stacking orders: at h = 2 s 9 reach 0.95, and four with a light layer on the
+//! floor under heavier ones (1, 3, 4, 2; 1, 4, 2, 3; 1, 4, 3, 2; 2, 4, 3, 1) have hardly
+//! begun to turn over after 3 s (1, 4, 3, 2 not after 8 s either); at h = 2.5 s 23 reach
+//! 0.983, and 3, 4, 2, 1 (only the bottom two layers inverted, the weakest contrast) is at
+//! 0.833 after 3 s and 1.000 after 4 s.
+//!
+//! What stays out of place at h = 2 s: whole layers of a light fluid on the floor under
+//! heavier ones, single particles of the mass-3 fluid inside the mass-4 layer (the weakest
+//! contrast, buoyancy g/3) from a mixture, and pockets of a lighter fluid in the floor's
+//! corners. With 80 lattice neighbours within h instead of 26 the density a particle reads
+//! varies less with its place among its neighbours, and a misplaced particle keeps moving; we
+//! have measured this, not derived it. The other suspects, measured at h = 2 s on the same
+//! scenes (after 4 s):
 //! - near pressure: not involved, these fluids are in the water regime (no near density);
-//! - viscosity: σ = β = 0 changes the mixture's fractions of the two heavier fluids after
-//!   4 s (ξ = 0) from 0.91/0.95 to 0.91/0.94;
+//! - viscosity: σ = β = 0 changes the mixture's fractions of the two heavier fluids from
+//!   0.91/0.95 to 0.91/0.94;
 //! - speed of sound: softer helps the mixture (c = 4 m/s: 0.99) but not the 2, 4, 1, 3 stack
-//!   (0.89 at c = 4 and 6 m/s); at h = 2.5 s, c = 20 m/s still settles without repulsion
-//!   (0.98) but not with ξ' = 0.05 (0.58);
+//!   (0.89 at c = 4 and 6 m/s, a pocket of the mass-2 fluid in the floor's corners); at
+//!   h = 2.5 s, c = 20 m/s still settles the mixture and 2, 4, 1, 3 without repulsion (0.978,
+//!   0.975) but not with ξ' = 0.05 (0.58);
 //! - repulsion: ξ acts as an interfacial tension, which holds small pockets and drops in
 //!   place. At h = 2 s, ξ' = 0.05 (ξ = 0.1) freezes the 2, 4, 1, 3 stack outright (the mass-2
-//!   layer stays on the floor) and leaves a mixture at 0.55; at h = 2.5 s, ξ' = 0.05 settles
-//!   the three stacks and three of four mixtures (≥ 0.98), but one mixture keeps a drop of 27
-//!   mass-4 particles in the mass-3 layer (0.88); ξ' = 0.02 settles all;
+//!   layer stays on the floor) and leaves a mixture at 0.55. At h = 2.5 s, ξ' = 0.02 (the
+//!   bundled scene's) settles the five mixtures (≥ 0.978) and 22 of the 24 orders by 3 s, but
+//!   the upside-down stack keeps a pocket of 32 mass-2 particles inside the mass-3 layer
+//!   (0.85, unchanged from 2.5 to 6 s; h = 3 s settles it); ξ' = 0.05 leaves one of four
+//!   mixtures with a drop of 27 mass-4 particles in the mass-3 layer (0.88). The tests use
+//!   no repulsion; the bundled `four_layers` scene, in a box 30 cm wide, settles with 0.02;
 //! - the mass density and the mass shares: Solenthaler and Pajarola's density-contrast form
 //!   (ρ_i = m_i·Σ W, the number density; the push of i's pressure moving j by m_i/m_j of it
-//!   and i by all of it) gave, at h = 2 s, ξ = 0, c = 8 m/s, 0.95 from the mixture (against
-//!   0.91), 0.96 from the 2, 4, 1, 3 stack (0.93) and 0.99 upside down (1.00); with the
-//!   boundary particles counted by number as well the mixture fell to 0.83. Not kept: the
-//!   gain is small next to the radius', and at h = 2.5 s the form above settles every start.
+//!   and i by all of it) gave, at h = 2 s, 0.95 from the mixture (against 0.91) and 0.96 from
+//!   the 2, 4, 1, 3 stack (0.93), but rougher interfaces (a stack started in the settled order
+//!   4, 3, 2, 1: 0.99 against 1.00); with the boundary particles counted by number as well the
+//!   mixture fell to 0.83. Not kept: the gain is small next to the radius', and at h = 2.5 s
+//!   the form above settles every start measured.
 //!
 //! h = 2.5 s has three times the lattice neighbours (80 against 26) and cost 1.2–1.6 times the
 //! time per step here (the test scene's 3 s: 6.8 s against 4.2 s; the bundled `four_layers`

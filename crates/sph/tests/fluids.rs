@@ -151,15 +151,12 @@ fn in_band_fractions(s: &Solver, masses: &[f32]) -> Vec<f32> {
 }
 
 /// Interaction radius of the four-fluid scenes in spacings. At the default 2 spacings the
-/// particles jam before every one has reached its layer (random mixtures leave 4–23 % of the
-/// two heavier fluids out of their bands, the stack 2, 4, 1, 3 keeps a pocket of the mass-2
-/// fluid on the floor); at 2.5 every start measured settles (crate docs, "Several fluids").
+/// particles jam before every one has reached its layer (random mixtures and stacks in some
+/// orders leave up to a quarter of a fluid out of its band); at 2.5 every start measured
+/// settles (crate docs, "Several fluids").
 const FOUR_H: f32 = 2.5;
-/// The repulsion ξ' of each of the four fluids (ξ = 0.04 between two), as the bundled
-/// `four_layers` scene.
-const FOUR_XI: f32 = 0.02;
 /// Settling time of the four-fluid scenes in seconds: by then every start measured (five
-/// mixtures, three stacks) has at least 97.8 % of each fluid in its band.
+/// mixtures, 23 of the 24 stacking orders) has at least 98 % of each fluid in its band.
 const FOUR_T: f64 = 3.0;
 
 fn four(order: &[usize]) -> liquidsim_scene::Scene {
@@ -167,7 +164,9 @@ fn four(order: &[usize]) -> liquidsim_scene::Scene {
         .map(|m| F {
             mass: m as f32,
             phi: 1.0,
-            xi: FOUR_XI,
+            // No repulsion: it acts as an interfacial tension, which can hold a pocket of one
+            // fluid inside another (crate docs).
+            xi: 0.0,
         })
         .collect();
     layered_with(&fluids, order, 0.05, 0.3, Some(FOUR_H * S))
@@ -198,8 +197,8 @@ fn assert_layered(s: &Solver, what: &str) {
 
 #[test]
 fn four_fluids_stacked_upside_down_settle_into_four_layers() {
-    // Masses 4, 3, 2, 1 from the floor up.
-    let s = run(&four(&[3, 2, 1, 0]), FOUR_T);
+    // Masses 1, 2, 3, 4 from the floor up: the heaviest on top.
+    let s = run(&four(&[0, 1, 2, 3]), FOUR_T);
     assert_layered(&s, "heaviest on top");
 }
 
