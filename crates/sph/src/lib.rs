@@ -136,10 +136,10 @@
 //! What stays out of place at h = 2 s: whole layers of a light fluid on the floor under
 //! heavier ones, single particles of the mass-3 fluid inside the mass-4 layer (the weakest
 //! contrast, buoyancy g/3) from a mixture, and pockets of a lighter fluid in the floor's
-//! corners. With 80 lattice neighbours within h instead of 26 the density a particle reads
-//! varies less with its place among its neighbours, and a misplaced particle keeps moving; we
-//! have measured this, not derived it. The other suspects, measured at h = 2 s on the same
-//! scenes (after 4 s):
+//! corners. Why the wider kernel keeps misplaced particles moving we have measured, not
+//! derived: it has 80 lattice neighbours within h instead of 26, and (time step, below) it is
+//! not merely its lower stability number. The other suspects, measured at h = 2 s on the same
+//! scenes (after 4 s unless said):
 //! - near pressure: not involved, these fluids are in the water regime (no near density);
 //! - viscosity: σ = β = 0 changes the mixture's fractions of the two heavier fluids from
 //!   0.91/0.95 to 0.91/0.94;
@@ -147,6 +147,12 @@
 //!   (0.89 at c = 4 and 6 m/s, a pocket of the mass-2 fluid in the floor's corners); at
 //!   h = 2.5 s, c = 20 m/s still settles the mixture and 2, 4, 1, 3 without repulsion (0.978,
 //!   0.975) but not with ξ' = 0.05 (0.58);
+//! - time step (after 3 s; mixture, 2, 4, 1, 3, upside down): the scenes' 0.5 ms gives 0.884,
+//!   0.929, 0.329; 0.4 ms, the stability number c·dt/h of h = 2.5 s at 0.5 ms, 0.951, 0.875,
+//!   0.921; 0.25 ms 0.924, 0.979, 0.938; 0.125 ms 0.987, 0.983, 0.958, which settles these
+//!   three at four times the steps. At h = 2.5 s, 0.625 ms (the stability number of h = 2 s at
+//!   0.5 ms) still gives 1.000, 0.992, 0.975: the radius is not the stability number in
+//!   disguise, and a finer step is the dearer remedy;
 //! - repulsion: ξ acts as an interfacial tension, which holds small pockets and drops in
 //!   place. At h = 2 s, ξ' = 0.05 (ξ = 0.1) freezes the 2, 4, 1, 3 stack outright (the mass-2
 //!   layer stays on the floor) and leaves a mixture at 0.55. At h = 2.5 s, ξ' = 0.02 (the
