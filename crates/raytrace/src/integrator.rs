@@ -67,6 +67,16 @@ pub struct PixelScratch {
     pub(crate) offsets: Vec<[f32; 2]>,
 }
 
+/// The coin that decides a sample's extra gather ray (when fewer than one a hit are asked
+/// for): from the sample's stratified light offset, which is uniform in [0, 1)² and its own,
+/// scrambled so that it follows neither coordinate's strata. The gathers it decides are
+/// independent of the light sample, so no estimate is biased by the pairing.
+#[inline(always)]
+pub(crate) fn gather_coin([s, t]: [f32; 2]) -> f32 {
+    let x = s * 16.0 + t * 7.0;
+    x - (x as u32) as f32
+}
+
 /// How many wrong-side liquid faces a ray may skip before it accepts one anyway.
 const MAX_REJECTIONS: u32 = 4;
 /// How many transparent surfaces a shadow ray passes through at most.
@@ -588,9 +598,12 @@ impl<R: Recorder> Tracer<'_, R> {
             && albedo != Vec3::ZERO
         {
             // Light bounced from other surfaces: ρ/π × π × the gather rays' mean radiance.
-            let (e, cast) = g.incident(world, p, ng, stack, self.gather_rays);
-            c += diffuse * (std::f32::consts::PI * e);
-            self.rays += u64::from(cast);
+            let cast = GlobalMap::gather_count(self.gather_rays, gather_coin(self.light_offset));
+            if cast > 0 {
+                let e = g.incident(world, (p, ng), stack, cast, self.gather_rays);
+                c += diffuse * (std::f32::consts::PI * e);
+                self.rays += u64::from(cast);
+            }
         }
         c
     }

@@ -18,8 +18,9 @@ use glam::{BVec4A, Vec3, Vec4};
 
 use crate::camera::Camera;
 use crate::geometry::{Analytic, Ray};
-use crate::integrator::{MediumStack, RAY_EPSILON, RayKind, Recorder, Tracer};
+use crate::integrator::{MediumStack, RAY_EPSILON, RayKind, Recorder, Tracer, gather_coin};
 use crate::light::LightSource;
+use crate::photon::GlobalMap;
 use crate::plan::MAX_CELLS;
 use crate::sampler::pair;
 use crate::world::{Hit, HitKind, Surface, World};
@@ -652,23 +653,28 @@ fn lights4<R: Recorder>(
     }
     if let Some(g) = tracer.indirect {
         // As the scalar `local`: the gather rays of each lane's point, one lane at a time.
-        let mut lanes = [Vec3::ZERO; 4];
-        for (k, lane) in lanes.iter_mut().enumerate() {
-            *lane = c.lane(k);
-            let diffuse = sh.diffuse.lane(k);
-            if sh.mask.bitmask() & (1 << k) != 0 && diffuse != Vec3::ZERO {
-                let (e, cast) = g.incident(
-                    world,
-                    sh.p.lane(k),
-                    sh.ng.lane(k),
-                    stack,
-                    tracer.gather_rays,
-                );
-                *lane += diffuse * (std::f32::consts::PI * e);
-                tracer.rays += u64::from(cast);
+        let rays = tracer.gather_rays;
+        let casts: [u32; 4] = std::array::from_fn(|k| {
+            let lit = sh.mask.bitmask() & (1 << k) != 0;
+            if lit && sh.diffuse.lane(k) != Vec3::ZERO {
+                GlobalMap::gather_count(rays, gather_coin(offsets[k]))
+            } else {
+                0
             }
+        });
+        if casts != [0; 4] {
+            let mut lanes = [Vec3::ZERO; 4];
+            for (k, lane) in lanes.iter_mut().enumerate() {
+                *lane = c.lane(k);
+                if casts[k] > 0 {
+                    let at = (sh.p.lane(k), sh.ng.lane(k));
+                    let e = g.incident(world, at, stack, casts[k], rays);
+                    *lane += sh.diffuse.lane(k) * (std::f32::consts::PI * e);
+                    tracer.rays += u64::from(casts[k]);
+                }
+            }
+            c = V3::lanes(lanes);
         }
-        c = V3::lanes(lanes);
     }
     c
 }

@@ -213,39 +213,42 @@ impl GlobalMap {
         self.map.irradiance(p, n)
     }
 
+    /// How many gather rays a diffuse hit casts for `rays` a hit on average: ⌊rays⌋, one more
+    /// when `coin` (uniform in [0, 1), the sample's own) falls below the fractional part.
+    #[inline(always)]
+    pub fn gather_count(rays: f32, coin: f32) -> u32 {
+        if rays.is_nan() || rays <= 0.0 {
+            return 0;
+        }
+        // rays > 0, so the cast is its floor.
+        let whole = rays as u32;
+        whole + u32::from(coin < rays - whole as f32)
+    }
+
     /// The radiance other surfaces send to `p` (on a surface of normal `n` facing the side the
-    /// rays leave to, in the media `stack`), estimated by ⌊k⌋ or ⌈k⌉ cosine-distributed gather
-    /// rays, k = `rays` on average (the fraction decided by a coin of the point's own
-    /// stream), their sum divided by k: unbiased for any k > 0. ρ(x) times it is the
-    /// diffuse light bounced to `p`. Also returns the number of gather rays cast.
+    /// rays leave to, in the media `stack`), estimated by `count` cosine-distributed gather
+    /// rays (from [`GlobalMap::gather_count`]) whose sum is divided by `rays`, the mean count:
+    /// unbiased for any `rays` > 0. ρ(x) times it is the diffuse light bounced to `p`.
     #[inline]
     pub fn incident(
         &self,
         world: &World,
-        p: Vec3,
-        n: Vec3,
+        (p, n): (Vec3, Vec3),
         stack: MediumStack,
+        count: u32,
         rays: f32,
-    ) -> (Vec3, u32) {
-        if rays.is_nan() || rays <= 0.0 {
-            return (Vec3::ZERO, 0);
+    ) -> Vec3 {
+        if count == 0 {
+            return Vec3::ZERO;
         }
-        // The point's own stream, from the bits of the point and its normal in one hash: this
-        // runs at every diffuse hit, most of which cast no ray when rays < 1.
+        // The rays' own stream, from the bits of the point and its normal in one hash.
         let [x, y, z] = p.to_array().map(f32::to_bits);
         let [a, b, c] = n.to_array().map(f32::to_bits);
         let key = (u64::from(x) << 32 | u64::from(y))
             ^ u64::from(z) << 11
             ^ u64::from(a ^ b.rotate_left(11) ^ c.rotate_left(22)) << 29;
         let h = mix(key ^ world.settings.seed ^ GATHER_STREAM);
-        // rays > 0, so the cast is its floor.
-        let whole = rays as u32;
-        let coin = (h >> 40) as f32 * (1.0 / (1u64 << 24) as f32);
-        let count = whole + u32::from(coin < rays - whole as f32);
-        if count == 0 {
-            return (Vec3::ZERO, 0);
-        }
-        (self.gathers(world, p, n, stack, count, h) / rays, count)
+        self.gathers(world, p, n, stack, count, h) / rays
     }
 
     /// The sum of `count` gather rays from `p` drawn from the stream seeded `h`.
