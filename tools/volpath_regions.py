@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The floor, the walls and the liquid of an exported liquid frame, and their radiance under
-Mitsuba 3's `volpath` against ours. Used by `crates/cli/tests/volpath.rs` and
+Mitsuba 3's `volpath` against ours. Used by `crates/cli/tests/export.rs` and
 `tools/volpath_time.py`.
 
     python3 tools/volpath_regions.py SCENE.xml --spp 1024 [--ours IMAGE.exr] [--variant V]
