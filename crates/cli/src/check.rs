@@ -211,6 +211,18 @@ pub fn summary(scene: &Scene, file: &std::path::Path) -> Result<String, Populate
     );
     let _ = writeln!(
         o,
+        "bounced    {}",
+        if r.indirect {
+            format!(
+                "{} global photons, radius {} m, {} gather rays a pixel (light between diffuse surfaces)",
+                r.global_photons, r.global_radius, r.gather_rays
+            )
+        } else {
+            "off (diffuse surfaces lit only directly, by caustics and by the ambient term)".into()
+        }
+    );
+    let _ = writeln!(
+        o,
         "mesh       cell {} m, kernel radius {} m, iso {}, {} normals",
         scene.mesh_cell_size().unwrap_or(0.0),
         scene.mesh_kernel_radius().unwrap_or(0.0),

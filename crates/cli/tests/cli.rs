@@ -65,11 +65,20 @@ fn check_counts_what_the_emitters_bring_and_warns_of_nothing_simulated() {
 }
 
 #[test]
-fn summary_names_the_caustic_settings() {
+fn summary_names_the_caustic_and_bounced_light_settings() {
     let stdout = checked("glass_sphere.toml");
     assert!(
         stdout.contains("caustics   300000 photons, gather radius 0.01 m"),
         "{stdout}"
+    );
+    // The bundled liquid shots ask for more gather rays than the default 16.
+    assert!(
+        stdout.contains("bounced    100000 global photons, radius 0.03 m, 16 gather rays a pixel"),
+        "{stdout}"
+    );
+    assert!(
+        checked("dam_break.toml").contains("64 gather rays a pixel"),
+        "the dam break's own setting"
     );
 }
 
