@@ -5,8 +5,11 @@
 //! k_s (n+2)/(2π) cosⁿα — plus the ambient term (zero unless the scene sets ambient light); E_R, E_T
 //! are the Fresnel split (mean of s and p, eqs. 3.6–3.9) at dielectric interfaces, total internal
 //! reflection giving E_R = 1, and the material's reflectivity at opaque mirrors. Rays entering a
-//! medium take its tint; every segment inside a medium is attenuated by Beer–Lambert e^(−εcd)
-//! (eq. 3.2) per channel. Shadow rays pass through transparent surfaces, taking their Fresnel
+//! medium take its tint and (n₁/n₂)² (the radiance a refracted ray sees is n₂²/n₁² times what it
+//! brings back out, so a floor under water looks 1/n² darker and glass in air is unchanged);
+//! every segment inside a medium is attenuated by Beer–Lambert e^(−εcd) (eq. 3.2) per channel.
+//! With the photon maps on (`photon`), C_D also holds the caustic light and the final gathers'
+//! bounced light. Shadow rays pass through transparent surfaces, taking their Fresnel
 //! transmission (our addition: it keeps the glass' shadow energy-consistent), tint and absorption.
 //! Area lights are seen by reflected and refracted rays (the highlights of glass and water); an
 //! opaque material with both a Phong lobe and mirror reflectivity sees a light twice, as in the
@@ -492,7 +495,9 @@ impl<R: Recorder> Tracer<'_, R> {
         r
     }
 
-    /// Direct light (Phong eq. 3.4, radiometric) and ambient at `p` seen from direction `v`.
+    /// Direct light (Phong eq. 3.4, radiometric) and ambient at `p` seen from direction `v`,
+    /// with, when the maps are on, the caustic photons' light and the final gathers' bounced
+    /// light (both Lambert).
     /// The four-lane path has a copy of this for speed (`packet::lights4`), pinned to it bit
     /// for bit by tests; change both together.
     #[allow(clippy::too_many_arguments)]

@@ -11,7 +11,8 @@
 //! - [`integrator`]: C = C_D + E_R C_R + E_T C_T (3.11) with radiometric Phong direct light, soft
 //!   shadows (through transparent media, or stopped by them when caustics are on), and the
 //!   thesis' robustness rules; the [`Integrator`] interface, and [`whitted`], its implementation;
-//! - [`photon`]: caustics by photon mapping (emission, map, gather);
+//! - [`photon`]: caustics and bounced light by photon mapping (a caustic map gathered at every
+//!   diffuse hit; a global map read by final-gather rays; the specular walk both share);
 //! - [`render`](mod@render): parallel tiles with atomic checkpoints, resumable; [`film`]: PNG and EXR output;
 //! - [`mesh_gen`]: tessellated spheres for tests and benches.
 //!
@@ -28,8 +29,10 @@
 //! [`render`](mod@render) (`packet` and its child `packet/glass.rs` call each other: a lane group
 //! through glass falls back to the lane shading, which may start a group).
 //! [`World`] holds the scene prepared for tracing and knows nothing of how it is traced.
-//! Caustics ([`photon`]): a photon map built before the pixels, in a fixed order, and read by
-//! the tracer at every diffuse hit.
+//! Caustics and bounced light ([`photon`]): two photon maps built before the pixels, in a fixed
+//! order; the tracer reads the caustic map at every diffuse hit and casts final-gather rays
+//! there that read the global map where they land. Refracted eye and gather rays carry
+//! (n₁/n₂)² of the radiance they see (radiance over n² is what a ray keeps).
 //!
 //! The measurements behind the hot paths (instruction counts, what was tried and not kept) are
 //! in `docs/performance.md ("Renderer log")`; the instruction count of the glass-sphere frame is
