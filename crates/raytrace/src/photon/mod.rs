@@ -10,7 +10,7 @@
 //! - Bounced light ([`global`]): photons leave the lights in all directions, bounce between
 //!   diffuse surfaces by Russian roulette and are stored at every one; final-gather rays from
 //!   the eye paths' diffuse hits read the map's precomputed irradiance where they land.
-//! - [`walk`]: how photons and gather rays go through glass and liquid — Fresnel reflection or
+//! - `walk`: how photons and gather rays go through glass and liquid — Fresnel reflection or
 //!   refraction chosen by Russian roulette, total internal reflection, tint on entering a
 //!   medium, Beer–Lambert absorption e^(−σd) along every segment, opaque mirrors;
 //! - [`map`]: photons in a hashed grid, built in photon order, so a map (and the image) is the
