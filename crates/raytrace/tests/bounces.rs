@@ -127,3 +127,32 @@ fn the_global_map_of_a_closed_room_stays_small_and_keeps_the_lights_power() {
     assert!((power / want - 1.0).abs() < 0.01, "{power} W");
     assert!(map.bytes() < 200_000_000, "{} bytes", map.bytes());
 }
+
+#[test]
+fn bounced_light_is_the_same_bytes_for_any_number_of_threads() {
+    // The photons' streams are their indices, the gathers' the bits of their points, and a
+    // group's irradiance is a pure function of its photons, whichever thread asks first.
+    let scene = furnace(0.5, true);
+    let world = World::new(&scene, &[]).expect("world");
+    let job = RenderJob::from_world(&world);
+    let on = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("pool")
+            .install(
+                || match render(&world, &job, None, &|_| {}).expect("render") {
+                    RenderOutcome::Complete { film, .. } => film,
+                    RenderOutcome::Incomplete { .. } => panic!("incomplete"),
+                },
+            )
+    };
+    let one = on(1);
+    for threads in [2, 3, 8] {
+        assert_eq!(on(threads), one, "{threads} threads");
+    }
+    // And the bounced light is there: twice the direct light at albedo 0.5.
+    let (all, _) = mean_and_spread(&one);
+    let (direct, _) = mean_and_spread(&image(&furnace(0.5, false)));
+    assert!((all / direct - 2.0).abs() < 0.02, "{all} against {direct}");
+}
