@@ -326,7 +326,7 @@ pub fn estimate(scene: &Scene) -> MemoryEstimate {
     // A fluid surface has about as many triangles as a frame has surface cells: a few per
     // particle on the surface; count two per particle, the worst case of a thin sheet.
     let triangles = 2.0 * per_frame * refine;
-    let render = vec![
+    let mut render = vec![
         Part {
             what: format!(
                 "{}×{} image × {BYTES_PER_PIXEL:.0} B",
@@ -359,7 +359,6 @@ pub fn estimate(scene: &Scene) -> MemoryEstimate {
             advice: driver.3.clone(),
         },
     ];
-    let mut render = render;
     if r.caustics {
         render.push(Part {
             what: format!(

@@ -233,3 +233,28 @@ fn photon_settings_are_checked_and_default_on() {
     let off = format!("{BASE}\n[render]\ncaustics = false\nphotons = 0\n");
     assert!(parse_scene(&off, Path::new("ok.toml")).is_ok());
 }
+
+#[test]
+fn bounced_light_settings_are_checked_and_default_on() {
+    let scene = parse_scene(BASE, Path::new("ok.toml")).expect("valid");
+    let r = &scene.render;
+    assert!(r.indirect);
+    assert_eq!(
+        (r.global_photons, r.global_radius, r.gather_rays),
+        (100_000, 0.03, 16)
+    );
+    let text = format!(
+        "{BASE}\n[render]\nglobal_photons = 3000000\nglobal_radius = 0.0\ngather_rays = 0\n"
+    );
+    let p = problems(&text).join("\n");
+    for want in [
+        "render.global_photons = 3000000: must lie in 1..=2000000",
+        "render.global_radius = 0: must be positive",
+        "render.gather_rays = 0: must lie in 1..=4096",
+    ] {
+        assert!(p.contains(want), "{want} in {p}");
+    }
+    // Neither photons nor gathers are needed with bounced light off.
+    let off = format!("{BASE}\n[render]\nindirect = false\nglobal_photons = 0\ngather_rays = 0\n");
+    assert!(parse_scene(&off, Path::new("ok.toml")).is_ok());
+}
