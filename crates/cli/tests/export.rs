@@ -169,19 +169,24 @@ fn float_value(block: &str, name: &str) -> f32 {
     block[i..i + block[i..].find('"').unwrap()].parse().unwrap()
 }
 
+/// `liquidsim export RUN --frame FRAME --mitsuba OUT`.
+fn export_frame(run: &Path, frame: u32, out: &Path) {
+    liquidsim(&[
+        "export",
+        run.to_str().unwrap(),
+        "--frame",
+        &frame.to_string(),
+        "--mitsuba",
+        out.to_str().unwrap(),
+    ]);
+}
+
 #[test]
 fn export_of_a_liquid_frame_splits_the_mesh_by_interface_with_the_fluids_optics() {
     let dir = tempfile::tempdir().unwrap();
     let run = two_layer_run(dir.path());
     let out = dir.path().join("mitsuba");
-    liquidsim(&[
-        "export",
-        run.to_str().unwrap(),
-        "--frame",
-        "1",
-        "--mitsuba",
-        out.to_str().unwrap(),
-    ]);
+    export_frame(&run, 1, &out);
     let xml = std::fs::read_to_string(out.join("scene.xml")).unwrap();
     // Camera and lights carried over with our conventions and units.
     assert!(xml.contains("<float name=\"fov\" value=\"45\"/>"), "{xml}");
@@ -401,19 +406,12 @@ fn mitsuba_renders_the_exported_liquid_frame_like_ours() {
     let dir = tempfile::tempdir().unwrap();
     let run = two_layer_run(dir.path());
     let out = dir.path().join("mitsuba");
-    liquidsim(&[
-        "export",
-        run.to_str().unwrap(),
-        "--frame",
-        "1",
-        "--mitsuba",
-        out.to_str().unwrap(),
-    ]);
+    export_frame(&run, 1, &out);
     let xml = out.join("scene.xml");
     let ours = run.join("images/000001.exr");
     // The bottom quarter: the checker floor in front of the tank, lit directly and seen through
-    // nothing. Ours has no light bounced between diffuse surfaces, Mitsuba's volpath has: the
-    // whole image (floor, tank of two liquids, solids) may differ by a little more.
+    // nothing; and the whole image (floor, tank of two liquids, solids), lit also by light
+    // bounced between them (measured −1.1 %).
     let (theirs, mine) = mitsuba_vs_ours(&xml, &ours, 64, 48, 256, [36, 48]);
     let floor = mine / theirs - 1.0;
     let (theirs_all, mine_all) = mitsuba_vs_ours(&xml, &ours, 64, 48, 256, [0, 48]);
@@ -426,7 +424,7 @@ fn mitsuba_renders_the_exported_liquid_frame_like_ours() {
     );
     assert!(floor.abs() < 0.03, "floor: Mitsuba {theirs}, ours {mine}");
     assert!(
-        all.abs() < 0.05,
+        all.abs() < 0.03,
         "whole image: Mitsuba {theirs_all}, ours {mine_all}"
     );
 }
@@ -516,14 +514,7 @@ fn dam_break_frame_matches_mitsuba_volpath_on_the_floor_walls_and_liquid() {
     let run_s = run.to_str().unwrap();
     liquidsim(&["render", run_s, "--frame", "12", "--spp", "64", "--exr"]);
     let out = dir.path().join("mitsuba");
-    liquidsim(&[
-        "export",
-        run_s,
-        "--frame",
-        "12",
-        "--mitsuba",
-        out.to_str().unwrap(),
-    ]);
+    export_frame(&run, 12, &out);
     // Regions by what each pixel's primary rays hit (all 16 test rays the same region; border
     // pixels belong to none): the floor, the two walls, the liquid (and what is seen through
     // it). Mitsuba's volpath at 4096 spp: the region means' own noise, from eight 256-spp

@@ -25,7 +25,7 @@ use liquidsim_scene::rng::Rng;
 
 use crate::geometry::Ray;
 use crate::light::{LightSource, area_term};
-use crate::medium::crossing;
+use crate::medium::{MAX_REJECTIONS, crossing};
 pub use crate::medium::{MediumStack, RAY_EPSILON};
 use crate::optics::{fresnel_dielectric, glossy, reflect, refract, transmittance};
 use crate::photon::{CausticMap, GlobalMap};
@@ -80,8 +80,6 @@ pub(crate) fn gather_coin([s, t]: [f32; 2]) -> f32 {
     x - (x as u32) as f32
 }
 
-/// How many wrong-side liquid faces a ray may skip before it accepts one anyway.
-const MAX_REJECTIONS: u32 = 4;
 /// How many transparent surfaces a shadow ray passes through at most.
 pub(crate) const MAX_SHADOW_CROSSINGS: u32 = 16;
 
@@ -304,9 +302,7 @@ impl<R: Recorder> Tracer<'_, R> {
             if let HitKind::Triangle { slot, .. } = h.kind
                 && rejected < MAX_REJECTIONS
             {
-                let front = ray.dir.dot(world.triangle_normal(slot)) < 0.0;
-                let (f, b) = world.triangle_sides(slot);
-                if (if front { f } else { b }) != medium {
+                if world.side_seen(slot, ray.dir) != medium {
                     rejected += 1;
                     next = world.intersect(ray, h.t + 1e-5, f32::INFINITY, true);
                     continue;

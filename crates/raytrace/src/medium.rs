@@ -8,6 +8,10 @@ use crate::world::{MediumId, Surface};
 /// Offset of secondary ray origins from the surface, in metres.
 pub const RAY_EPSILON: f32 = 1e-4;
 
+/// How many wrong-side liquid faces (seen from a medium the ray is not in, an artefact of
+/// interpolated normals) a ray, photon or gather skips before it accepts one anyway.
+pub(crate) const MAX_REJECTIONS: u32 = 4;
+
 /// A small stack of the media a ray is in (innermost on top); empty means air.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct MediumStack {

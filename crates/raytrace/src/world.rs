@@ -700,6 +700,19 @@ impl World {
     pub fn triangle_normal(&self, slot: u32) -> Vec3 {
         self.slot_prims[slot as usize].tri.normal()
     }
+
+    /// The medium on the side of the triangle in BVH slot `slot` that a ray along `dir` meets
+    /// it from (its front side's when the ray runs against the normal). A ray in another
+    /// medium sees the face from the wrong side.
+    #[inline]
+    pub fn side_seen(&self, slot: u32, dir: Vec3) -> MediumId {
+        let (front, back) = self.triangle_sides(slot);
+        if dir.dot(self.triangle_normal(slot)) < 0.0 {
+            front
+        } else {
+            back
+        }
+    }
 }
 
 fn face_media(s: FaceSides, fluids: usize) -> Result<(MediumId, MediumId), RenderError> {

@@ -140,15 +140,8 @@ fn meet4(world: &World, r4: &Ray4, hits: &Hits4, live: u32, stack: MediumStack) 
             return None;
         };
         // As the scalar test for a face seen from the wrong side: that lane skips it alone.
-        let dir = r4.d.lane(k);
         let (f, b) = world.triangle_sides(slot);
-        if (if dir.dot(world.triangle_normal(slot)) < 0.0 {
-            f
-        } else {
-            b
-        }) != medium
-            || sides.is_some_and(|s| s != (f, b))
-        {
+        if world.side_seen(slot, r4.d.lane(k)) != medium || sides.is_some_and(|s| s != (f, b)) {
             return None;
         }
         sides = Some((f, b));

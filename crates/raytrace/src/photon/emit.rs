@@ -8,7 +8,6 @@
 
 use glam::Vec3;
 use liquidsim_scene::rng::Rng;
-use rayon::prelude::*;
 
 use crate::geometry::{Analytic, Ray};
 use crate::light::LightSource;
@@ -20,8 +19,6 @@ use super::walk::{Step, Walk};
 
 /// Salt of the photon streams (kept apart from the pixels' streams of the same seed).
 const PHOTON_STREAM: u64 = 0x70686f74_6f6e7321;
-/// Photons traced per parallel work item (the unit whose results are concatenated in order).
-const CHUNK: u32 = 4096;
 
 /// A bounding sphere of the transparent objects photons are aimed at.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -145,20 +142,11 @@ pub fn trace_photons(world: &World, count: u32, seed: u64) -> Vec<Photon> {
     if pairs.is_empty() || count == 0 {
         return Vec::new();
     }
-    let chunks: Vec<Vec<Photon>> = (0..count.div_ceil(CHUNK))
-        .into_par_iter()
-        .map(|c| {
-            let mut out = Vec::new();
-            for i in c * CHUNK..((c + 1) * CHUNK).min(count) {
-                let mut rng = Rng::stream(seed ^ PHOTON_STREAM, i as u64);
-                if let Some((ray, power)) = emit(world, &pairs, count, &mut rng) {
-                    trace(world, ray, power, &mut rng, &mut out);
-                }
-            }
-            out
-        })
-        .collect();
-    chunks.concat()
+    super::in_photon_order(count, seed ^ PHOTON_STREAM, |rng, out| {
+        if let Some((ray, power)) = emit(world, &pairs, count, rng) {
+            trace(world, ray, power, rng, out);
+        }
+    })
 }
 
 /// One photon's first ray and power, or `None` when it leaves the back of a one-sided light.

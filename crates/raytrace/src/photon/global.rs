@@ -33,22 +33,19 @@ use std::sync::OnceLock;
 
 use glam::Vec3;
 use liquidsim_scene::rng::{Rng, mix};
-use rayon::prelude::*;
 
 use crate::geometry::Ray;
 use crate::light::LightSource;
 use crate::medium::MediumStack;
 use crate::world::World;
 
-use super::map::{CausticMap, EMPTY, Photon, cell_coord, key, slot};
+use super::map::{CausticMap, EMPTY, Photon, cell_key, slot};
 use super::walk::{Step, Walk, cosine_dir};
 
 /// Salt of the global photons' streams.
 const GLOBAL_STREAM: u64 = 0x676c6f62_616c2121;
 /// Salt of the gather rays' streams.
 const GATHER_STREAM: u64 = 0x67617468_65722121;
-/// Photons traced per parallel work item.
-const CHUNK: u32 = 4096;
 
 /// The global photon map with its precomputed irradiance.
 #[derive(Debug, Clone)]
@@ -63,8 +60,6 @@ pub struct GlobalMap {
     groups: Vec<Group>,
     mask: u64,
     inv_cell: f32,
-    /// Background radiance a gather ray that leaves the scene returns.
-    background: Vec3,
 }
 
 /// The photons of one cell facing one way.
@@ -105,30 +100,17 @@ impl GlobalMap {
             photons,
             s.global_radius,
             s.global_photons,
-            s.background,
         ))
     }
 
     /// The map of `photons` (emitted `emitted` in all) with disc estimates of radius `radius`.
-    pub fn from_photons(
-        photons: Vec<Photon>,
-        radius: f32,
-        emitted: u32,
-        background: Vec3,
-    ) -> GlobalMap {
+    pub fn from_photons(photons: Vec<Photon>, radius: f32, emitted: u32) -> GlobalMap {
         let inv_cell = 1.0 / radius;
-        let cell_of = |p: Vec3| {
-            key(
-                cell_coord(p.x, inv_cell),
-                cell_coord(p.y, inv_cell),
-                cell_coord(p.z, inv_cell),
-            )
-        };
         // Photons by (cell, group), in photon order within each (a stable sort).
         let mut keyed: Vec<(u64, usize, usize)> = photons
             .iter()
             .enumerate()
-            .map(|(i, p)| (cell_of(p.position), group(p.normal), i))
+            .map(|(i, p)| (cell_key(p.position, inv_cell), group(p.normal), i))
             .collect();
         keyed.sort_unstable();
         let mut runs = Vec::new();
@@ -181,7 +163,6 @@ impl GlobalMap {
             groups,
             mask,
             inv_cell,
-            background,
         }
     }
 
@@ -189,11 +170,7 @@ impl GlobalMap {
     /// value of its cell and normal group, or the disc estimate where the cell has none.
     #[inline]
     pub fn irradiance(&self, p: Vec3, n: Vec3) -> Vec3 {
-        let k = key(
-            cell_coord(p.x, self.inv_cell),
-            cell_coord(p.y, self.inv_cell),
-            cell_coord(p.z, self.inv_cell),
-        );
+        let k = cell_key(p, self.inv_cell);
         let mut s = slot(k, self.mask);
         loop {
             let (ck, groups) = &self.table[s];
@@ -291,7 +268,7 @@ impl GlobalMap {
                     let e = self.irradiance(at.p_out, at.n_face);
                     return walk.power * albedo * e * (std::f32::consts::FRAC_1_PI / (1.0 - r));
                 }
-                Step::Escaped => return walk.power * self.background,
+                Step::Escaped => return walk.power * world.settings.background,
                 Step::Lost => return Vec3::ZERO,
             }
         }
@@ -340,26 +317,16 @@ pub fn trace_global(world: &World, count: u32, seed: u64) -> Vec<Photon> {
             acc
         })
         .collect();
-    let chunks: Vec<Vec<Photon>> = (0..count.div_ceil(CHUNK))
-        .into_par_iter()
-        .map(|c| {
-            let mut out = Vec::new();
-            for i in c * CHUNK..((c + 1) * CHUNK).min(count) {
-                let mut rng = Rng::stream(seed ^ GLOBAL_STREAM, i as u64);
-                let x = rng.next_f32();
-                let li = cdf.iter().position(|&c| x < c).unwrap_or(cdf.len() - 1);
-                let prob = powers[li] / total;
-                if prob <= 0.0 {
-                    continue;
-                }
-                let (ray, power) = emit(&world.lights[li], &mut rng);
-                let power = power / (prob * count as f32);
-                trace(world, ray, power, &mut rng, &mut out);
-            }
-            out
-        })
-        .collect();
-    chunks.concat()
+    super::in_photon_order(count, seed ^ GLOBAL_STREAM, |rng, out| {
+        let x = rng.next_f32();
+        let li = cdf.iter().position(|&c| x < c).unwrap_or(cdf.len() - 1);
+        let prob = powers[li] / total;
+        if prob <= 0.0 {
+            return;
+        }
+        let (ray, power) = emit(&world.lights[li], rng);
+        trace(world, ray, power / (prob * count as f32), rng, out);
+    })
 }
 
 /// A photon's first ray and its share of the light's whole power (before dividing by the

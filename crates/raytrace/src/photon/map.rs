@@ -93,6 +93,16 @@ pub(crate) fn cell_coord(x: f32, inv_cell: f32) -> i64 {
     (i - i64::from(t < i as f32)).clamp(-(1 << 20), (1 << 20) - 1)
 }
 
+/// The packed key of the cell (`1 / inv_cell` wide) that holds `p`.
+#[inline]
+pub(crate) fn cell_key(p: Vec3, inv_cell: f32) -> u64 {
+    key(
+        cell_coord(p.x, inv_cell),
+        cell_coord(p.y, inv_cell),
+        cell_coord(p.z, inv_cell),
+    )
+}
+
 /// The packed key of cell `(i, j, k)`.
 #[inline]
 pub(crate) fn key(i: i64, j: i64, k: i64) -> u64 {
@@ -140,19 +150,12 @@ impl CausticMap {
     /// The map of `photons` (emitted `emitted` in all) for gathers of radius `radius`.
     pub fn from_photons(photons: Vec<Photon>, radius: f32, emitted: u32) -> CausticMap {
         let inv_cell = 0.5 / radius;
-        let cell_key = |p: Vec3| {
-            key(
-                cell_coord(p.x, inv_cell),
-                cell_coord(p.y, inv_cell),
-                cell_coord(p.z, inv_cell),
-            )
-        };
         // Sorted by cell, then by photon index: photon order within a cell, whatever the
         // threads that traced them (an unstable sort of unique pairs is a stable sort by cell).
         let mut keyed: Vec<(u64, u32)> = photons
             .iter()
             .enumerate()
-            .map(|(i, p)| (cell_key(p.position), i as u32))
+            .map(|(i, p)| (cell_key(p.position, inv_cell), i as u32))
             .collect();
         keyed.sort_unstable();
         let (mut lo, mut hi) = (Vec3::INFINITY, Vec3::NEG_INFINITY);

@@ -27,3 +27,30 @@ pub(crate) mod walk;
 
 pub use global::GlobalMap;
 pub use map::{CausticMap, Photon};
+
+use liquidsim_scene::rng::Rng;
+use rayon::prelude::*;
+
+/// Photons traced per parallel work item (the unit whose results are concatenated in order).
+const CHUNK: u32 = 4096;
+
+/// Traces photons `0..count` in parallel, photon `i` by `one(&mut its stream, &mut stored)`
+/// with its own stream `Rng::stream(seed, i)`, and returns what they stored in photon order:
+/// the same photons whatever the number of threads.
+fn in_photon_order(
+    count: u32,
+    seed: u64,
+    one: impl Fn(&mut Rng, &mut Vec<Photon>) + Sync,
+) -> Vec<Photon> {
+    let chunks: Vec<Vec<Photon>> = (0..count.div_ceil(CHUNK))
+        .into_par_iter()
+        .map(|c| {
+            let mut out = Vec::new();
+            for i in c * CHUNK..((c + 1) * CHUNK).min(count) {
+                one(&mut Rng::stream(seed, u64::from(i)), &mut out);
+            }
+            out
+        })
+        .collect();
+    chunks.concat()
+}

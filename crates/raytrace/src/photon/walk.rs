@@ -9,14 +9,12 @@ use glam::Vec3;
 use liquidsim_scene::rng::Rng;
 
 use crate::geometry::Ray;
-use crate::medium::{MediumStack, RAY_EPSILON, crossing};
+use crate::medium::{MAX_REJECTIONS, MediumStack, RAY_EPSILON, crossing};
 use crate::optics::{fresnel_dielectric, glossy, reflect, refract, transmittance};
 use crate::world::{HitKind, Surface, World};
 
 /// Specular bounces a walk follows at most.
 pub(crate) const MAX_BOUNCES: u32 = 32;
-/// Wrong-side liquid faces a walk skips at most (as the eye rays, see `integrator`).
-const MAX_REJECTIONS: u32 = 4;
 
 /// Where a walk reached an opaque surface.
 #[derive(Debug, Clone, Copy)]
@@ -90,9 +88,7 @@ impl Walk {
             if let HitKind::Triangle { slot, .. } = hit.kind
                 && rejected < MAX_REJECTIONS
             {
-                let front = ray.dir.dot(world.triangle_normal(slot)) < 0.0;
-                let (f, b) = world.triangle_sides(slot);
-                if (if front { f } else { b }) != medium {
+                if world.side_seen(slot, ray.dir) != medium {
                     rejected += 1;
                     t_min = hit.t + 1e-5;
                     continue;
