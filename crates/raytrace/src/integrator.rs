@@ -301,12 +301,11 @@ impl<R: Recorder> Tracer<'_, R> {
             };
             if let HitKind::Triangle { slot, .. } = h.kind
                 && rejected < MAX_REJECTIONS
+                && world.side_seen(slot, ray.dir) != medium
             {
-                if world.side_seen(slot, ray.dir) != medium {
-                    rejected += 1;
-                    next = world.intersect(ray, h.t + 1e-5, f32::INFINITY, true);
-                    continue;
-                }
+                rejected += 1;
+                next = world.intersect(ray, h.t + 1e-5, f32::INFINITY, true);
+                continue;
             }
             break Some(h);
         };

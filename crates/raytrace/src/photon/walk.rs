@@ -87,12 +87,11 @@ impl Walk {
             };
             if let HitKind::Triangle { slot, .. } = hit.kind
                 && rejected < MAX_REJECTIONS
+                && world.side_seen(slot, ray.dir) != medium
             {
-                if world.side_seen(slot, ray.dir) != medium {
-                    rejected += 1;
-                    t_min = hit.t + 1e-5;
-                    continue;
-                }
+                rejected += 1;
+                t_min = hit.t + 1e-5;
+                continue;
             }
             self.power *= transmittance(world.media[medium as usize].sigma, hit.t);
             let p = ray.at(hit.t);
