@@ -13,6 +13,17 @@ struct F {
     xi: f32,
 }
 
+impl F {
+    /// A fluid of mass `mass` that neither diffuses into others (Φ = 1) nor repels them.
+    fn of_mass(mass: f32) -> F {
+        F {
+            mass,
+            phi: 1.0,
+            xi: 0.0,
+        }
+    }
+}
+
 const W: f32 = 0.12;
 const D: f32 = 0.04;
 const S: f32 = 0.01;
@@ -98,18 +109,7 @@ fn run(scene: &liquidsim_scene::Scene, seconds: f64) -> Solver {
 
 #[test]
 fn heavy_fluid_on_top_sinks_below_the_light_one() {
-    let fluids = [
-        F {
-            mass: 1.0,
-            phi: 1.0,
-            xi: 0.0,
-        },
-        F {
-            mass: 3.0,
-            phi: 1.0,
-            xi: 0.0,
-        },
-    ];
+    let fluids = [F::of_mass(1.0), F::of_mass(3.0)];
     let scene = layered(&fluids, &[0, 1], 0.05, 0.2);
     let s = run(&scene, 2.0);
     let h = mean_heights(&s, 2);
@@ -161,13 +161,9 @@ const FOUR_T: f64 = 3.0;
 
 fn four(order: &[usize]) -> liquidsim_scene::Scene {
     let fluids: Vec<F> = (1..=4)
-        .map(|m| F {
-            mass: m as f32,
-            phi: 1.0,
-            // No repulsion: it acts as an interfacial tension, which can hold a pocket of one
-            // fluid inside another (crate docs).
-            xi: 0.0,
-        })
+        // No repulsion: it acts as an interfacial tension, which can hold a pocket of one
+        // fluid inside another (crate docs).
+        .map(|m| F::of_mass(m as f32))
         .collect();
     layered_with(&fluids, order, 0.05, 0.3, Some(FOUR_H * S))
 }
@@ -311,18 +307,7 @@ fn repulsion_sharpens_the_interface_and_attraction_blurs_it() {
 #[test]
 fn light_fluid_poured_onto_a_heavy_one_ends_on_top() {
     // A heavy pool 4 cm deep; the light fluid falls onto it from 6 cm above.
-    let fluids = [
-        F {
-            mass: 1.0,
-            phi: 1.0,
-            xi: 0.0,
-        },
-        F {
-            mass: 3.0,
-            phi: 1.0,
-            xi: 0.0,
-        },
-    ];
+    let fluids = [F::of_mass(1.0), F::of_mass(3.0)];
     let mut scene = layered(&fluids, &[1], 0.04, 0.25);
     let mut body = scene.bodies[0].clone();
     body.fluid = "f0".into();

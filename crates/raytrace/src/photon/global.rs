@@ -106,7 +106,7 @@ impl GlobalMap {
     /// The map of `photons` (emitted `emitted` in all) with disc estimates of radius `radius`.
     pub fn from_photons(photons: Vec<Photon>, radius: f32, emitted: u32) -> GlobalMap {
         let inv_cell = 1.0 / radius;
-        // Photons by (cell, group), in photon order within each (a stable sort).
+        // Photons by (cell, group), in photon order within each (the index breaks ties).
         let mut keyed: Vec<(u64, usize, usize)> = photons
             .iter()
             .enumerate()

@@ -1,10 +1,10 @@
 //! The caustic photon map: photons in a hashed uniform grid of cells two gather radii wide, so
 //! a gather disc meets at most 2 × 2 × 2 of them (fewer lookups than radius-wide cells, which
 //! meet 27, for 16 r² of photons scanned against 9 r²: the lookups cost more at the default
-//! photon density); the occupied cells sit in an open-addressing
-//! table keyed by their integer coordinates. The grid is built by a stable sort on the cell
-//! keys, which keeps photon order inside a cell: the same photons give the same map, and a
-//! gather sums them in the same order, whatever the number of threads.
+//! photon density); the occupied cells sit in an open-addressing table keyed by their integer
+//! coordinates. The grid is built by sorting (cell key, photon index) pairs, the order of a
+//! stable sort on the cell keys, which keeps photon order inside a cell: the same photons give
+//! the same map, and a gather sums them in the same order, whatever the number of threads.
 
 use glam::Vec3;
 
