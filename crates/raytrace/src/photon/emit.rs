@@ -150,6 +150,7 @@ pub fn trace_photons(world: &World, count: u32, seed: u64) -> Vec<Photon> {
 }
 
 /// One photon's first ray and power, or `None` when it leaves the back of a one-sided light.
+#[inline(always)]
 fn emit(world: &World, pairs: &[Pair], count: u32, rng: &mut Rng) -> Option<(Ray, Vec3)> {
     let x = rng.next_f32();
     let pair = pairs
@@ -197,6 +198,7 @@ fn emit(world: &World, pairs: &[Pair], count: u32, rng: &mut Rng) -> Option<(Ray
 
 /// Follows one photon from `ray` with `power`, storing it at each diffuse surface it reaches
 /// after at least one specular bounce.
+#[inline(always)]
 fn trace(world: &World, ray: Ray, power: Vec3, rng: &mut Rng, out: &mut Vec<Photon>) {
     let mut walk = Walk::new(ray, MediumStack::default(), power);
     while let Step::Landed(at) = walk.next(world, rng) {

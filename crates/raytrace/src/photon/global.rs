@@ -357,6 +357,7 @@ fn emit(light: &LightSource, rng: &mut Rng) -> (Ray, Vec3) {
 }
 
 /// Follows one global photon, storing it at every diffuse surface it reaches.
+#[inline(always)]
 fn trace(world: &World, ray: Ray, power: Vec3, rng: &mut Rng, out: &mut Vec<Photon>) {
     let mut walk = Walk::new(ray, MediumStack::default(), power);
     while let Step::Landed(at) = walk.next(world, rng) {
