@@ -18,6 +18,7 @@ use liquidsim_scene::{Aabb, Scene, Shape};
 use rayon::prelude::*;
 
 use crate::grid::{Grid, cell_of};
+use crate::kernels::NbrCell;
 use crate::lanes::{Soa, SoaPtr};
 use crate::plates::{Plate, Plates};
 
@@ -29,15 +30,120 @@ pub const DEFAULT_BOUNDARY_SPACING: f32 = 1.0;
 /// step's penetration before collisions, far less than the half h of margin).
 pub const KEEP_DEPTH_IN_H: f32 = 1.5;
 
-/// The static boundary particles of a scene, sorted in their own grid.
+/// The owner of the boundary particles lining the domain walls (not a solid).
+pub const WALLS: u32 = u32::MAX;
+
+/// The boundary particles of a scene, sorted in their own grid (cell order), with what each
+/// step computes for them.
 #[derive(Debug, Default, Clone)]
 pub(crate) struct Boundary {
+    /// Positions in metres.
     pub pos: Vec<Vec3A>,
+    /// Velocities in m/s: zero on fixed solids and the walls.
+    pub vel: Vec<Vec3A>,
+    /// The index of the solid each particle lines in the scene's `solids` ([`WALLS`] for the
+    /// domain walls).
+    pub owner: Vec<u32>,
+    /// Density and near density from the other boundary particles (kernel units).
     pub static_rho: Vec<f32>,
     pub static_rho_near: Vec<f32>,
     /// `pos` as a structure of arrays.
     pub soa: Soa,
     pub grid: Grid,
+    /// Each particle's pressure and near pressure at the current step (`docs/solver.md` §8.3).
+    pub pressure: Vec<f32>,
+    pub near_pressure: Vec<f32>,
+    /// Each particle's mass: its nearest fluid's (kept only when fluids differ in mass).
+    pub mass: Vec<f32>,
+    /// The boundary cells the current step's fluid reaches.
+    pub active: ActiveCells,
+}
+
+/// The boundary cells within one cell of fluid at the current step, and the fluid cells around
+/// each.
+#[derive(Debug, Default, Clone)]
+pub(crate) struct ActiveCells {
+    /// Per boundary cell, its place in `cells` (`u32::MAX` when not active).
+    slot: Vec<u32>,
+    /// The active boundary cells, in increasing order.
+    pub cells: Vec<u32>,
+    /// The fluid cells around active cell `cells[k]` are `fluid[fluid_start[k]..fluid_start[k +
+    /// 1]]`, in (z, y, x) order.
+    pub fluid_start: Vec<u32>,
+    pub fluid: Vec<u32>,
+}
+
+impl ActiveCells {
+    /// The boundary cells named in the fluid cells' neighbour lists `nbr` (cells of
+    /// `fluid_grid`), and around each the fluid cells whose lists name it: the relation is
+    /// symmetric, so these are gathered in cell order and put in (z, y, x) order, the order a
+    /// search of the 3×3×3 cells around the boundary cell would find them in. `cursor` is
+    /// scratch.
+    pub fn gather(
+        &mut self,
+        boundary_cells: usize,
+        nbr: &[NbrCell],
+        fluid_grid: &Grid,
+        cursor: &mut Vec<u32>,
+    ) {
+        if self.slot.len() != boundary_cells {
+            self.slot.clear();
+            self.slot.resize(boundary_cells, u32::MAX);
+        }
+        self.cells.clear();
+        for nc in nbr {
+            for &b in &nc.b[..nc.nb as usize] {
+                let slot = &mut self.slot[b as usize];
+                if *slot == u32::MAX {
+                    *slot = 0;
+                    self.cells.push(b);
+                }
+            }
+        }
+        self.cells.sort_unstable();
+        self.fluid_start.clear();
+        self.fluid_start.resize(self.cells.len() + 1, 0);
+        for (k, &b) in self.cells.iter().enumerate() {
+            self.slot[b as usize] = k as u32;
+        }
+        for nc in nbr {
+            for &b in &nc.b[..nc.nb as usize] {
+                self.fluid_start[self.slot[b as usize] as usize + 1] += 1;
+            }
+        }
+        for k in 0..self.cells.len() {
+            self.fluid_start[k + 1] += self.fluid_start[k];
+        }
+        self.fluid
+            .resize(self.fluid_start[self.cells.len()] as usize, 0);
+        cursor.clear();
+        cursor.extend_from_slice(&self.fluid_start[..self.cells.len()]);
+        for (c, nc) in nbr.iter().enumerate() {
+            for &b in &nc.b[..nc.nb as usize] {
+                let at = &mut cursor[self.slot[b as usize] as usize];
+                self.fluid[*at as usize] = c as u32;
+                *at += 1;
+            }
+        }
+        // Cell order is (z, y, x) order unless the hash wraps.
+        let zyx = |&c: &u32| {
+            let p = fluid_grid.cell_coord[c as usize];
+            (p.z, p.y, p.x)
+        };
+        for w in self.fluid_start.windows(2) {
+            let cells = &mut self.fluid[w[0] as usize..w[1] as usize];
+            if !cells.is_sorted_by_key(zyx) {
+                cells.sort_unstable_by_key(zyx);
+            }
+        }
+    }
+
+    /// Marks every boundary cell inactive again (after the step's boundary pass).
+    pub fn release(&mut self) {
+        for &b in &self.cells {
+            self.slot[b as usize] = u32::MAX;
+        }
+    }
 }
 
 /// The lattice lining a half-space: its tangents, layer count and index ranges over `clip`.
@@ -272,123 +378,195 @@ fn line_domain(domain: &Aabb, s: f32, depth: f32, out: &mut Vec<Vec3>) {
     }
 }
 
-impl Boundary {
-    /// Lines the scene's solids (and the domain walls) with boundary particles of spacing `s`,
-    /// ⌈2h/s⌉ layers deep, and precomputes their static densities. Empty when switched off.
-    pub fn build(scene: &Scene, s: f32, h: f32, plates: &Plates) -> Result<Boundary, String> {
-        let sim = &scene.simulation;
-        if !sim.boundary_particles || s.is_nan() || s <= 0.0 || !s.is_finite() {
-            return Ok(Boundary::default());
+/// The lattice points lining the scene's walls and solids, with the owner of each (see
+/// [`Boundary::owner`]), and the fixed shapes lined (`moving[i]`: solid `i` moves).
+///
+/// A fixed solid's points inside a fixed solid lined before it, or outside the walled domain,
+/// are left out. A moving solid is lined whole (it may move into the domain or past other
+/// solids), and nothing is left out for its sake.
+fn line_scene<'a>(
+    scene: &'a Scene,
+    s: f32,
+    h: f32,
+    moving: &[bool],
+) -> Result<(Vec<Vec3>, Vec<u32>, Vec<&'a Shape>), String> {
+    let sim = &scene.simulation;
+    let depth = lining_depth(s, h);
+    let dom = sim.domain;
+    let clip = Aabb::new(dom.min - Vec3::splat(depth), dom.max + Vec3::splat(depth));
+    let everywhere = Aabb::new(Vec3::splat(-f32::MAX), Vec3::splat(f32::MAX));
+    let mut pts = Vec::new();
+    let walls = sim.wall_boundary_particles;
+    if walls {
+        let points = limits::wall_lining_points(&dom, s, depth * 0.999);
+        if !limits::within(points, MAX_LINING_POINTS) {
+            return Err(format!(
+                "simulation.wall_boundary_particles: lining the walls {depth} m deep at \
+                 spacing {s} m takes {points:.2e} lattice points, more than the \
+                 {MAX_LINING_POINTS:.0e} the solver lines the walls with"
+            ));
         }
-        let depth = lining_depth(s, h);
-        let dom = sim.domain;
-        let clip = Aabb::new(dom.min - Vec3::splat(depth), dom.max + Vec3::splat(depth));
-        let mut pts = Vec::new();
-        let walls = sim.wall_boundary_particles;
-        if walls {
-            let points = limits::wall_lining_points(&dom, s, depth * 0.999);
-            if !limits::within(points, MAX_LINING_POINTS) {
-                return Err(format!(
-                    "simulation.wall_boundary_particles: lining the walls {depth} m deep at \
-                     spacing {s} m takes {points:.2e} lattice points, more than the \
-                     {MAX_LINING_POINTS:.0e} the solver lines the walls with"
-                ));
-            }
-            line_domain(&dom, s, depth * 0.999, &mut pts);
+        line_domain(&dom, s, depth * 0.999, &mut pts);
+    }
+    let mut owner = vec![WALLS; pts.len()];
+    if let Some((key, message)) = lining_problems(scene).into_iter().next() {
+        return Err(format!("{key}: {message}"));
+    }
+    let mut lined: Vec<&Shape> = Vec::new();
+    for (i, solid) in scene.solids.iter().enumerate() {
+        if !solid.boundary_particles {
+            continue;
         }
-        if let Some((key, message)) = lining_problems(scene).into_iter().next() {
-            return Err(format!("{key}: {message}"));
+        let moves = moving.get(i).copied().unwrap_or(false);
+        let mut mine = Vec::new();
+        let within = if moves { &everywhere } else { &clip };
+        line_shape(&solid.shape, s, depth * 0.999, within, &mut mine);
+        if let Some(plate) = Plate::of(&solid.shape, h) {
+            // A lining point on the mid-plane would be seen from both sides: each side
+            // gets its own copy, a hair off the plane.
+            let hair = 1e-3 * s;
+            let n = Vec3::from(plate.normal());
+            mine = mine
+                .into_iter()
+                .flat_map(|p| {
+                    let on = plate.height(p.into()).abs() < hair;
+                    let pair = if on {
+                        [Some(p + n * hair), Some(p - n * hair)]
+                    } else {
+                        [Some(p), None]
+                    };
+                    pair.into_iter().flatten()
+                })
+                .collect();
         }
-        let mut lined: Vec<&Shape> = Vec::new();
-        for solid in &scene.solids {
-            if !solid.boundary_particles {
-                continue;
-            }
-            let mut mine = Vec::new();
-            line_shape(&solid.shape, s, depth * 0.999, &clip, &mut mine);
-            if let Some(plate) = Plate::of(&solid.shape, h) {
-                // A lining point on the mid-plane would be seen from both sides: each side
-                // gets its own copy, a hair off the plane.
-                let hair = 1e-3 * s;
-                let n = Vec3::from(plate.normal());
-                mine = mine
-                    .into_iter()
-                    .flat_map(|p| {
-                        let on = plate.height(p.into()).abs() < hair;
-                        let pair = if on {
-                            [Some(p + n * hair), Some(p - n * hair)]
-                        } else {
-                            [Some(p), None]
-                        };
-                        pair.into_iter().flatten()
-                    })
-                    .collect();
-            }
+        let before = pts.len();
+        if moves {
+            pts.extend(mine);
+        } else {
             pts.extend(mine.into_iter().filter(|&p| {
                 (!walls || dom.contains(p)) && !lined.iter().any(|sh| sh.signed_distance(p) < 0.0)
             }));
             lined.push(&solid.shape);
-            if pts.len() > 200_000_000 {
-                return Err(
-                    "solids need more than 2·10⁸ boundary particles; raise the spacing \
-                            or set boundary_particles = false on large solids"
-                        .into(),
-                );
-            }
         }
+        owner.resize(owner.len() + pts.len() - before, i as u32);
+        if pts.len() > 200_000_000 {
+            return Err(
+                "solids need more than 2·10⁸ boundary particles; raise the spacing \
+                        or set boundary_particles = false on large solids"
+                    .into(),
+            );
+        }
+    }
+    Ok((pts, owner, lined))
+}
+
+/// `v` reordered so that element `k` is `v[perm[k]]`.
+fn gathered<T: Copy>(v: &[T], perm: &[u32]) -> Vec<T> {
+    perm.iter().map(|&i| v[i as usize]).collect()
+}
+
+/// The static densities (ρ, ρ_near) of boundary particles `pos` sorted in `grid`: the kernel
+/// sums over the other boundary particles of the same group, a particle of a moving solid
+/// counting only those of its own solid and a fixed one only the fixed ones (so that a solid's
+/// motion leaves them unchanged).
+fn static_densities(
+    pos: &[Vec3A],
+    owner: &[u32],
+    moving: &[bool],
+    grid: &Grid,
+    h: f32,
+    plates: &Plates,
+) -> (Vec<f32>, Vec<f32>) {
+    let inv_h = 1.0 / h;
+    let h2 = h * h;
+    let group = |o: u32| match moving.get(o as usize) {
+        Some(true) => o,
+        _ => WALLS,
+    };
+    let mut static_rho = vec![0f32; pos.len()];
+    let mut static_rho_near = vec![0f32; pos.len()];
+    let any_moving = moving.iter().any(|&m| m);
+    static_rho
+        .par_iter_mut()
+        .zip(static_rho_near.par_iter_mut())
+        .enumerate()
+        .with_min_len(1024)
+        .for_each(|(b, (rho, rhon))| {
+            let pb = pos[b];
+            let mine = group(owner[b]);
+            let c = cell_of(pb, inv_h);
+            let (mut d, mut dn) = (0f32, 0f32);
+            for dz in -1..=1 {
+                for dy in -1..=1 {
+                    for dx in -1..=1 {
+                        let Some(cell) = grid.find(c + IVec3::new(dx, dy, dz)) else {
+                            continue;
+                        };
+                        let (s0, e0) = grid.range(cell);
+                        for o in s0..e0 {
+                            let o = o as usize;
+                            if o == b
+                                || (any_moving && group(owner[o]) != mine)
+                                || plates.hidden(pb, pos[o])
+                            {
+                                continue;
+                            }
+                            let r2 = (pos[o] - pb).length_squared();
+                            if r2 < h2 {
+                                let om = 1.0 - r2.sqrt() * inv_h;
+                                d += om * om;
+                                dn += om * om * om;
+                            }
+                        }
+                    }
+                }
+            }
+            *rho = d;
+            *rhon = dn;
+        });
+    (static_rho, static_rho_near)
+}
+
+impl Boundary {
+    /// Lines the scene's solids (and the domain walls) with boundary particles of spacing `s`,
+    /// ⌈2h/s⌉ layers deep, and precomputes their static densities. Empty when switched off.
+    /// `moving[i]` says whether solid `i` moves (its particles are placed at its rest pose).
+    pub fn build(
+        scene: &Scene,
+        s: f32,
+        h: f32,
+        plates: &Plates,
+        moving: &[bool],
+    ) -> Result<Boundary, String> {
+        let sim = &scene.simulation;
+        if !sim.boundary_particles || s.is_nan() || s <= 0.0 || !s.is_finite() {
+            return Ok(Boundary::default());
+        }
+        let dom = sim.domain;
+        let (pts, owner, lined) = line_scene(scene, s, h, moving)?;
         let inv_h = 1.0 / h;
         let pos: Vec<Vec3A> = pts.into_iter().map(Vec3A::from).collect();
         let coords: Vec<IVec3> = pos.iter().map(|&p| cell_of(p, inv_h)).collect();
         let mut grid = Grid::default();
         let mut perm = Vec::new();
         grid.build(&coords, None, &mut perm);
-        let pos: Vec<Vec3A> = perm.iter().map(|&i| pos[i as usize]).collect();
-        let h2 = h * h;
-        let mut static_rho = vec![0f32; pos.len()];
-        let mut static_rho_near = vec![0f32; pos.len()];
-        let g = &grid;
-        let p = &pos;
-        static_rho
-            .par_iter_mut()
-            .zip(static_rho_near.par_iter_mut())
-            .enumerate()
-            .with_min_len(1024)
-            .for_each(|(b, (rho, rhon))| {
-                let pb = p[b];
-                let c = cell_of(pb, inv_h);
-                let (mut d, mut dn) = (0f32, 0f32);
-                for dz in -1..=1 {
-                    for dy in -1..=1 {
-                        for dx in -1..=1 {
-                            let Some(cell) = g.find(c + IVec3::new(dx, dy, dz)) else {
-                                continue;
-                            };
-                            let (s0, e0) = g.range(cell);
-                            for o in s0..e0 {
-                                if o as usize == b || plates.hidden(pb, p[o as usize]) {
-                                    continue;
-                                }
-                                let r2 = (p[o as usize] - pb).length_squared();
-                                if r2 < h2 {
-                                    let om = 1.0 - r2.sqrt() * inv_h;
-                                    d += om * om;
-                                    dn += om * om * om;
-                                }
-                            }
-                        }
-                    }
-                }
-                *rho = d;
-                *rhon = dn;
-            });
+        let pos = gathered(&pos, &perm);
+        let owner = gathered(&owner, &perm);
+        let (static_rho, static_rho_near) =
+            static_densities(&pos, &owner, moving, &grid, h, plates);
         // The layers deeper than KEEP_DEPTH_IN_H·h below every surface only add to the static
         // densities (done): no fluid particle comes within h of them. Keep the rest, in order.
+        // A moving solid's particles are measured in their own solid only.
         let keep_depth = KEEP_DEPTH_IN_H * h;
         let keep: Vec<bool> = pos
             .par_iter()
+            .zip(owner.par_iter())
             .with_min_len(4096)
-            .map(|&pb| {
+            .map(|(&pb, &o)| {
                 let pb = Vec3::from(pb);
+                if let Some(true) = moving.get(o as usize) {
+                    return -scene.solids[o as usize].shape.signed_distance(pb) < keep_depth;
+                }
                 let mut depth = dom.signed_distance(pb);
                 for sh in &lined {
                     depth = depth.max(-sh.signed_distance(pb));
@@ -396,33 +574,40 @@ impl Boundary {
                 depth < keep_depth
             })
             .collect();
-        let pick = |v: Vec<f32>| -> Vec<f32> {
-            v.into_iter()
-                .zip(&keep)
-                .filter_map(|(x, &k)| k.then_some(x))
-                .collect()
-        };
-        let static_rho = pick(static_rho);
-        let static_rho_near = pick(static_rho_near);
-        let pos: Vec<Vec3A> = pos
-            .into_iter()
-            .zip(&keep)
-            .filter_map(|(x, &k)| k.then_some(x))
+        let kept: Vec<u32> = (0..pos.len() as u32)
+            .filter(|&k| keep[k as usize])
             .collect();
+        let pos = gathered(&pos, &kept);
         let coords: Vec<IVec3> = pos.iter().map(|&p| cell_of(p, inv_h)).collect();
         grid.build(&coords, None, &mut perm);
-        let pos: Vec<Vec3A> = perm.iter().map(|&i| pos[i as usize]).collect();
-        let static_rho: Vec<f32> = perm.iter().map(|&i| static_rho[i as usize]).collect();
-        let static_rho_near: Vec<f32> = perm.iter().map(|&i| static_rho_near[i as usize]).collect();
+        let order: Vec<u32> = perm.iter().map(|&i| kept[i as usize]).collect();
+        let pos = gathered(&pos, &perm);
         let mut soa = Soa::default();
         soa.fill_from(&pos);
+        let n = pos.len();
         Ok(Boundary {
             pos,
+            vel: vec![Vec3A::ZERO; n],
+            owner: gathered(&owner, &order),
             soa,
-            static_rho,
-            static_rho_near,
+            static_rho: gathered(&static_rho, &order),
+            static_rho_near: gathered(&static_rho_near, &order),
             grid,
+            pressure: vec![0.0; n],
+            near_pressure: vec![0.0; n],
+            mass: Vec::new(),
+            active: ActiveCells::default(),
         })
+    }
+
+    /// Keeps a mass per particle (for fluids of different masses), 1 until the first step.
+    pub fn keep_masses(&mut self) {
+        self.mass = vec![1.0; self.len()];
+    }
+
+    /// Approximate heap bytes.
+    pub fn heap_bytes(&self) -> usize {
+        self.grid.heap_bytes() + self.len() * (16 + 16 + 4 + 12 + 4 * 4) + self.mass.capacity() * 4
     }
 
     /// Read-only pointers to the positions as a structure of arrays.

@@ -99,6 +99,7 @@ pub mod springs;
 pub mod state;
 pub mod tension;
 pub mod timestep;
+mod workspace;
 
 pub use error::{Cause, SimError};
 pub use params::{FluidParams, LatticeSums, lattice_sums};

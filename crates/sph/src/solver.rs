@@ -37,12 +37,11 @@ use crate::boundary::{Boundary, DEFAULT_BOUNDARY_SPACING};
 use crate::collide::{Collider, collide_domain, collide_solid};
 use crate::emit::{self, Arrivals, Arrived};
 use crate::error::{Cause, SimError};
-use crate::grid::{Colouring, Grid, SharedMut, cell_of};
+use crate::grid::{Colouring, SharedMut, cell_of};
 use crate::kernels::{
     BoundaryCtx, NbrCell, RelaxCtx, Scratch, TensionLanes, TensionRelax, ViscosityCtx,
     wide_available,
 };
-use crate::lanes::Soa;
 use crate::pairs::PairTable;
 use crate::params::FluidParams;
 use crate::particles::{Particles, resize_tight};
@@ -50,6 +49,7 @@ use crate::plates::Plates;
 use crate::springs::{Spring, SpringStore, plastic_update};
 use crate::tension::{self, PrepareCtx, Tension};
 use crate::timestep::{self, StepRule};
+use crate::workspace::Workspace;
 
 /// Mean density error (fraction) beyond which a run is declared exploded.
 pub const DENSITY_ERROR_LIMIT: f64 = 0.5;
@@ -126,16 +126,10 @@ pub struct Solver {
     fluids: Vec<FluidParams>,
     /// The fluid–fluid coefficients (thesis eqs. 2.22–2.24).
     pairs: PairTable,
-    /// Per cell, whether its 3×3×3 neighbourhood holds more than one fluid (kept only when the
-    /// pair table is not trivial).
-    mixed: Vec<bool>,
-    /// Each particle's mass, in cell order (kept only when the pair table is not trivial).
-    mass: Vec<f32>,
     /// Surface tension and adhesion (off unless a fluid has surface tension).
     tension: Tension,
     /// Thin plates, and per cell whether it is within reach of one.
     plates: Plates,
-    near_plate: Vec<bool>,
     h: f32,
     inv_h: f32,
     gravity: Vec3A,
@@ -150,39 +144,15 @@ pub struct Solver {
     use_viscosity: bool,
     /// The fluid particles, in cell order.
     p: Particles,
-    /// Positions and velocities as structures of arrays during the colour sweeps.
-    sp: Soa,
-    sv: Soa,
     springs: SpringStore,
     time: f64,
     steps: u64,
     frame: u64,
     rng_state: u64,
-    // Boundary particles.
+    /// The boundary particles.
     boundary: Boundary,
-    b_p: Vec<f32>,
-    b_pn: Vec<f32>,
-    /// Each boundary particle's mass: its nearest fluid's (fluids of different mass only).
-    b_m: Vec<f32>,
-    /// Per boundary cell, its place in `b_active` (`u32::MAX` when not active).
-    b_slot: Vec<u32>,
-    /// The boundary cells within one cell of fluid, in increasing order.
-    b_active: Vec<u32>,
-    /// The fluid cells around active boundary cell `b_active[k]` are
-    /// `b_fluid[b_fluid_start[k]..b_fluid_start[k + 1]]`, in (z, y, x) order.
-    b_fluid_start: Vec<u32>,
-    b_fluid: Vec<u32>,
-    // Scratch.
-    grid: Grid,
-    coords: Vec<IVec3>,
-    perm: Vec<u32>,
-    slot_cell: Vec<u32>,
-    colours: Colouring,
-    pool: Vec<Mutex<Scratch>>,
-    nbr: Vec<NbrCell>,
-    scratch3: Vec<Vec3A>,
-    scratch_u32: Vec<u32>,
-    scratch_u16: Vec<u16>,
+    /// What each step rebuilds: the neighbour grid and lists, colour classes, scratch.
+    ws: Workspace,
     times: PhaseTimes,
     /// Whether the neighbour kernels run on AVX2 (same results as the portable ones).
     wide: bool,
@@ -238,7 +208,9 @@ impl Solver {
         let min_s = fluids.iter().map(|f| f.spacing).fold(f32::MAX, f32::min);
         let bs = min_s * sim.boundary_spacing.unwrap_or(DEFAULT_BOUNDARY_SPACING);
         let plates = Plates::new(scene, h);
-        let boundary = Boundary::build(scene, bs, h, &plates).map_err(SimError::Scene)?;
+        let moving = vec![false; scene.solids.len()];
+        let mut boundary =
+            Boundary::build(scene, bs, h, &plates, &moving).map_err(SimError::Scene)?;
         let base_dt = sim.base_time_step();
         if base_dt.is_nan() || base_dt <= 0.0 || !base_dt.is_finite() {
             return Err(SimError::Scene(format!(
@@ -254,30 +226,23 @@ impl Solver {
             })
             .collect();
         let n = frame.len();
-        let nb = boundary.len();
         let mut springs = SpringStore::new();
         if sim.springs {
             springs.ensure_particles(n);
         }
-        let bcells = boundary.grid.cells();
         if let Some(p) = emit::problems(scene).first() {
             return Err(SimError::Scene(format!("{}: {}", p.key, p.message)));
         }
         let arrivals = Arrivals::new(scene);
         let pairs = PairTable::new(&fluids);
         let tension = Tension::new(&fluids, &pairs, h, bs);
+        if !pairs.is_trivial() {
+            boundary.keep_masses();
+        }
         Ok(Solver {
             tension,
-            b_m: if pairs.is_trivial() {
-                Vec::new()
-            } else {
-                vec![1.0; nb]
-            },
             pairs,
-            mixed: Vec::new(),
-            mass: Vec::new(),
             plates,
-            near_plate: Vec::new(),
             fluids,
             h,
             inv_h: 1.0 / h,
@@ -292,30 +257,13 @@ impl Solver {
             use_relaxation: sim.density_relaxation,
             use_viscosity: sim.viscosity,
             p: Particles::from_frame(frame),
-            sp: Soa::default(),
-            sv: Soa::default(),
             springs,
             time: frame.time,
             steps: 0,
             frame: frame.frame,
             rng_state: sim.seed,
             boundary,
-            b_p: vec![0.0; nb],
-            b_pn: vec![0.0; nb],
-            b_slot: vec![u32::MAX; bcells],
-            b_active: Vec::new(),
-            b_fluid_start: Vec::new(),
-            b_fluid: Vec::new(),
-            grid: Grid::default(),
-            coords: Vec::new(),
-            perm: Vec::new(),
-            slot_cell: Vec::new(),
-            colours: Colouring::default(),
-            pool: Vec::new(),
-            nbr: Vec::new(),
-            scratch3: Vec::new(),
-            scratch_u32: Vec::new(),
-            scratch_u16: Vec::new(),
+            ws: Workspace::default(),
             times: PhaseTimes::default(),
             wide: wide_available(),
             scene: (!arrivals.is_empty()).then(|| Box::new(scene.clone())),
@@ -398,22 +346,9 @@ impl Solver {
     /// Approximate heap bytes held by the solver (particles, grid, boundary, springs).
     pub fn memory_bytes(&self) -> usize {
         self.p.heap_bytes()
-            + self.coords.capacity() * 12
-            + self.perm.capacity() * 4
-            + self.scratch3.capacity() * 16
-            + self.scratch_u32.capacity() * 4
-            + self.scratch_u16.capacity() * 2
-            + self.nbr.capacity() * std::mem::size_of::<NbrCell>()
-            + self.grid.heap_bytes()
-            + self.colours.heap_bytes()
-            + self.sp.heap_bytes()
-            + self.sv.heap_bytes()
-            + self.boundary.grid.heap_bytes()
-            + self.boundary.len() * (16 + 12 + 4 * 4)
+            + self.ws.heap_bytes()
+            + self.boundary.heap_bytes()
             + self.springs.heap_bytes()
-            + self.mass.capacity() * 4
-            + self.mixed.capacity()
-            + self.b_m.capacity() * 4
             + self.tension.heap_bytes()
     }
 
@@ -590,13 +525,13 @@ impl Solver {
         let viscous =
             self.use_viscosity && self.fluids.iter().any(|f| f.sigma > 0.0 || f.beta > 0.0);
         if viscous || self.tension.on {
-            self.sp.fill_from(&self.p.pos);
-            self.sv.fill_from(&self.p.vel);
+            self.ws.sp.fill_from(&self.p.pos);
+            self.ws.sv.fill_from(&self.p.vel);
             if self.tension.on && !self.tension.fresh {
                 self.surface_tension_prepare();
             }
             self.viscosity(dtf, viscous);
-            self.sv.write_to(&mut self.p.vel);
+            self.ws.sv.write_to(&mut self.p.vel);
         }
         let t3 = Instant::now();
         self.p.prev.clone_from(&self.p.pos);
@@ -612,10 +547,10 @@ impl Solver {
         }
         let t5 = Instant::now();
         if self.use_relaxation {
-            self.sp.fill_from(&self.p.pos);
+            self.ws.sp.fill_from(&self.p.pos);
             self.boundary_pressures();
             self.relax(dtf);
-            self.sp.write_to(&mut self.p.pos);
+            self.ws.sp.write_to(&mut self.p.pos);
             // Its densities and normals serve the next step's surface forces.
             self.tension.fresh = self.tension.on;
         }
@@ -774,19 +709,21 @@ impl Solver {
     fn neighbour_search(&mut self, dt: f32) {
         let inv_h = self.inv_h;
         let n = self.p.pos.len();
-        resize_tight(&mut self.coords, n, IVec3::ZERO);
-        self.coords
+        resize_tight(&mut self.ws.coords, n, IVec3::ZERO);
+        self.ws
+            .coords
             .par_iter_mut()
             .zip(self.p.pos.par_iter().zip(self.p.vel.par_iter()))
             .with_min_len(4096)
             .for_each(|(c, (p, v))| *c = cell_of(*p + *v * dt, inv_h));
-        self.grid
-            .build(&self.coords, Some(&self.p.index_of), &mut self.perm);
-        let perm = &self.perm;
-        permute(&mut self.p.pos, perm, &mut self.scratch3);
-        permute(&mut self.p.vel, perm, &mut self.scratch3);
-        permute(&mut self.p.fluid, perm, &mut self.scratch_u16);
-        permute(&mut self.p.id, perm, &mut self.scratch_u32);
+        self.ws
+            .grid
+            .build(&self.ws.coords, Some(&self.p.index_of), &mut self.ws.perm);
+        let perm = &self.ws.perm;
+        permute(&mut self.p.pos, perm, &mut self.ws.scratch3);
+        permute(&mut self.p.vel, perm, &mut self.ws.scratch3);
+        permute(&mut self.p.fluid, perm, &mut self.ws.scratch_u16);
+        permute(&mut self.p.id, perm, &mut self.ws.scratch_u32);
         if self.tension.on {
             // The last relaxation's densities and normals follow their particles.
             self.tension.reorder(perm, &self.p.fluid, &self.p.rho);
@@ -802,12 +739,12 @@ impl Solver {
                 unsafe { *idx.at(id as usize) = k as u32 };
             });
         resize_tight(&mut self.p.rho, n, 0.0);
-        self.colours.build(&self.grid);
-        let cells = self.grid.cells();
+        self.ws.colours.build(&self.ws.grid);
+        let cells = self.ws.grid.cells();
         if self.use_springs {
-            resize_tight(&mut self.slot_cell, n, 0);
-            let sc = SharedMut(self.slot_cell.as_mut_ptr());
-            let grid = &self.grid;
+            resize_tight(&mut self.ws.slot_cell, n, 0);
+            let sc = SharedMut(self.ws.slot_cell.as_mut_ptr());
+            let grid = &self.ws.grid;
             (0..cells as u32)
                 .into_par_iter()
                 .with_min_len(256)
@@ -823,23 +760,30 @@ impl Solver {
         if !self.pairs.is_trivial() {
             self.mark_mixed_cells();
             let (fluids, fluid) = (&self.fluids, &self.p.fluid);
-            self.mass.clear();
-            self.mass
+            self.ws.mass.clear();
+            self.ws
+                .mass
                 .extend(fluid.iter().map(|&f| fluids[f as usize].mass));
         }
         if !self.plates.is_empty() {
             let (plates, h) = (&self.plates, self.h);
-            self.near_plate.clear();
-            self.near_plate
-                .extend(self.grid.cell_coord.iter().map(|&c| plates.near_cell(c, h)));
+            self.ws.near_plate.clear();
+            self.ws.near_plate.extend(
+                self.ws
+                    .grid
+                    .cell_coord
+                    .iter()
+                    .map(|&c| plates.near_cell(c, h)),
+            );
         }
     }
 
     /// Marks the cells whose neighbour ranges hold particles of more than one fluid.
     fn mark_mixed_cells(&mut self) {
-        resize_tight(&mut self.mixed, self.grid.cells(), false);
-        let (nbr, fluid) = (&self.nbr, &self.p.fluid);
-        self.mixed
+        resize_tight(&mut self.ws.mixed, self.ws.grid.cells(), false);
+        let (nbr, fluid) = (&self.ws.nbr, &self.p.fluid);
+        self.ws
+            .mixed
             .par_iter_mut()
             .zip(nbr.par_iter())
             .with_min_len(256)
@@ -859,15 +803,16 @@ impl Solver {
 
     /// Each cell's neighbour ranges: fluid point ranges merged where contiguous, boundary cells.
     fn neighbour_cells(&mut self) {
-        let cells = self.grid.cells();
-        resize_tight(&mut self.nbr, cells, NbrCell::default());
-        let grid = &self.grid;
+        let cells = self.ws.grid.cells();
+        resize_tight(&mut self.ws.nbr, cells, NbrCell::default());
+        let grid = &self.ws.grid;
         let bgrid = &self.boundary.grid;
         let has_boundary = self.boundary.len() > 0;
         // Cells in runs of 64; within a run, a cell that follows its x-neighbour takes two
         // thirds of its 3×3 rows of cells from it and looks up only the new column.
         const RUN: usize = 64;
-        self.nbr
+        self.ws
+            .nbr
             .par_chunks_mut(RUN)
             .enumerate()
             .for_each(|(run, ncs)| {
@@ -993,14 +938,14 @@ impl Solver {
         let ctx = PrepareCtx {
             h2: self.h * self.h,
             inv_h: self.inv_h,
-            grid: &self.grid,
-            nbr: &self.nbr,
+            grid: &self.ws.grid,
+            nbr: &self.ws.nbr,
             fluid: &self.p.fluid,
-            pos: self.sp.ptr(),
+            pos: self.ws.sp.ptr(),
             bgrid: &self.boundary.grid,
             bpos: self.boundary.soa_ptr(),
             plates: (!self.plates.is_empty()).then_some(&self.plates),
-            near_plate: &self.near_plate,
+            near_plate: &self.ws.near_plate,
             wide: self.wide,
         };
         tension::prepare(&mut self.tension, &ctx);
@@ -1014,12 +959,12 @@ impl Solver {
             h2: self.h * self.h,
             inv_h: self.inv_h,
             half_dt: 0.5 * dt,
-            grid: &self.grid,
-            nbr: &self.nbr,
+            grid: &self.ws.grid,
+            nbr: &self.ws.nbr,
             fluid: &self.p.fluid,
             fluids: &self.fluids,
-            pos: self.sp.ptr(),
-            vel: self.sv.ptr(),
+            pos: self.ws.sp.ptr(),
+            vel: self.ws.sv.ptr(),
             rev: self.steps % 2 == 1,
             wide: self.wide,
             uniform: self
@@ -1027,7 +972,7 @@ impl Solver {
                 .iter()
                 .all(|f| f.sigma == self.fluids[0].sigma && f.beta == self.fluids[0].beta),
             plates: (!self.plates.is_empty()).then_some(&self.plates),
-            near_plate: &self.near_plate,
+            near_plate: &self.ws.near_plate,
             tension: self.tension.on.then(|| TensionLanes {
                 rho: &self.tension.rho,
                 normal: self.tension.normal.ptr_const(),
@@ -1039,9 +984,12 @@ impl Solver {
         };
         // SAFETY: the sweep gives each task an exclusive 3×3×3 neighbourhood; positions are
         // only read.
-        Self::sweep(&self.colours, &mut self.pool, ctx.rev, |cell, sc| unsafe {
-            ctx.cell(cell, sc)
-        });
+        Self::sweep(
+            &self.ws.colours,
+            &mut self.ws.pool,
+            ctx.rev,
+            |cell, sc| unsafe { ctx.cell(cell, sc) },
+        );
     }
 
     /// Spring plasticity (Clavet Algorithm 4) then spring displacements (Algorithm 3).
@@ -1056,8 +1004,8 @@ impl Solver {
             let index_of = &self.p.index_of;
             let fluid = &self.p.fluid;
             let fluids = &self.fluids;
-            let nbr = &self.nbr;
-            let slot_cell = &self.slot_cell;
+            let nbr = &self.ws.nbr;
+            let slot_cell = &self.ws.slot_cell;
             let plates = &self.plates;
             self.springs
                 .lists_mut()
@@ -1136,88 +1084,41 @@ impl Solver {
         if self.boundary.len() == 0 {
             return;
         }
-        self.b_active.clear();
-        for nc in &self.nbr {
-            for &b in &nc.b[..nc.nb as usize] {
-                let slot = &mut self.b_slot[b as usize];
-                if *slot == u32::MAX {
-                    *slot = 0;
-                    self.b_active.push(b);
-                }
-            }
-        }
-        self.b_active.sort_unstable();
-        // The fluid cells around each active boundary cell: those whose lists name it (the
-        // relation is symmetric), gathered in cell order and put in (z, y, x) order, which is
-        // the order a search of the 3×3×3 cells around it would find them in.
-        self.b_fluid_start.clear();
-        self.b_fluid_start.resize(self.b_active.len() + 1, 0);
-        for (k, &b) in self.b_active.iter().enumerate() {
-            self.b_slot[b as usize] = k as u32;
-        }
-        for nc in &self.nbr {
-            for &b in &nc.b[..nc.nb as usize] {
-                self.b_fluid_start[self.b_slot[b as usize] as usize + 1] += 1;
-            }
-        }
-        for k in 0..self.b_active.len() {
-            self.b_fluid_start[k + 1] += self.b_fluid_start[k];
-        }
-        self.b_fluid
-            .resize(self.b_fluid_start[self.b_active.len()] as usize, 0);
-        self.scratch_u32.clear();
-        self.scratch_u32
-            .extend_from_slice(&self.b_fluid_start[..self.b_active.len()]);
-        for (c, nc) in self.nbr.iter().enumerate() {
-            for &b in &nc.b[..nc.nb as usize] {
-                let at = &mut self.scratch_u32[self.b_slot[b as usize] as usize];
-                self.b_fluid[*at as usize] = c as u32;
-                *at += 1;
-            }
-        }
-        // Cell order is (z, y, x) order unless the hash wraps.
-        let zyx = |&c: &u32| {
-            let p = self.grid.cell_coord[c as usize];
-            (p.z, p.y, p.x)
-        };
-        for w in self.b_fluid_start.windows(2) {
-            let cells = &mut self.b_fluid[w[0] as usize..w[1] as usize];
-            if !cells.is_sorted_by_key(zyx) {
-                cells.sort_unstable_by_key(zyx);
-            }
-        }
+        let cells = self.boundary.grid.cells();
+        let active = &mut self.boundary.active;
+        active.gather(cells, &self.ws.nbr, &self.ws.grid, &mut self.ws.scratch_u32);
         let ctx = BoundaryCtx {
             h2: self.h * self.h,
             inv_h: self.inv_h,
             // Near density matters only for cohesive fluids (water's near pressure is 0).
             near: self.fluids.iter().any(|f| !f.clamp_pressure),
+            bp: SharedMut(self.boundary.pressure.as_mut_ptr()),
+            bpn: SharedMut(self.boundary.near_pressure.as_mut_ptr()),
+            bm: SharedMut(self.boundary.mass.as_mut_ptr()),
             bd: &self.boundary,
-            grid: &self.grid,
-            pos: self.sp.ptr(),
+            grid: &self.ws.grid,
+            pos: self.ws.sp.ptr(),
             fluid: &self.p.fluid,
             fluids: &self.fluids,
-            bp: SharedMut(self.b_p.as_mut_ptr()),
-            bpn: SharedMut(self.b_pn.as_mut_ptr()),
             wide: self.wide,
             masses: !self.pairs.is_trivial(),
-            bm: SharedMut(self.b_m.as_mut_ptr()),
-            mass: &self.mass,
+            mass: &self.ws.mass,
             plates: (!self.plates.is_empty()).then_some(&self.plates),
         };
-        let (start, around) = (&self.b_fluid_start, &self.b_fluid);
-        self.b_active
+        let active = &self.boundary.active;
+        let (start, around) = (&active.fluid_start, &active.fluid);
+        active
+            .cells
             .par_iter()
             .enumerate()
             .with_min_len(16)
-            // SAFETY: boundary cells in `b_active` are distinct; fluid positions are only
+            // SAFETY: the active boundary cells are distinct; fluid positions are only
             // read in this phase.
             .for_each_init(Default::default, |bufs, (k, &bc)| unsafe {
                 let cells = &around[start[k] as usize..start[k + 1] as usize];
                 ctx.cell(bc, cells, bufs)
             });
-        for &b in &self.b_active {
-            self.b_slot[b as usize] = u32::MAX;
-        }
+        self.boundary.active.release();
     }
 
     /// Double density relaxation (Clavet Algorithm 2, thesis eqs. 2.5–2.9) with boundary
@@ -1240,23 +1141,23 @@ impl Solver {
             half: 0.5 * dt * dt,
             // Near density matters only for cohesive fluids (water's near pressure is 0).
             near: self.fluids.iter().any(|f| !f.clamp_pressure),
-            grid: &self.grid,
-            nbr: &self.nbr,
+            grid: &self.ws.grid,
+            nbr: &self.ws.nbr,
             fluid: &self.p.fluid,
             fluids: &self.fluids,
             bd,
             bpos: bd.soa_ptr(),
-            b_p: &self.b_p,
-            b_pn: &self.b_pn,
-            b_m: &self.b_m,
-            pos: self.sp.ptr(),
+            b_p: &bd.pressure,
+            b_pn: &bd.near_pressure,
+            b_m: &bd.mass,
+            pos: self.ws.sp.ptr(),
             rho_out: SharedMut(self.p.rho.as_mut_ptr()),
             rev: self.steps % 2 == 1,
             wide: self.wide,
             pairs: (!self.pairs.is_trivial()).then_some(&self.pairs),
-            mixed: &self.mixed,
+            mixed: &self.ws.mixed,
             plates: (!self.plates.is_empty()).then_some(&self.plates),
-            near_plate: &self.near_plate,
+            near_plate: &self.ws.near_plate,
             normal_out: self.tension.on.then(|| TensionRelax {
                 normal: self.tension.normal.ptr(),
                 scale: &self.tension.normal_scale,
@@ -1264,9 +1165,12 @@ impl Solver {
             }),
         };
         // SAFETY: the sweep gives each task an exclusive 3×3×3 neighbourhood.
-        Self::sweep(&self.colours, &mut self.pool, ctx.rev, |cell, sc| unsafe {
-            ctx.cell(cell, sc)
-        });
+        Self::sweep(
+            &self.ws.colours,
+            &mut self.ws.pool,
+            ctx.rev,
+            |cell, sc| unsafe { ctx.cell(cell, sc) },
+        );
     }
 
     /// Velocity from the position change, then collisions; returns the number of escaped
