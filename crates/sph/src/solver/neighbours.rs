@@ -1,0 +1,237 @@
+//! The neighbour search (`docs/solver.md` §12): the grid of the predicted positions, the
+//! reordering of the particle arrays into cell order, each cell's neighbour ranges, and the
+//! colour-class sweep the Gauss–Seidel phases run on.
+
+use rayon::prelude::*;
+
+use super::*;
+
+impl Solver {
+    /// Builds the grid on the predicted positions, reorders the particle arrays into cell order
+    /// and gathers each cell's neighbour ranges.
+    pub(super) fn neighbour_search(&mut self, dt: f32) {
+        let inv_h = self.inv_h;
+        let n = self.p.pos.len();
+        resize_tight(&mut self.ws.coords, n, IVec3::ZERO);
+        self.ws
+            .coords
+            .par_iter_mut()
+            .zip(self.p.pos.par_iter().zip(self.p.vel.par_iter()))
+            .with_min_len(4096)
+            .for_each(|(c, (p, v))| *c = cell_of(*p + *v * dt, inv_h));
+        self.ws
+            .grid
+            .build(&self.ws.coords, Some(&self.p.index_of), &mut self.ws.perm);
+        let perm = &self.ws.perm;
+        permute(&mut self.p.pos, perm, &mut self.ws.scratch3);
+        permute(&mut self.p.vel, perm, &mut self.ws.scratch3);
+        permute(&mut self.p.fluid, perm, &mut self.ws.scratch_u16);
+        permute(&mut self.p.id, perm, &mut self.ws.scratch_u32);
+        if self.tension.on {
+            // The last relaxation's densities and normals follow their particles.
+            self.tension.reorder(perm, &self.p.fluid, &self.p.rho);
+        }
+        let idx = SharedMut(self.p.index_of.as_mut_ptr());
+        self.p
+            .id
+            .par_iter()
+            .enumerate()
+            .with_min_len(8192)
+            .for_each(|(k, &id)| {
+                // SAFETY: `id` is a permutation of 0..n, so every slot is written once.
+                unsafe { *idx.at(id as usize) = k as u32 };
+            });
+        resize_tight(&mut self.p.rho, n, 0.0);
+        self.ws.colours.build(&self.ws.grid);
+        let cells = self.ws.grid.cells();
+        if self.use_springs {
+            resize_tight(&mut self.ws.slot_cell, n, 0);
+            let sc = SharedMut(self.ws.slot_cell.as_mut_ptr());
+            let grid = &self.ws.grid;
+            (0..cells as u32)
+                .into_par_iter()
+                .with_min_len(256)
+                .for_each(|c| {
+                    let (s, e) = grid.range(c);
+                    for k in s..e {
+                        // SAFETY: cell ranges are disjoint.
+                        unsafe { *sc.at(k as usize) = c };
+                    }
+                });
+        }
+        self.neighbour_cells();
+        if !self.pairs.is_trivial() {
+            self.mark_mixed_cells();
+            let (fluids, fluid) = (&self.fluids, &self.p.fluid);
+            self.ws.mass.clear();
+            self.ws
+                .mass
+                .extend(fluid.iter().map(|&f| fluids[f as usize].mass));
+        }
+        if !self.plates.is_empty() {
+            let (plates, h) = (&self.plates, self.h);
+            self.ws.near_plate.clear();
+            self.ws.near_plate.extend(
+                self.ws
+                    .grid
+                    .cell_coord
+                    .iter()
+                    .map(|&c| plates.near_cell(c, h)),
+            );
+        }
+    }
+
+    /// Marks the cells whose neighbour ranges hold particles of more than one fluid.
+    pub(super) fn mark_mixed_cells(&mut self) {
+        resize_tight(&mut self.ws.mixed, self.ws.grid.cells(), false);
+        let (nbr, fluid) = (&self.ws.nbr, &self.p.fluid);
+        self.ws
+            .mixed
+            .par_iter_mut()
+            .zip(nbr.par_iter())
+            .with_min_len(256)
+            .for_each(|(mixed, nc)| {
+                let mut ranges = nc.f[..nc.nf as usize].iter();
+                let first = ranges
+                    .clone()
+                    .find(|r| r[1] > r[0])
+                    .map_or(0, |r| fluid[r[0] as usize]);
+                *mixed = ranges.any(|r| {
+                    fluid[r[0] as usize..r[1] as usize]
+                        .iter()
+                        .any(|&f| f != first)
+                });
+            });
+    }
+
+    /// Each cell's neighbour ranges: fluid point ranges merged where contiguous, boundary cells.
+    pub(super) fn neighbour_cells(&mut self) {
+        let cells = self.ws.grid.cells();
+        resize_tight(&mut self.ws.nbr, cells, NbrCell::default());
+        let grid = &self.ws.grid;
+        let bgrid = &self.boundary.grid;
+        let has_boundary = self.boundary.len() > 0;
+        // Cells in runs of 64; within a run, a cell that follows its x-neighbour takes two
+        // thirds of its 3×3 rows of cells from it and looks up only the new column.
+        const RUN: usize = 64;
+        self.ws
+            .nbr
+            .par_chunks_mut(RUN)
+            .enumerate()
+            .for_each(|(run, ncs)| {
+                // Cell indices of the 3×3 rows, `NONE` where a cell is empty.
+                const NONE: u32 = u32::MAX;
+                let some = |k: u32| (k != NONE).then_some(k);
+                let mut rows_f = [[NONE; 3]; 9];
+                let mut rows_b = [[NONE; 3]; 9];
+                let mut prev: Option<IVec3> = None;
+                for (o, nc) in ncs.iter_mut().enumerate() {
+                    let c = grid.cell_coord[run * RUN + o];
+                    let shift = prev == Some(c - IVec3::X);
+                    prev = Some(c);
+                    for (r, (rf, rb)) in rows_f.iter_mut().zip(rows_b.iter_mut()).enumerate() {
+                        let (dy, dz) = (r as i32 % 3 - 1, r as i32 / 3 - 1);
+                        if shift {
+                            let cc = c + IVec3::new(1, dy, dz);
+                            let kf = grid.find_after(some(rf[2]), cc).unwrap_or(NONE);
+                            *rf = [rf[1], rf[2], kf];
+                            if has_boundary {
+                                let kb = bgrid.find_after(some(rb[2]), cc).unwrap_or(NONE);
+                                *rb = [rb[1], rb[2], kb];
+                            }
+                        } else {
+                            let (mut pf, mut pb) = (None, None);
+                            for dx in -1..=1 {
+                                let cc = c + IVec3::new(dx, dy, dz);
+                                pf = grid.find_after(pf, cc);
+                                rf[(dx + 1) as usize] = pf.unwrap_or(NONE);
+                                if has_boundary {
+                                    pb = bgrid.find_after(pb, cc);
+                                    rb[(dx + 1) as usize] = pb.unwrap_or(NONE);
+                                }
+                            }
+                        }
+                    }
+                    // Fluid ranges merged on the fly where contiguous (x-neighbours are
+                    // adjacent in the dense case); rows come in increasing order unless the
+                    // hash wraps, and only then are they sorted and merged again (the same
+                    // maximal runs either way).
+                    let (mut nf, mut nb) = (0usize, 0usize);
+                    let mut ordered = true;
+                    for (rf, rb) in rows_f.iter().zip(&rows_b) {
+                        for &k in rf {
+                            if k == NONE {
+                                continue;
+                            }
+                            let (s, e) = grid.range(k);
+                            if nf > 0 && nc.f[nf - 1][1] == s {
+                                nc.f[nf - 1][1] = e;
+                            } else {
+                                ordered &= nf == 0 || nc.f[nf - 1][1] < s;
+                                nc.f[nf] = [s, e];
+                                nf += 1;
+                            }
+                        }
+                        for &k in rb {
+                            if k != NONE {
+                                nc.b[nb] = k;
+                                nb += 1;
+                            }
+                        }
+                    }
+                    if !ordered {
+                        let f = &mut nc.f[..nf];
+                        f.sort_unstable_by_key(|r| r[0]);
+                        let mut m = 0usize;
+                        for k in 1..nf {
+                            if f[k][0] == f[m][1] {
+                                f[m][1] = f[k][1];
+                            } else {
+                                m += 1;
+                                f[m] = f[k];
+                            }
+                        }
+                        nf = m + 1;
+                    }
+                    nc.nf = nf as u8;
+                    nc.nb = nb as u8;
+                }
+            });
+    }
+
+    /// Runs `work(cell, rev)` over all cells, colour class by colour class, in parallel over
+    /// the blocks of a class, cells of a block in order. `work` may touch only particles of the
+    /// cell's 3×3×3 neighbourhood. With `rev` classes, cells and (by `work`) particles go in
+    /// reverse order: alternating it step by step (symmetric Gauss–Seidel) keeps the order of
+    /// the in-place updates from drifting the fluid in one direction.
+    pub(super) fn sweep<F>(colours: &Colouring, pool: &mut Vec<Mutex<Scratch>>, rev: bool, work: F)
+    where
+        F: Fn(u32, &mut Scratch) + Sync,
+    {
+        let threads = rayon::current_num_threads().max(1);
+        if pool.len() < threads {
+            pool.resize_with(threads, Default::default);
+        }
+        let pool = &*pool;
+        for c in 0..8 {
+            let c = if rev { 7 - c } else { c };
+            let (b0, b1) = (colours.class[c] as usize, colours.class[c + 1] as usize);
+            if b0 == b1 {
+                continue;
+            }
+            (b0..b1).into_par_iter().for_each(|b| {
+                let k = rayon::current_thread_index().unwrap_or(0) % pool.len();
+                // A worker runs one block at a time, so the lock is never contended; a
+                // poisoned lock only means an earlier panic, and the scratch is reset anyway.
+                let mut sc = pool[k].lock().unwrap_or_else(|e| e.into_inner());
+                let (s, e) = (colours.blocks[b] as usize, colours.blocks[b + 1] as usize);
+                let cells = &colours.cells[s..e];
+                if rev {
+                    cells.iter().rev().for_each(|&cell| work(cell, &mut sc));
+                } else {
+                    cells.iter().for_each(|&cell| work(cell, &mut sc));
+                }
+            });
+        }
+    }
+}
