@@ -207,6 +207,9 @@ fn summary_solids_and_lights(o: &mut String, scene: &Scene) {
             s.material.as_deref().unwrap_or("(default)"),
             on(s.boundary_particles && sim.boundary_particles)
         );
+        if s.has_motion() {
+            let _ = writeln!(o, "      motion {}", motion_summary(s));
+        }
     }
     let points = scene
         .lights
@@ -219,6 +222,38 @@ fn summary_solids_and_lights(o: &mut String, scene: &Scene) {
         points,
         scene.lights.len() - points
     );
+}
+
+/// One line on a solid's scripted path: its keyframes or its spin, and its pivot.
+fn motion_summary(s: &liquidsim_scene::Solid) -> String {
+    use liquidsim_scene::motion::Rotation;
+    let v = |v: glam::Vec3| format!("[{}, {}, {}]", v.x, v.y, v.z);
+    let pivot = v(s.motion_pivot());
+    if let Some(spin) = &s.spin {
+        let centre = spin.center.map_or_else(|| pivot.clone(), v);
+        return format!(
+            "spin {} °/s about axis {} through {centre}",
+            spin.degrees_per_second,
+            v(spin.axis)
+        );
+    }
+    let keys: Vec<String> = s
+        .motion
+        .iter()
+        .map(|k| {
+            let rot = match k.rotate {
+                None => String::new(),
+                Some(Rotation::AxisAngle(r)) => format!(", {}° about {}", r.degrees, v(r.axis)),
+                Some(Rotation::Euler([x, y, z])) => format!(", euler x-y-z [{x}, {y}, {z}]°"),
+            };
+            format!("t {} s: move {}{rot}", k.t, v(k.translate))
+        })
+        .collect();
+    format!(
+        "{} keyframes (linear / slerp, held outside), pivot {pivot}: {}",
+        s.motion.len(),
+        keys.join("; ")
+    )
 }
 
 /// The image, caustics and bounced light.

@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
+use crate::motion::{Keyframe, Spin};
 use crate::shape::{Aabb, Shape};
 
 /// A linear RGB triple (each channel usually in `[0, 1]`, radiance may exceed 1).
@@ -411,6 +412,18 @@ pub struct Solid {
     /// Whether the renderer draws it. Default true.
     #[serde(default = "yes")]
     pub visible: bool,
+    /// Scripted path: keyframes `{ t, translate, rotate }` of the pose relative to the rest
+    /// pose `shape` (see [`crate::motion`]). Default: none, the solid stays at rest.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub motion: Vec<Keyframe>,
+    /// Constant rotation `{ axis, center, degrees_per_second }` from the rest pose at t = 0;
+    /// exclusive with `motion`. Default: none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spin: Option<Spin>,
+    /// Point in metres (rest frame) that keyframe rotations and a spin without `center` turn
+    /// about. Default: the centre of the shape's bounding box (a half-space's `point`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pivot: Option<Vec3>,
 }
 
 /// A two-colour checker pattern on a material.

@@ -38,7 +38,7 @@
 //!   path, value and reason;
 //! - [`limits`]: the stages' limits and a scene's memory estimate, which validation applies;
 //! - [`overrides`]: `--set key.path=value` overrides applied before validation;
-//! - [`shape`]: solid shapes with signed distance;
+//! - [`shape`]: solid shapes with signed distance; [`motion`]: their pose over time;
 //! - [`frame`], [`mesh`]: particle frames and tagged surface meshes;
 //! - [`io`]: their file formats (`.lsf`, VTK, PLY, OBJ), all written atomically;
 //! - [`populate`]: filling fluid bodies with particles; [`rng`]: reproducible random numbers.
@@ -50,6 +50,7 @@ pub mod frame;
 pub mod io;
 pub mod limits;
 pub mod mesh;
+pub mod motion;
 pub mod overrides;
 pub mod populate;
 pub mod rng;
@@ -63,6 +64,7 @@ pub use config::{
 };
 pub use frame::ParticleFrame;
 pub use mesh::{Droplet, FaceSides, Medium, Mesh};
+pub use motion::{AxisAngle, Keyframe, Pose, Rotation, Spin};
 pub use overrides::{Override, OverrideError};
 pub use shape::{Aabb, Shape};
 pub use validate::{

@@ -8,8 +8,9 @@ use std::path::{Path, PathBuf};
 
 use glam::Vec3;
 
-use crate::config::{Arrangement, BodyShape, Camera, Light, Scene};
+use crate::config::{Arrangement, BodyShape, Camera, Light, Scene, Solid};
 use crate::io;
+use crate::motion::{AxisAngle, Keyframe, Rotation};
 use crate::overrides::{self, Override, OverrideError};
 use crate::populate::{ClosedMesh, PopulateError};
 use crate::shape::{Aabb, Shape};
@@ -806,6 +807,87 @@ fn check_solids(c: &mut Checker, scene: &Scene) {
         if let Some(m) = &s.material {
             material_known(c, scene, p("material"), m);
         }
+        check_motion(c, &format!("solids[{i}]"), s);
+    }
+}
+
+/// A solid's `motion` keyframes, `spin` and `pivot`.
+fn check_motion(c: &mut Checker, path: &str, s: &Solid) {
+    let k = |key: &str| format!("{path}.{key}");
+    if let Some(p) = s.pivot {
+        c.vec(&k("pivot"), p);
+    }
+    if let Some(spin) = &s.spin {
+        if !s.motion.is_empty() {
+            c.fail(
+                k("spin"),
+                "{ .. }",
+                "a solid has either motion keyframes or a spin, not both",
+            );
+        }
+        c.nonzero_vec(&k("spin.axis"), spin.axis);
+        c.finite(&k("spin.degrees_per_second"), spin.degrees_per_second);
+        if let Some(centre) = spin.center {
+            c.vec(&k("spin.center"), centre);
+        }
+    }
+    for (j, key) in s.motion.iter().enumerate() {
+        let kp = |f: &str| format!("{path}.motion[{j}].{f}");
+        if c.finite(&kp("t"), key.t)
+            && j > 0
+            && s.motion[j - 1].t.is_finite()
+            && key.t <= s.motion[j - 1].t
+        {
+            c.fail(
+                kp("t"),
+                key.t,
+                format!(
+                    "keyframe times must increase: the previous keyframe is at t = {}",
+                    s.motion[j - 1].t
+                ),
+            );
+        }
+        c.vec(&kp("translate"), key.translate);
+        match key.rotate {
+            Some(Rotation::AxisAngle(AxisAngle { axis, degrees })) => {
+                c.nonzero_vec(&kp("rotate.axis"), axis);
+                c.finite(&kp("rotate.degrees"), degrees);
+            }
+            Some(Rotation::Euler(angles)) if !angles.iter().all(|a| a.is_finite()) => {
+                c.fail(
+                    kp("rotate"),
+                    format!("{angles:?}"),
+                    "every Euler angle must be a finite number of degrees",
+                );
+            }
+            _ => {}
+        }
+        if j > 0
+            && let Some(turn) = same_axis_turn(&s.motion[j - 1], key)
+            && turn.abs() >= 180.0
+        {
+            c.fail(
+                kp("rotate.degrees"),
+                turn,
+                "turns 180° or more since the previous keyframe; a segment turns the short way \
+                 round (slerp): add a keyframe in between, or use spin for steady turning",
+            );
+        }
+    }
+}
+
+/// The angle in degrees between two keyframes turning about the same axis (or from none).
+fn same_axis_turn(a: &Keyframe, b: &Keyframe) -> Option<f64> {
+    let angle = |k: &Keyframe| match k.rotate {
+        Some(Rotation::AxisAngle(r)) => Some((Some(r.axis.normalize_or_zero()), r.degrees)),
+        None => Some((None, 0.0)),
+        Some(Rotation::Euler(_)) => None,
+    };
+    let ((axis_a, da), (axis_b, db)) = (angle(a)?, angle(b)?);
+    match (axis_a, axis_b) {
+        (Some(x), Some(y)) if (x - y).length() > 1e-6 => None,
+        (None, None) => None,
+        _ => Some(db - da),
     }
 }
 
@@ -1176,6 +1258,15 @@ pub fn ineffective(scene: &Scene) -> Vec<Problem> {
         }
     }
     for (i, s) in scene.solids.iter().enumerate() {
+        if let Some(p) = s.pivot
+            && !s.has_motion()
+        {
+            warn(
+                format!("solids[{i}].pivot"),
+                fmt_vec(p),
+                "has no effect: the solid has neither motion nor spin".into(),
+            );
+        }
         if s.material.is_some() && !s.visible {
             warn(
                 format!("solids[{i}].material"),

@@ -331,3 +331,50 @@ fn mesh_anisotropic_defaults_on_and_takes_a_bool() {
     let e = parse_error(&format!("{BASE}\n[mesh]\nanisotropic = 1\n"));
     assert!(e.contains("mesh.anisotropic"), "{e}");
 }
+
+#[test]
+fn solid_motion_is_checked_with_key_paths() {
+    let ok = format!(
+        "{BASE}\n[[solids]]\nshape = {{ kind = \"sphere\", center = [0.5, 0.5, 0.5], radius = 0.1 }}\n\
+         motion = [{{ t = 0.0 }}, {{ t = 1.0, translate = [0.1, 0, 0], rotate = [0, 0, 30] }}]\n"
+    );
+    let scene = parse_scene(&ok, Path::new("ok.toml")).expect("valid");
+    assert!(scene.solids[0].is_moving());
+    let text = format!(
+        "{BASE}\n[[solids]]\nshape = {{ kind = \"sphere\", center = [0.5, 0.5, 0.5], radius = 0.1 }}\n\
+         motion = [\n  {{ t = 1.0 }},\n  {{ t = 0.5, rotate = {{ axis = [0, 2, 0], degrees = 10 }} }},\n  \
+         {{ t = 2.0, rotate = {{ axis = [0, 1, 0], degrees = 200 }} }},\n]\n\
+         [[solids]]\nshape = {{ kind = \"sphere\", center = [0.5, 0.5, 0.5], radius = 0.1 }}\n\
+         spin = {{ axis = [0, 0, 0], degrees_per_second = 10 }}\n\
+         motion = [{{ t = 0.0, rotate = {{ axis = [0, 0, 0], degrees = 5 }} }}]\n"
+    );
+    let p = problems(&text);
+    assert_eq!(p.len(), 5, "{p:?}");
+    let line = line_of(&text, "t = 0.5");
+    assert!(
+        p[0].starts_with(&format!("bad.toml:{line}:"))
+            && p[0].ends_with(
+                "solids[0].motion[1].t = 0.5: keyframe times must increase: the previous \
+                 keyframe is at t = 1"
+            ),
+        "{p:?}"
+    );
+    let rest = &p[1..];
+    for want in [
+        "solids[0].motion[2].rotate.degrees = 190: turns 180° or more",
+        "solids[1].spin = { .. }: a solid has either motion keyframes or a spin, not both",
+        "solids[1].spin.axis = [0, 0, 0]: must not be the zero vector",
+        "solids[1].motion[0].rotate.axis = [0, 0, 0]: must not be the zero vector",
+    ] {
+        assert!(rest.iter().any(|m| m.contains(want)), "{want} not in {p:?}");
+    }
+    let unknown = format!(
+        "{BASE}\n[[solids]]\nshape = {{ kind = \"sphere\", center = [0.5, 0.5, 0.5], radius = 0.1 }}\n\
+         spin = {{ axis = [0, 1, 0], degrees_per_second = 10, phase = 3 }}\n"
+    );
+    assert!(
+        parse_error(&unknown).contains("phase"),
+        "{}",
+        parse_error(&unknown)
+    );
+}
