@@ -14,6 +14,7 @@
 
 use glam::{IVec3, Vec3, Vec3A};
 use liquidsim_scene::limits::{self, MAX_LINING_POINTS, fit, lining_depth};
+use liquidsim_scene::motion::Pose;
 use liquidsim_scene::{Aabb, Scene, Shape};
 use rayon::prelude::*;
 
@@ -57,6 +58,24 @@ pub(crate) struct Boundary {
     pub mass: Vec<f32>,
     /// The boundary cells the current step's fluid reaches.
     pub active: ActiveCells,
+    /// The rest pose of every particle, when a solid lined with them moves.
+    rest: Option<Box<RestPose>>,
+}
+
+/// Every boundary particle at its solid's rest pose, in one fixed order (the order the lining
+/// sorted them in), and the current pose's positions and velocities in that order. Each step
+/// writes the moving solids' particles here and sorts the whole set into the grid from this
+/// order, so the boundary is a pure function of the time, however it was reached.
+#[derive(Debug, Default, Clone)]
+struct RestPose {
+    rest: Vec<Vec3A>,
+    owner: Vec<u32>,
+    static_rho: Vec<f32>,
+    static_rho_near: Vec<f32>,
+    world: Vec<Vec3A>,
+    vel: Vec<Vec3A>,
+    coords: Vec<IVec3>,
+    perm: Vec<u32>,
 }
 
 /// The boundary cells within one cell of fluid at the current step, and the fluid cells around
@@ -166,11 +185,7 @@ impl HalfSpaceLattice {
         let t2 = n.cross(t1);
         let (mut a0, mut a1, mut b0, mut b1) = (f32::MAX, f32::MIN, f32::MAX, f32::MIN);
         for c in 0..8 {
-            let corner = Vec3::new(
-                if c & 1 == 0 { clip.min.x } else { clip.max.x },
-                if c & 2 == 0 { clip.min.y } else { clip.max.y },
-                if c & 4 == 0 { clip.min.z } else { clip.max.z },
-            );
+            let corner = box_corner(clip, c);
             let a = (corner - point).dot(t1);
             let b = (corner - point).dot(t2);
             a0 = a0.min(a);
@@ -187,6 +202,15 @@ impl HalfSpaceLattice {
             b: ((b0 / s).floor() as i64, (b1 / s).ceil() as i64),
         })
     }
+}
+
+/// Corner `c` (0..8, bit k set: the max side on axis k) of box `b`.
+pub(crate) fn box_corner(b: &Aabb, c: u32) -> Vec3 {
+    Vec3::new(
+        if c & 1 == 0 { b.min.x } else { b.max.x },
+        if c & 2 == 0 { b.min.y } else { b.max.y },
+        if c & 4 == 0 { b.min.z } else { b.max.z },
+    )
 }
 
 /// The lattice lining a sphere or capsule: its anchor and index bounds (inclusive).
@@ -378,18 +402,17 @@ fn line_domain(domain: &Aabb, s: f32, depth: f32, out: &mut Vec<Vec3>) {
     }
 }
 
+/// The lattice points of a scene's lining, the owner of each (see [`Boundary::owner`]), and the
+/// fixed shapes lined.
+type Lining<'a> = (Vec<Vec3>, Vec<u32>, Vec<&'a Shape>);
+
 /// The lattice points lining the scene's walls and solids, with the owner of each (see
 /// [`Boundary::owner`]), and the fixed shapes lined (`moving[i]`: solid `i` moves).
 ///
 /// A fixed solid's points inside a fixed solid lined before it, or outside the walled domain,
 /// are left out. A moving solid is lined whole (it may move into the domain or past other
 /// solids), and nothing is left out for its sake.
-fn line_scene<'a>(
-    scene: &'a Scene,
-    s: f32,
-    h: f32,
-    moving: &[bool],
-) -> Result<(Vec<Vec3>, Vec<u32>, Vec<&'a Shape>), String> {
+fn line_scene<'a>(scene: &'a Scene, s: f32, h: f32, moving: &[bool]) -> Result<Lining<'a>, String> {
     let sim = &scene.simulation;
     let depth = lining_depth(s, h);
     let dom = sim.domain;
@@ -585,19 +608,81 @@ impl Boundary {
         let mut soa = Soa::default();
         soa.fill_from(&pos);
         let n = pos.len();
+        let owner = gathered(&owner, &order);
+        let moves = |o: &u32| moving.get(*o as usize).copied().unwrap_or(false);
+        let static_rho = gathered(&static_rho, &order);
+        let static_rho_near = gathered(&static_rho_near, &order);
+        let rest = owner.iter().any(moves).then(|| {
+            Box::new(RestPose {
+                rest: pos.clone(),
+                owner: owner.clone(),
+                static_rho: static_rho.clone(),
+                static_rho_near: static_rho_near.clone(),
+                world: pos.clone(),
+                vel: vec![Vec3A::ZERO; n],
+                ..Default::default()
+            })
+        });
         Ok(Boundary {
             pos,
             vel: vec![Vec3A::ZERO; n],
-            owner: gathered(&owner, &order),
+            owner,
             soa,
-            static_rho: gathered(&static_rho, &order),
-            static_rho_near: gathered(&static_rho_near, &order),
+            static_rho,
+            static_rho_near,
             grid,
             pressure: vec![0.0; n],
             near_pressure: vec![0.0; n],
             mass: Vec::new(),
             active: ActiveCells::default(),
+            rest,
         })
+    }
+
+    /// Whether a solid lined with boundary particles moves.
+    pub fn moves(&self) -> bool {
+        self.rest.is_some()
+    }
+
+    /// Moves the particles of solid `solid` to `pose` (from their rest positions), each with
+    /// the velocity `velocity(world position)`. Takes effect at [`Self::sort`].
+    pub fn pose_solid(&mut self, solid: u32, pose: &Pose, velocity: impl Fn(Vec3) -> Vec3) {
+        let Some(r) = self.rest.as_deref_mut() else {
+            return;
+        };
+        for k in 0..r.rest.len() {
+            if r.owner[k] == solid {
+                let x = pose.apply(Vec3::from(r.rest[k]));
+                r.world[k] = x.into();
+                r.vel[k] = velocity(x).into();
+            }
+        }
+    }
+
+    /// Sorts the particles at their current poses into the grid (cells of edge 1/`inv_h`), from
+    /// the fixed rest order: the same poses give the same arrays.
+    pub fn sort(&mut self, inv_h: f32) {
+        let Some(r) = self.rest.as_deref_mut() else {
+            return;
+        };
+        r.coords.clear();
+        r.coords.extend(r.world.iter().map(|&p| cell_of(p, inv_h)));
+        self.grid.build(&r.coords, None, &mut r.perm);
+        let perm = &r.perm;
+        for (dst, src) in [(&mut self.pos, &r.world), (&mut self.vel, &r.vel)] {
+            dst.clear();
+            dst.extend(perm.iter().map(|&i| src[i as usize]));
+        }
+        for (dst, src) in [
+            (&mut self.static_rho, &r.static_rho),
+            (&mut self.static_rho_near, &r.static_rho_near),
+        ] {
+            dst.clear();
+            dst.extend(perm.iter().map(|&i| src[i as usize]));
+        }
+        self.owner.clear();
+        self.owner.extend(perm.iter().map(|&i| r.owner[i as usize]));
+        self.soa.fill_from(&self.pos);
     }
 
     /// Keeps a mass per particle (for fluids of different masses), 1 until the first step.

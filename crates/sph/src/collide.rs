@@ -7,16 +7,20 @@
 //!
 //! Written up in `docs/solver.md` §7.
 
-use glam::Vec3A;
+use glam::{Vec3, Vec3A};
+use liquidsim_scene::motion::Pose;
 use liquidsim_scene::{Aabb, Shape};
 
 /// A solid the fluid collides with.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Collider {
-    /// Geometry.
+    /// Geometry (at rest for a moving solid).
     pub shape: Shape,
     /// Friction μ of the solid.
     pub friction: f32,
+    /// For a moving solid, its index in the scene's solids and its pose at the end of the
+    /// current step.
+    pub moving: Option<(u32, Pose)>,
 }
 
 /// Applies one contact: `depth` > 0 metres along outward unit normal `n`.
@@ -28,6 +32,53 @@ pub(crate) fn contact(x: &mut Vec3A, v: &mut Vec3A, n: Vec3A, depth: f32, mu: f3
     let vn = vn.max(0.0);
     *v = n * vn + vt * (1.0 - mu);
     *x -= vt * (mu * dt);
+}
+
+/// [`contact`] with a wall moving at `wall` m/s: the same rule on the velocity relative to the
+/// wall, so the wall pushes the particle out (no relative speed into it) and drags it along
+/// (the relative tangential speed scaled by 1 − μ, as is the tangential position change).
+#[inline]
+pub(crate) fn moving_contact(
+    x: &mut Vec3A,
+    v: &mut Vec3A,
+    n: Vec3A,
+    depth: f32,
+    wall: Vec3A,
+    mu: f32,
+    dt: f32,
+) {
+    *x += n * depth;
+    let rel = *v - wall;
+    let vn = rel.dot(n);
+    let vt = rel - n * vn;
+    *v = wall + n * vn.max(0.0) + vt * (1.0 - mu);
+    *x -= vt * (mu * dt);
+}
+
+/// Pushes `x` out of the moving solid `c` (at its pose: its rest shape's signed distance at the
+/// point mapped back to the rest frame) with wall velocity `wall(x)`.
+#[inline]
+pub(crate) fn collide_moving_solid(
+    x: &mut Vec3A,
+    v: &mut Vec3A,
+    c: &Collider,
+    wall: impl Fn(Vec3) -> Vec3,
+    mu: f32,
+    dt: f32,
+    eps: f32,
+) {
+    let Some((_, pose)) = &c.moving else {
+        return;
+    };
+    let world = Vec3::from(*x);
+    let p = pose.inverse_apply(world);
+    let d = c.shape.signed_distance(p);
+    if d < 0.0 {
+        let n = Vec3A::from(pose.apply_vector(c.shape.normal(p, eps)));
+        if n != Vec3A::ZERO {
+            moving_contact(x, v, n, -d, Vec3A::from(wall(world)), mu, dt);
+        }
+    }
 }
 
 /// Keeps `x` inside `domain`; returns the largest penetration found (metres, 0 if none).
@@ -88,7 +139,62 @@ pub(crate) fn collide_solid(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use glam::Vec3;
+
+    #[test]
+    fn a_moving_wall_pushes_out_and_drags_by_the_relative_velocity() {
+        // A floor y < 0 moving up at 1 m/s and along x at 2 m/s; a particle 1 mm inside falls
+        // at 1 m/s and slides at 0.5 m/s.
+        let wall = Vec3A::new(2.0, 1.0, 0.0);
+        let n = Vec3A::Y;
+        let (mut x, mut v) = (Vec3A::new(0.0, -0.001, 0.0), Vec3A::new(0.5, -1.0, 0.0));
+        moving_contact(&mut x, &mut v, n, 0.001, wall, 0.0, 0.01);
+        // Out along the normal, leaving with the wall's normal speed, tangent kept (μ = 0).
+        assert_eq!(x, Vec3A::ZERO);
+        assert_eq!(v, Vec3A::new(0.5, 1.0, 0.0));
+        // μ = 1: carried along with the wall, and its step's slide undone relative to it.
+        let (mut x, mut v) = (Vec3A::new(0.0, -0.001, 0.0), Vec3A::new(0.5, -1.0, 0.0));
+        moving_contact(&mut x, &mut v, n, 0.001, wall, 1.0, 0.01);
+        assert_eq!(v, wall);
+        assert!((x.x - 0.015).abs() < 1e-7, "{x:?}");
+        // A particle leaving the wall faster than it moves keeps its speed.
+        let (mut x, mut v) = (Vec3A::new(0.0, -0.001, 0.0), Vec3A::new(0.0, 3.0, 0.0));
+        moving_contact(&mut x, &mut v, n, 0.001, wall, 0.0, 0.01);
+        assert_eq!(v, Vec3A::new(0.0, 3.0, 0.0));
+        // A fixed wall is the fixed-wall rule.
+        let (mut x1, mut v1) = (Vec3A::new(0.2, -0.001, 0.0), Vec3A::new(0.5, -1.0, 0.3));
+        let (mut x2, mut v2) = (x1, v1);
+        moving_contact(&mut x1, &mut v1, n, 0.001, Vec3A::ZERO, 0.4, 0.01);
+        contact(&mut x2, &mut v2, n, 0.001, 0.4, 0.01);
+        assert_eq!((x1, v1), (x2, v2));
+    }
+
+    #[test]
+    fn a_turned_box_collides_at_its_world_place() {
+        // A unit box turned 90° about z around the origin: its rest x extent [0, 2] becomes
+        // the world y extent [0, 2].
+        let c = Collider {
+            shape: Shape::Box {
+                min: Vec3::new(0.0, -0.5, -0.5),
+                max: Vec3::new(2.0, 0.5, 0.5),
+            },
+            friction: 0.0,
+            moving: Some((
+                0,
+                Pose {
+                    rotation: glam::Quat::from_rotation_z(std::f32::consts::FRAC_PI_2),
+                    translation: Vec3::ZERO,
+                },
+            )),
+        };
+        let mut x = Vec3A::new(0.45, 1.0, 0.0);
+        let mut v = Vec3A::ZERO;
+        collide_moving_solid(&mut x, &mut v, &c, |_| Vec3::ZERO, 0.0, 0.01, 1e-4);
+        assert!((x - Vec3A::new(0.5, 1.0, 0.0)).length() < 1e-5, "{x:?}");
+        // Outside the turned box (inside the rest one): untouched.
+        let mut x = Vec3A::new(1.5, 0.2, 0.0);
+        collide_moving_solid(&mut x, &mut v, &c, |_| Vec3::ZERO, 0.0, 0.01, 1e-4);
+        assert_eq!(x, Vec3A::new(1.5, 0.2, 0.0));
+    }
 
     #[test]
     fn domain_contact_removes_inward_speed_and_scales_tangent() {
@@ -113,6 +219,7 @@ mod tests {
                 radius: 1.0,
             },
             friction: 0.0,
+            moving: None,
         };
         let mut x = Vec3A::new(0.0, 0.9, 0.0);
         let mut v = Vec3A::new(0.0, -1.0, 0.0);

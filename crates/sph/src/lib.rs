@@ -89,6 +89,7 @@ pub mod error;
 mod grid;
 mod kernels;
 mod lanes;
+mod moving;
 pub mod pairs;
 pub mod params;
 mod particles;

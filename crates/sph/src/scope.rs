@@ -25,6 +25,7 @@ pub fn problems(scene: &Scene) -> Vec<Problem> {
         })
         .collect();
     out.extend(crate::emit::problems(scene));
+    out.extend(crate::moving::problems(scene));
     out.extend(
         crate::boundary::lining_problems(scene)
             .into_iter()

@@ -40,7 +40,7 @@ use liquidsim_scene::{Aabb, ParticleFrame, Scene, populate};
 use rayon::prelude::*;
 
 use crate::boundary::{Boundary, DEFAULT_BOUNDARY_SPACING};
-use crate::collide::{Collider, collide_domain, collide_solid};
+use crate::collide::{Collider, collide_domain, collide_moving_solid, collide_solid};
 use crate::emit::{self, Arrivals, Arrived};
 use crate::error::{Cause, SimError};
 use crate::grid::{Colouring, SharedMut, cell_of};
@@ -48,6 +48,7 @@ use crate::kernels::{
     BoundaryCtx, NbrCell, RelaxCtx, Scratch, TensionLanes, TensionRelax, ViscosityCtx,
     wide_available,
 };
+use crate::moving::Movers;
 use crate::pairs::PairTable;
 use crate::params::FluidParams;
 use crate::particles::{Particles, resize_tight};
@@ -147,6 +148,8 @@ pub struct Solver {
     domain: Aabb,
     wall_friction: f32,
     colliders: Vec<Collider>,
+    /// The solids on scripted paths.
+    movers: Movers,
     base_dt: f64,
     step_rule: StepRule,
     fps: f64,
@@ -219,7 +222,10 @@ impl Solver {
         let min_s = fluids.iter().map(|f| f.spacing).fold(f32::MAX, f32::min);
         let bs = min_s * sim.boundary_spacing.unwrap_or(DEFAULT_BOUNDARY_SPACING);
         let plates = Plates::new(scene, h);
-        let moving = vec![false; scene.solids.len()];
+        if let Some(p) = crate::moving::problems(scene).first() {
+            return Err(SimError::Scene(format!("{}: {}", p.key, p.message)));
+        }
+        let moving = Movers::flags(scene);
         let mut boundary =
             Boundary::build(scene, bs, h, &plates, &moving).map_err(SimError::Scene)?;
         let base_dt = sim.base_time_step();
@@ -234,6 +240,7 @@ impl Solver {
             .map(|s| Collider {
                 shape: s.shape,
                 friction: s.friction,
+                moving: None,
             })
             .collect();
         let n = frame.len();
@@ -250,7 +257,7 @@ impl Solver {
         if !pairs.is_trivial() {
             boundary.keep_masses();
         }
-        Ok(Solver {
+        let mut solver = Solver {
             tension,
             pairs,
             plates,
@@ -261,6 +268,7 @@ impl Solver {
             domain: sim.domain,
             wall_friction: sim.wall_friction,
             colliders,
+            movers: Movers::new(scene),
             base_dt,
             step_rule: StepRule::new(sim),
             fps: sim.fps,
@@ -279,7 +287,17 @@ impl Solver {
             wide: wide_available(),
             scene: (!arrivals.is_empty()).then(|| Box::new(scene.clone())),
             arrivals,
-        })
+        };
+        solver.place_solids(frame.time);
+        Ok(solver)
+    }
+
+    /// Places the moving solids (boundary particles and colliders) at time `t`.
+    fn place_solids(&mut self, t: f64) {
+        if !self.movers.is_empty() {
+            let (b, c) = (&mut self.boundary, &mut self.colliders);
+            self.movers.place(t, b, c, self.inv_h);
+        }
     }
 
     /// Number of fluid particles.
@@ -456,20 +474,32 @@ impl Solver {
     }
 
     /// The step the solver would take now: the base step, or with `adaptive_step` the CFL step
-    /// cfl·h/v_max capped by the base step. Errors when it falls below `min_time_step`.
+    /// cfl·h/v_max capped by the base step, shortened so that no moving solid's wall travels
+    /// more than [`timestep::WALL_TRAVEL`] spacings in it. Errors when it falls below
+    /// `min_time_step`.
     pub fn next_time_step(&self) -> Result<f64, SimError> {
         let rule = &self.step_rule;
         let vmax = if rule.adaptive { self.max_speed() } else { 0.0 };
-        rule.step(self.h, vmax)
-            .map_err(|dt| SimError::StepTooSmall {
-                frame: self.frame + 1,
-                time: self.time,
-                dt,
-                min: rule.min,
-                speed: vmax,
-                total: self.p.len(),
-                cause: self.cause(dt),
-            })
+        let mut dt = rule.step(self.h, vmax);
+        if let (Ok(step), false) = (dt, self.movers.is_empty()) {
+            // No wall moves more than a fraction of a spacing in the step.
+            let wall = self.movers.wall_speed(self.time, self.time + step);
+            let spacing = self
+                .fluids
+                .iter()
+                .map(|f| f.spacing)
+                .fold(f32::MAX, f32::min);
+            dt = rule.limit_wall(step, wall, spacing as f64);
+        }
+        dt.map_err(|dt| SimError::StepTooSmall {
+            frame: self.frame + 1,
+            time: self.time,
+            dt,
+            min: rule.min,
+            speed: vmax,
+            total: self.p.len(),
+            cause: self.cause(dt),
+        })
     }
 
     /// Advances to simulated time `t` seconds in steps no longer than [`Self::next_time_step`],
@@ -637,6 +667,7 @@ impl Solver {
         self.time = time;
         self.steps = steps;
         self.rng_state = rng;
+        self.place_solids(time);
         self.springs.set_lists(springs);
         if self.use_springs {
             self.springs.ensure_particles(n);

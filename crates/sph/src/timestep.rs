@@ -6,6 +6,10 @@
 
 use liquidsim_scene::Simulation;
 
+/// The largest distance, in fluid spacings, a moving solid's wall may travel in one step: the
+/// fluid it meets is pushed out within the step, and nothing passes through a wall.
+pub const WALL_TRAVEL: f64 = 0.3;
+
 /// The step rule of a scene.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepRule {
@@ -49,6 +53,23 @@ impl StepRule {
     }
 }
 
+impl StepRule {
+    /// `dt` shortened, if need be, so that a wall moving at `wall_speed` m/s travels at most
+    /// [`WALL_TRAVEL`] fluid spacings (`spacing` m) in the step; `Err` holds the step asked for
+    /// when it falls below the minimum.
+    pub fn limit_wall(&self, dt: f64, wall_speed: f64, spacing: f64) -> Result<f64, f64> {
+        if wall_speed <= 0.0 {
+            return Ok(dt);
+        }
+        let dt = dt.min(WALL_TRAVEL * spacing / wall_speed);
+        if dt < self.min || !dt.is_finite() {
+            Err(dt)
+        } else {
+            Ok(dt)
+        }
+    }
+}
+
 /// How `remaining` seconds are covered by steps no longer than `dt`: the number of steps and
 /// their length (all equal, so the end is hit exactly).
 pub fn split(remaining: f64, dt: f64) -> (f64, f64) {
@@ -79,6 +100,23 @@ mod tests {
             ..r
         };
         assert_eq!(fixed.step(0.02, 1e5), Ok(1e-3));
+    }
+
+    #[test]
+    fn a_fast_wall_shortens_the_step_to_a_fraction_of_a_spacing() {
+        let r = StepRule {
+            base: 1e-3,
+            adaptive: false,
+            cfl: 0.4,
+            min: 1e-6,
+        };
+        assert_eq!(r.limit_wall(1e-3, 0.0, 0.01), Ok(1e-3));
+        // 1 m/s over 0.3 · 1 cm: 3 ms, longer than the step asked for.
+        assert_eq!(r.limit_wall(1e-3, 1.0, 0.01), Ok(1e-3));
+        // 10 m/s: 0.3 ms, and the wall then moves exactly 0.3 spacings.
+        let dt = r.limit_wall(1e-3, 10.0, 0.01).unwrap();
+        assert!((dt * 10.0 - 0.3 * 0.01).abs() < 1e-15, "{dt}");
+        assert!(r.limit_wall(1e-3, 1e5, 0.01).is_err());
     }
 
     #[test]

@@ -1,5 +1,6 @@
 //! The step's phases (`docs/solver.md` §2), in the order `Solver::step_dt` runs them:
 //!
+//! 0. `Solver::place_solids`: the moving solids at their pose at the step's end time;
 //! 1. `Solver::apply_gravity`: v += dt·g;
 //! 2. the neighbour search on the predicted positions x + dt·v (`neighbours`);
 //! 3. `Solver::viscosity_impulses` (Clavet Algorithm 5, thesis eqs. 2.10–2.11) with the surface
@@ -48,6 +49,8 @@ impl Solver {
         }
         let dt32 = dt as f32;
         let mut clock = Clock::start();
+        // The walls where the step ends: moving solids at their pose at t + dt.
+        self.place_solids(self.time + dt);
         self.apply_gravity(dt32);
         clock.lap(&mut self.times.external);
         self.neighbour_search(dt32);
@@ -421,6 +424,7 @@ impl Solver {
         let domain = self.domain;
         let wall_mu = self.wall_friction;
         let colliders = &self.colliders;
+        let movers = &self.movers;
         let fluids = &self.fluids;
         let fluid = &self.p.fluid;
         let plates = &self.plates;
@@ -450,7 +454,14 @@ impl Solver {
                     }
                 }
                 for c in colliders {
-                    collide_solid(x, v, c, mu_f * c.friction, dt, eps);
+                    let mu = mu_f * c.friction;
+                    match c.moving {
+                        None => collide_solid(x, v, c, mu, dt, eps),
+                        Some((k, _)) => {
+                            let wall = |w| movers.velocity(k, w);
+                            collide_moving_solid(x, v, c, wall, mu, dt, eps);
+                        }
+                    }
                 }
                 let depth = collide_domain(x, v, &domain, mu_f * wall_mu, dt);
                 (depth > escape) as usize
