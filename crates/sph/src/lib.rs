@@ -58,13 +58,17 @@
 //! kernels (`docs/solver.md` §12).
 //!
 //! # Modules
-//! - [`solver`]: the prediction–relaxation step (`docs/solver.md` §2): viscosity (§5), double
+//! - [`solver`]: the prediction–relaxation step (`docs/solver.md` §2), one function per phase
+//!   (§2.1): viscosity (§5), double
 //!   density relaxation (§3), parallel Gauss–Seidel by colour classes (§12), eight neighbours at
 //!   a time (`kernels`, `lanes`);
 //! - [`params`]: per-fluid parameters, the pressure regimes and the stiffness from a speed of
 //!   sound (§4);
 //! - `grid`: the neighbour search, a spatial hash with a parallel counting sort (§12);
-//! - [`boundary`]: the boundary particles with their own densities and pressures (§8);
+//! - [`boundary`]: the boundary particles with their own densities and pressures (§8), each
+//!   knowing the solid it lines and its velocity;
+//! - `moving`: solids on scripted paths, placed at each step's end time (§16);
+//! - `workspace`: the buffers each step rebuilds (grid, neighbour ranges, colour classes);
 //! - [`springs`]: springs with plasticity in a sparse store (§6);
 //! - `collide`: collisions with zero restitution and wet friction (§7);
 //! - `plates`: thin plates (§9);

@@ -245,3 +245,21 @@ fn a_run_resumed_in_the_middle_of_a_motion_is_the_same_bytes() {
     assert_eq!(a.state_bytes(), b.state_bytes());
     assert_eq!(a.boundary_positions(), b.boundary_positions());
 }
+
+#[test]
+fn a_moving_scene_is_the_same_bytes_on_one_two_three_and_eight_threads() {
+    let scene = stirrer_scene(360.0);
+    let run = |threads: usize| {
+        common::on_threads(threads, || {
+            let mut s = around_solids(&scene);
+            for _ in 0..60 {
+                s.step().expect("step");
+            }
+            s.state_bytes()
+        })
+    };
+    let one = run(1);
+    for threads in [2, 3, 8] {
+        assert!(run(threads) == one, "1 and {threads} threads differ");
+    }
+}
