@@ -60,6 +60,8 @@ pub(crate) struct Boundary {
     pub active: ActiveCells,
     /// The rest pose of every particle, when a solid lined with them moves.
     rest: Option<Box<RestPose>>,
+    /// Per solid of the scene, whether it moves.
+    moving: Vec<bool>,
 }
 
 /// Every boundary particle at its solid's rest pose, in one fixed order (the order the lining
@@ -636,7 +638,17 @@ impl Boundary {
             mass: Vec::new(),
             active: ActiveCells::default(),
             rest,
+            moving: moving.to_vec(),
         })
+    }
+
+    /// Whether particle `b` lines a moving solid.
+    #[inline]
+    pub fn on_moving_solid(&self, b: usize) -> bool {
+        self.moving
+            .get(self.owner[b] as usize)
+            .copied()
+            .unwrap_or(false)
     }
 
     /// Whether a solid lined with boundary particles moves.

@@ -100,6 +100,57 @@ impl Solver {
         }
         self.viscosity(dt, viscous);
         self.ws.sv.write_to(&mut self.p.vel);
+        if viscous && self.boundary.moves() {
+            self.moving_wall_viscosity(dt);
+        }
+    }
+
+    /// Viscosity impulses against the boundary particles of moving solids, which carry their
+    /// solid's velocity: each fluid particle takes the half impulse (2.10–2.11) of every
+    /// approaching wall particle within h, as from a fluid particle that does not give way, so
+    /// a moving wall drags the fluid by its viscosity. (Fixed walls have no viscosity term.)
+    /// Each particle updates only itself: the same bits in any order.
+    pub(super) fn moving_wall_viscosity(&mut self, dt: f32) {
+        let bd = &self.boundary;
+        let (grid, nbr) = (&self.ws.grid, &self.ws.nbr);
+        let (fluids, fluid, pos) = (&self.fluids, &self.p.fluid, &self.p.pos);
+        let vel = SharedMut(self.p.vel.as_mut_ptr());
+        let (h2, inv_h, half_dt) = (self.h * self.h, self.inv_h, 0.5 * dt);
+        let plates = &self.plates;
+        (0..grid.cells() as u32)
+            .into_par_iter()
+            .with_min_len(64)
+            .for_each(|c| {
+                let nc = &nbr[c as usize];
+                let (s, e) = grid.range(c);
+                for i in s as usize..e as usize {
+                    let fi = &fluids[fluid[i] as usize];
+                    let pi = pos[i];
+                    // SAFETY: cell ranges are disjoint; each task touches its cell's particles.
+                    let mut vi = unsafe { *vel.at(i) };
+                    for &bc in &nc.b[..nc.nb as usize] {
+                        let (bs, be) = bd.grid.range(bc);
+                        for b in bs as usize..be as usize {
+                            let d = bd.pos[b] - pi;
+                            let r2 = d.length_squared();
+                            if r2 >= h2 || r2 == 0.0 || !bd.on_moving_solid(b) {
+                                continue;
+                            }
+                            if plates.hidden(pi, bd.pos[b]) {
+                                continue;
+                            }
+                            let r = r2.sqrt();
+                            let u = (vi - bd.vel[b]).dot(d) / r;
+                            if u > 0.0 {
+                                let k = half_dt * (1.0 - r * inv_h) / r;
+                                vi -= d * (k * u * (fi.sigma + fi.beta * u));
+                            }
+                        }
+                    }
+                    // SAFETY: as above.
+                    unsafe { *vel.at(i) = vi };
+                }
+            });
     }
 
     /// Phase 4, prediction: x_prev = x, x += dt·v.

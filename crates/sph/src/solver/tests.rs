@@ -13,13 +13,18 @@ const DT: f32 = 1e-3;
 /// A solver of `particles` (position, velocity) of fluid 0 in a scene without boundary
 /// particles; `fluid` and `extra` are appended to the fluid's and the scene's TOML.
 fn solver(fluid: &str, extra: &str, particles: &[(Vec3, Vec3)]) -> Solver {
+    solver_in("boundary_particles = false", fluid, extra, particles)
+}
+
+/// [`solver`] with `simulation` added to the simulation table.
+fn solver_in(simulation: &str, fluid: &str, extra: &str, particles: &[(Vec3, Vec3)]) -> Solver {
     let text = format!(
         r#"
 [simulation]
 time_step = 0.001
 fps = 50
 gravity = [0, -9.81, 0]
-boundary_particles = false
+{simulation}
 domain = {{ min = [-1, -1, -1], max = [1, 1, 1] }}
 
 [[fluids]]
@@ -213,4 +218,35 @@ fn a_compressed_spring_pushes_the_pair_apart_symmetrically() {
     assert!(da.x < 0.0 && db.x > 0.0, "{da:?} {db:?}");
     assert!(close(da + db, Vec3::ZERO, 1e-9), "{da:?} {db:?}");
     assert_eq!(s.springs().lists().iter().map(Vec::len).sum::<usize>(), 1);
+}
+
+#[test]
+fn a_moving_wall_drags_the_fluid_by_viscosity_and_a_fixed_one_does_not() {
+    // A particle above a box lined with boundary particles (one particle of its top layer
+    // 1.6 spacings below it, within h); the box moves up at 1 m/s (or stays), placed where the first step ends.
+    let run = |motion: &str| {
+        let solid = format!(
+            "[[solids]]\nshape = {{ kind = \"box\", min = [-0.1, -0.2, -0.1], max = [0.1, 0, 0.1] \
+             }}\n{motion}"
+        );
+        let mut s = solver_in(
+            "wall_boundary_particles = false",
+            "linear_viscosity = 100\nquadratic_viscosity = 1",
+            &solid,
+            &[(Vec3::new(0.005, 0.012, 0.005), Vec3::ZERO)],
+        );
+        s.place_solids(f64::from(DT));
+        s.neighbour_search(DT);
+        s.viscosity_impulses(DT);
+        state(&s).1[0]
+    };
+    let moving = run("motion = [{ t = 0 }, { t = 1, translate = [0, 1, 0] }]");
+    let fixed = run("");
+    assert!(moving.y > 1e-3 && moving.y < 1.0, "{moving:?}");
+    // Mostly along the wall's motion (the lattice around the particle is nearly symmetric).
+    assert!(
+        moving.x.abs().max(moving.z.abs()) < 0.01 * moving.y,
+        "{moving:?}"
+    );
+    assert_eq!(fixed, Vec3::ZERO);
 }
