@@ -470,8 +470,10 @@ const DAM_BREAK_PLAIN: [&str; 4] = [
 
 /// A liquid frame's light against Mitsuba's `volpath` at 4096 spp (`llvm_ad_rgb` where LLVM
 /// loads, else `scalar_rgb`; fixed seeds): the mean radiance of the floor, the walls and the
-/// liquid each within 3 %. Beyond the direct light, the walls and what is seen through the
-/// water are lit mostly by light bounced off the floor and each other. About 40 s on 2 cores.
+/// liquid within 3 %, 3 % and 2 %. Beyond the direct light, the walls and what is seen through
+/// the water are lit mostly by light bounced off the floor and each other; the scene's photon
+/// maps at half the default radii keep the light under its thin layer of water sharp enough
+/// (at the defaults the liquid measured −1.7 %). About 40 s on 2 cores.
 #[test]
 fn dam_break_frame_matches_mitsuba_volpath_on_the_floor_walls_and_liquid() {
     if !have_mitsuba() {
@@ -515,7 +517,11 @@ fn dam_break_frame_matches_mitsuba_volpath_on_the_floor_walls_and_liquid() {
     let mut report = String::from(
         "dam_break at 0.4 s, 128×96: region, pixels, Mitsuba volpath 4096 spp, ours 64 spp\n",
     );
-    for (region, least) in [("floor", 3000), ("walls", 1500), ("liquid", 500)] {
+    for (region, least, within) in [
+        ("floor", 3000, 0.03),
+        ("walls", 1500, 0.03),
+        ("liquid", 500, 0.02),
+    ] {
         let line = text
             .lines()
             .find(|l| l.starts_with(&format!("{region} ")))
@@ -535,14 +541,18 @@ fn dam_break_frame_matches_mitsuba_volpath_on_the_floor_walls_and_liquid() {
             "  {region:6} {pixels:5}  Mitsuba {theirs:.5}  ours {mine:.5}  ({:+.1} %)\n",
             100.0 * rel
         );
-        if rel.abs() >= 0.03 {
-            failed.push(format!("{region} {:+.1} %", 100.0 * rel));
+        if rel.abs() >= within {
+            failed.push(format!(
+                "{region} {:+.1} % (within {} %)",
+                100.0 * rel,
+                100.0 * within
+            ));
         }
     }
     eprint!("{report}{}", String::from_utf8_lossy(&py.stderr));
     assert!(
         failed.is_empty(),
-        "region means more than 3 % from Mitsuba's volpath: {}\n{report}",
+        "region means too far from Mitsuba's volpath: {}\n{report}",
         failed.join(", ")
     );
 }
