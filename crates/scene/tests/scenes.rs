@@ -2,7 +2,8 @@
 //! other tests name (a scene removed or renamed fails here, it is never silently skipped).
 use std::path::Path;
 
-const BUNDLED: [&str; 11] = [
+const BUNDLED: [&str; 12] = [
+    "calm_pool",
     "dam_break",
     "four_layers",
     "glass_sphere",

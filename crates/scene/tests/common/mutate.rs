@@ -4,7 +4,8 @@
 use proptest::prelude::*;
 
 /// The bundled scenes, compiled in (a missing file is a build error, not a skipped test).
-pub const SEEDS: [&str; 11] = [
+pub const SEEDS: [&str; 12] = [
+    include_str!("../../../../scenes/calm_pool.toml"),
     include_str!("../../../../scenes/dam_break.toml"),
     include_str!("../../../../scenes/four_layers.toml"),
     include_str!("../../../../scenes/glass_sphere.toml"),
