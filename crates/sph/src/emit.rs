@@ -181,6 +181,21 @@ impl Arrivals {
         }
     }
 
+    /// Takes the emitters' settings of `scene` and the later bodies it adds (at the end of
+    /// `bodies`), keeping what each emitter has created and which bodies are in.
+    pub fn retune(&mut self, scene: &Scene) {
+        let mut new = Arrivals::new(scene);
+        for (e, old) in new.emitted.iter_mut().zip(&self.emitted) {
+            *e = *old;
+        }
+        for l in new.later.iter_mut() {
+            if let Some(old) = self.later.iter().find(|o| o.0 == l.0) {
+                l.1 = old.1;
+            }
+        }
+        *self = new;
+    }
+
     /// Whether anything can still arrive.
     pub fn is_empty(&self) -> bool {
         self.nozzles.is_empty() && self.later.is_empty()

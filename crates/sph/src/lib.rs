@@ -74,6 +74,8 @@
 //! - [`timestep`]: the time-step rule (§11);
 //! - [`state`]: checkpoints (§14); [`error`]: typed failures (§14);
 //! - [`scope`]: what a scene may ask of the solver;
+//! - [`solver::control`]: live changes of the tunable settings between steps, and single steps
+//!   ([`Solver::retune`], [`Solver::step_in_frame`]);
 //! - `particles`: the particle store (structure of arrays in cell order, ids, deterministic
 //!   append and removal).
 //!
@@ -102,5 +104,6 @@ pub mod timestep;
 
 pub use error::{Cause, SimError};
 pub use params::{FluidParams, LatticeSums, lattice_sums};
+pub use solver::control::{Fixed, fixed_change};
 pub use solver::{FrameStats, PhaseTimes, Solver};
 pub use springs::{Spring, SpringStore};

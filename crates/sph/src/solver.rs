@@ -48,6 +48,10 @@ use crate::params::FluidParams;
 use crate::particles::{Particles, resize_tight};
 use crate::plates::Plates;
 use crate::springs::{Spring, SpringStore, plastic_update};
+
+/// Live retuning and single steps (`view --live`); a child module so it reads the fields.
+#[path = "control.rs"]
+pub mod control;
 use crate::tension::{self, PrepareCtx, Tension};
 use crate::timestep::{self, StepRule};
 

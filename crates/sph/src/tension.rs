@@ -137,6 +137,18 @@ impl Tension {
         }
     }
 
+    /// Takes the coefficients of `new` (the same fluids with other settings), keeping the
+    /// last relaxation's densities and normals while the forces stay on.
+    pub(crate) fn retune(&mut self, mut new: Tension) {
+        if self.on && new.on {
+            new.rho = std::mem::take(&mut self.rho);
+            new.normal = std::mem::take(&mut self.normal);
+            new.scratch = std::mem::take(&mut self.scratch);
+            new.fresh = self.fresh;
+        }
+        *self = new;
+    }
+
     /// Takes the last relaxation's densities `relaxed` (in that relaxation's order) and
     /// normals into this step's order `perm` (`new[k] = old[perm[k]]`), as ρ/ρ0; `fluid` is the
     /// new order's fluids. Leaves `fresh` false if the particles changed in between.
