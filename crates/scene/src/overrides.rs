@@ -7,7 +7,9 @@
 //! A key path is the one validation messages print: dotted keys, with `[i]` for an entry of an
 //! array of tables or of an array (`fluids[1].spacing`, `simulation.domain.max`). The value is
 //! TOML (`0.5`, `[320, 180]`, `{ kind = "sphere", center = [0, 1, 0], radius = 0.2 }`, `"water"`);
-//! a bare word such as `water` is taken as a string.
+//! a bare word such as `water` is taken as a string. An index one past the end of an array of
+//! tables appends a table (`bodies[1]={ fluid = "water", shape = ..., insert_at = 0.5 }` on a
+//! file with one body).
 
 use std::fmt;
 
@@ -164,8 +166,10 @@ fn set_in_table(t: &mut dyn TableLike, segs: &[Seg<'_>], value: Value) -> Result
         }
         [Seg::Key(k), rest @ ..] => {
             if t.get(k).is_none() {
-                let fresh = match rest.first() {
-                    Some(Seg::Index(_)) => return Err(format!("{k} does not exist to index into")),
+                let fresh = match rest {
+                    // `bodies[0]={...}` on a file without bodies starts the array.
+                    [Seg::Index(0)] => Item::ArrayOfTables(Default::default()),
+                    [Seg::Index(_), ..] => return Err(format!("{k} does not exist to index into")),
                     _ => implicit_table(),
                 };
                 let _ = t.insert(k, fresh);
@@ -189,6 +193,18 @@ fn set_in_item(item: &mut Item, name: &str, segs: &[Seg<'_>], value: Value) -> R
                 ));
             };
             let len = a.len();
+            if *i == len && rest.is_empty() {
+                // One past the end appends a table (a body added by `view --live`).
+                return match value {
+                    Value::InlineTable(inline) => {
+                        a.push(inline.into_table());
+                        Ok(())
+                    }
+                    _ => Err(format!(
+                        "{name}[{i}] is a table: give {{ key = value, ... }}"
+                    )),
+                };
+            }
             let Some(t) = a.get_mut(*i) else {
                 return Err(format!(
                     "{name}[{i}] does not exist: the file has {len} {name}"
@@ -308,5 +324,18 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("is not TOML"), "{e}");
+    }
+
+    #[test]
+    fn an_index_one_past_the_end_appends_a_table() {
+        let ball = "{ fluid = \"water\", shape = { kind = \"sphere\", center = [0, 0, 0], radius = 0.1 } }";
+        let one = "[[bodies]]\nfluid = \"water\"\n";
+        let o = |path: &str| Override::parse(&format!("{path}={ball}")).unwrap();
+        let two = apply(one, &[o("bodies[1]")]).unwrap();
+        assert_eq!(two.matches("[[bodies]]").count(), 2, "{two}");
+        assert!(two.starts_with(one), "{two}");
+        assert!(apply(one, &[o("bodies[2]")]).is_err());
+        let first = apply("[simulation]\n", &[o("bodies[0]")]).unwrap();
+        assert_eq!(first.matches("[[bodies]]").count(), 1, "{first}");
     }
 }
