@@ -49,12 +49,15 @@ pub mod convert;
 pub mod error;
 pub mod export;
 pub mod farm;
+pub mod live;
 pub mod mesh;
 pub mod pipeline;
 pub mod progress;
 pub mod render;
 pub mod rundir;
+pub mod save;
 pub mod simulate;
+pub mod timeline;
 pub mod video;
 pub mod view;
 

@@ -4,6 +4,10 @@
 //! order frame → stats → checkpoint, so whatever a crash or Ctrl-C leaves is consistent: a
 //! resumed run restarts from the newest checkpoint not past the last complete frame and, the
 //! solver being deterministic, rewrites any later frames byte for byte.
+//!
+//! A run directory that a live run (`view --live`) made holds its changes in `timeline.jsonl`
+//! ([`crate::timeline`]): `simulate` of that directory's scene replays them, each before the
+//! step it was made at, and writes the live run's frames again byte for byte.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -16,6 +20,7 @@ use liquidsim_scene::io;
 use liquidsim_sph::{FrameStats, PhaseTimes, Solver};
 
 use crate::rundir::{RunDir, SceneCopy};
+use crate::timeline::{self, Timeline};
 use crate::{CliError, Globals, progress};
 
 /// Arguments of `liquidsim simulate`.
@@ -62,7 +67,7 @@ pub fn stats_row(frame: u64, s: &FrameStats, t: &PhaseTimes) -> String {
     )
 }
 
-fn checkpoint_path(run: &RunDir, frame: u64) -> PathBuf {
+pub(crate) fn checkpoint_path(run: &RunDir, frame: u64) -> PathBuf {
     run.state_dir().join(format!("{frame:06}.state"))
 }
 
@@ -71,13 +76,17 @@ pub fn checkpoints(run: &RunDir) -> Vec<u64> {
     crate::rundir::numbered_files(&run.state_dir(), ".state")
 }
 
-fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+pub(crate) fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
     io::atomic_write(path, |w| w.write_all(bytes))
         .with_context(|| format!("cannot write {}", path.display()))
         .map_err(CliError::runtime)
 }
 
-fn write_frame(run: &RunDir, solver: &Solver, exports: &[ParticleFormat]) -> Result<(), CliError> {
+pub(crate) fn write_frame(
+    run: &RunDir,
+    solver: &Solver,
+    exports: &[ParticleFormat],
+) -> Result<(), CliError> {
     let frame = solver.frame();
     let n = frame.frame;
     let path = run.frame_path(n, "lsf");
@@ -96,9 +105,17 @@ fn write_frame(run: &RunDir, solver: &Solver, exports: &[ParticleFormat]) -> Res
     Ok(())
 }
 
+/// Writes the checkpoint of the solver's frame, keeping every older one (a live run restarts
+/// from any frame).
+pub(crate) fn save_every_checkpoint(run: &RunDir, solver: &Solver) -> Result<(), CliError> {
+    write_bytes(
+        &checkpoint_path(run, solver.frame_index()),
+        &solver.state_bytes(),
+    )
+}
+
 fn save_checkpoint(run: &RunDir, solver: &Solver) -> Result<(), CliError> {
-    let f = solver.frame_index();
-    write_bytes(&checkpoint_path(run, f), &solver.state_bytes())?;
+    save_every_checkpoint(run, solver)?;
     // Keep the three newest checkpoints, so a resume still finds one when the last frames were
     // lost (deleted, or a disk filled up); older ones only cost space.
     let all = checkpoints(run);
@@ -154,6 +171,11 @@ pub struct SimulateJob {
     pub resume: bool,
     /// Whether `--set` overrides were given (a resume refusal says so).
     pub overridden: bool,
+    /// The live changes to replay (`timeline.jsonl` of the run directory, when it was recorded
+    /// against this very scene).
+    pub timeline: Option<Timeline>,
+    /// Why a timeline in the run directory is not replayed (it was made for another scene).
+    pub timeline_note: Option<String>,
 }
 
 impl SimulateJob {
@@ -205,6 +227,17 @@ impl SimulateJob {
                 )));
             }
         }
+        let (timeline, timeline_note) = match Timeline::read(&run).map_err(CliError::invalid)? {
+            Some(t) if t.fits(&copy.text) => (Some(t), None),
+            Some(_) => (
+                None,
+                Some(format!(
+                    "{} was recorded for another scene: not replayed",
+                    timeline::path(&run).display()
+                )),
+            ),
+            None => (None, None),
+        };
         Ok(SimulateJob {
             scene_path: scene_path.to_path_buf(),
             scene: loaded.scene,
@@ -212,6 +245,8 @@ impl SimulateJob {
             run,
             resume,
             overridden,
+            timeline,
+            timeline_note,
         })
     }
 }
@@ -226,7 +261,7 @@ pub fn run(args: &SimulateArgs, globals: Globals) -> Result<(), CliError> {
 
 /// The solver restored from the newest checkpoint of `run` not past its last complete frame,
 /// and `stats.csv`'s rows up to that frame.
-fn resume_solver(job: &SimulateJob) -> Result<(Solver, String), CliError> {
+pub(crate) fn resume_solver(job: &SimulateJob) -> Result<(Solver, String), CliError> {
     let run = &job.run;
     let last = run.complete_frames().last().copied();
     let Some(cp) = checkpoints(run)
@@ -250,8 +285,10 @@ fn resume_solver(job: &SimulateJob) -> Result<(Solver, String), CliError> {
             path.display()
         )));
     }
+    // The scene as the live changes before the checkpoint left it.
+    let scene = replay_scene(job, timeline::checkpoint_steps(&bytes).unwrap_or(0))?.0;
     // An intact checkpoint that does not fit the scene is bad input too.
-    let solver = Solver::from_state_bytes(&job.scene, &bytes)
+    let solver = Solver::from_state_bytes(&scene, &bytes)
         .with_context(|| format!("cannot resume from {}", path.display()))
         .map_err(CliError::invalid)?;
     let old = std::fs::read_to_string(run.stats_path()).unwrap_or_default();
@@ -271,9 +308,65 @@ fn resume_solver(job: &SimulateJob) -> Result<(Solver, String), CliError> {
     Ok((solver, stats))
 }
 
+/// The scene with the timeline's changes made before step `step`, and its text.
+fn replay_scene(
+    job: &SimulateJob,
+    step: u64,
+) -> Result<(liquidsim_scene::Scene, String), CliError> {
+    let overrides = match &job.timeline {
+        Some(t) => t.overrides_before(step),
+        None => Vec::new(),
+    };
+    if overrides.is_empty() {
+        return Ok((job.scene.clone(), job.copy.text.clone()));
+    }
+    timeline::scene_with(&job.copy.text, &job.run.scene_path(), &overrides)
+        .map_err(CliError::invalid)
+}
+
+/// The timeline's changes still to apply to a solver, and the scene they apply to.
+struct Replay<'a> {
+    changes: &'a [timeline::Change],
+    scene: liquidsim_scene::Scene,
+    text: String,
+    file: PathBuf,
+}
+
+impl Replay<'_> {
+    /// Applies the changes due before the solver's next step.
+    fn apply_due(&mut self, solver: &mut Solver) -> anyhow::Result<()> {
+        while let Some((c, rest)) = self.changes.split_first() {
+            if c.step > solver.step_count() {
+                break;
+            }
+            let (scene, text) = timeline::scene_with(&self.text, &self.file, &[c.to_override()])
+                .with_context(|| format!("timeline change at step {}", c.step))?;
+            solver
+                .retune(&self.scene, &scene)
+                .with_context(|| format!("timeline change at step {}", c.step))?;
+            (self.scene, self.text, self.changes) = (scene, text, rest);
+        }
+        Ok(())
+    }
+
+    /// Advances `solver` to its next output frame, applying the changes as their steps come.
+    fn advance_frame(&mut self, solver: &mut Solver) -> anyhow::Result<()> {
+        if self.changes.is_empty() {
+            solver.advance_frame()?;
+            return Ok(());
+        }
+        loop {
+            self.apply_due(solver)?;
+            if solver.step_in_frame()?.is_some() {
+                return Ok(());
+            }
+        }
+    }
+}
+
 /// A new solver for the scene, its run directory cleared of an older run's frames and
 /// checkpoints, with frame 0, its statistics and its checkpoint written.
-fn fresh_solver(job: &SimulateJob) -> Result<(Solver, String), CliError> {
+pub(crate) fn fresh_solver(job: &SimulateJob) -> Result<(Solver, String), CliError> {
     let run = &job.run;
     let solver = Solver::new(&job.scene)
         .map_err(|e| CliError::invalid(anyhow!("{}: {e}", job.scene_path.display())))?;
@@ -328,6 +421,20 @@ fn advance(
     for w in crate::check::warnings(scene) {
         display.println(format!("warning: {w}"));
     }
+    if let Some(note) = &job.timeline_note {
+        display.println(format!("warning: {note}"));
+    }
+    let start_step = solver.step_count();
+    let (scene_now, text_now) = replay_scene(job, start_step)?;
+    let mut replay = Replay {
+        changes: job.timeline.as_ref().map_or(&[][..], |t| {
+            let first = t.changes.partition_point(|c| c.step < start_step);
+            &t.changes[first..]
+        }),
+        scene: scene_now,
+        text: text_now,
+        file: run.scene_path(),
+    };
     let start = solver.frame_index();
     let pb = display.stage("simulate", total);
     pb.set_position(start);
@@ -348,10 +455,10 @@ fn advance(
             )));
         }
         let before = solver.phase_times();
-        if let Err(e) = solver.advance_frame() {
+        if let Err(e) = replay.advance_frame(&mut solver) {
             pb.abandon();
             return Err(CliError::runtime(anyhow!(
-                "simulation of {} failed: {e}",
+                "simulation of {} failed: {e:#}",
                 job.scene_path.display()
             )));
         }

@@ -5,7 +5,15 @@
 //! as little-endian binary arrays, rendered images, `stats.csv`, the boundary particles and one
 //! pixel's ray tree (the data of `render --trace-pixel`).
 //!
-//! Nothing is written. Only files inside the run directory are served: a request path with `..`,
+//! With `--live` the solver runs inside the server (`crate::live`) and the page drives it:
+//! then the positional argument is the scene file, and the run directory (`-o`, default
+//! `out/<scene name>`) is written as `simulate` writes it. Every request must name this server
+//! in its `Host` header (so a page of another site that rebinds its name to this address reads
+//! nothing), and every request that changes something must be a `POST` that comes from the page
+//! itself: an `Origin` of this server and the run's token, which only the page served here holds
+//! (a `<meta>` of the page). Anything else is answered 403.
+//!
+//! Without `--live` nothing is written. Only files inside the run directory are served: a request path with `..`,
 //! an empty or `.` component, a backslash, or one that leads outside the directory through a link
 //! is answered 404. A frame that cannot be read (half-written, corrupt) is answered with a JSON
 //! error the page shows; a handler that panics costs that request a 500, not the server.
@@ -32,6 +40,7 @@ use liquidsim_scene::{Fluid, Scene, Shape};
 use serde_json::{Value, json};
 use tiny_http::{Header, Method, Request, Response, Server};
 
+use crate::live::Live;
 use crate::rundir::{RunDir, numbered_files};
 use crate::{CliError, Globals, progress};
 
@@ -58,17 +67,73 @@ pub struct ViewArgs {
     /// (every k-th particle) and the page says so.
     #[arg(long, value_name = "N", default_value_t = 1_000_000)]
     pub max_particles: usize,
+    /// Run the solver inside the server and tune it from the page: the positional argument is
+    /// then the scene file (TOML).
+    #[arg(long)]
+    pub live: bool,
+    /// With `--live`: the run directory to write (default `out/<scene name>`).
+    #[arg(short, long, value_name = "DIR", requires = "live")]
+    pub output: Option<PathBuf>,
+    /// With `--live`: continue the run in the output directory from its newest checkpoint
+    /// (with the changes made before it) instead of starting again.
+    #[arg(long, requires = "live")]
+    pub resume: bool,
+    /// With `--live`: start paused.
+    #[arg(long, requires = "live")]
+    pub paused: bool,
+}
+
+/// The solver of `view --live`, started on the scene file `args.run_dir`.
+fn start_live(args: &ViewArgs) -> Result<Live, CliError> {
+    let loaded = crate::read_scene(&args.run_dir, &crate::SceneOverrides::default())?;
+    let run = args
+        .output
+        .clone()
+        .map(RunDir::new)
+        .unwrap_or_else(|| RunDir::default_for(&loaded.scene));
+    let job = crate::simulate::SimulateJob::new(&args.run_dir, loaded, run, args.resume, false)?;
+    Live::start(job, &args.run_dir, args.paused, args.max_particles).map_err(CliError::invalid)
+}
+
+/// A token no other page can guess: 128 bits from the standard library's randomly seeded
+/// hasher keys.
+fn fresh_token() -> String {
+    use std::hash::{BuildHasher, Hasher};
+    let part = |salt: u64| {
+        let mut h = std::collections::hash_map::RandomState::new().build_hasher();
+        h.write_u64(salt);
+        h.write_u128(
+            std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map(|d| d.as_nanos())
+                .unwrap_or(0),
+        );
+        h.finish()
+    };
+    format!(
+        "{:016x}{:016x}",
+        part(1),
+        part(u64::from(std::process::id()))
+    )
 }
 
 /// Runs `liquidsim view` until Ctrl-C.
 pub fn run(args: &ViewArgs, _globals: Globals) -> Result<(), CliError> {
-    let viewer = Viewer::open(&args.run_dir, args.max_particles).map_err(CliError::invalid)?;
+    let live = if args.live {
+        Some(start_live(args)?)
+    } else {
+        None
+    };
+    let dir = live
+        .as_ref()
+        .map_or(args.run_dir.clone(), |l| l.run_dir().root().to_path_buf());
+    let mut viewer = Viewer::open(&dir, args.max_particles).map_err(CliError::invalid)?;
     if !args.bind.is_loopback() {
         eprintln!(
             "warning: listening on {}: anyone who can reach this address can read the run \
              directory {} (the default 127.0.0.1 keeps it to this machine)",
             args.bind,
-            args.run_dir.display()
+            dir.display()
         );
     }
     let server = Server::http(SocketAddr::new(args.bind, args.port)).map_err(|e| {
@@ -84,9 +149,20 @@ pub fn run(args: &ViewArgs, _globals: Globals) -> Result<(), CliError> {
         IpAddr::V4(a) if a.is_unspecified() => "127.0.0.1".to_string(),
         IpAddr::V4(a) => a.to_string(),
     };
+    if let Some(live) = live {
+        viewer.hosts = [
+            format!("127.0.0.1:{port}"),
+            format!("localhost:{port}"),
+            format!("[::1]:{port}"),
+            format!("{host}:{port}"),
+        ]
+        .into();
+        viewer.token = fresh_token();
+        viewer.live = Some(live);
+    }
     println!(
         "viewing {} at http://{host}:{port}/ (Ctrl-C stops)",
-        args.run_dir.display()
+        dir.display()
     );
     serve(server, Arc::new(viewer));
     Ok(())
@@ -166,6 +242,11 @@ pub struct Viewer {
     /// The ray tracer's world of the last frame whose pixel was traced (clicks come in runs),
     /// with its mesh file's modification time (a re-meshed frame is rebuilt).
     world: Mutex<Option<(WorldKey, Arc<World>)>>,
+    /// The solver of `--live`, with the `Host` values that name this server and the token the
+    /// page sends with every change.
+    live: Option<Live>,
+    hosts: Vec<String>,
+    token: String,
 }
 
 impl Viewer {
@@ -183,12 +264,27 @@ impl Viewer {
             max_particles: max_particles.max(1),
             boundary: Mutex::new(None),
             world: Mutex::new(None),
+            live: None,
+            hosts: Vec::new(),
+            token: String::new(),
         })
     }
 
     fn answer(&self, mut request: Request) {
         let url = request.url().to_string();
-        let reply = if *request.method() != Method::Get && *request.method() != Method::Head {
+        let post = *request.method() == Method::Post;
+        let reply = if let Some(refusal) = self.refusal(&request, post) {
+            refusal
+        } else if post && self.live.is_some() {
+            let mut body = String::new();
+            match request.as_reader().take(1 << 16).read_to_string(&mut body) {
+                Ok(_) => std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                    self.control(&url, &body)
+                }))
+                .unwrap_or_else(|_| Reply::error(500, format!("internal error answering {url}"))),
+                Err(e) => Reply::error(400, format!("cannot read the request: {e}")),
+            }
+        } else if *request.method() != Method::Get && *request.method() != Method::Head {
             Reply::error(405, "the viewer is read-only: GET only")
         } else {
             // Drain any body so the connection stays usable.
@@ -225,7 +321,15 @@ impl Viewer {
         };
         let parts: Vec<&str> = path.trim_start_matches('/').split('/').collect();
         match parts.as_slice() {
-            [""] | ["index.html"] => Reply::ok("text/html; charset=utf-8", INDEX_HTML),
+            [""] | ["index.html"] => Reply::ok("text/html; charset=utf-8", self.index_html()),
+            ["api", "live", "status"] => match &self.live {
+                Some(l) => Reply::json(&l.status()),
+                None => Reply::error(404, "not a live run (view --live)"),
+            },
+            ["api", "live", "particles"] => match &self.live {
+                Some(l) => Reply::ok("application/octet-stream", l.particles().as_slice()),
+                None => Reply::error(404, "not a live run (view --live)"),
+            },
             ["app.js"] => Reply::ok("text/javascript; charset=utf-8", APP_JS),
             ["app.css"] => Reply::ok("text/css; charset=utf-8", APP_CSS),
             ["api", "scene"] => Reply::json(&self.scene_summary()),
@@ -268,6 +372,108 @@ impl Viewer {
                     Err(_) => Reply::not_found(),
                 },
                 None => Reply::not_found(),
+            },
+            _ => Reply::not_found(),
+        }
+    }
+
+    /// The page, with the run's token in live mode.
+    fn index_html(&self) -> String {
+        const EMPTY: &str = "<meta name=\"liquidsim-token\" content=\"\">";
+        if self.live.is_none() {
+            return INDEX_HTML.to_string();
+        }
+        INDEX_HTML.replace(
+            EMPTY,
+            &format!("<meta name=\"liquidsim-token\" content=\"{}\">", self.token),
+        )
+    }
+
+    /// The 403 answer of a live server to a request that does not name it in `Host`, or that
+    /// changes something (`mutating`) without this page's `Origin` and token.
+    fn refusal(&self, request: &Request, mutating: bool) -> Option<Reply> {
+        self.live.as_ref()?;
+        let header = |name: &'static str| {
+            request
+                .headers()
+                .iter()
+                .find(|h| h.field.equiv(name))
+                .map(|h| h.value.as_str().to_string())
+        };
+        let host = header("Host").unwrap_or_default();
+        if !self.hosts.contains(&host) {
+            return Some(Reply::error(
+                403,
+                format!("refused: Host {host:?} does not name this server"),
+            ));
+        }
+        if !mutating {
+            return None;
+        }
+        if header("Origin").as_deref() != Some(format!("http://{host}").as_str()) {
+            return Some(Reply::error(
+                403,
+                "refused: a change must come from the viewer's own page (Origin)",
+            ));
+        }
+        if header("X-LiquidSim-Token").as_deref() != Some(self.token.as_str()) {
+            return Some(Reply::error(
+                403,
+                "refused: a change must carry the run's token (reload the page)",
+            ));
+        }
+        None
+    }
+
+    /// Answers a `POST` of the live page (already checked by [`Self::refusal`]).
+    fn control(&self, url: &str, body: &str) -> Reply {
+        let Some(live) = &self.live else {
+            return Reply::not_found();
+        };
+        let v: Value = if body.trim().is_empty() {
+            json!({})
+        } else {
+            match serde_json::from_str(body) {
+                Ok(v) => v,
+                Err(e) => return Reply::error(400, format!("the body is not JSON: {e}")),
+            }
+        };
+        let path = url.split_once('?').map_or(url, |(p, _)| p);
+        let done = |r: anyhow::Result<()>| match r {
+            Ok(()) => Reply::json(&live.status()),
+            Err(e) => Reply::error(422, format!("{e:#}")),
+        };
+        match path {
+            "/api/live/pause" | "/api/live/resume" => {
+                live.set_paused(path.ends_with("pause"));
+                done(Ok(()))
+            }
+            "/api/live/step" => {
+                live.step(v["steps"].as_u64().unwrap_or(1).clamp(1, 1000));
+                done(Ok(()))
+            }
+            "/api/live/set" => match (v["key"].as_str(), v["value"].as_str()) {
+                (Some(k), Some(val)) => done(live.set(k, val)),
+                _ => Reply::error(400, "set needs {\"key\": KEY.PATH, \"value\": TOML}"),
+            },
+            "/api/live/restart" => match v["frame"].as_u64() {
+                Some(f) => done(live.restart(f)),
+                None => Reply::error(400, "restart needs {\"frame\": N}"),
+            },
+            "/api/live/insert" => {
+                let c = |i: usize| v["center"][i].as_f64().map(|x| x as f32);
+                match (c(0), c(1), c(2), v["radius"].as_f64()) {
+                    (Some(x), Some(y), Some(z), Some(r)) => done(live.insert_ball(
+                        v["fluid"].as_u64().unwrap_or(0) as usize,
+                        [x, y, z],
+                        r as f32,
+                    )),
+                    _ => Reply::error(400, "insert needs {\"center\": [x, y, z], \"radius\": r}"),
+                }
+            }
+            "/api/live/save" => match live.save() {
+                Ok(keys) => Reply::json(&json!({ "saved": keys })),
+                Err(e) => Reply::error(422, format!("{e:#}")),
             },
             _ => Reply::not_found(),
         }
@@ -509,7 +715,7 @@ impl Viewer {
 }
 
 /// The particle frame as the page reads it (module docs), every k-th particle above `max`.
-fn encode_particles(frame: &liquidsim_scene::ParticleFrame, max: usize) -> Vec<u8> {
+pub(crate) fn encode_particles(frame: &liquidsim_scene::ParticleFrame, max: usize) -> Vec<u8> {
     let total = frame.len();
     let stride = total.div_ceil(max).max(1);
     let picked: Vec<usize> = (0..total).step_by(stride).collect();
@@ -577,7 +783,7 @@ fn f(x: f32) -> f64 {
     x.to_string().parse().unwrap_or(f64::from(x))
 }
 
-fn v3(v: Vec3) -> [f64; 3] {
+pub(crate) fn v3(v: Vec3) -> [f64; 3] {
     v.to_array().map(f)
 }
 

@@ -4,7 +4,7 @@
 //
 //   node --experimental-websocket crates/cli/web/screenshot.mjs RUN_DIR OUT.png [FRAME [X,Y]]
 import fs from 'node:fs';
-import { sleep, startBrowser, startViewer } from './test/cdp.mjs';
+import { screenshot, startBrowser, startViewer } from './test/cdp.mjs';
 
 const [run, out, frameArg = '0', pixelArg] = process.argv.slice(2);
 if (!run || !out) {
@@ -37,10 +37,7 @@ try {
     })()`);
     await browser.waitFor('viewer.trace', 'the ray tree');
   }
-  await sleep(500);
-  const shot = await browser.page('Page.captureScreenshot', { format: 'png' });
-  fs.writeFileSync(out, Buffer.from(shot.data, 'base64'));
-  console.log(`wrote ${out}`);
+  await screenshot(browser, out);
 } finally {
   server.kill('SIGINT');
   if (browser) await browser.close();

@@ -44,8 +44,11 @@ async function getBinary(url) {
 
 // ---------------------------------------------------------------- three.js scene
 const canvas = $('canvas');
-const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
-renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+// A live run redraws for every step it shows: no multisampling and one pixel per CSS pixel,
+// so a software-rendered page keeps up.
+const liveMode = Boolean((document.querySelector('meta[name="liquidsim-token"]') || {}).content);
+const renderer = new THREE.WebGLRenderer({ canvas, antialias: !liveMode, preserveDrawingBuffer: true });
+renderer.setPixelRatio(liveMode ? 1 : Math.min(window.devicePixelRatio, 2));
 renderer.setClearColor(0x14161b);
 const scene3 = new THREE.Scene();
 const camera = new THREE.PerspectiveCamera(45, 1, 0.005, 200);
@@ -60,7 +63,7 @@ scene3.add(camera);
 
 const groups = {
   solids: new THREE.Group(), particles: new THREE.Group(), mesh: new THREE.Group(),
-  droplets: new THREE.Group(), boundary: new THREE.Group(), rays: new THREE.Group(),
+  droplets: new THREE.Group(), boundary: new THREE.Group(), rays: new THREE.Group(), nozzles: new THREE.Group(),
 };
 Object.values(groups).forEach((g) => scene3.add(g));
 viewer.groups = groups;
@@ -381,7 +384,8 @@ async function pollFrames() {
       viewer.statsRows = list.stats_rows;
       loadStats();
     }
-    if (viewer.index < 0 && list.frames.length) showIndex(0);
+    if (viewer.live && $('t-follow').checked) { /* the live stream shows the solver */ }
+    else if (viewer.index < 0 && list.frames.length) showIndex(0);
     else if (grew && atEnd && $('t-follow').checked && !viewer.playing) showIndex(list.frames.length - 1);
     else if (changed) { viewer.reload = true; showIndex(viewer.index); }
     if (!list.frames.length) $('frame-label').textContent = 'no frame yet (waiting for simulate)';
@@ -533,7 +537,7 @@ function wire() {
   $('b-next').onclick = () => { setPlaying(false); showIndex(viewer.index + 1); };
   $('b-play').onclick = () => setPlaying(!viewer.playing);
   $('fps').onchange = () => { if (viewer.playing) setPlaying(true); };
-  $('scrub').oninput = () => showIndex(Number($('scrub').value));
+  $('scrub').oninput = () => { if (viewer.live) $('t-follow').checked = false; showIndex(Number($('scrub').value)); };
   $('b-rendercam').onclick = setRenderCamera;
   $('b-camtoml').onclick = showCameraToml;
   $('image').onclick = tracePixel;
@@ -569,6 +573,242 @@ function legend() {
   });
 }
 
+
+// ---------------------------------------------------------------- live solver (`view --live`)
+// The solver runs in the server: the page streams its newest particles as fast as it can draw
+// them, polls its status, and sends changes as POSTs with the run's token (the server refuses
+// any other).
+const token = (document.querySelector('meta[name="liquidsim-token"]') || {}).content || '';
+Object.assign(viewer, { live: null, liveUpdates: 0, liveRate: 0, liveError: '', highlight: null, nozzle: null });
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+async function post(what, body = {}) {
+  try {
+    const r = await fetch(`/api/live/${what}`, {
+      method: 'POST', cache: 'no-store', body: JSON.stringify(body),
+      headers: { 'Content-Type': 'application/json', 'X-LiquidSim-Token': token },
+    });
+    const v = await r.json().catch(() => ({ error: `HTTP ${r.status}` }));
+    viewer.liveError = r.ok ? '' : (v.error || `HTTP ${r.status}`);
+    $('live-msg').textContent = viewer.liveError;
+    if (r.ok && v.step !== undefined) showStatus(v);
+    return r.ok ? v : null;
+  } catch (e) {
+    viewer.liveError = String(e.message || e);
+    $('live-msg').textContent = viewer.liveError;
+    return null;
+  }
+}
+
+// A number as TOML: integers where the setting is one, else always with a point or exponent.
+function tomlNumber(x, integer) {
+  if (integer) return String(Math.round(x));
+  return Number.isInteger(x) ? x.toFixed(1) : String(x);
+}
+function tomlValue(v, integer) {
+  return Array.isArray(v) ? `[${v.map((x) => tomlNumber(x, false)).join(', ')}]` : tomlNumber(v, integer);
+}
+const isInteger = (key) => key.endsWith('particles_per_step');
+
+function setValue(key, value) {
+  return post('set', { key, value: tomlValue(value, isInteger(key)) });
+}
+
+function buildSettings(list) {
+  const table = $('settings');
+  table.innerHTML = '';
+  list.forEach((s) => {
+    const tr = document.createElement('tr');
+    tr.dataset.key = s.key;
+    const name = document.createElement('td');
+    name.textContent = s.key;
+    tr.appendChild(name);
+    const cell = document.createElement('td');
+    const values = Array.isArray(s.value) ? s.value : [s.value];
+    values.forEach((_, i) => {
+      const input = document.createElement('input');
+      input.type = 'number'; input.step = 'any'; input.dataset.i = i;
+      input.onchange = () => {
+        const inputs = [...tr.querySelectorAll('input')].map((el) => Number(el.value));
+        setValue(s.key, Array.isArray(s.value) ? inputs : inputs[0]);
+      };
+      cell.appendChild(input);
+    });
+    tr.appendChild(cell);
+    tr.onclick = () => highlight(s.key);
+    table.appendChild(tr);
+  });
+  viewer.settingKeys = list.map((s) => s.key).join(' ');
+}
+
+function highlight(key) {
+  viewer.highlight = key;
+  [...$('settings').rows].forEach((r) => r.classList.toggle('hl', r.dataset.key === key));
+}
+
+function showStatus(st) {
+  viewer.live = st;
+  viewer.nozzle = st.emitters.length ? st.emitters[0].position : null;
+  if (st.settings.map((s) => s.key).join(' ') !== viewer.settingKeys) buildSettings(st.settings);
+  st.settings.forEach((s) => {
+    const row = [...$('settings').rows].find((r) => r.dataset.key === s.key);
+    if (!row) return;
+    const values = Array.isArray(s.value) ? s.value : [s.value];
+    row.querySelectorAll('input').forEach((el, i) => {
+      if (document.activeElement !== el) el.value = values[i];
+    });
+  });
+  $('l-pause').textContent = st.paused ? '▶ resume' : '❚❚ pause';
+  $('live-state').textContent = `step ${st.step} · frame ${st.frame} · t = ${st.time.toFixed(4)} s · `
+    + `${st.particles.toLocaleString('en')} particles · ${st.finished ? 'finished' : st.paused ? 'paused' : 'running'}`
+    + ` · ${viewer.liveRate.toFixed(1)} updates/s`;
+  if (st.error) $('live-msg').textContent = st.error;
+  if ($('t-follow').checked) $('frame-label').textContent = `live · frame ${st.frame}`;
+  showNozzles(st.emitters);
+}
+
+const nozzleMaterial = new THREE.MeshBasicMaterial({ color: 0xff4040 });
+function showNozzles(emitters) {
+  const key = JSON.stringify(emitters.map((e) => e.position));
+  if (key === viewer.nozzleKey) return;
+  viewer.nozzleKey = key;
+  clearGroup(groups.nozzles);
+  emitters.forEach((e) => {
+    const m = new THREE.Mesh(new THREE.SphereGeometry((e.spacing || 0.01) * 1.5, 12, 8), nozzleMaterial);
+    m.position.set(...e.position);
+    groups.nozzles.add(m);
+  });
+  requestRender();
+}
+
+async function pollStatus() {
+  for (;;) {
+    try { showStatus(await getJson('/api/live/status')); } catch (e) { setError(`lost the server: ${e.message || e}`); }
+    await sleep(250);
+  }
+}
+
+// Draws the solver's newest particles, one request at a time, as fast as they arrive.
+async function streamParticles() {
+  let count = 0, since = performance.now();
+  for (;;) {
+    if (!$('t-follow').checked || viewer.playing) { await sleep(100); continue; }
+    try {
+      showParticles(await getBinary('/api/live/particles'));
+      clearGroup(groups.mesh); clearGroup(groups.droplets);
+      await drawnFrame();
+      viewer.liveUpdates += 1; count += 1;
+      viewer.liveStep = viewer.live ? viewer.live.step : null;
+    } catch (e) {
+      setError(String(e.message || e));
+      await sleep(500);
+    }
+    const now = performance.now();
+    if (now - since > 1000) { viewer.liveRate = count * 1000 / (now - since); count = 0; since = now; }
+  }
+}
+
+function moveNozzle(dx, dy, dz) {
+  const st = viewer.live;
+  if (!st || !st.emitters.length) return;
+  const e = st.emitters[0], d = 2 * (e.spacing || 0.01);
+  // Rounded to micrometres, so the scene file gets 0.13, not 0.12999999999999998.
+  const p = e.position.map((c, i) => Math.round((c + [dx, dy, dz][i] * d) * 1e6) / 1e6);
+  e.position = p;
+  setValue('emitters[0].position', p);
+}
+
+// Off: the nozzle stops now. On: it starts again where its schedule left off.
+function toggleNozzle() {
+  const st = viewer.live;
+  if (!st || !st.emitters.length) return;
+  const e = st.emitters[0];
+  const dt = st.settings.find((s) => s.key === 'simulation.time_step').value;
+  const pps = st.settings.find((s) => s.key === 'emitters[0].particles_per_step').value;
+  if (!viewer.nozzleOff) {
+    viewer.nozzleOff = true;
+    post('set', { key: 'emitters[0].stop', value: tomlNumber(Math.max(st.time, 1e-9), false) });
+  } else {
+    viewer.nozzleOff = false;
+    const start = Math.max(0, st.time - e.emitted * dt / pps);
+    post('set', { key: 'emitters[0].stop', value: tomlNumber(viewer.scene.duration + 1, false) })
+      .then(() => post('set', { key: 'emitters[0].start', value: tomlNumber(start, false) }));
+  }
+}
+
+function nudge(up) {
+  const st = viewer.live;
+  const s = st && st.settings.find((x) => x.key === viewer.highlight);
+  if (!s) return;
+  const f = (x) => (x === 0 ? (up ? 0.1 : -0.1) : x * (up ? 1.1 : 1 / 1.1));
+  setValue(s.key, Array.isArray(s.value) ? s.value.map(f) : f(s.value));
+}
+
+// A ball of the first fluid where the cursor points, on the plane through the orbit centre
+// facing the camera, kept inside the domain.
+let cursor = null;
+canvas.addEventListener('pointermove', (e) => { cursor = e; });
+function insertBall() {
+  if (!cursor || !viewer.scene) return;
+  const r = canvas.getBoundingClientRect();
+  const ndc = new THREE.Vector2(((cursor.clientX - r.left) / r.width) * 2 - 1, -((cursor.clientY - r.top) / r.height) * 2 + 1);
+  const ray = new THREE.Raycaster();
+  ray.setFromCamera(ndc, camera);
+  const normal = camera.getWorldDirection(new THREE.Vector3());
+  const plane = new THREE.Plane().setFromNormalAndCoplanarPoint(normal, controls.target);
+  const hit = ray.ray.intersectPlane(plane, new THREE.Vector3());
+  if (!hit) return;
+  const s = viewer.scene, radius = 4 * s.fluids[0].spacing;
+  const c = hit.toArray().map((x, i) => Math.min(s.domain.max[i] - radius, Math.max(s.domain.min[i] + radius, x)));
+  viewer.inserted = c;
+  post('insert', { fluid: 0, center: c, radius });
+}
+
+function liveKeys(e) {
+  if (e.target.tagName === 'INPUT') return false;
+  const k = e.key;
+  if (k === 'F1') post(viewer.live && viewer.live.paused ? 'resume' : 'pause');
+  else if (k === 'F2') post('step', { steps: 1 });
+  else if (k === '+' || k === '=') nudge(true);
+  else if (k === '-' || k === '−') nudge(false);
+  else if (k === 'ArrowLeft') moveNozzle(-1, 0, 0);
+  else if (k === 'ArrowRight') moveNozzle(1, 0, 0);
+  else if (k === 'ArrowUp') moveNozzle(0, 0, -1);
+  else if (k === 'ArrowDown') moveNozzle(0, 0, 1);
+  else if (k === 'PageUp') moveNozzle(0, 1, 0);
+  else if (k === 'PageDown') moveNozzle(0, -1, 0);
+  else if (k === 'e') toggleNozzle();
+  else if (k === '*') insertBall();
+  else return false;
+  e.preventDefault();
+  e.stopImmediatePropagation();
+  return true;
+}
+
+async function startLive() {
+  let st;
+  try { st = await getJson('/api/live/status'); } catch { return; }
+  $('live').hidden = false;
+  $('image-wrap').style.display = 'none';
+  showStatus(st);
+  $('l-pause').onclick = () => post(viewer.live && viewer.live.paused ? 'resume' : 'pause');
+  $('l-step').onclick = () => post('step', { steps: 1 });
+  $('l-restart').onclick = () => {
+    const n = viewer.frames[Number($('scrub').value)];
+    if (n !== undefined) post('restart', { frame: n });
+    $('t-follow').checked = true;
+  };
+  $('l-save').onclick = async () => {
+    const v = await post('save');
+    if (v) $('live-msg').textContent = v.saved.length ? `saved ${v.saved.join(', ')} to ${viewer.live.scene_file}` : 'nothing to save';
+    viewer.saved = v;
+  };
+  window.addEventListener('keydown', liveKeys, { capture: true });
+  pollStatus();
+  streamParticles();
+  viewer.ready = true;
+}
+
 async function main() {
   wire();
   try {
@@ -588,6 +828,7 @@ async function main() {
   groups.boundary.visible = false;
   legend();
   setRenderCamera();
+  await startLive();
   await pollFrames();
   setInterval(pollFrames, 1000);
   if (!viewer.frames.length) viewer.ready = true;

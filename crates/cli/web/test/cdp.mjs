@@ -131,3 +131,11 @@ export async function startBrowser() {
   return { page, evaluate, waitFor, logs, close };
 }
 
+
+/** Writes a PNG screenshot of the page to `out`, after a moment for the last draw to settle. */
+export async function screenshot(browser, out) {
+  await sleep(500);
+  const shot = await browser.page('Page.captureScreenshot', { format: 'png' });
+  fs.writeFileSync(out, Buffer.from(shot.data, 'base64'));
+  console.log(`wrote ${out}`);
+}
