@@ -19,7 +19,11 @@ use serde_json::Value;
 /// A tank of 1 000 particles with a nozzle above it (`tests/data/live_tank.toml`), cut to 4
 /// frames of 40 steps.
 fn tank() -> String {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/live_tank.toml")).unwrap();
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/live_tank.toml"
+    ))
+    .unwrap();
     let cut = text.replace("duration = 0.4", "duration = 0.08");
     assert_ne!(cut, text);
     cut
