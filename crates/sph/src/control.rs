@@ -15,7 +15,7 @@
 //! settings (position, direction, speed, rate, schedule, sweep); bodies added at the end of
 //! `bodies` that arrive later. Everything that fixes the particles' lattice or the boundary
 //! (spacings, interaction radii, the domain, solids' shapes, fps, the solver switches, seed) is
-//! [`Fixed`]: changing it needs a new run.
+//! [`Fixed`](crate::Fixed): changing it needs a new run.
 
 use liquidsim_scene::Scene;
 
