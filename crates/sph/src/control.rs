@@ -21,7 +21,6 @@ use liquidsim_scene::Scene;
 
 use super::Solver;
 use crate::boundary::DEFAULT_BOUNDARY_SPACING;
-use crate::collide::Collider;
 use crate::error::SimError;
 use crate::pairs::PairTable;
 use crate::params::FluidParams;
@@ -99,6 +98,9 @@ pub fn fixed_change(old: &Scene, new: &Scene) -> Option<Fixed> {
         if a.shape != b.shape || a.boundary_particles != b.boundary_particles {
             return fixed(format!("solids[{i}].shape"), "the boundary particles");
         }
+        if a.motion != b.motion || a.spin != b.spin || a.pivot != b.pivot {
+            return fixed(format!("solids[{i}].motion"), "the boundary particles' path");
+        }
     }
     if old.emitters.len() != new.emitters.len() {
         return fixed("emitters".into(), "the particles each has created");
@@ -157,23 +159,19 @@ impl Solver {
         // Per-particle masses and the boundary's nearest-fluid masses exist only for a
         // non-trivial pair table (as `new` builds them); the step refills them.
         if pairs.is_trivial() {
-            self.b_m = Vec::new();
-            self.mass = Vec::new();
-        } else if self.b_m.len() != self.boundary.len() {
-            self.b_m = vec![1.0; self.boundary.len()];
+            self.boundary.mass = Vec::new();
+            self.ws.mass = Vec::new();
+        } else if self.boundary.mass.len() != self.boundary.len() {
+            self.boundary.keep_masses();
         }
         self.pairs = pairs;
         self.fluids = fluids;
         self.gravity = sim.gravity.into();
         self.wall_friction = sim.wall_friction;
-        self.colliders = scene
-            .solids
-            .iter()
-            .map(|s| Collider {
-                shape: s.shape,
-                friction: s.friction,
-            })
-            .collect();
+        // One collider per solid, in order; their shapes and motions are fixed while running.
+        for (c, s) in self.colliders.iter_mut().zip(&scene.solids) {
+            c.friction = s.friction;
+        }
         self.base_dt = base_dt;
         self.step_rule = StepRule::new(sim);
         self.arrivals.retune(scene);
