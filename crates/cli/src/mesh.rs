@@ -13,7 +13,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use anyhow::{Context, anyhow};
 use clap::Args;
 use liquidsim_mcubes::{MeshParams, estimate_spacing, mesh_particles};
-use liquidsim_scene::{Aabb, ParticleFrame, Scene, Shape, io};
+use liquidsim_scene::{Aabb, ParticleFrame, Scene, Shape, Solid, io};
 use rayon::prelude::*;
 
 use crate::rundir::{FrameSelection, RunDir};
@@ -302,10 +302,11 @@ pub fn execute(job: &MeshJob, display: &progress::Display) -> Result<(), CliErro
     }
 }
 
-/// What meshing a run's frames needs: the mesher's settings and the shapes to clip against.
+/// What meshing a run's frames needs: the mesher's settings and the solids to clip against
+/// (posed at each frame's time, [`liquidsim_scene::motion`]).
 pub struct MeshPlan {
     params: MeshParams,
-    solids: Vec<Shape>,
+    solids: Vec<Solid>,
     domain: Option<Aabb>,
 }
 
@@ -319,10 +320,7 @@ impl MeshPlan {
         params.validate().map_err(CliError::invalid)?;
         let clip = scene.mesh.clip_solids && overrides.clip;
         let (solids, domain) = if clip {
-            (
-                scene.solids.iter().map(|s| s.shape).collect(),
-                Some(scene.simulation.domain),
-            )
+            (scene.solids.clone(), Some(scene.simulation.domain))
         } else {
             (Vec::new(), None)
         };
@@ -331,6 +329,11 @@ impl MeshPlan {
             solids,
             domain,
         })
+    }
+
+    /// The shapes to clip against at time `t` seconds: every solid at its pose then.
+    pub fn solids_at(&self, t: f64) -> Vec<Shape> {
+        liquidsim_scene::motion::shapes_at(&self.solids, t)
     }
 }
 
@@ -376,7 +379,8 @@ pub fn mesh_frames(
         let path = run.frame_path(n, "lsf");
         let frame = io::read_particles(&path)
             .map_err(|e| crate::rundir::read_failure(e, format!("cannot read frame {n}")))?;
-        let mesh = mesh_particles(&frame, &plan.params, &plan.solids, plan.domain)
+        let solids = plan.solids_at(frame.time);
+        let mesh = mesh_particles(&frame, &plan.params, &solids, plan.domain)
             .with_context(|| format!("cannot mesh frame {n}"))
             .map_err(CliError::runtime)?;
         io::write_mesh(&run.mesh_path(n), &mesh)

@@ -102,3 +102,76 @@ fn a_foreign_particle_file_is_meshed() {
     ]);
     assert_eq!(code, 2);
 }
+
+/// A block of water and one sphere solid, either moving into the block's middle by t = 1 s or
+/// written there at rest; frames 0 (t = 0) and 1 (t = 1) hold the same particles.
+fn sphere_run(solid: &str) -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    let scene_path = dir.path().join("scene.toml");
+    let text = format!(
+        r#"
+name = "moving_sphere"
+[simulation]
+domain = {{ min = [0.0, 0.0, 0.0], max = [0.4, 0.4, 0.4] }}
+[[fluids]]
+name = "water"
+spacing = 0.02
+[[bodies]]
+fluid = "water"
+shape = {{ kind = "box", min = [0.1, 0.1, 0.1], max = [0.3, 0.3, 0.3] }}
+[[solids]]
+boundary_particles = false
+{solid}
+"#
+    );
+    std::fs::write(&scene_path, text).unwrap();
+    let scene = load_scene(&scene_path).unwrap();
+    let mut frame = populate::initial_frame(&scene).unwrap();
+    for n in 0..2 {
+        frame.frame = n;
+        frame.time = n as f64;
+        io::write_particles(&dir.path().join(format!("frames/{n:06}.lsf")), &frame).unwrap();
+    }
+    dir
+}
+
+#[test]
+fn a_moving_solid_clips_the_surface_at_its_pose_at_the_frame_time() {
+    let moving = sphere_run(
+        r#"shape = { kind = "sphere", center = [0.2, 0.2, -0.5], radius = 0.06 }
+motion = [{ t = 0.0 }, { t = 1.0, translate = [0.0, 0.0, 0.6875] }]"#,
+    );
+    let fixed =
+        sphere_run(r#"shape = { kind = "sphere", center = [0.2, 0.2, 0.1875], radius = 0.06 }"#);
+    for dir in [&moving, &fixed] {
+        assert_eq!(liquidsim(&["mesh", dir.path().to_str().unwrap()]), 0);
+    }
+    let read = |dir: &tempfile::TempDir, n: u64| {
+        std::fs::read(dir.path().join(format!("meshes/{n:06}.ply"))).unwrap()
+    };
+    // At t = 1 s the moved sphere clips exactly as the sphere written there (the move is
+    // exact in binary: -0.5 + 0.6875 = 0.1875).
+    assert!(read(&moving, 1) == read(&fixed, 1), "the meshes differ");
+    let on_sphere = |n: u64| {
+        let mesh = io::read_mesh(&moving.path().join(format!("meshes/{n:06}.ply"))).unwrap();
+        let centre = glam::Vec3::new(0.2, 0.2, 0.1875);
+        let inside = mesh
+            .positions
+            .iter()
+            .filter(|p| (**p - centre).length() < 0.06 - 5e-4)
+            .count();
+        let on = mesh
+            .positions
+            .iter()
+            .filter(|p| ((**p - centre).length() - 0.06).abs() < 1e-3)
+            .count();
+        (inside, on)
+    };
+    // At t = 0 the sphere is far away: the block has no cavity; at t = 1 it has one, flush on
+    // the sphere and with no vertex inside it beyond the chord error of the cells (measured
+    // 0.2 mm deepest: a cell edge's straight cut through the 6 cm sphere).
+    assert_eq!(on_sphere(0), (0, 0));
+    let (inside, on) = on_sphere(1);
+    assert_eq!(inside, 0);
+    assert!(on > 100, "{on} vertices on the moved sphere");
+}

@@ -2,6 +2,10 @@
 //! §5.2): mirrored ghost particles keep the field full next to a wall, and the wall's signed distance
 //! closes the surface flush on it.
 //!
+//! A moving solid arrives here already at its pose at the frame's time
+//! (`liquidsim_scene::motion::shapes_at`), so the surface is clipped where the solver and the
+//! renderer put the wall.
+//!
 //! Written up in `docs/surface.md` §5.
 
 use glam::{DMat3, DVec3, Vec3};

@@ -41,6 +41,13 @@ impl Pose {
 
     /// A rotation by `rotation` about `pivot` followed by a translation by `translate`.
     pub fn about(pivot: Vec3, rotation: Quat, translate: Vec3) -> Pose {
+        if rotation == Quat::IDENTITY {
+            // Exactly the written translation: no rounding through the pivot.
+            return Pose {
+                rotation,
+                translation: translate,
+            };
+        }
         Pose {
             rotation,
             translation: pivot + translate - rotation * pivot,
