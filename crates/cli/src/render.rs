@@ -537,7 +537,9 @@ fn world_for_frame(scene: &Scene, run: &RunDir, n: u64) -> Result<World, CliErro
     let mesh: Mesh = liquidsim_scene::io::read_mesh(&path).map_err(|e| {
         crate::rundir::read_failure(e, format!("cannot read the mesh of frame {n}"))
     })?;
-    World::new(scene, &[mesh]).map_err(CliError::invalid)
+    // Moving solids at their pose at the frame's time, where the solver and the mesher had them.
+    let t = scene.simulation.frame_time(n);
+    World::at_time(scene, &[mesh], t).map_err(CliError::invalid)
 }
 
 /// Renders one job with a progress bar (tiles, rays per second) and returns the image and the

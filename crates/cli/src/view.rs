@@ -248,6 +248,7 @@ impl Viewer {
                         self.particles(n, max)
                     }
                     "mesh" => self.mesh(n),
+                    "poses" => Reply::json(&self.poses(n)),
                     "image" => match std::fs::read(self.run.image_path(n, "png")) {
                         Ok(b) => Reply::ok("image/png", b),
                         Err(_) => Reply::error(404, format!("frame {n} has no rendered image")),
@@ -295,6 +296,25 @@ impl Viewer {
         (real.starts_with(&self.root) && real.is_file()).then_some(real)
     }
 
+    /// Every solid's pose at frame `n`'s time (the shapes in `/api/scene` are the rest poses):
+    /// rotation quaternion `[x, y, z, w]` and translation in metres.
+    fn poses(&self, n: u64) -> Value {
+        let t = self.scene.simulation.frame_time(n);
+        let poses: Vec<Value> = self
+            .scene
+            .solids
+            .iter()
+            .map(|solid| {
+                let pose = solid.pose_at(t);
+                json!({
+                    "rotation": pose.rotation.to_array().map(f64::from),
+                    "translation": pose.translation.to_array().map(f64::from),
+                })
+            })
+            .collect();
+        json!({ "frame": n, "time": t, "poses": poses })
+    }
+
     fn scene_summary(&self) -> Value {
         let s = &self.scene;
         let cam = &s.camera;
@@ -316,6 +336,7 @@ impl Viewer {
                     "shape": shape_json(&solid.shape),
                     "visible": solid.visible,
                     "colour": v3(colour),
+                    "moving": solid.has_motion(),
                 })
             })
             .collect();
@@ -449,7 +470,8 @@ impl Viewer {
         } else {
             Vec::new()
         };
-        let world = World::new(&self.scene, &meshes)
+        let t = self.scene.simulation.frame_time(n);
+        let world = World::at_time(&self.scene, &meshes, t)
             .map_err(|e| Reply::error(422, format!("cannot build the scene: {e}")))?;
         let world = Arc::new(world);
         *cache = Some((key, Arc::clone(&world)));

@@ -435,3 +435,56 @@ fn another_address_is_served_only_with_a_warning() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn moving_solids_are_served_with_their_pose_at_each_frame() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut text = std::fs::read_to_string(run_dir().join("scene.toml")).unwrap();
+    text.push_str(
+        "\n[[solids]]\nshape = { kind = \"sphere\", center = [0.0, 0.3, 0.0], radius = 0.05 }\n\
+         boundary_particles = false\n\
+         motion = [{ t = 0.0 }, { t = 1.0, translate = [0.0, 0.0, 0.5], rotate = { axis = [0, 1, 0], degrees = 90 } }]\n",
+    );
+    std::fs::write(dir.path().join("scene.toml"), text).unwrap();
+    let v = Viewer::open(dir.path(), 1000).unwrap();
+    let scene = json(&v.get("/api/scene").1);
+    let solids = scene["solids"].as_array().unwrap();
+    assert!(solids.last().unwrap()["moving"].as_bool().unwrap());
+    assert!(!solids[0]["moving"].as_bool().unwrap());
+    let fps = scene["fps"].as_f64().unwrap();
+    // Half way through the path: half the translation, 45° about y.
+    let n = (fps / 2.0).round() as u64;
+    let (status, body) = v.get(&format!("/api/frame/{n}/poses"));
+    assert_eq!(status, 200);
+    let p = json(&body);
+    let t = n as f64 / fps;
+    assert_eq!(p["time"].as_f64().unwrap(), t);
+    let pose = p["poses"].as_array().unwrap().last().unwrap().clone();
+    let tr: Vec<f64> = serde_json::from_value(pose["translation"].clone()).unwrap();
+    let q: Vec<f64> = serde_json::from_value(pose["rotation"].clone()).unwrap();
+    let half = (90.0 * t).to_radians() / 2.0;
+    let want_q = [0.0, half.sin(), 0.0, half.cos()];
+    assert!(
+        q.iter().zip(want_q).all(|(a, b)| (a - b).abs() < 1e-6),
+        "{q:?}"
+    );
+    // Rotation about the sphere's centre: the centre moves by the translation only.
+    let c = [0.0, 0.3, 0.0];
+    let (s, co) = ((2.0 * half).sin(), (2.0 * half).cos());
+    let moved_centre = [
+        co * c[0] + s * c[2] + tr[0],
+        c[1] + tr[1],
+        -s * c[0] + co * c[2] + tr[2],
+    ];
+    let want = [0.0, 0.3, 0.5 * t];
+    assert!(
+        moved_centre
+            .iter()
+            .zip(want)
+            .all(|(a, b)| (a - b).abs() < 1e-6),
+        "{moved_centre:?}"
+    );
+    // Still solids stay at the identity.
+    let first = &p["poses"][0];
+    assert_eq!(first["translation"], serde_json::json!([0.0, 0.0, 0.0]));
+}

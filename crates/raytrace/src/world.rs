@@ -333,7 +333,13 @@ impl Parts {
 
     /// `solids[i]`, if visible: a plane, or an analytic object (opaque, or transparent with a
     /// medium of its own).
-    fn add_solid(&mut self, scene: &Scene, i: usize, solid: &Solid) -> Result<(), RenderError> {
+    fn add_solid(
+        &mut self,
+        scene: &Scene,
+        i: usize,
+        solid: &Solid,
+        t: f64,
+    ) -> Result<(), RenderError> {
         if !solid.visible {
             return Ok(());
         }
@@ -357,7 +363,7 @@ impl Parts {
                 (self.materials.len() - 1) as u32
             }
         };
-        match solid.shape {
+        match solid.shape_at(t) {
             Shape::HalfSpace { point, normal } => {
                 let n = normal.normalize_or_zero();
                 if n == Vec3::ZERO {
@@ -393,7 +399,7 @@ impl Parts {
                 });
                 self.object_labels.push(format!(
                     "solids[{i}] {} ({})",
-                    shape.kind(),
+                    solid.shape.kind(),
                     solid.material.as_deref().unwrap_or("default grey")
                 ));
             }
@@ -522,9 +528,16 @@ impl World {
     /// materials and media, the solids, the preview sphere and the droplets as analytic
     /// objects, the lights, and the meshes' triangles under their own hierarchy.
     pub fn new(scene: &Scene, meshes: &[Mesh]) -> Result<World, RenderError> {
+        World::at_time(scene, meshes, 0.0)
+    }
+
+    /// [`World::new`] with every moving solid at its pose at time `t` seconds
+    /// (`liquidsim_scene::motion`): a rotated box is traced as the equivalent oriented plate, so
+    /// camera rays, shadow rays and photons all meet the solid where the solver put it.
+    pub fn at_time(scene: &Scene, meshes: &[Mesh], t: f64) -> Result<World, RenderError> {
         let mut parts = Parts::new(scene);
         for (i, solid) in scene.solids.iter().enumerate() {
-            parts.add_solid(scene, i, solid)?;
+            parts.add_solid(scene, i, solid, t)?;
         }
         parts.add_preview(scene)?;
         let droplet_base = parts.objects.len();
@@ -589,12 +602,17 @@ impl World {
             tri_count,
             fingerprint: 0,
         };
-        world.fingerprint = world.compute_fingerprint(scene);
+        world.fingerprint = world.compute_fingerprint(scene, t);
         Ok(world)
     }
 
-    fn compute_fingerprint(&self, scene: &Scene) -> u64 {
+    fn compute_fingerprint(&self, scene: &Scene, t: f64) -> u64 {
         let mut h = Fnv::default();
+        if scene.solids.iter().any(Solid::has_motion) {
+            // Two frames of one moving scene must not share checkpoints; a still scene's
+            // fingerprint does not depend on the time.
+            h.write(&t.to_le_bytes());
+        }
         let text = format!(
             "{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}",
             scene.render,

@@ -826,6 +826,13 @@ impl Simulation {
         1.0 / self.fps
     }
 
+    /// Simulated time of output frame `n` in seconds, `n / fps`: the solver lands on it exactly,
+    /// and the stages that have no particle frame at hand (the renderer, the exports) pose the
+    /// moving solids at it.
+    pub fn frame_time(&self, n: u64) -> f64 {
+        n as f64 / self.fps
+    }
+
     /// The fixed (or, when adaptive, the largest) time step in seconds.
     pub fn base_time_step(&self) -> f64 {
         match (self.time_step, self.substeps) {

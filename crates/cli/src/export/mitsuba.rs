@@ -8,8 +8,9 @@
 //! - lights: an area light is a `rectangle` spanning `center ± u ± v` with an `area` emitter of
 //!   the same radiance, emitting along `u × v` as ours; a point light is a `point` emitter of the
 //!   same radiant intensity (W/sr);
-//! - solids: spheres as `sphere`, boxes as `cube` and plates as a `cube` in the plate's frame,
-//!   half-spaces as a large `rectangle`, capsules as generated PLY meshes; a checkered material's
+//! - solids: at their pose at the frame's time (`liquidsim_scene::motion`; a turned box is the
+//!   equivalent plate), spheres as `sphere`, boxes as `cube` and plates as a `cube` in the
+//!   plate's frame, half-spaces as a large `rectangle`, capsules as generated PLY meshes; a checkered material's
 //!   solid is always a PLY whose texture coordinates are the two world coordinates our checker
 //!   reads, over twice the square size, so Mitsuba's `checkerboard` picks the same squares;
 //! - materials: opaque ones as two-sided `diffuse` (a `blendbsdf` with a mirror for
@@ -51,9 +52,9 @@ pub struct Exported {
 
 /// Runs `liquidsim export --mitsuba OUT_DIR`.
 pub fn run(args: &ExportArgs, out_dir: &Path, globals: Globals) -> Result<(), CliError> {
-    let (scene, mesh) = if let Some(path) = &args.scene {
+    let (scene, mesh, t) = if let Some(path) = &args.scene {
         let scene = liquidsim_scene::load_scene(path).map_err(CliError::invalid)?;
-        (scene, None)
+        (scene, None, 0.0)
     } else {
         let Some(root) = &args.run_dir else {
             return Err(CliError::invalid(anyhow!(
@@ -80,9 +81,10 @@ pub fn run(args: &ExportArgs, out_dir: &Path, globals: Globals) -> Result<(), Cl
                 anyhow::Error::new(e).context(format!("cannot read the mesh of frame {n}")),
             )
         })?;
-        (scene, Some(mesh))
+        let t = scene.simulation.frame_time(n);
+        (scene, Some(mesh), t)
     };
-    let out = export_mitsuba(&scene, mesh.as_ref(), out_dir)?;
+    let out = export_mitsuba(&scene, mesh.as_ref(), t, out_dir)?;
     if !globals.quiet {
         for n in &out.notes {
             eprintln!("note: {n}");
@@ -97,10 +99,12 @@ pub fn run(args: &ExportArgs, out_dir: &Path, globals: Globals) -> Result<(), Cl
     Ok(())
 }
 
-/// Writes `scene` (with the liquid `mesh` of one frame, if any) as a Mitsuba 3 scene into `dir`.
+/// Writes `scene` (with the liquid `mesh` of one frame, if any) as a Mitsuba 3 scene into `dir`,
+/// every moving solid at its pose at time `t` seconds (the frame's time).
 pub fn export_mitsuba(
     scene: &Scene,
     mesh: Option<&Mesh>,
+    t: f64,
     dir: &Path,
 ) -> Result<Exported, CliError> {
     let mesh_dir = dir.join("meshes");
@@ -115,7 +119,7 @@ pub fn export_mitsuba(
     };
     w.header(scene)?;
     w.lights(scene);
-    w.solids(scene)?;
+    w.solids(scene, t)?;
     if let Some(m) = mesh {
         w.liquid(scene, m)?;
     }
@@ -354,7 +358,7 @@ impl Writer {
         (diffuse, None)
     }
 
-    fn solids(&mut self, scene: &Scene) -> Result<(), CliError> {
+    fn solids(&mut self, scene: &Scene, t: f64) -> Result<(), CliError> {
         for (i, solid) in scene.solids.iter().enumerate() {
             if !solid.visible {
                 continue;
@@ -373,7 +377,7 @@ impl Writer {
                 .map(|m| format!("\n        <ref name=\"interior\" id=\"{m}\"/>"))
                 .unwrap_or_default();
             let checker = mat.and_then(|m| m.checker).filter(|c| c.size > 0.0);
-            let shape = match (solid.shape, checker) {
+            let shape = match (solid.shape_at(t), checker) {
                 (Shape::Sphere { center, radius }, None) => format!(
                     "<shape type=\"sphere\" id=\"{id}\">\n        <point name=\"center\" value=\"{}\"/>\n        <float name=\"radius\" value=\"{radius}\"/>",
                     v3(center)
@@ -884,5 +888,48 @@ mod tests {
             let theirs = ((2.0 * uv[0]).floor() as i64 + (2.0 * uv[1]).floor() as i64) & 1;
             assert_eq!(ours, theirs, "{p}");
         }
+    }
+
+    #[test]
+    fn moving_solids_are_written_at_their_pose_at_the_frame_time() {
+        let text = r#"
+[simulation]
+domain = { min = [-1.0, -1.0, -1.0], max = [1.0, 1.0, 1.0] }
+[[fluids]]
+name = "water"
+spacing = 0.05
+[[solids]]
+shape = { kind = "sphere", center = [0.0, 0.25, 0.0], radius = 0.125 }
+boundary_particles = false
+motion = [{ t = 0.0 }, { t = 1.0, translate = [0.5, 0.0, 0.0] }]
+[[solids]]
+shape = { kind = "box", min = [-0.5, 0.0, -0.25], max = [0.5, 0.25, 0.25] }
+boundary_particles = false
+spin = { axis = [0, 1, 0], degrees_per_second = 90 }
+"#;
+        let scene = liquidsim_scene::parse_scene(text, Path::new("m.toml")).unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let xml = |t: f64| {
+            let out = export_mitsuba(&scene, None, t, dir.path()).unwrap();
+            std::fs::read_to_string(out.xml).unwrap()
+        };
+        let start = xml(0.0);
+        assert!(start.contains("value=\"0, 0.25, 0\""), "{start}");
+        let half = xml(0.5);
+        assert!(half.contains("value=\"0.25, 0.25, 0\""), "{half}");
+        // The spinning box a quarter turn on (t = 1 s): a cube whose frame maps x to -z.
+        let turned = xml(1.0);
+        let cube = &turned[turned.find("id=\"solid1\"").unwrap()..];
+        let m = cube.split("matrix value=\"").nth(1).unwrap();
+        let nums: Vec<f32> = m
+            .split('"')
+            .next()
+            .unwrap()
+            .split_whitespace()
+            .map(|x| x.parse().unwrap())
+            .collect();
+        // Row-major to_world: its first column is the image of x (half-edge 0.5 along -z).
+        let x_image = Vec3::new(nums[0], nums[4], nums[8]);
+        assert!((x_image - Vec3::new(0.0, 0.0, -0.5)).length() < 1e-5, "{m}");
     }
 }

@@ -13,7 +13,9 @@
 //! - `/World/Particles` (`--particles`), `Points` with the particles' positions, widths (their
 //!   fluid's spacing), velocities (m/s) and the `int` primvar `fluid`;
 //! - `/World/Solids/SolidN`, every visible solid as the mesh the Mitsuba export makes of it (a
-//!   half-space as a large square);
+//!   half-space as a large square); a solid with `motion` or `spin` keeps its rest-pose mesh
+//!   and carries its rigid pose (`liquidsim_scene::motion`) as an `xformOp:transform` with one
+//!   time sample per frame;
 //! - `/World/Lights`: an area light as a `RectLight` of the same radiance (`intensity` × `color`,
 //!   W/(m²·sr)), facing along `u × v`; a point light as a `SphereLight` with `treatAsPoint`,
 //!   `intensity` × `color` its radiant intensity in W/sr;
@@ -391,16 +393,7 @@ impl Layer {
 
     /// A row-vector transform (`xformOp:transform`) with rows `x`, `y`, `z` and translation `t`.
     fn transform(&mut self, prim: &str, x: Vec3, y: Vec3, z: Vec3, t: Vec3) -> anyhow::Result<()> {
-        let m = [
-            x.x, x.y, x.z, 0.0, y.x, y.y, y.z, 0.0, z.x, z.y, z.z, 0.0, t.x, t.y, t.z, 1.0,
-        ]
-        .map(f64::from);
-        self.attr(
-            prim,
-            "xformOp:transform",
-            "matrix4d",
-            Value::Matrix4d(gf::Matrix4d(m)),
-        )?;
+        self.attr(prim, "xformOp:transform", "matrix4d", matrix(x, y, z, t))?;
         self.attr(
             prim,
             "xformOpOrder",
@@ -408,6 +401,46 @@ impl Layer {
             Value::token_vec(["xformOp:transform"]),
         )
     }
+
+    /// A moving solid's rigid pose as an animated `xformOp:transform`: its pose at the first
+    /// frame as the default, and one sample per frame of the shot (time code = frame number).
+    fn pose_samples(
+        &mut self,
+        prim: &str,
+        solid: &liquidsim_scene::Solid,
+        scene: &Scene,
+        frames: &[u64],
+    ) -> anyhow::Result<()> {
+        let at = |n: u64| pose_matrix(&solid.pose_at(scene.simulation.frame_time(n)));
+        let first = frames.first().copied().unwrap_or(0);
+        self.attr(prim, "xformOp:transform", "matrix4d", at(first))?;
+        if !frames.is_empty() {
+            let p = format!("{prim}.xformOp:transform");
+            let samples = frames.iter().map(|&n| (n as f64, at(n))).collect();
+            self.meta(&p, "timeSamples", Value::TimeSamples(samples))?;
+        }
+        self.attr(
+            prim,
+            "xformOpOrder",
+            "token[]",
+            Value::token_vec(["xformOp:transform"]),
+        )
+    }
+}
+
+/// The row-vector matrix with rows `x`, `y`, `z` (the images of the axes) and translation `t`.
+fn matrix(x: Vec3, y: Vec3, z: Vec3, t: Vec3) -> Value {
+    let m = [
+        x.x, x.y, x.z, 0.0, y.x, y.y, y.z, 0.0, z.x, z.y, z.z, 0.0, t.x, t.y, t.z, 1.0,
+    ]
+    .map(f64::from);
+    Value::Matrix4d(gf::Matrix4d(m))
+}
+
+/// A solid's pose `p ↦ R p + t` as USD's row-vector matrix.
+fn pose_matrix(pose: &liquidsim_scene::Pose) -> Value {
+    let r = |a: Vec3| pose.apply_vector(a);
+    matrix(r(Vec3::X), r(Vec3::Y), r(Vec3::Z), pose.translation)
 }
 
 fn v3(v: Vec3) -> gf::Vec3f {
@@ -692,7 +725,7 @@ pub fn stage(scene: &Scene, shot: &Shot) -> anyhow::Result<(sdf::Data, Vec<Strin
     l.prim("/World/Looks", "Scope")?;
     camera(&mut l, scene)?;
     lights(&mut l, scene)?;
-    solids(&mut l, scene, &mut notes)?;
+    solids(&mut l, scene, &shot.frames, &mut notes)?;
     if !shot.meshes.is_empty() {
         liquid(&mut l, scene, shot)?;
     }
@@ -789,7 +822,13 @@ fn lights(l: &mut Layer, scene: &Scene) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn solids(l: &mut Layer, scene: &Scene, notes: &mut Vec<String>) -> anyhow::Result<()> {
+/// The visible solids as meshes of their rest shapes; a moving one carries its pose per frame.
+fn solids(
+    l: &mut Layer,
+    scene: &Scene,
+    frames: &[u64],
+    notes: &mut Vec<String>,
+) -> anyhow::Result<()> {
     let visible: Vec<(usize, &liquidsim_scene::Solid)> = scene
         .solids
         .iter()
@@ -807,6 +846,9 @@ fn solids(l: &mut Layer, scene: &Scene, notes: &mut Vec<String>) -> anyhow::Resu
         };
         let p = format!("/World/Solids/Solid{i}");
         static_mesh(l, &p, &mesh)?;
+        if solid.has_motion() {
+            l.pose_samples(&p, solid, scene, frames)?;
+        }
         let look = match &solid.material {
             None => {
                 let look = "/World/Looks/Default".to_string();
@@ -1020,5 +1062,63 @@ mod tests {
             bracket_api_schemas(t),
             "def Mesh \"A\" (\n    prepend apiSchemas = [\"MaterialBindingAPI\"]\n)\n"
         );
+    }
+
+    #[test]
+    fn a_moving_solid_carries_its_pose_per_frame_and_a_still_one_none() {
+        use openusd::sdf::AbstractData;
+        let text = r#"
+[simulation]
+fps = 10
+domain = { min = [-1.0, -1.0, -1.0], max = [1.0, 1.0, 1.0] }
+[[fluids]]
+name = "water"
+spacing = 0.05
+[[solids]]
+shape = { kind = "box", min = [-0.1, -0.1, -0.1], max = [0.1, 0.1, 0.1] }
+boundary_particles = false
+motion = [{ t = 0.0 }, { t = 0.4, translate = [0.4, 0.0, 0.0], rotate = { axis = [0, 0, 1], degrees = 90 } }]
+[[solids]]
+shape = { kind = "sphere", center = [0.5, 0.5, 0.5], radius = 0.1 }
+boundary_particles = false
+"#;
+        let scene = liquidsim_scene::parse_scene(text, Path::new("m.toml")).unwrap();
+        let shot = Shot {
+            frames: vec![0, 2, 4, 6],
+            meshes: Vec::new(),
+            particles: Vec::new(),
+        };
+        let (data, _) = stage(&scene, &shot).unwrap();
+        let at = |p: &str, f: &str| data.get_field(&p.into(), f).unwrap().into_owned();
+        let Value::TimeSamples(samples) =
+            at("/World/Solids/Solid0.xformOp:transform", "timeSamples")
+        else {
+            panic!("no time samples");
+        };
+        assert_eq!(samples.len(), 4);
+        for (code, m) in &samples {
+            let Value::Matrix4d(gf::Matrix4d(m)) = m else {
+                panic!("{m:?}");
+            };
+            let pose = scene.solids[0].pose_at(code / 10.0);
+            // Row-vector convention: a point's image is p · M; check the box's corner.
+            let p = Vec3::new(0.1, 0.1, 0.1);
+            let img = |k: usize| {
+                (f64::from(p.x) * m[k]
+                    + f64::from(p.y) * m[4 + k]
+                    + f64::from(p.z) * m[8 + k]
+                    + m[12 + k]) as f32
+            };
+            let got = Vec3::new(img(0), img(1), img(2));
+            assert!((got - pose.apply(p)).length() < 1e-6, "{code}: {got}");
+        }
+        // Frame 2 (t = 0.2 s): half way, 45° about z, the centre moved by (0.2, 0, 0).
+        let Value::Matrix4d(gf::Matrix4d(m)) = &samples[1].1 else {
+            panic!();
+        };
+        assert!((m[12] - 0.2).abs() < 1e-6 && m[13].abs() < 1e-6);
+        assert!((m[0] - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-6);
+        let still = data.get_field(&"/World/Solids/Solid1.xformOp:transform".into(), "default");
+        assert!(still.is_err(), "a still solid has no transform");
     }
 }

@@ -18,6 +18,7 @@ const viewer = {
   index: -1, frame: null, time: null,
   total: 0, shown: 0, loadMs: null, loading: false, ready: false,
   stats: null, plots: [], error: '',
+  solidHolders: [],
 };
 window.viewer = viewer;
 
@@ -241,8 +242,23 @@ function buildSolids(s) {
       obj.quaternion.setFromRotationMatrix(new THREE.Matrix4().makeBasis(u.clone().normalize(), v.clone().normalize(), w));
       obj.position.set(...sh.center);
     }
-    if (obj) groups.solids.add(obj);
+    // The shape is the rest pose; a moving solid's holder takes its pose at each frame.
+    const holder = new THREE.Group();
+    if (obj) holder.add(obj);
+    groups.solids.add(holder);
+    viewer.solidHolders.push(holder);
   }
+}
+
+// Moves each solid's holder to its pose at frame n (`/api/frame/n/poses`).
+function showPoses(p) {
+  if (!p) return;
+  p.poses.forEach((pose, i) => {
+    const h = viewer.solidHolders[i];
+    if (!h) return;
+    h.quaternion.set(...pose.rotation);
+    h.position.set(...pose.translation);
+  });
 }
 
 // ---------------------------------------------------------------- cameras
@@ -290,10 +306,13 @@ async function showIndex(i) {
       const t0 = performance.now();
       $('frame-label').textContent = `frame ${n} …`;
       try {
-        const [pbuf, mbuf] = await Promise.all([
+        const moving = viewer.scene.solids.some((sol) => sol.moving);
+        const [pbuf, mbuf, poses] = await Promise.all([
           getBinary(`/api/frame/${n}/particles`),
           viewer.meshes.has(n) ? getBinary(`/api/frame/${n}/mesh`) : Promise.resolve(null),
+          moving ? getJson(`/api/frame/${n}/poses`) : Promise.resolve(null),
         ]);
+        showPoses(poses);
         viewer.fetchMs = performance.now() - t0;
         showParticles(pbuf);
         showMesh(mbuf);
