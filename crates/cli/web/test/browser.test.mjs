@@ -187,6 +187,48 @@ test('the viewer shows a run in Chromium: fluid, timeline, plots, ray tree, came
   }
 });
 
+test('a solid on a scripted path is drawn at its pose at each frame', { timeout: 90000 }, async () => {
+  const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'liquidsim-view-motion-'));
+  const sceneFile = path.join(tmp, 'blob.toml');
+  // The green blob cut to frames 0..3 (24 fps) and a sphere that slides 0.3 m along x by
+  // t = 0.125 s while turning 90° about y.
+  fs.writeFileSync(sceneFile, fs.readFileSync(path.join(repo, 'scenes/green_blob.toml'), 'utf8')
+    .replace(/^duration = .*$/m, 'duration = 0.125')
+    + '\n[[solids]]\nshape = { kind = "sphere", center = [0.2, 0.1, 0.0], radius = 0.04 }\n'
+    + 'boundary_particles = false\n'
+    + 'motion = [{ t = 0.0 }, { t = 0.125, translate = [0.3, 0.0, 0.0], rotate = { axis = [0, 1, 0], degrees = 90 } }]\n');
+  const run = path.join(tmp, 'run');
+  execFileSync(BIN, ['-q', 'simulate', sceneFile, '-o', run], { stdio: 'inherit' });
+  const { child: server, url } = await startViewer(run);
+  let browser = null;
+  try {
+    browser = await startBrowser();
+    await browser.page('Page.navigate', { url });
+    await browser.waitFor('window.viewer && viewer.ready && viewer.frame === 0', 'frame 0');
+    // The sphere's drawn centre: its mesh's world position under the holder.
+    const centre = () => browser.evaluate(`(() => {
+      const h = viewer.solidHolders[viewer.solidHolders.length - 1];
+      h.updateMatrixWorld(true);
+      return h.children[0].getWorldPosition(h.children[0].position.clone()).toArray();
+    })()`);
+    const near = (a, b, what) => a.forEach((x, i) => assert.ok(Math.abs(x - b[i]) < 1e-5, `${what}: ${a} vs ${b}`));
+    near(await centre(), [0.2, 0.1, 0.0], 'frame 0 at rest');
+    await browser.evaluate("(() => { const s = document.getElementById('scrub'); s.value = s.max; s.dispatchEvent(new Event('input')); })()");
+    await browser.waitFor('viewer.frame === 3 && !viewer.loading', 'the last frame');
+    // At t = 3/24 s = 0.125 s: the whole path, the centre moved by the translation only.
+    near(await centre(), [0.5, 0.1, 0.0], 'frame 3 at the end of the path');
+    const q = await browser.evaluate('viewer.solidHolders[viewer.solidHolders.length - 1].quaternion.toArray()');
+    near(q, [0, Math.SQRT1_2, 0, Math.SQRT1_2], 'turned 90° about y');
+    // Still solids stay where they are written.
+    near(await browser.evaluate('viewer.solidHolders[0].position.toArray()'), [0, 0, 0], 'a still solid');
+    assert.deepEqual(browser.logs.filter((l) => l.startsWith('exception')), []);
+  } finally {
+    server.kill('SIGINT');
+    if (browser) await browser.close();
+    fs.rmSync(tmp, { recursive: true, force: true });
+  }
+});
+
 test('a frame of 1 M particles appears within 2 s', { timeout: 120000 }, async () => {
   const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'liquidsim-view-big-'));
   const run = path.join(tmp, 'run');
