@@ -21,10 +21,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let scene = load_scene(Path::new(scene))?;
     let base = MeshParams::from_scene(&scene).ok_or("the scene has no fluids")?;
-    let solids: Vec<_> = scene.solids.iter().map(|s| s.shape).collect();
     let domain = Some(scene.simulation.domain);
     for f in frames {
         let frame = io::read_particles(Path::new(f))?;
+        let solids = liquidsim_scene::motion::shapes_at(&scene.solids, frame.time);
         let roots = cluster_roots(&frame.positions, base.kernel_radius)?;
         let mut size = vec![0u32; roots.len()];
         for &r in &roots {
