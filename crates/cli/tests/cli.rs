@@ -397,3 +397,34 @@ shape = { kind = "sphere", center = [0.01, 0.005, 0.01], radius = 0.004 }
     assert!(!checked("dam_break.toml").contains("surface tension"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn check_prints_each_moving_solids_keyframes_or_spin() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = std::fs::read_to_string(repo().join("scenes/dam_break.toml")).unwrap();
+    let scene = format!(
+        "{base}\n[[solids]]\nshape = {{ kind = \"box\", min = [0.5, 0.0, 0.05], max = [0.55, 0.3, 0.15] }}\n\
+         boundary_particles = false\n\
+         motion = [{{ t = 0.0 }}, {{ t = 1.0, translate = [-0.2, 0, 0], rotate = {{ axis = [0, 1, 0], degrees = 45 }} }}]\n\
+         [[solids]]\nshape = {{ kind = \"capsule\", a = [0.7, 0.1, 0.0], b = [0.7, 0.1, 0.2], radius = 0.03 }}\n\
+         boundary_particles = false\nspin = {{ axis = [0, 0, 1], center = [0.7, 0.1, 0.1], degrees_per_second = 180 }}\n"
+    );
+    let path = dir.path().join("moving.toml");
+    std::fs::write(&path, scene).unwrap();
+    let out = liquidsim(&["check", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let stdout = text(&out.stdout);
+    assert!(
+        stdout.contains(
+            "motion 2 keyframes (linear / slerp, held outside), pivot [0.525, 0.15, 0.1]: t 0 s: \
+             move [0, 0, 0]; t 1 s: move [-0.2, 0, 0], 45° about [0, 1, 0]"
+        ),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("motion spin 180 °/s about axis [0, 0, 1] through [0.7, 0.1, 0.1]"),
+        "{stdout}"
+    );
+    // The still solids print no motion line.
+    assert_eq!(stdout.matches("motion ").count(), 2, "{stdout}");
+}
