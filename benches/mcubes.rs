@@ -122,6 +122,15 @@ fn bench_one(
     domain: Option<Aabb>,
     samples: usize,
 ) {
+    // A data set the command line's filter (its last word that is neither a flag nor a flag's
+    // number) leaves out is neither meshed nor given to splashsurf.
+    let filter = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-') && a.parse::<f64>().is_err())
+        .last();
+    if filter.is_some_and(|f| !format!("mcubes/{name}").contains(&f)) {
+        return;
+    }
     let p = params();
     let t = Instant::now();
     let mesh = mesh_particles(&f, &p, &[], domain).expect("bench particles mesh");

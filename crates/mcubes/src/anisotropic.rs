@@ -4,13 +4,15 @@
 //! thin stream — centred on a smoothed position (written up in `docs/surface.md`, section 8).
 //!
 //! Particle `i` weighs its neighbours `j` within R (all fluids, wall ghosts included) by
-//! `w_ij = 1 − (|x_i − x_j| / R)³`, takes their weighted mean `x_w` and covariance
-//! `C = Σ w_ij (x_j − x_w)(x_j − x_w)ᵀ / Σ w_ij = Q diag(σ1 ≥ σ2 ≥ σ3) Qᵀ`, clamps the small
-//! eigenvalues to `σ_k ≥ σ1 / K_R`, and stretches the kernel by `s_k = σ_k / (σ1 σ2 σ3)^(1/3)` along
-//! the eigenvectors: `A_i = Q diag(s) Qᵀ` has determinant 1, so a particle keeps the isotropic
-//! kernel's integral (and an interior particle, whose σ are equal, the isotropic kernel itself). The
-//! kernel is `W(|A_i⁻¹ (x − x̄_i)|)`; a particle with at most [`MIN_NEIGHBOURS`] neighbours keeps the
-//! sphere.
+//! `w_ij = 1 − (|x_i − x_j| / R)³` and takes their weighted mean `x_w` and covariance
+//! `C_i = Σ w_ij (x_j − x_w)(x_j − x_w)ᵀ / Σ w_ij`, scaled to unit trace. Its kernel is shaped by the
+//! w-weighted mean of its neighbours' scaled covariances, `C̄_i = Q diag(σ1 ≥ σ2 ≥ σ3) Qᵀ`, so the
+//! particles under a surface share the flattening of those on it: the ratios `r_k = (σ_k / σ1)^P`
+//! ([`FLATTENING`]) are clamped to `r_k ≥ 1 / K_R`, and the kernel stretched by
+//! `s_k = r_k / (r1 r2 r3)^(1/3)` along the eigenvectors: `A_i = Q diag(s) Qᵀ` has determinant 1, so
+//! a particle keeps the isotropic kernel's integral (and an interior particle, whose σ are equal,
+//! the isotropic kernel itself). The kernel is `W(|A_i⁻¹ (x − x̄_i)|)`; a particle with at most
+//! [`MIN_NEIGHBOURS`] neighbours keeps the sphere.
 //!
 //! The centre takes a step of diffusion towards the neighbourhood mean, `d_i = λ (x_w − x_i)`, less
 //! half the weighted mean of the neighbours' own steps, `x̄_i = x_i + d_i − ½ ⟨d⟩_i`: a particle that
@@ -21,6 +23,7 @@
 use glam::{DMat3, DVec3};
 use rayon::prelude::*;
 
+use crate::extract::Rows;
 use crate::particles::{KeyMap, Splat, neighbour_ranges};
 
 /// Largest ratio of an ellipsoid's longest to shortest axis (Yu & Turk's k_r).
@@ -39,13 +42,19 @@ const MIN_STRETCH: f64 = 0.1;
 pub(crate) const MAX_REACH: f32 = 3.5;
 const _: () = assert!(LAMBDA * (1.0 + DEBIAS) + MAX_STRETCH <= MAX_REACH as f64);
 /// Weight λ of the neighbourhood mean in the centre's step.
-const LAMBDA: f64 = 0.9;
+const LAMBDA: f64 = 0.65;
+/// The exponent P on the ratios of the smoothed covariance's eigenvalues: the half-ball
+/// neighbourhood of a flat surface has a ratio of about 0.3, which would leave the kernels of the
+/// layers under it nearly round and their caps dimpling the surface at the particle scale; raised
+/// to P they flatten to [`K_R`] on the surface and most of the way beneath it (measured on the
+/// settled pool, `docs/surface.md` §8).
+const FLATTENING: f64 = 2.75;
 /// Fraction of the neighbours' mean step taken back from each centre.
 const DEBIAS: f64 = 0.5;
 /// The anisotropic field is compared against `ISO_FACTOR · iso`: the smoothed centres of a free
 /// surface still sit inside the particles they replace, and this factor (measured on a jittered
 /// sphere of 100 000 particles) puts the surface back where the isotropic field has it.
-pub(crate) const ISO_FACTOR: f32 = 0.65;
+pub(crate) const ISO_FACTOR: f32 = 0.6;
 /// One particle's ellipsoidal kernel in grid units.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Ellipsoid {
@@ -132,8 +141,9 @@ impl Grid<'_> {
     }
 }
 
-/// The axes of particle `k`'s kernel and its step towards the neighbourhood mean (grid units).
-fn shape_of(grid: Grid, k: usize, near: &[u32]) -> (DMat3, DVec3) {
+/// The covariance of particle `k`'s neighbourhood scaled to unit trace (`None` with too few
+/// neighbours) and its step towards the neighbourhood mean (grid units).
+fn shape_of(grid: Grid, k: usize, near: &[u32]) -> (Option<DMat3>, DVec3) {
     let splats = grid.splats;
     let u = splats[k].u;
     // Weighted sums of offsets from the particle itself (small numbers, no cancellation).
@@ -159,7 +169,7 @@ fn shape_of(grid: Grid, k: usize, near: &[u32]) -> (DMat3, DVec3) {
         sxx[5] += w * d.y * d.z;
     });
     if count <= MIN_NEIGHBOURS || sw <= 0.0 {
-        return (DMat3::IDENTITY, DVec3::ZERO);
+        return (None, DVec3::ZERO);
     }
     let mean = s1 / sw;
     let cov = DMat3::from_cols(
@@ -167,7 +177,9 @@ fn shape_of(grid: Grid, k: usize, near: &[u32]) -> (DMat3, DVec3) {
         DVec3::new(sxx[3], sxx[1], sxx[5]) / sw,
         DVec3::new(sxx[4], sxx[5], sxx[2]) / sw,
     ) - DMat3::from_cols(mean * mean.x, mean * mean.y, mean * mean.z);
-    (stretch(cov), LAMBDA * mean)
+    let trace = cov.x_axis.x + cov.y_axis.y + cov.z_axis.z;
+    let scaled = (trace > 0.0).then(|| cov * (1.0 / trace));
+    (scaled, LAMBDA * mean)
 }
 
 /// The axes matrix `A = Q diag(s) Qᵀ` of a neighbourhood's covariance (det A = 1 unless a semi-axis
@@ -178,7 +190,7 @@ fn stretch(cov: DMat3) -> DMat3 {
     if top.is_nan() || top <= 0.0 {
         return DMat3::IDENTITY;
     }
-    let clamped = values.map(|v| v.max(top / K_R));
+    let clamped = values.map(|v| (v.max(0.0) / top).powf(FLATTENING).max(1.0 / K_R));
     let mean = (clamped.x * clamped.y * clamped.z).cbrt();
     let s = clamped.map(|v| (v / mean).clamp(MIN_STRETCH, MAX_STRETCH));
     let a = vectors * DMat3::from_diagonal(s) * vectors.transpose();
@@ -240,8 +252,22 @@ const EMPTY_BOX: [f32; 6] = [
     f32::NEG_INFINITY,
 ];
 
-/// A value (axes, step) of splat `k` from the particles of the cells around its own.
-type PerParticle<'a> = dyn Fn(usize, &[u32]) -> (DMat3, DVec3) + Sync + 'a;
+/// A value of splat `k` from the particles of the cells around its own.
+type PerParticle<'a, T> = dyn Fn(usize, &[u32]) -> T + Sync + 'a;
+
+/// `f` of every splat, in sorted order, from the particles of the cells around its own.
+fn per_cell<T: Send>(grid: Grid, f: &PerParticle<T>) -> Vec<T> {
+    grid.cells
+        .par_iter()
+        .map_init(Vec::new, |near, &(key, a, b)| {
+            grid.near(key, near);
+            (a as usize..b as usize)
+                .map(|k| f(k, near))
+                .collect::<Vec<_>>()
+        })
+        .flatten_iter()
+        .collect()
+}
 
 /// The ellipsoid of every splat (sorted order), how far from its sorted position any of them
 /// reaches, and each cell's box of its ellipsoids' supports (low and high per axis; grid units). `ghost_of(k)` names a ghost's source (sorted index) and its mirror
@@ -259,19 +285,7 @@ pub(crate) fn ellipsoids(
         index,
         rc,
     };
-    // Each cell's particles, by sorted index, with their cell's key.
-    let per_cell = |f: &PerParticle| -> Vec<(DMat3, DVec3)> {
-        cells
-            .par_iter()
-            .map_init(Vec::new, |near, &(key, a, b)| {
-                grid.near(key, near);
-                (a as usize..b as usize)
-                    .map(|k| f(k, near))
-                    .collect::<Vec<_>>()
-            })
-            .flatten_iter()
-            .collect()
-    };
+    // A ghost's values are its source's seen in the ghost's mirror.
     let mirror = |v: &mut [(DMat3, DVec3)]| {
         for k in 0..v.len() {
             if let Some((src, l, _)) = ghost_of(k) {
@@ -280,29 +294,42 @@ pub(crate) fn ellipsoids(
             }
         }
     };
-    let mut shapes = per_cell(&|k, near| {
-        if ghost_of(k).is_some() {
-            (DMat3::IDENTITY, DVec3::ZERO)
-        } else {
-            shape_of(grid, k, near)
-        }
+    // Each particle's scaled covariance (`None` where it has too few neighbours) and step.
+    let local = per_cell(grid, &|k, near| match ghost_of(k) {
+        Some(_) => (None, DVec3::ZERO),
+        None => shape_of(grid, k, near),
     });
-    mirror(&mut shapes);
-    // Take back part of the neighbours' mean step.
-    let means = per_cell(&|k, near| {
-        let (mut sw, mut sd) = (0.0f64, DVec3::ZERO);
+    let round: Vec<bool> = (0..splats.len())
+        .map(|k| local[ghost_of(k).map_or(k, |g| g.0)].0.is_none())
+        .collect();
+    // A round particle counts as an isotropic covariance in its neighbours' means.
+    let mut local: Vec<(DMat3, DVec3)> = local
+        .into_iter()
+        .map(|(c, d)| (c.unwrap_or(DMat3::IDENTITY * (1.0 / 3.0)), d))
+        .collect();
+    mirror(&mut local);
+    // The axes from the neighbours' mean covariance; the step less part of their mean step.
+    let mut shapes = per_cell(grid, &|k, near| {
+        if ghost_of(k).is_some() {
+            return (DMat3::IDENTITY, DVec3::ZERO);
+        }
+        let (mut sw, mut sc, mut sd) = (0.0f64, DMat3::ZERO, DVec3::ZERO);
         grid.for_neighbours(k, near, |j, w| {
             sw += w;
-            sd += w * shapes[j].1;
+            sc += local[j].0 * w;
+            sd += w * local[j].1;
         });
-        (
-            DMat3::IDENTITY,
-            if sw > 0.0 { sd / sw } else { DVec3::ZERO },
-        )
+        let d = local[k].1;
+        if sw <= 0.0 {
+            return (DMat3::IDENTITY, d);
+        }
+        let a = if round[k] {
+            DMat3::IDENTITY
+        } else {
+            stretch(sc * (1.0 / sw))
+        };
+        (a, d - DEBIAS * (sd / sw))
     });
-    for (s, m) in shapes.iter_mut().zip(&means) {
-        s.1 -= DEBIAS * m.1;
-    }
     mirror(&mut shapes);
     let out: Vec<Ellipsoid> = shapes
         .par_iter()
@@ -347,12 +374,51 @@ pub(crate) fn ellipsoids(
     (out, reach, boxes)
 }
 
+/// `clamp(floor(v), lo, hi)` for `0 ≤ lo ≤ hi < 2²⁴` (NaN gives `lo`): the float is clamped
+/// first, so it converts without the saturating checks of `as`.
+#[inline(always)]
+fn floor_clamped(v: f32, lo: i64, hi: i64) -> i64 {
+    debug_assert!(0 <= lo && lo <= hi && hi < 1 << 24);
+    let (lo_f, hi_f) = (lo as f32, hi as f32);
+    // Written as comparisons, which compile to one min and one max; NaN fails the first.
+    let c = if v > lo_f { v } else { lo_f };
+    let c = if c < hi_f { c } else { hi_f };
+    // SAFETY: c is finite and within [lo, hi], inside the range of i32; it is not negative, so
+    // truncation is the floor.
+    unsafe { c.to_int_unchecked::<i32>() as i64 }
+}
+
+/// One row of an ellipsoid's kernel: at grid x (global) the kernel is
+/// `w · max(1 − (k + dx (lin + mxx dx)), 0)³` with `dx = x − c0`.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct RowForm {
+    pub c0: f32,
+    pub k: f32,
+    pub lin: f32,
+    pub mxx: f32,
+    pub w: f32,
+}
+
+impl RowForm {
+    /// Adds the row's values at global x `gx0 .. gx0 + count` to `out[..count]`, one point at a
+    /// time (the reference the vector rows match bit for bit).
+    #[inline(always)]
+    pub fn add_scalar(&self, out: &mut [f32], count: usize, gx0: i32) {
+        for (j, v) in out[..count].iter_mut().enumerate() {
+            let dx = (gx0 + j as i32) as f32 - self.c0;
+            let t = 1.0 - (self.k + dx * (self.lin + self.mxx * dx));
+            let t = if t > 0.0 { t } else { 0.0 };
+            *v += self.w * (t * t * t);
+        }
+    }
+}
+
 /// Adds `w · max(1 − q(x), 0)³` of one ellipsoid to a block's field (`n`³ points, x fastest), row
 /// by row along x over the rows the ellipsoid crosses; `q` is its quadratic form. Each value is a
 /// function of the global grid index and the particle alone, so blocks that share a point compute
 /// it alike; points outside the support add zero.
 #[inline(always)]
-pub(crate) fn splat_ellipsoid(
+pub(crate) fn splat_ellipsoid<R: Rows>(
     field: &mut [f32],
     base: [i64; 3],
     n: usize,
@@ -374,6 +440,7 @@ pub(crate) fn splat_ellipsoid(
     let pyz = myz - mxy * mxz / mxx;
     let pzz = mzz - mxz * mxz / mxx;
     let inv_pyy = 1.0 / pyy;
+    let (bx0, bx1) = (base[0] + x0, base[0] + x1);
     for z in z0..z1 {
         let dz = (base[2] + z) as f32 - c[2];
         let half = pyz * dz;
@@ -382,8 +449,9 @@ pub(crate) fn splat_ellipsoid(
             continue;
         }
         let root_y = disc_y.sqrt();
-        let ya = (ffloor(c[1] + (-half - root_y) * inv_pyy) - base[1]).clamp(y0, y1);
-        let yb = (ffloor(c[1] + (-half + root_y) * inv_pyy) + 2 - base[1]).clamp(y0, y1);
+        let (by0, by1) = (base[1] + y0, base[1] + y1);
+        let ya = floor_clamped(c[1] + (-half - root_y) * inv_pyy, by0, by1) - base[1];
+        let yb = floor_clamped(c[1] + (-half + root_y) * inv_pyy, by0 - 2, by1 - 2) + 2 - base[1];
         for y in ya..yb {
             let dy = (base[1] + y) as f32 - c[1];
             // q(dx) = mxx dx² + lin dx + k along the row.
@@ -394,19 +462,22 @@ pub(crate) fn splat_ellipsoid(
                 continue;
             }
             let root = disc.sqrt();
-            let xa = (ffloor(c[0] + (-lin - root) * inv_2a) - base[0]).clamp(x0, x1) as usize;
-            let xb = (ffloor(c[0] + (-lin + root) * inv_2a) + 2 - base[0]).clamp(x0, x1) as usize;
+            let xa = (floor_clamped(c[0] + (-lin - root) * inv_2a, bx0, bx1) - base[0]) as usize;
+            let xb = (floor_clamped(c[0] + (-lin + root) * inv_2a, bx0 - 2, bx1 - 2) + 2 - base[0])
+                as usize;
             if xa >= xb {
                 continue;
             }
-            let row = (z as usize * n + y as usize) * n;
+            let row = (z as usize * n + y as usize) * n + xa;
             let gx0 = (base[0] + xa as i64) as i32;
-            for (j, v) in field[row + xa..row + xb].iter_mut().enumerate() {
-                let dx = (gx0 + j as i32) as f32 - c[0];
-                let t = 1.0 - (k + dx * (lin + mxx * dx));
-                let t = if t > 0.0 { t } else { 0.0 };
-                *v += p.w * (t * t * t);
-            }
+            let form = RowForm {
+                c0: c[0],
+                k,
+                lin,
+                mxx,
+                w: p.w,
+            };
+            R::ellipse(&mut field[row..], xb - xa, gx0, &form);
         }
     }
 }

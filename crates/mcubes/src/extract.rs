@@ -604,10 +604,15 @@ fn splat_all_avx2(s: &mut Scratch, set: &ParticleSet, base: [i64; 3], len: usize
     splat_all_generic::<Avx2Rows>(s, set, base, len);
 }
 
-/// How a row of kernel values is added: `out[i] += w · max(a − dx2[i], 0)³`.
-trait Rows {
-    /// Adds one padded row (lengths are whole multiples of [`LANES`]).
+/// How a row of kernel values is added.
+pub(crate) trait Rows {
+    /// Adds `out[i] += w · max(a − dx2[i], 0)³` over one padded row (lengths are whole multiples
+    /// of [`LANES`]).
     fn add(out: &mut [f32], dx2: &[f32], a: f32, w: f32);
+    /// Adds an ellipsoid's row `form` at global x `gx0 .. gx0 + count` to `out[..count]`; `out`
+    /// reaches at least `count` rounded up to whole [`LANES`] (the points past `count` keep their
+    /// values).
+    fn ellipse(out: &mut [f32], count: usize, gx0: i32, form: &anisotropic::RowForm);
 }
 
 /// Portable rows.
@@ -622,6 +627,11 @@ impl Rows for ScalarRows {
             *v += w * (t * t * t);
         }
     }
+
+    #[inline(always)]
+    fn ellipse(out: &mut [f32], count: usize, gx0: i32, form: &anisotropic::RowForm) {
+        form.add_scalar(out, count, gx0);
+    }
 }
 
 /// Rows in AVX2 registers, eight points at a time (same operations, same results).
@@ -634,6 +644,54 @@ impl Rows for Avx2Rows {
     fn add(out: &mut [f32], dx2: &[f32], a: f32, w: f32) {
         // SAFETY: only reached from `splat_all_avx2`, which runs when the CPU has AVX2.
         unsafe { avx2_row(out, dx2, a, w) }
+    }
+
+    #[inline(always)]
+    fn ellipse(out: &mut [f32], count: usize, gx0: i32, form: &anisotropic::RowForm) {
+        // SAFETY: as above.
+        unsafe { avx2_ellipse_row(out, count, gx0, form) }
+    }
+}
+
+/// [`anisotropic::RowForm::add_scalar`] eight points at a time: the same operations in the same
+/// order on each lane, so the same values; lanes past `count` add +0.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+unsafe fn avx2_ellipse_row(out: &mut [f32], count: usize, gx0: i32, f: &anisotropic::RowForm) {
+    use std::arch::x86_64::*;
+    let chunks = count.div_ceil(LANES);
+    assert!(out.len() >= chunks * LANES, "row overruns its field");
+    let lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    let (c0, k, lin, mxx, w) = (
+        _mm256_set1_ps(f.c0),
+        _mm256_set1_ps(f.k),
+        _mm256_set1_ps(f.lin),
+        _mm256_set1_ps(f.mxx),
+        _mm256_set1_ps(f.w),
+    );
+    let one = _mm256_set1_ps(1.0);
+    let zero = _mm256_setzero_ps();
+    let end = _mm256_set1_epi32(count as i32);
+    for c in 0..chunks {
+        let j = _mm256_add_epi32(_mm256_set1_epi32((c * LANES) as i32), lane);
+        let dx = _mm256_sub_ps(
+            _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(gx0), j)),
+            c0,
+        );
+        let q = _mm256_add_ps(
+            k,
+            _mm256_mul_ps(dx, _mm256_add_ps(lin, _mm256_mul_ps(mxx, dx))),
+        );
+        // max(t, 0) equals the scalar `if t > 0 { t } else { 0 }` for every non-NaN t.
+        let t = _mm256_max_ps(_mm256_sub_ps(one, q), zero);
+        let t = _mm256_and_ps(t, _mm256_castsi256_ps(_mm256_cmpgt_epi32(end, j)));
+        let t3 = _mm256_mul_ps(_mm256_mul_ps(t, t), t);
+        // SAFETY: c·8 + 8 ≤ out.len(), asserted above.
+        unsafe {
+            let o = out.as_mut_ptr().add(c * LANES);
+            _mm256_storeu_ps(o, _mm256_add_ps(_mm256_loadu_ps(o), _mm256_mul_ps(w, t3)));
+        }
     }
 }
 
@@ -669,7 +727,7 @@ fn splat_all_generic<R: Rows>(s: &mut Scratch, set: &ParticleSet, base: [i64; 3]
             for i in a as usize..b as usize {
                 let slot = s.slot_of[set.fluid[i] as usize] as usize;
                 let field = &mut s.fields[slot * len..];
-                anisotropic::splat_ellipsoid(field, base, N, &set.ellipsoids[i], ffloor);
+                anisotropic::splat_ellipsoid::<R>(field, base, N, &set.ellipsoids[i], ffloor);
             }
         }
         return;
@@ -823,6 +881,34 @@ mod tests {
             triangles: Vec::new(),
             sides: Vec::new(),
             ext: Vec::new(),
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn avx2_ellipse_rows_are_the_scalar_rows_bit_for_bit() {
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            return;
+        }
+        let mut rng = liquidsim_scene::rng::Rng::new(9);
+        for _ in 0..2000 {
+            let form = anisotropic::RowForm {
+                c0: rng.range_f32(-40.0, 40.0),
+                k: rng.range_f32(0.0, 1.0),
+                lin: rng.range_f32(-0.5, 0.5),
+                mxx: rng.range_f32(0.001, 0.3),
+                w: rng.range_f32(0.1, 3.0),
+            };
+            let count = (rng.range_f32(1.0, 30.0) as usize).min(29);
+            let gx0 = rng.range_f32(-40.0, 40.0) as i32;
+            let start: Vec<f32> = (0..40).map(|_| rng.range_f32(0.0, 2.0)).collect();
+            let mut a = start.clone();
+            let mut b = start.clone();
+            form.add_scalar(&mut a, count, gx0);
+            // SAFETY: the CPU has AVX2, checked above; 40 ≥ 29 rounded up to whole lanes.
+            unsafe { avx2_ellipse_row(&mut b, count, gx0, &form) };
+            let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&a), bits(&b), "{form:?} {count} {gx0}");
         }
     }
 

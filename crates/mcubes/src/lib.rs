@@ -54,9 +54,10 @@
 //!
 //! # Anisotropic kernels (default)
 //! With [`MeshParams::anisotropic`] each particle's kernel is an ellipsoid shaped by the weighted
-//! covariance of its neighbours, on a smoothed centre (Yu & Turk 2013; `docs/surface.md` §8): flat
-//! across calm surfaces and sheets, long along streams, the isotropic kernel inside the liquid.
-//! The field is compared against 0.65 × iso, which keeps a large sphere's volume. `false` gives the
+//! covariance of its neighbours (averaged over them, so the layers under a surface share its
+//! flattening), on a smoothed centre (Yu & Turk 2013; `docs/surface.md` §8): flat across calm
+//! surfaces and sheets, long along streams, the isotropic kernel inside the liquid. The field is
+//! compared against 0.6 × iso, which keeps a large sphere's volume. `false` gives the
 //! isotropic field above bit for bit.
 //!
 //! # Sparse blocks
@@ -129,7 +130,7 @@ pub struct MeshParams {
     /// Kernel radius R of the field in metres (the kernel's compact support).
     pub kernel_radius: f32,
     /// Iso level as a fraction of the field inside a rest lattice (which is 1). Default 0.6. With
-    /// anisotropic kernels the field is compared against 0.65 times it.
+    /// anisotropic kernels the field is compared against 0.6 times it.
     pub iso_level: f32,
     /// Vertex normals from the field gradient; `false` gives area-weighted face normals.
     pub smooth_normals: bool,

@@ -5,8 +5,6 @@
 
 mod common;
 
-use std::path::PathBuf;
-
 use common::*;
 use glam::Vec3;
 use liquidsim_mcubes::{MeshParams, mesh_particles};
@@ -17,45 +15,6 @@ fn defaults(s: f32, anisotropic: bool) -> MeshParams {
     let mut p = MeshParams::new(0.5 * s, 2.0 * s).with_spacings(vec![s]);
     p.anisotropic = anisotropic;
     p
-}
-
-/// Area-weighted RMS angle (degrees) between the vertical and the faces `keep` selects (by
-/// centroid and unnormalised normal), and their area.
-fn rms_tilt(mesh: &Mesh, keep: impl Fn(Vec3, Vec3) -> bool) -> (f64, f64) {
-    let (mut area, mut sum) = (0.0f64, 0.0f64);
-    for t in &mesh.triangles {
-        let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
-        let n = (b - a).cross(c - a);
-        let da = 0.5 * n.length() as f64;
-        if da == 0.0 || !keep((a + b + c) / 3.0, n) {
-            continue;
-        }
-        let theta = ((n.y.abs() / n.length()).min(1.0) as f64)
-            .acos()
-            .to_degrees();
-        area += da;
-        sum += da * theta * theta;
-    }
-    ((sum / area).sqrt(), area)
-}
-
-/// A pool of 6 000 particles (spacing 1 cm) that our solver settled for 4 s in a closed
-/// 30 × 20 cm tank, 10 cm deep (`tests/data/settled_pool.toml`; max speed 5 cm/s left).
-fn pool() -> (ParticleFrame, Aabb) {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/settled_pool.lsf");
-    let frame = liquidsim_scene::io::read_particles(&path).unwrap();
-    (frame, Aabb::new(Vec3::ZERO, Vec3::new(0.3, 0.2, 0.2)))
-}
-
-/// The pool's free surface: upward faces above half the depth, except those clipped on the side
-/// walls (centroid within a cell of a wall).
-fn pool_tilt(mesh: &Mesh, domain: Aabb) -> (f64, f64) {
-    rms_tilt(mesh, |c, n| {
-        let off_walls = [0, 2]
-            .iter()
-            .all(|&a| c[a] - domain.min[a] > 0.005 && domain.max[a] - c[a] > 0.005);
-        n.y > 0.0 && c.y > 0.05 && off_walls
-    })
 }
 
 #[test]
@@ -78,9 +37,9 @@ fn settled_pool_surface_is_flatter() {
         assert!((area / 0.06 - 1.0).abs() < 0.1, "free-surface area {area}");
         tilts.push((tilt, v));
     }
-    // Measured 4.05° isotropic, 1.77° anisotropic.
+    // Measured 4.05° isotropic, 0.42° anisotropic.
     assert!(tilts[0].0 > 3.0, "isotropic tilt {}", tilts[0].0);
-    assert!(tilts[1].0 < 2.0, "anisotropic tilt {}", tilts[1].0);
+    assert!(tilts[1].0 < 0.5, "anisotropic tilt {}", tilts[1].0);
     // The pool's volume moves by less than 2 % (measured −1.5 %: the smoothed centres sink a flat
     // surface by about 0.15 mm more than they do a sphere's).
     assert!((tilts[1].1 / tilts[0].1 - 1.0).abs() < 0.02);
@@ -107,7 +66,7 @@ fn sheet_one_particle_thick_is_one_flat_slab() {
         assert!((area / (2.0 * 0.0576) - 1.0).abs() < 0.05, "area {area}");
         tilts.push(tilt);
     }
-    // Measured 3.43° isotropic, 0.86° anisotropic.
+    // Measured 3.43° isotropic, 0.47° anisotropic.
     assert!(tilts[0] > 2.0, "isotropic tilt {}", tilts[0]);
     assert!(tilts[1] < 1.0, "anisotropic tilt {}", tilts[1]);
 }
@@ -128,7 +87,7 @@ fn large_jittered_sphere_keeps_its_volume() {
             mesh.triangle_count(),
             100.0 * err
         );
-        // Measured +0.25 % isotropic, −0.13 % anisotropic.
+        // Measured +0.25 % isotropic, +0.06 % anisotropic.
         assert!(err.abs() < 0.003, "volume error {err}");
     }
 }

@@ -2,10 +2,11 @@
 #![allow(dead_code)]
 
 use std::collections::HashMap;
+use std::path::PathBuf;
 
 use glam::Vec3;
 use liquidsim_scene::rng::Rng;
-use liquidsim_scene::{Medium, Mesh, ParticleFrame};
+use liquidsim_scene::{Aabb, Medium, Mesh, ParticleFrame};
 
 /// Particles of one fluid on a lattice of spacing `s` (cell centres), kept where `keep` says,
 /// each moved by up to `jitter · s` per axis.
@@ -145,4 +146,43 @@ pub fn zero_area(mesh: &Mesh) -> usize {
             (b - a).cross(c - a).length_squared() == 0.0
         })
         .count()
+}
+
+/// Area-weighted RMS angle (degrees) between the vertical and the faces `keep` selects (by
+/// centroid and unnormalised normal), and their area.
+pub fn rms_tilt(mesh: &Mesh, keep: impl Fn(Vec3, Vec3) -> bool) -> (f64, f64) {
+    let (mut area, mut sum) = (0.0f64, 0.0f64);
+    for t in &mesh.triangles {
+        let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+        let n = (b - a).cross(c - a);
+        let da = 0.5 * n.length() as f64;
+        if da == 0.0 || !keep((a + b + c) / 3.0, n) {
+            continue;
+        }
+        let theta = ((n.y.abs() / n.length()).min(1.0) as f64)
+            .acos()
+            .to_degrees();
+        area += da;
+        sum += da * theta * theta;
+    }
+    ((sum / area).sqrt(), area)
+}
+
+/// A pool of 6 000 particles (spacing 1 cm) that our solver settled for 4 s in a closed
+/// 30 × 20 cm tank, 10 cm deep (`tests/data/settled_pool.toml`; max speed 5 cm/s left).
+pub fn pool() -> (ParticleFrame, Aabb) {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/data/settled_pool.lsf");
+    let frame = liquidsim_scene::io::read_particles(&path).unwrap();
+    (frame, Aabb::new(Vec3::ZERO, Vec3::new(0.3, 0.2, 0.2)))
+}
+
+/// The pool's free surface: upward faces above half the depth, except those clipped on the side
+/// walls (centroid within a cell of a wall).
+pub fn pool_tilt(mesh: &Mesh, domain: Aabb) -> (f64, f64) {
+    rms_tilt(mesh, |c, n| {
+        let off_walls = [0, 2]
+            .iter()
+            .all(|&a| c[a] - domain.min[a] > 0.005 && domain.max[a] - c[a] > 0.005);
+        n.y > 0.0 && c.y > 0.05 && off_walls
+    })
 }
