@@ -126,8 +126,7 @@ fn bench_one(
     // number) leaves out is neither meshed nor given to splashsurf.
     let filter = std::env::args()
         .skip(1)
-        .filter(|a| !a.starts_with('-') && a.parse::<f64>().is_err())
-        .last();
+        .rfind(|a| !a.starts_with('-') && a.parse::<f64>().is_err());
     if filter.is_some_and(|f| !format!("mcubes/{name}").contains(&f)) {
         return;
     }
