@@ -63,6 +63,12 @@ impl Camera {
         })
     }
 
+    /// The angle a pixel's height subtends at the eye (radians, small-angle): a pixel covers
+    /// about this times the distance on a surface facing the camera.
+    pub(crate) fn pixel_angle(&self) -> f32 {
+        2.0 * self.up.length() * self.inv_height
+    }
+
     /// The primary ray through the image point `(px, py)` in pixel units (continuous).
     #[inline]
     pub fn ray(&self, px: f32, py: f32) -> Ray {

@@ -28,7 +28,7 @@ use crate::light::{LightSource, area_term};
 use crate::medium::{Crossing, MAX_REJECTIONS, crossing};
 pub use crate::medium::{MediumStack, RAY_EPSILON};
 use crate::optics::{fresnel_dielectric, glossy, reflect, refract, transmittance};
-use crate::photon::{CausticMap, GlobalMap};
+use crate::photon::{CausticMap, GatherMemo, GlobalMap};
 use crate::plan::LanePlan;
 use crate::sampler::pair;
 use crate::world::{Hit, HitKind, Mat, MediumId, Surface, World};
@@ -68,6 +68,9 @@ pub struct PixelScratch {
     pub(crate) points: Vec<[f32; 2]>,
     /// Area-light offsets.
     pub(crate) offsets: Vec<[f32; 2]>,
+    /// The caustic estimates of the lattice cells this thread's samples met last (one render's
+    /// map: a scratch lives for one tile).
+    pub(crate) memo: GatherMemo,
 }
 
 /// The coin that decides a sample's extra gather ray (when fewer than one a hit are asked
@@ -250,6 +253,9 @@ pub struct Tracer<'a, R: Recorder> {
     pub(crate) indirect: Option<&'a GlobalMap>,
     /// Final-gather rays per diffuse hit of this pixel's samples, on average.
     pub(crate) gather_rays: f32,
+    /// The caustic estimates of the lattice cells met last, when lattice estimates pay (see
+    /// [`CausticMap::lattice_pays`]); without, each hit gathers at its own point.
+    pub(crate) memo: Option<&'a mut GatherMemo>,
 }
 
 #[inline]
@@ -690,7 +696,7 @@ impl<R: Recorder> Tracer<'_, R> {
         }
         if let Some(map) = self.caustics {
             // Light focused through glass and liquid: Lambert × the photons' irradiance.
-            c += diffuse * map.irradiance(p, ng);
+            c += diffuse * map.irradiance_at(self.memo.as_deref_mut(), p, ng);
         }
         if let Some(g) = self.indirect
             && albedo != Vec3::ZERO

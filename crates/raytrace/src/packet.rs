@@ -653,7 +653,8 @@ fn lights4<R: Recorder>(
         for (k, lane) in lanes.iter_mut().enumerate() {
             *lane = c.lane(k);
             if sh.mask.bitmask() & (1 << k) != 0 {
-                *lane += sh.diffuse.lane(k) * map.irradiance(sh.p.lane(k), sh.ng.lane(k));
+                let e = map.irradiance_at(tracer.memo.as_deref_mut(), sh.p.lane(k), sh.ng.lane(k));
+                *lane += sh.diffuse.lane(k) * e;
             }
         }
         c = V3::lanes(lanes);

@@ -72,6 +72,11 @@ impl Integrator for Whitted<'_> {
     ) -> (Vec3, bool) {
         let world = self.world;
         let mut rng = pixel_rng(world.settings.seed, x, y, width);
+        // Lattice caustic estimates where several samples share a lattice cell (at the distance
+        // the camera looks at).
+        let footprint =
+            camera.pixel_angle() * (world.camera.target - world.camera.position).length();
+        let lattice = (self.caustics.as_ref()).is_some_and(|m| m.lattice_pays(footprint, spp));
         let spp = spp as usize;
         let buf = scratch;
         pixel_samples(&mut rng, spp, &mut buf.points, &mut buf.offsets);
@@ -86,6 +91,7 @@ impl Integrator for Whitted<'_> {
             caustics: self.caustics.as_ref(),
             indirect: self.indirect.as_ref(),
             gather_rays: world.settings.gather_rays as f32 / spp as f32,
+            memo: lattice.then_some(&mut buf.memo),
         };
         let mut s = 0;
         if !R::ON && self.plan.packets {

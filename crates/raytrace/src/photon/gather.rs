@@ -3,10 +3,82 @@
 //! way (normals within 60°, so a corner does not leak light round it); the tracer multiplies E
 //! by the Lambert BRDF ρ/π. The photons of the (at most eight) cells the disc meets are summed
 //! four at a time in map order, each lane into its own partial sum, the four added last.
+//!
+//! **Lattice estimates.** When several samples fall in one lattice cell (r/3 wide) where the
+//! camera looks ([`CausticMap::lattice_pays`]: at least two on average, e.g. 512², 64 samples a
+//! pixel), an eye path's diffuse hit does not gather at its own point: it takes the estimate at
+//! the centre of the lattice cell that holds it, for the octahedral bin of its normal, and a
+//! [`GatherMemo`] keeps the last estimates a thread computed, so the samples of a pixel and its
+//! neighbours that land in one cell pay for one gather. The centre lies up to √3 r/6 off the
+//! surface, where the sphere of radius r cuts the photons' plane in a disc of radius² r² − δ², δ
+//! the centre's distance from that plane: the photons of a cell of one normal are weighted by
+//! r² / (r² − δ²) with δ from their mean plane (others each by its own), so the estimate keeps
+//! the disc's area, and the energy, of a point on the surface. A lattice estimate is a pure
+//! function of the map and the cell, so the image is the same whichever thread computed it
+//! first. Fewer samples a cell (the instruction bench's 96 × 72 at 4 samples) gather at each
+//! point, as before.
 
 use glam::{Vec3, Vec4};
 
 use super::map::{CausticMap, cell_coord, key};
+
+/// Lattice cells per gather radius.
+const LATTICE: f32 = 3.0;
+/// Samples a lattice cell must hold on average, where the camera looks, for the lattice to be
+/// used (at 512², 64 samples a pixel, the glass sphere's floor holds 15 a cell).
+pub const LATTICE_SAMPLES: f32 = 2.0;
+/// Octahedral normal bins along each side (odd, so the bin at the centre is centred on the pole
+/// and a floor's normal, +y, is its bin's own normal).
+const BINS: u32 = 15;
+/// Entries of a [`GatherMemo`] (a power of two).
+const MEMO: usize = 1024;
+/// A free memo entry.
+const FREE: u64 = u64::MAX;
+
+/// The caustic estimates a thread computed last, by lattice cell and normal bin (direct-mapped).
+/// It belongs to one map: make a new one (or [`GatherMemo::clear`] it) for another.
+#[derive(Debug, Clone, Default)]
+pub struct GatherMemo {
+    slots: Vec<(u64, u32, Vec3)>,
+}
+
+impl GatherMemo {
+    /// Forgets every estimate.
+    pub fn clear(&mut self) {
+        self.slots.clear();
+    }
+}
+
+/// The octahedral bin of unit vector `n` (the +y pole at the square's centre, the lower
+/// hemisphere folded onto its corners): `BINS`² bins, every normal within 20° of its bin's.
+#[inline]
+pub(crate) fn normal_bin(n: Vec3) -> u32 {
+    let l = n.x.abs() + n.y.abs() + n.z.abs();
+    if l.is_nan() || l <= 0.0 {
+        return 0;
+    }
+    let inv = 1.0 / l;
+    let (mut u, mut v) = (n.x * inv, n.z * inv);
+    if n.y < 0.0 {
+        (u, v) = ((1.0 - v.abs()) * u.signum(), (1.0 - u.abs()) * v.signum());
+    }
+    let bin = |t: f32| (((t + 1.0) * 0.5 * BINS as f32) as u32).min(BINS - 1);
+    bin(u) * BINS + bin(v)
+}
+
+/// The unit normal at the centre of octahedral bin `b`.
+#[inline]
+pub(crate) fn bin_normal(b: u32) -> Vec3 {
+    let centre = |i: u32| -1.0 + (i as f32 + 0.5) * (2.0 / BINS as f32);
+    let (u, v) = (centre(b / BINS), centre(b % BINS));
+    let y = 1.0 - u.abs() - v.abs();
+    let (x, z) = if y < 0.0 {
+        ((1.0 - v.abs()) * u.signum(), (1.0 - u.abs()) * v.signum())
+    } else {
+        (u, v)
+    };
+    Vec3::new(x, y, z).normalize_or(Vec3::Y)
+}
 
 impl CausticMap {
     /// Caustic irradiance (W/m² per channel) at `p` on a surface of unit normal `n`.
@@ -15,11 +87,68 @@ impl CausticMap {
         if p.cmplt(self.lo).any() || p.cmpgt(self.hi).any() {
             return Vec3::ZERO;
         }
-        self.irradiance_near(p, n)
+        self.irradiance_near::<false>(p, n)
     }
 
+    /// Caustic irradiance at a diffuse hit `p` of normal `n`: the lattice estimate with a
+    /// memo, the point's own without.
+    #[inline]
+    pub fn irradiance_at(&self, memo: Option<&mut GatherMemo>, p: Vec3, n: Vec3) -> Vec3 {
+        match memo {
+            Some(m) => self.irradiance_lattice(m, p, n),
+            None => self.irradiance(p, n),
+        }
+    }
+
+    /// Whether lattice estimates pay for a render whose pixels cover `footprint` metres where
+    /// the camera looks, at `spp` samples a pixel: when a lattice cell holds at least
+    /// [`LATTICE_SAMPLES`] samples there (below, most lattice estimates would serve one sample
+    /// and cost more than its own gather).
+    pub fn lattice_pays(&self, footprint: f32, spp: u32) -> bool {
+        let h = self.radius / LATTICE;
+        spp as f32 * h * h >= LATTICE_SAMPLES * footprint * footprint
+    }
+
+    /// Caustic irradiance for a diffuse hit at `p` of normal `n`: the lattice estimate of the
+    /// cell and normal bin that hold them, from `memo` when it has it.
+    #[inline]
+    pub fn irradiance_lattice(&self, memo: &mut GatherMemo, p: Vec3, n: Vec3) -> Vec3 {
+        if p.cmplt(self.lo).any() || p.cmpgt(self.hi).any() {
+            return Vec3::ZERO;
+        }
+        let inv = LATTICE / self.radius;
+        let reach = p.abs().max_element() * inv;
+        if reach.is_nan() || reach >= (1 << 20) as f32 {
+            // Beyond the lattice's 21-bit coordinates: the point's own estimate.
+            return self.irradiance_near::<false>(p, n);
+        }
+        let (i, j, k) = (
+            cell_coord(p.x, inv),
+            cell_coord(p.y, inv),
+            cell_coord(p.z, inv),
+        );
+        let (cell, bin) = (key(i, j, k), normal_bin(n));
+        if memo.slots.len() != MEMO {
+            memo.slots = vec![(FREE, 0, Vec3::ZERO); MEMO];
+        }
+        let slot = (liquidsim_scene::rng::mix(cell ^ u64::from(bin) << 63 ^ u64::from(bin))
+            as usize)
+            & (MEMO - 1);
+        let (ck, cb, e) = memo.slots[slot];
+        if ck == cell && cb == bin {
+            return e;
+        }
+        let h = self.radius / LATTICE;
+        let centre = Vec3::new(i as f32 + 0.5, j as f32 + 0.5, k as f32 + 0.5) * h;
+        let e = self.irradiance_near::<true>(centre, bin_normal(bin));
+        memo.slots[slot] = (cell, bin, e);
+        e
+    }
+
+    /// The disc estimate at `p` for normal `n`; with `SECTION`, each photon weighted by
+    /// r² / (r² − δ²), δ the distance of `p` from the photon's plane (at most 0.75 r counts).
     #[inline(never)]
-    fn irradiance_near(&self, p: Vec3, n: Vec3) -> Vec3 {
+    fn irradiance_near<const SECTION: bool>(&self, p: Vec3, n: Vec3) -> Vec3 {
         let r = self.radius;
         let r2 = r * r;
         let inv = self.inv_cell;
@@ -38,9 +167,9 @@ impl CausticMap {
                         continue;
                     };
                     let (a, b) = (cell.start as usize, cell.end as usize);
-                    match cell.normal {
+                    let m = match cell.normal {
                         // One surface (a floor): the normal test once for the cell.
-                        Some(m) if m.dot(n) > 0.5 => {}
+                        Some(m) if m.dot(n) > 0.5 => m,
                         Some(_) => continue,
                         None => {
                             for q in a..b {
@@ -49,18 +178,28 @@ impl CausticMap {
                                     continue;
                                 }
                                 let ph = &self.photons[idx as usize];
-                                if (ph.position - p).length_squared() <= r2
-                                    && ph.normal.dot(n) > 0.5
-                                {
+                                let d = ph.position - p;
+                                if d.length_squared() <= r2 && ph.normal.dot(n) > 0.5 {
+                                    let w = if SECTION {
+                                        section(r2, d.dot(ph.normal))
+                                    } else {
+                                        1.0
+                                    };
                                     let lane = q % 4;
-                                    sr[lane] += ph.power.x;
-                                    sg[lane] += ph.power.y;
-                                    sb[lane] += ph.power.z;
+                                    sr[lane] += w * ph.power.x;
+                                    sg[lane] += w * ph.power.y;
+                                    sb[lane] += w * ph.power.z;
                                 }
                             }
                             continue;
                         }
-                    }
+                    };
+                    // The cell's photons on one plane: one weight for them all.
+                    let wv = Vec4::splat(if SECTION {
+                        section(r2, p.dot(m) - cell.offset)
+                    } else {
+                        1.0
+                    });
                     // Whole chunks of four (cells are padded to them): no bounds check inside.
                     let four = |v: &[f32]| Vec4::from_slice(v);
                     let pos = s.x[a..b]
@@ -76,9 +215,13 @@ impl CausticMap {
                         let dy = four(y4) - py;
                         let dz = four(z4) - pz;
                         let inside = (dx * dx + dy * dy + dz * dz).cmple(r2v);
-                        sr += Vec4::select(inside, four(r4), Vec4::ZERO);
-                        sg += Vec4::select(inside, four(g4), Vec4::ZERO);
-                        sb += Vec4::select(inside, four(b4), Vec4::ZERO);
+                        let (mut pr, mut pg, mut pb) = (four(r4), four(g4), four(b4));
+                        if SECTION {
+                            (pr, pg, pb) = (pr * wv, pg * wv, pb * wv);
+                        }
+                        sr += Vec4::select(inside, pr, Vec4::ZERO);
+                        sg += Vec4::select(inside, pg, Vec4::ZERO);
+                        sb += Vec4::select(inside, pb, Vec4::ZERO);
                     }
                 }
             }
@@ -88,14 +231,21 @@ impl CausticMap {
     }
 }
 
+/// The weight r² / (r² − δ²) of a photon whose plane lies δ from the gather point (δ ≤ 0.75 r;
+/// 1 − 0.75² = 0.4375).
+#[inline(always)]
+fn section(r2: f32, delta: f32) -> f32 {
+    r2 / (r2 - delta * delta).max(r2 * 0.4375)
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::Photon;
     use super::*;
 
-    #[test]
-    fn a_uniform_photon_field_gives_its_irradiance() {
-        // 1 W spread over a 1 m square in 200 × 200 photons: E = 1 W/m² inside.
+    /// 1 W spread over a 1 m square of the plane y = 0 in 200 × 200 photons, gathered over
+    /// 5 cm: E = 1 W/m² inside.
+    fn unit_field() -> CausticMap {
         let n = 200;
         let mut ph = Vec::new();
         for j in 0..n {
@@ -108,7 +258,12 @@ mod tests {
                 ph.push(Photon::new(p, Vec3::Y, Vec3::splat(1.0 / (n * n) as f32)));
             }
         }
-        let map = CausticMap::from_photons(ph, 0.05, (n * n) as u32);
+        CausticMap::from_photons(ph, 0.05, (n * n) as u32)
+    }
+
+    #[test]
+    fn a_uniform_photon_field_gives_its_irradiance() {
+        let map = unit_field();
         let e = map.irradiance(Vec3::new(0.5, 0.0, 0.5), Vec3::Y);
         assert!((e.x - 1.0).abs() < 0.02, "{e}");
         // The wrong side, and far away: nothing.
@@ -121,5 +276,45 @@ mod tests {
             Vec3::ZERO
         );
         assert!((map.total_power().x - 1.0).abs() < 1e-4);
+    }
+
+    #[test]
+    fn lattice_estimates_keep_the_disc_area_and_do_not_depend_on_the_memo() {
+        // Lattice cells r/3 = 16.7 mm wide: the centres over the plane lie 8.3 mm above it,
+        // where the plain sphere would cut a disc 2.8 % smaller; the section weight restores it.
+        let map = unit_field();
+        let mut memo = GatherMemo::default();
+        for &(x, z) in &[(0.505, 0.505), (0.43, 0.61), (0.377, 0.52)] {
+            let p = Vec3::new(x, 1e-4, z);
+            let e = map.irradiance_lattice(&mut memo, p, Vec3::Y);
+            assert!((e.x - 1.0).abs() < 0.02, "{e} at {p}");
+            // A point of the same lattice cell gets the same bits, from a fresh memo too.
+            let q = p + Vec3::new(1e-4, 0.0, -1e-4);
+            let fresh = map.irradiance_lattice(&mut GatherMemo::default(), q, Vec3::Y);
+            assert_eq!(
+                e.to_array().map(f32::to_bits),
+                fresh.to_array().map(f32::to_bits)
+            );
+        }
+        // The wrong side finds nothing.
+        let below = map.irradiance_lattice(&mut memo, Vec3::new(0.5, 1e-4, 0.5), -Vec3::Y);
+        assert_eq!(below, Vec3::ZERO);
+    }
+
+    #[test]
+    fn normal_bins_round_trip_within_their_size() {
+        // Every bin's normal falls in its own bin, the pole is exact, and a normal is within
+        // 20° of its bin's (the folded lower hemisphere has the larger bins).
+        for b in 0..BINS * BINS {
+            assert_eq!(normal_bin(bin_normal(b)), b, "bin {b}");
+        }
+        assert_eq!(bin_normal(normal_bin(Vec3::Y)), Vec3::Y);
+        let mut rng = liquidsim_scene::rng::Rng::new(5);
+        for _ in 0..10_000 {
+            let v = Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32()) * 2.0 - 1.0;
+            let Some(n) = v.try_normalize() else { continue };
+            let c = bin_normal(normal_bin(n)).dot(n);
+            assert!(c > 20f32.to_radians().cos(), "{n}: cos {c}");
+        }
     }
 }

@@ -57,6 +57,9 @@ pub(crate) struct Cell {
     pub(crate) start: u32,
     pub(crate) end: u32,
     pub(crate) normal: Option<Vec3>,
+    /// With a common normal m: the mean of m · x over the cell's photons, the offset of the
+    /// plane they lie on (a lattice estimate's distance from it weights the whole cell).
+    pub(crate) offset: f32,
 }
 
 /// A free slot of the cell table.
@@ -154,6 +157,15 @@ impl CausticMap {
             }
             let n0 = sorted[i].normal;
             let uniform = sorted[i..j].iter().all(|p| p.normal == n0);
+            let offset = if uniform {
+                let sum: f64 = sorted[i..j]
+                    .iter()
+                    .map(|p| f64::from(p.position.dot(n0)))
+                    .sum();
+                (sum / (j - i) as f64) as f32
+            } else {
+                0.0
+            };
             let start = soa.x.len() as u32;
             for (idx, p) in sorted.iter().enumerate().take(j).skip(i) {
                 soa.push(p.position, p.power, idx as u32);
@@ -167,6 +179,7 @@ impl CausticMap {
                 start,
                 end: soa.x.len() as u32,
                 normal: uniform.then_some(n0),
+                offset,
             });
             i = j;
         }
@@ -177,6 +190,7 @@ impl CausticMap {
             start: 0,
             end: 0,
             normal: None,
+            offset: 0.0,
         };
         let mut table = vec![free; size];
         for c in cells {

@@ -27,6 +27,7 @@ pub mod global;
 pub mod map;
 pub(crate) mod walk;
 
+pub use gather::GatherMemo;
 pub use global::GlobalMap;
 pub use map::CausticMap;
 
