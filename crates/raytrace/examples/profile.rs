@@ -1,6 +1,6 @@
 //! A small, repeatable workload of each raytrace bench for instruction-count profiling
 //! (`valgrind --tool=callgrind`): `cargo run --release -p liquidsim-raytrace --example profile --
-//! MODE [SIZE] [SPP]`, MODE one of `frame` (the glass-sphere scene, analytic ball, at the scene's settings:
+//! MODE [SIZE|WIDTHxHEIGHT] [SPP]`, MODE one of `frame` (the glass-sphere scene, analytic ball, at the scene's settings:
 //! caustics on), `mesh` (the same scene with the ball as a 1 M-triangle mesh, caustics off, as
 //! in `raytrace/trace/incoherent`), `random`
 //! (random closest-hit rays against that mesh) and `build` (its BVH). Prints the time, rays and
@@ -28,7 +28,14 @@ fn cpu() -> f64 {
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     let mode = args.get(1).map_or("frame", String::as_str);
-    let size: u32 = args.get(2).map_or(Ok(128), |s| s.parse())?;
+    // SIZE is the side of a square image, or WIDTHxHEIGHT.
+    let (width, height): (u32, u32) = match args.get(2).and_then(|s| s.split_once('x')) {
+        Some((w, h)) => (w.parse()?, h.parse()?),
+        None => {
+            let s = args.get(2).map_or(Ok(128), |s| s.parse())?;
+            (s, s)
+        }
+    };
     let spp: u32 = args.get(3).map_or(Ok(16), |s| s.parse())?;
     // `LIQUIDSIM_PROFILE_SCENE=path.toml` profiles another scene in the `frame` mode.
     let path = std::env::var_os("LIQUIDSIM_PROFILE_SCENE").map_or_else(
@@ -60,7 +67,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         _ => return Err(format!("unknown mode {mode}").into()),
     };
     if mode == "random" {
-        let rays = random_rays_at_ball(size as usize * 1000, 1);
+        let rays = random_rays_at_ball(height as usize * 1000, 1);
         let (t, c) = (Instant::now(), cpu());
         let hits = trace_closest(&world, &rays);
         println!(
@@ -71,9 +78,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
         return Ok(());
     }
+    // `LIQUIDSIM_PROFILE_MAPS=1`: first the photon maps alone (the render traces them again),
+    // whose cost does not depend on the image.
+    if std::env::var_os("LIQUIDSIM_PROFILE_MAPS").is_some() {
+        let (t, c) = (Instant::now(), cpu());
+        let maps = liquidsim_raytrace::Whitted::new(&world);
+        let stored =
+            maps.caustic_map().map_or(0, |m| m.len()) + maps.global_map().map_or(0, |m| m.len());
+        println!(
+            "photon maps {:.3} s, cpu {:.2} s, {stored} photons stored",
+            t.elapsed().as_secs_f64(),
+            cpu() - c
+        );
+    }
     let mut job = RenderJob::from_world(&world);
-    job.width = size;
-    job.height = size;
+    job.width = width;
+    job.height = height;
     job.supersamples = spp;
     let (t, c) = (Instant::now(), cpu());
     let outcome = render(&world, &job, None, &|_| {})?;

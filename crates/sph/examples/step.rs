@@ -1,6 +1,6 @@
 //! Step probe on the bench scene (`benches/sph.rs`, the dam break): `step N WARM STEPS`
 //! builds the scene for N particles, takes WARM steps, then times STEPS steps and prints the
-//! time per step, the phase split and a checksum of the state (to compare code changes and
+//! time per step, the bytes the solver holds per particle, the phase split and a checksum of the state (to compare code changes and
 //! thread counts). `step N WARM STEPS FILE` loads the warmed state from the checkpoint FILE if
 //! it exists, else writes it there after the warm steps (so callgrind need not run them).
 //! `SPH_SCENE=four_layers`, `SPH_SCENE=dam_break_emitting` or `SPH_SCENE=dam_break_tension` takes
@@ -76,9 +76,10 @@ fn main() {
         });
         let per = |x: f64| x * 1e3 / steps.max(1) as f64;
         println!(
-            "particles {} boundary {} steps {} per step {:.3} ms, cpu {:.3} ms (nbr {:.3} ext {:.3} visc {:.3} relax {:.3} coll {:.3}) state {sum:016x}",
+            "particles {} boundary {} memory {:.0} B/particle steps {} per step {:.3} ms, cpu {:.3} ms (nbr {:.3} ext {:.3} visc {:.3} relax {:.3} coll {:.3}) state {sum:016x}",
             s.particle_count(),
             s.boundary_count(),
+            s.memory_bytes() as f64 / s.particle_count().max(1) as f64,
             steps,
             per(w),
             per(cpu),
