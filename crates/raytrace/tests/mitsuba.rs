@@ -254,9 +254,10 @@ fn caustic_error(img: &Film, reference: &Film, mask: &[bool], w: u32, h: u32) ->
 
 #[test]
 fn glass_sphere_caustic_agrees_with_mitsuba() {
-    // The caustic under the ball at the scene's default photon settings: averaged over 4 × 4
-    // blocks inside the mask within 5 % of Mitsuba's 1024-spp path image (Mitsuba's own 64-spp
-    // image: 9.6 %), the mask's total energy within 3 % (Mitsuba 64 spp: 0.4 %).
+    // The caustic under the ball at the scene's default photon settings (lattice estimates on
+    // at 512² × 64): averaged over 4 × 4 blocks inside the mask within 3 % of Mitsuba's 1024-spp
+    // path image (measured 2.47 %; Mitsuba's own 64-spp image: 9.6 %), the mask's total energy
+    // within 1 % (measured +0.07 %; Mitsuba 64 spp: 0.4 %).
     let path = reference("glass_sphere_path_1024spp.exr");
     let mitsuba64 = reference("glass_sphere_path_64spp.exr");
     let (mask, w, h) = caustic_mask();
@@ -288,8 +289,8 @@ fn glass_sphere_caustic_agrees_with_mitsuba() {
         100.0 * e
     );
     assert!(blocks > 50, "too few blocks: {blocks}");
-    assert!(e.abs() <= 0.03, "caustic energy {:+.2} %", 100.0 * e);
-    assert!(b <= 0.05, "caustic block error {:.2} %", 100.0 * b);
+    assert!(e.abs() <= 0.01, "caustic energy {:+.2} %", 100.0 * e);
+    assert!(b <= 0.03, "caustic block error {:.2} %", 100.0 * b);
 
     // Without the photon map, shadow rays pass straight through the glass: most of the
     // caustic's light is missing.
