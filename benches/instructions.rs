@@ -88,7 +88,7 @@ fn first_frame() -> MeshInput {
     let Some(params) = MeshParams::from_scene(&scene) else {
         panic!("the bench scene has a fluid");
     };
-    let solids = scene.solids.iter().map(|s| s.shape).collect();
+    let solids = scene.solids.iter().map(|s| s.shape.clone()).collect();
     (this_thread(), frame, params, solids, scene)
 }
 

@@ -320,7 +320,7 @@ impl MeshPlan {
         let clip = scene.mesh.clip_solids && overrides.clip;
         let (solids, domain) = if clip {
             (
-                scene.solids.iter().map(|s| s.shape).collect(),
+                scene.solids.iter().map(|s| s.shape.clone()).collect(),
                 Some(scene.simulation.domain),
             )
         } else {

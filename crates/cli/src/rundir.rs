@@ -4,7 +4,7 @@
 //!
 //! ```text
 //! out/<scene>/scene.toml         the scene, copied at `simulate` time
-//!             inputs/            copies of the mesh and particle files its bodies name
+//!             inputs/            copies of the mesh and particle files its bodies and solids name
 //!             frames/000042.lsf  particle frames (+ .vtk/.ply exports)
 //!             state/             solver checkpoint for --resume
 //!             stats.csv          per-frame statistics
@@ -15,9 +15,10 @@
 //!             slurm/             batch scripts and logs of `cluster submit`
 //! ```
 //!
-//! A body read from a file (`kind = "mesh"` or `"particles"`) names it relative to the scene
-//! file. The copy of the scene would lose that file, so the file is copied into `inputs/` as
-//! `<body index>-<file name>` and the copy's `path` is rewritten to `inputs/<…>`, relative to
+//! A body read from a file (`kind = "mesh"` or `"particles"`) or a mesh solid names it relative
+//! to the scene file. The copy of the scene would lose that file, so the file is copied into
+//! `inputs/` as `<body index>-<file name>` (`solid<index>-<file name>` for a solid) and the copy's
+//! `path` is rewritten to `inputs/<…>`, relative to
 //! the copy: the run directory stays self-contained (it can be moved or shipped to other
 //! machines) and later stages resolve the path from the copy itself.
 
@@ -218,12 +219,8 @@ impl SceneCopy {
     /// keeps its place.
     pub fn new(text: &str, file: &Path, scene: &Scene, run: &RunDir) -> anyhow::Result<Self> {
         let mut files: Vec<(PathBuf, PathBuf)> = Vec::new();
-        let mut paths = Vec::new();
         let inputs = run.inputs_dir().canonicalize().ok();
-        for (index, body) in scene.bodies.iter().enumerate() {
-            let Some(source) = body.shape.path() else {
-                continue;
-            };
+        let mut place = |source: &Path, prefix: String| -> String {
             let already = inputs.as_ref().and_then(|dir| {
                 let name = source
                     .canonicalize()
@@ -242,17 +239,31 @@ impl SceneCopy {
                     .file_name()
                     .map(|n| n.to_string_lossy().into_owned())
                     .unwrap_or_else(|| "body".into());
-                let inside = Path::new("inputs").join(format!("{index}-{name}"));
+                let inside = Path::new("inputs").join(format!("{prefix}{name}"));
                 files.push((source.to_path_buf(), inside.clone()));
                 inside
             };
-            paths.push((index, inside.to_string_lossy().replace('\\', "/")));
-        }
-        let text = if paths.is_empty() {
-            text.to_string()
-        } else {
-            liquidsim_scene::with_body_paths(text, file, &paths)?
+            inside.to_string_lossy().replace('\\', "/")
         };
+        let mut body_paths = Vec::new();
+        for (index, body) in scene.bodies.iter().enumerate() {
+            if let Some(source) = body.shape.path() {
+                body_paths.push((index, place(source, format!("{index}-"))));
+            }
+        }
+        let mut solid_paths = Vec::new();
+        for (index, solid) in scene.solids.iter().enumerate() {
+            if let liquidsim_scene::Shape::Mesh(m) = &solid.shape {
+                solid_paths.push((index, place(&m.path, format!("solid{index}-"))));
+            }
+        }
+        let mut text = text.to_string();
+        if !body_paths.is_empty() {
+            text = liquidsim_scene::with_body_paths(&text, file, &body_paths)?;
+        }
+        if !solid_paths.is_empty() {
+            text = liquidsim_scene::with_solid_paths(&text, file, &solid_paths)?;
+        }
         Ok(SceneCopy { text, files })
     }
 }

@@ -568,6 +568,20 @@ fn shape_json(shape: &Shape) -> Value {
         } => json!({
             "kind": "plate", "center": v3(center), "u": v3(u), "v": v3(v), "thickness": f(thickness)
         }),
+        // The triangles themselves, flattened: x y z per vertex, three indices per triangle.
+        Shape::Mesh(ref m) => {
+            let (positions, triangles): (Vec<f64>, Vec<u32>) = match m.geometry.as_deref() {
+                Some(g) => (
+                    g.positions().iter().flat_map(|p| v3(*p)).collect(),
+                    g.triangles().iter().flatten().copied().collect(),
+                ),
+                None => (Vec::new(), Vec::new()),
+            };
+            json!({
+                "kind": "mesh", "path": m.path.display().to_string(), "smooth": m.smooth,
+                "positions": positions, "triangles": triangles
+            })
+        }
     }
 }
 

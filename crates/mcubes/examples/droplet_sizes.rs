@@ -21,7 +21,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let scene = load_scene(Path::new(scene))?;
     let base = MeshParams::from_scene(&scene).ok_or("the scene has no fluids")?;
-    let solids: Vec<_> = scene.solids.iter().map(|s| s.shape).collect();
+    let solids: Vec<_> = scene.solids.iter().map(|s| s.shape.clone()).collect();
     let domain = Some(scene.simulation.domain);
     for f in frames {
         let frame = io::read_particles(Path::new(f))?;

@@ -54,7 +54,7 @@ impl Clip {
                 .solids
                 .iter()
                 .filter(|s| s.signed_distance(centre) < reach)
-                .copied()
+                .cloned()
                 .collect(),
             domain: self.domain.filter(|b| -b.signed_distance(centre) < reach),
         }

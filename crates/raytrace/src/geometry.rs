@@ -128,13 +128,24 @@ pub enum Analytic {
         /// Radius.
         radius: f32,
     },
+    /// A mesh solid: its triangles live in the world ([`crate::world::World::solid_meshes`]),
+    /// which intersects and shades it; here only its bounds.
+    Mesh {
+        /// Index into the world's solid meshes.
+        index: u32,
+        /// Lower corner of the bounds.
+        min: Vec3,
+        /// Upper corner of the bounds.
+        max: Vec3,
+    },
 }
 
 impl Analytic {
-    /// The ray-traceable form of a bounded shape; `None` for a half-space (see [`Plane`]).
+    /// The ray-traceable form of a bounded shape; `None` for a half-space (see [`Plane`]) and a
+    /// mesh (the world holds its triangles).
     pub fn from_shape(shape: &Shape) -> Option<Analytic> {
         match *shape {
-            Shape::HalfSpace { .. } => None,
+            Shape::HalfSpace { .. } | Shape::Mesh(_) => None,
             Shape::Box { min, max } => Some(Analytic::Box {
                 min: min.min(max),
                 max: min.max(max),
@@ -174,6 +185,7 @@ impl Analytic {
                 a.min(b) - Vec3::splat(radius),
                 a.max(b) + Vec3::splat(radius),
             ),
+            Analytic::Mesh { min, max, .. } => (min, max),
         }
     }
 
@@ -197,6 +209,8 @@ impl Analytic {
                 slab_hit(local.origin, local.inv_dir, -half, half, t_min)?
             }
             Analytic::Capsule { a, b, radius } => capsule_hit(ray, a, b, radius, t_min)?,
+            // Intersected by the world, which holds the triangles.
+            Analytic::Mesh { .. } => return None,
         };
         (t < t_max).then_some(t)
     }
@@ -225,6 +239,8 @@ impl Analytic {
                 };
                 (p - (a + t * ab)).normalize_or(Vec3::Y)
             }
+            // Shaded by the world, which holds the triangles.
+            Analytic::Mesh { .. } => Vec3::Y,
         }
     }
 }

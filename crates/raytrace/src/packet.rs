@@ -290,7 +290,7 @@ fn intersect4(world: &World, r: &Ray4, t_min: Vec4, t_max: Vec4, lights: bool, l
             let ray = r.ray(lane);
             let (lo, mut hi) = (t_min[lane], h.t[lane]);
             for &i in &d.others {
-                if let Some(t) = world.objects[i as usize].shape.intersect(&ray, lo, hi)
+                if let Some(t) = world.intersect_object(i, &ray, lo, hi)
                     && t < hi
                 {
                     hi = t;

@@ -13,9 +13,11 @@
 //! media in front of and behind it, which gives the relative index of refraction at fluid–fluid
 //! interfaces.
 
+use std::sync::Arc;
+
 use glam::Vec3;
 use liquidsim_scene::{
-    Checker, FaceSides, Material, Medium, Mesh, RenderSettings, Scene, Shape, Solid,
+    Checker, FaceSides, Material, Medium, Mesh, RenderSettings, Scene, Shape, Solid, TriMesh,
 };
 
 use crate::RenderError;
@@ -251,6 +253,8 @@ pub struct World {
     pub object_labels: Vec<String>,
     /// Infinite planes and their materials.
     pub planes: Vec<(Plane, u32)>,
+    /// The mesh solids' triangles ([`Analytic::Mesh`] objects name them by index).
+    pub solid_meshes: Vec<SolidMesh>,
     /// Mesh vertex positions (all meshes concatenated).
     pub positions: Vec<Vec3>,
     /// Mesh vertex normals.
@@ -289,6 +293,51 @@ fn medium_of(m: Medium, fluids: usize) -> Result<MediumId, RenderError> {
     }
 }
 
+/// A mesh solid prepared for tracing: its triangles under a hierarchy of their own (kept apart
+/// from the liquid's, whose faces are interfaces between media), and the scene's mesh for the
+/// normals at a hit.
+#[derive(Debug, Clone)]
+pub struct SolidMesh {
+    /// The hierarchy holding the triangles.
+    pub bvh: Bvh,
+    /// The geometry (shared with the scene).
+    pub mesh: Arc<TriMesh>,
+    /// Whether it is shaded with interpolated vertex normals.
+    pub smooth: bool,
+}
+
+impl SolidMesh {
+    fn new(mesh: Arc<TriMesh>, smooth: bool) -> SolidMesh {
+        let (p, tris) = (mesh.positions(), mesh.triangles());
+        let bounds: Vec<(Vec3, Vec3)> = tris
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| p[i as usize]);
+                (a.min(b).min(c), a.max(b).max(c))
+            })
+            .collect();
+        let bvh = Bvh::build(&bounds).with_triangles(|_, id| {
+            let [a, b, c] = tris[id as usize].map(|i| p[i as usize]);
+            TriAccel::new(a, b, c)
+        });
+        SolidMesh { bvh, mesh, smooth }
+    }
+
+    /// Nearest hit parameter in `(t_min, t_max)`.
+    #[inline]
+    pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<f32> {
+        self.bvh
+            .closest_triangle(ray, t_min, t_max)
+            .map(|(_, t, _, _)| t)
+    }
+
+    /// Geometric and shading normals (unit, outward) at the surface point `p`.
+    pub fn normals_at(&self, p: Vec3) -> (Vec3, Vec3) {
+        let (ng, ns) = self.mesh.normals_at(p);
+        (ng, if self.smooth { ns } else { ng })
+    }
+}
+
 /// What the scene's solids, the preview sphere and the droplets make of the world, gathered
 /// before the hierarchies are built.
 struct Parts {
@@ -297,6 +346,7 @@ struct Parts {
     objects: Vec<Object>,
     object_labels: Vec<String>,
     planes: Vec<(Plane, u32)>,
+    solid_meshes: Vec<SolidMesh>,
 }
 
 impl Parts {
@@ -328,6 +378,7 @@ impl Parts {
             objects: Vec::new(),
             object_labels: Vec::new(),
             planes: Vec::new(),
+            solid_meshes: Vec::new(),
         }
     }
 
@@ -366,8 +417,24 @@ impl Parts {
                 self.planes.push((Plane { point, normal: n }, mat_index));
             }
             ref shape => {
-                let Some(analytic) = Analytic::from_shape(shape) else {
-                    return Ok(());
+                let analytic = match (Analytic::from_shape(shape), shape.trimesh()) {
+                    (Some(a), _) => a,
+                    (None, Some(_)) => {
+                        let Shape::Mesh(m) = shape else {
+                            return Ok(());
+                        };
+                        let Some(mesh) = m.geometry.clone() else {
+                            return Ok(());
+                        };
+                        let b = mesh.bounds();
+                        self.solid_meshes.push(SolidMesh::new(mesh, m.smooth));
+                        Analytic::Mesh {
+                            index: (self.solid_meshes.len() - 1) as u32,
+                            min: b.min,
+                            max: b.max,
+                        }
+                    }
+                    (None, None) => return Ok(()),
                 };
                 let surface = match mat {
                     Some(m) if m.transparent => {
@@ -576,6 +643,7 @@ impl World {
             objects,
             object_labels: parts.object_labels,
             planes: parts.planes,
+            solid_meshes: parts.solid_meshes,
             positions: soup.positions,
             normals: soup.normals,
             triangles: soup.triangles,
@@ -731,7 +799,7 @@ impl World {
             );
         }
         for &i in &d.others {
-            let hit = self.objects[i as usize].shape.intersect(ray, t_min, t_max);
+            let hit = self.intersect_object(i, ray, t_min, t_max);
             take(hit, i, &mut t_max);
         }
         best
@@ -754,17 +822,31 @@ impl World {
         t_min: f32,
         t_max: f32,
     ) -> Option<Hit> {
-        let objects = &self.objects[base as usize..];
         let order = &bvh.order[..];
         let (slot, t) = bvh.closest(ray, t_min, t_max, |slot, tmax| {
-            objects[order[slot as usize] as usize]
-                .shape
-                .intersect(ray, t_min, tmax)
+            self.intersect_object(base + order[slot as usize], ray, t_min, tmax)
         })?;
         Some(Hit {
             t,
             kind: HitKind::Object(base + order[slot as usize]),
         })
+    }
+
+    /// Nearest hit parameter of analytic object `i` (a mesh solid through its triangles).
+    #[inline]
+    pub(crate) fn intersect_object(
+        &self,
+        i: u32,
+        ray: &Ray,
+        t_min: f32,
+        t_max: f32,
+    ) -> Option<f32> {
+        match self.objects[i as usize].shape {
+            Analytic::Mesh { index, .. } => {
+                self.solid_meshes[index as usize].intersect(ray, t_min, t_max)
+            }
+            ref shape => shape.intersect(ray, t_min, t_max),
+        }
     }
 
     /// The nearest droplet through the droplets' hierarchy (out of line, as the triangles').
@@ -805,6 +887,10 @@ impl World {
             }
             HitKind::Object(i) => {
                 let o = &self.objects[i as usize];
+                if let Analytic::Mesh { index, .. } = o.shape {
+                    let (ng, ns) = self.solid_meshes[index as usize].normals_at(p);
+                    return (ng, ns, o.surface);
+                }
                 let n = o.shape.normal(p);
                 (n, n, o.surface)
             }

@@ -900,8 +900,9 @@ impl Material {
 }
 
 impl Scene {
-    /// Makes the relative `path` of every mesh and particle body relative to `dir` (the scene
-    /// file's directory) instead of the working directory; absolute paths stay as they are.
+    /// Makes the relative `path` of every mesh and particle body and every mesh solid relative
+    /// to `dir` (the scene file's directory) instead of the working directory; absolute paths
+    /// stay as they are.
     pub fn resolve_paths(&mut self, dir: &Path) {
         for body in &mut self.bodies {
             if let BodyShape::Mesh { path, .. } | BodyShape::Particles { path, .. } =
@@ -911,6 +912,31 @@ impl Scene {
                 *path = dir.join(&*path);
             }
         }
+        for solid in &mut self.solids {
+            if let Shape::Mesh(m) = &mut solid.shape
+                && m.path.is_relative()
+            {
+                m.path = dir.join(&m.path);
+            }
+        }
+    }
+
+    /// Reads and checks the file of every mesh solid whose geometry is not loaded yet; returns
+    /// the index of each solid whose file could not be a solid, with the reason. Call it once the
+    /// scene has passed validation (which counts the files' triangles against the limits).
+    pub fn load_solid_meshes(&mut self) -> Vec<(usize, crate::trimesh::TriMeshError)> {
+        let mut failed = Vec::new();
+        for (i, solid) in self.solids.iter_mut().enumerate() {
+            if let Shape::Mesh(m) = &mut solid.shape
+                && m.geometry.is_none()
+            {
+                match crate::trimesh::TriMesh::read(&m.path, m.scale, m.rotate, m.translate) {
+                    Ok(mesh) => m.geometry = Some(std::sync::Arc::new(mesh)),
+                    Err(e) => failed.push((i, e)),
+                }
+            }
+        }
+        failed
     }
 
     /// Index of the fluid called `name`.

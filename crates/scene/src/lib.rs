@@ -38,7 +38,8 @@
 //!   path, value and reason;
 //! - [`limits`]: the stages' limits and a scene's memory estimate, which validation applies;
 //! - [`overrides`]: `--set key.path=value` overrides applied before validation;
-//! - [`shape`]: solid shapes with signed distance;
+//! - [`shape`]: solid shapes with signed distance; [`trimesh`]: closed triangle meshes as solids
+//!   (closest point, signed distance, inside test);
 //! - [`frame`], [`mesh`]: particle frames and tagged surface meshes;
 //! - [`io`]: their file formats (`.lsf`, VTK, PLY, OBJ), all written atomically;
 //! - [`populate`]: filling fluid bodies with particles; [`rng`]: reproducible random numbers.
@@ -54,6 +55,7 @@ pub mod overrides;
 pub mod populate;
 pub mod rng;
 pub mod shape;
+pub mod trimesh;
 pub mod validate;
 
 pub use config::{
@@ -64,8 +66,9 @@ pub use config::{
 pub use frame::ParticleFrame;
 pub use mesh::{Droplet, FaceSides, Medium, Mesh};
 pub use overrides::{Override, OverrideError};
-pub use shape::{Aabb, Shape};
+pub use shape::{Aabb, MeshSolid, Shape};
+pub use trimesh::{TriMesh, TriMeshError};
 pub use validate::{
     Diagnostic, SceneError, load_scene, load_scene_with, parse_scene, parse_scene_with,
-    with_body_paths,
+    with_body_paths, with_solid_paths,
 };

@@ -67,6 +67,65 @@ pub const BYTES_PER_SAMPLE: f64 = 32.0;
 /// Renderer bytes per triangle of a fluid surface (vertices, normals, hierarchy).
 pub const BYTES_PER_TRIANGLE: f64 = 120.0;
 
+/// Most triangles a mesh solid's file may hold (indices are 32-bit; at
+/// [`BYTES_PER_SOLID_TRIANGLE`] this is 10 GB).
+pub const MAX_SOLID_TRIANGLES: f64 = 5.0e7;
+/// Bytes per triangle of a mesh solid while it is loaded and afterwards, in each stage: the file's
+/// text, the welded vertices, the edge map of the closedness check, the pseudo-normals and the
+/// hierarchy (about 200 B), and the renderer's copy with its own hierarchy.
+pub const BYTES_PER_SOLID_TRIANGLE: f64 = 320.0;
+
+/// Triangles in the file of every mesh solid (counted without reading the geometry), as
+/// (solid index, count); a file that cannot be counted is left out (validation reports it).
+pub fn solid_triangles(scene: &Scene) -> Vec<(usize, f64)> {
+    scene
+        .solids
+        .iter()
+        .enumerate()
+        .filter_map(|(i, s)| match &s.shape {
+            Shape::Mesh(m) => match &m.geometry {
+                Some(g) => Some((i, g.triangles().len() as f64)),
+                None => crate::io::count_triangles(&m.path)
+                    .ok()
+                    .map(|n| (i, n as f64)),
+            },
+            _ => None,
+        })
+        .collect()
+}
+
+/// The part of a stage's memory that the mesh solids take, if the scene has any.
+fn solid_mesh_part(scene: &Scene) -> Option<Part> {
+    let counts = solid_triangles(scene);
+    let total: f64 = counts.iter().map(|c| c.1).sum();
+    let &(i, n) = counts.iter().max_by(|a, b| a.1.total_cmp(&b.1))?;
+    Some(Part {
+        what: format!(
+            "{} triangles of mesh solids × {BYTES_PER_SOLID_TRIANGLE:.0} B",
+            count(total)
+        ),
+        bytes: total * BYTES_PER_SOLID_TRIANGLE,
+        key: format!("solids[{i}].shape.path"),
+        value: format!("{} triangles", count(n)),
+        advice: format!("simplify the mesh of solids[{i}]"),
+    })
+}
+
+/// Mesh solids whose files hold more than [`MAX_SOLID_TRIANGLES`] triangles.
+fn check_solid_meshes(scene: &Scene, out: &mut Vec<LimitProblem>) {
+    for (i, n) in solid_triangles(scene) {
+        if !within(n, MAX_SOLID_TRIANGLES) {
+            out.push((
+                format!("solids[{i}].shape.path"),
+                format!("{} triangles", count(n)),
+                format!(
+                    "a mesh solid holds at most {MAX_SOLID_TRIANGLES:.0e} triangles: simplify                      the mesh"
+                ),
+            ));
+        }
+    }
+}
+
 /// Particles of `body` at `spacing`, estimated without placing them (exact for boxes).
 pub fn body_particle_estimate(shape: &BodyShape, spacing: f32) -> f64 {
     if !(spacing.is_finite() && spacing > 0.0) {
@@ -181,7 +240,7 @@ fn lined_area_estimate(scene: &Scene, walls: bool) -> f64 {
                 let k = n.max_position();
                 face_areas[k] / (n[k].max(1e-6) as f64)
             }
-            other => other.surface_area().unwrap_or(0.0) as f64,
+            ref other => other.surface_area().unwrap_or(0.0) as f64,
         };
     }
     (area * layers / (bs * bs)).round()
@@ -577,7 +636,7 @@ pub fn estimate(scene: &Scene) -> MemoryEstimate {
     let (particles, driver) = particle_sources(scene);
     let boundary = boundary_particle_bound(scene);
     let per_frame = particles.min(MAX_PARTICLES as f64);
-    MemoryEstimate {
+    let mut e = MemoryEstimate {
         particles,
         boundary_particles: boundary,
         stages: vec![
@@ -594,7 +653,13 @@ pub fn estimate(scene: &Scene) -> MemoryEstimate {
                 parts: render_parts(scene, per_frame, &driver),
             },
         ],
+    };
+    if let Some(part) = solid_mesh_part(scene) {
+        for stage in &mut e.stages {
+            stage.parts.push(part.clone());
+        }
     }
+    e
 }
 
 /// Memory this machine can give a run, in bytes: `MemAvailable` from `/proc/meminfo` (else
@@ -658,6 +723,7 @@ pub fn check(scene: &Scene, available: Option<u64>) -> Vec<LimitProblem> {
     check_fills(scene, &mut out);
     check_nozzles(scene, &mut out);
     let walls_refused = check_walls(scene, &mut out);
+    check_solid_meshes(scene, &mut out);
     let e = estimate(scene);
     check_particles(scene, &e, walls_refused, &mut out);
     if let Some(avail) = available {

@@ -2,8 +2,13 @@
 //! along the gradient (thesis §2.3.3), the mesher clips the surface against them, the renderer
 //! draws them. Signed distance is negative inside the solid, positive outside, in metres.
 
+use std::path::PathBuf;
+use std::sync::Arc;
+
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
+
+use crate::trimesh::TriMesh;
 
 /// An axis-aligned box given by its corners (metres).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -70,8 +75,84 @@ impl Aabb {
     }
 }
 
+/// A closed triangle mesh as a solid, `{ kind = "mesh", path = "model.obj" }`: the file's
+/// coordinates are scaled about the origin, rotated (degrees about x, then y, then z) and
+/// translated. The file must hold a closed, consistently wound surface with no zero-area triangle
+/// (see [`crate::trimesh`]); its geometry is loaded when the scene is ([`crate::Scene::load_solid_meshes`]).
+#[derive(Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeshSolid {
+    /// Mesh file, OBJ or PLY, relative to the scene file's directory (an absolute path is used as
+    /// is). Required.
+    pub path: PathBuf,
+    /// Uniform scale about the origin, dimensionless. Default 1.
+    #[serde(default = "one")]
+    pub scale: f32,
+    /// Rotation in degrees about x, then y, then z, applied after `scale`. Default 0.
+    #[serde(default)]
+    pub rotate: Vec3,
+    /// Translation in metres, applied last. Default 0.
+    #[serde(default)]
+    pub translate: Vec3,
+    /// Whether the renderer shades it with interpolated vertex normals (angle-weighted) instead
+    /// of each triangle's own normal. Default false.
+    #[serde(default)]
+    pub smooth: bool,
+    /// The loaded, checked geometry (`None` until the scene's meshes are loaded: the solid is then
+    /// empty).
+    #[serde(skip)]
+    pub geometry: Option<Arc<TriMesh>>,
+}
+
+fn one() -> f32 {
+    1.0
+}
+
+impl MeshSolid {
+    /// A mesh solid with the given geometry already in place (the file is not read).
+    pub fn from_geometry(path: impl Into<PathBuf>, mesh: TriMesh) -> Self {
+        MeshSolid {
+            path: path.into(),
+            scale: 1.0,
+            rotate: Vec3::ZERO,
+            translate: Vec3::ZERO,
+            smooth: false,
+            geometry: Some(Arc::new(mesh)),
+        }
+    }
+}
+
+impl std::fmt::Debug for MeshSolid {
+    /// The file and transform, and the geometry's size (not its triangles).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("MeshSolid")
+            .field("path", &self.path)
+            .field("scale", &self.scale)
+            .field("rotate", &self.rotate)
+            .field("translate", &self.translate)
+            .field("smooth", &self.smooth)
+            .field(
+                "triangles",
+                &self.geometry.as_ref().map(|g| g.triangles().len()),
+            )
+            .finish()
+    }
+}
+
+impl PartialEq for MeshSolid {
+    /// Two mesh solids are equal when they name the same file with the same transform (the
+    /// geometry follows from those).
+    fn eq(&self, other: &Self) -> bool {
+        self.path == other.path
+            && self.scale == other.scale
+            && self.rotate == other.rotate
+            && self.translate == other.translate
+            && self.smooth == other.smooth
+    }
+}
+
 /// The geometry of a solid, written in TOML as an inline table tagged by `kind`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Shape {
     /// The half-space behind an infinite plane through `point`; `normal` points out of the solid.
@@ -115,6 +196,8 @@ pub enum Shape {
         /// Full thickness along `u × v` (metres).
         thickness: f32,
     },
+    /// A closed triangle mesh read from a file (see [`MeshSolid`]).
+    Mesh(MeshSolid),
 }
 
 impl Shape {
@@ -148,14 +231,34 @@ impl Shape {
                 let q = local.abs() - half;
                 q.max(Vec3::ZERO).length() + q.max_element().min(0.0)
             }
+            Shape::Mesh(ref m) => m
+                .geometry
+                .as_ref()
+                .map_or(f32::INFINITY, |g| g.signed_distance(p)),
+        }
+    }
+
+    /// The loaded triangles of a mesh solid (`None` for the analytic shapes and an unloaded mesh).
+    pub fn trimesh(&self) -> Option<&TriMesh> {
+        match self {
+            Shape::Mesh(m) => m.geometry.as_deref(),
+            _ => None,
         }
     }
 
     /// Outward unit normal of the nearest surface point (the normalised distance gradient),
     /// estimated by central differences of step `eps` metres. Returns zero where undefined.
     pub fn normal(&self, p: Vec3, eps: f32) -> Vec3 {
-        if let Shape::HalfSpace { normal, .. } = *self {
-            return normal.normalize_or_zero();
+        match self {
+            Shape::HalfSpace { normal, .. } => return normal.normalize_or_zero(),
+            Shape::Mesh(m) => {
+                return m
+                    .geometry
+                    .as_ref()
+                    .and_then(|g| g.distance_and_normal(p, f32::INFINITY))
+                    .map_or(Vec3::ZERO, |(_, n)| n);
+            }
+            _ => {}
         }
         let dx = Vec3::X * eps;
         let dy = Vec3::Y * eps;
@@ -199,6 +302,11 @@ impl Shape {
                     max: center + ext,
                 })
             }
+            Shape::Mesh(ref m) => Some(
+                m.geometry
+                    .as_ref()
+                    .map_or(Aabb::new(m.translate, m.translate), |g| g.bounds()),
+            ),
         }
     }
 
@@ -221,6 +329,7 @@ impl Shape {
                 let (w, h) = (2.0 * u.length(), 2.0 * v.length());
                 Some(2.0 * w * h + 2.0 * thickness * (w + h))
             }
+            Shape::Mesh(ref m) => Some(m.geometry.as_ref().map_or(0.0, |g| g.area() as f32)),
         }
     }
 
@@ -232,6 +341,7 @@ impl Shape {
             Shape::Sphere { .. } => "sphere",
             Shape::Capsule { .. } => "capsule",
             Shape::Plate { .. } => "plate",
+            Shape::Mesh(_) => "mesh",
         }
     }
 }

@@ -165,7 +165,21 @@ pub fn parse_scene_with(
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_else(|| "scene".into());
     }
-    let problems = check(&scene);
+    let mut problems = check(&scene);
+    if problems.is_empty() {
+        // The mesh solids' files, counted against the limits above, can now be read.
+        for (i, e) in scene.load_solid_meshes() {
+            let value = match &scene.solids[i].shape {
+                Shape::Mesh(m) => format!("{:?}", m.path.display().to_string()),
+                _ => String::new(),
+            };
+            problems.push(Problem {
+                path: format!("solids[{i}].shape.path"),
+                value,
+                reason: e.to_string(),
+            });
+        }
+    }
     if problems.is_empty() {
         return Ok((scene, edited));
     }
@@ -203,6 +217,26 @@ pub fn with_body_paths(
     file: &Path,
     paths: &[(usize, String)],
 ) -> Result<String, SceneError> {
+    with_shape_paths(text, file, "bodies", paths)
+}
+
+/// `text` with the `shape.path` of the given mesh solids replaced, `(solid index, new path)`, as
+/// [`with_body_paths`] does for bodies.
+pub fn with_solid_paths(
+    text: &str,
+    file: &Path,
+    paths: &[(usize, String)],
+) -> Result<String, SceneError> {
+    with_shape_paths(text, file, "solids", paths)
+}
+
+/// The `shape.path` of entries of the array of tables `table` replaced.
+fn with_shape_paths(
+    text: &str,
+    file: &Path,
+    table: &str,
+    paths: &[(usize, String)],
+) -> Result<String, SceneError> {
     let parse_error = |at: usize, message: String| {
         let (line, column) = line_col(text, at);
         SceneError::Parse {
@@ -220,7 +254,7 @@ pub fn with_body_paths(
     })?;
     for (index, new) in paths {
         let value = doc
-            .get_mut("bodies")
+            .get_mut(table)
             .and_then(|b| b.get_mut(*index))
             .and_then(|b| b.get_mut("shape"))
             .and_then(|s| s.get_mut("path"))
@@ -228,7 +262,7 @@ pub fn with_body_paths(
         let Some(value) = value else {
             return Err(parse_error(
                 0,
-                format!("bodies[{index}].shape.path: no such key"),
+                format!("{table}[{index}].shape.path: no such key"),
             ));
         };
         let decor = value.decor().clone();
@@ -1230,6 +1264,18 @@ fn check_shape(c: &mut Checker, path: &str, s: &Shape) {
                 );
             }
             c.positive(&k("thickness"), thickness);
+        }
+        Shape::Mesh(ref m) => {
+            c.positive(&k("scale"), m.scale);
+            c.vec(&k("rotate"), m.rotate);
+            c.vec(&k("translate"), m.translate);
+            if let Err(e) = io::count_triangles(&m.path) {
+                c.fail(
+                    k("path"),
+                    format!("{:?}", m.path.display().to_string()),
+                    e.to_string(),
+                );
+            }
         }
     }
 }

@@ -14,7 +14,7 @@
 
 use glam::{IVec3, Vec3, Vec3A};
 use liquidsim_scene::limits::{self, MAX_LINING_POINTS, fit, lining_depth};
-use liquidsim_scene::{Aabb, Scene, Shape};
+use liquidsim_scene::{Aabb, Scene, Shape, TriMesh};
 use rayon::prelude::*;
 
 use crate::grid::{Grid, cell_of};
@@ -96,6 +96,15 @@ fn round_lattice(shape: &Shape, s: f32) -> Option<(Vec3, IVec3, IVec3)> {
     Some((anchor, lo, hi))
 }
 
+/// How deep `p` lies inside `shape` (negative outside): minus the signed distance, found without
+/// a search of a mesh's triangles when `p` lies outside its bounds.
+fn depth_inside(shape: &Shape, p: Vec3) -> f32 {
+    match shape.trimesh() {
+        Some(m) if !m.bounds().contains(p) => -m.bounds().signed_distance(p),
+        _ => -shape.signed_distance(p),
+    }
+}
+
 /// Lattice points [`line_shape`] visits for `shape` (each is tested against the surface).
 fn lining_points(shape: &Shape, s: f32, depth: f32, clip: &Aabb) -> f64 {
     let cells = |len: f32| fit(len, s).0 as f64;
@@ -117,7 +126,77 @@ fn lining_points(shape: &Shape, s: f32, depth: f32, clip: &Aabb) -> f64 {
                 c.x * c.y * c.z
             })
         }
+        // The blocks along the surface: its area times a slab of the depth and two blocks.
+        Shape::Mesh(_) => shape.trimesh().map_or(0.0, |m| {
+            let block = mesh_block(s, depth) as f64 * s as f64;
+            let slab = m.area() * (depth as f64 + 2.0 * block) / (s as f64).powi(3);
+            let b = m.bounds().size().as_dvec3() / s as f64 + 1.0;
+            slab.min(b.x * b.y * b.z)
+        }),
     }
+}
+
+/// Lattice points along a block edge of a mesh's lining: the lining depth.
+fn mesh_block(s: f32, depth: f32) -> i32 {
+    ((depth / s).ceil() as i32).max(1)
+}
+
+/// Lattice points lining a mesh solid, inside it, to `depth` below the surface, limited to
+/// `clip`: the rule of the round shapes (a lattice of spacing `s`, here anchored half a spacing
+/// inside the mesh's lower corner, keeping the points within `depth` below the surface). Only the
+/// blocks of `depth` edge that a triangle's box grown by `depth` touches are visited, so the work
+/// follows the surface, not the volume.
+fn line_mesh(mesh: &TriMesh, s: f32, depth: f32, clip: &Aabb, out: &mut Vec<Vec3>) {
+    let anchor = mesh.bounds().min + Vec3::splat(0.5 * s);
+    let block = mesh_block(s, depth);
+    let bs = block as f32 * s;
+    let p = mesh.positions();
+    let mut blocks: Vec<IVec3> = Vec::with_capacity(mesh.triangles().len() * 8);
+    for t in mesh.triangles() {
+        let [a, b, c] = t.map(|i| p[i as usize]);
+        let lo = ((a.min(b).min(c) - Vec3::splat(depth) - anchor) / bs)
+            .floor()
+            .as_ivec3();
+        let hi = ((a.max(b).max(c) + Vec3::splat(depth) - anchor) / bs)
+            .floor()
+            .as_ivec3();
+        for z in lo.z..=hi.z {
+            for y in lo.y..=hi.y {
+                for x in lo.x..=hi.x {
+                    blocks.push(IVec3::new(x, y, z));
+                }
+            }
+        }
+    }
+    blocks.par_sort_unstable_by_key(|b| (b.z, b.y, b.x));
+    blocks.dedup();
+    let depth2 = depth * depth;
+    let found: Vec<Vec<Vec3>> = blocks
+        .par_iter()
+        .with_min_len(16)
+        .map(|&b| {
+            let mut mine = Vec::new();
+            for k in 0..block {
+                for j in 0..block {
+                    for i in 0..block {
+                        let q = anchor + (b * block + IVec3::new(i, j, k)).as_vec3() * s;
+                        if !clip.contains(q) {
+                            continue;
+                        }
+                        if let Some(c) = mesh.closest_within(q, depth)
+                            && !c.outside
+                            && c.distance2 > 0.0
+                            && c.distance2 <= depth2
+                        {
+                            mine.push(q);
+                        }
+                    }
+                }
+            }
+            mine
+        })
+        .collect();
+    out.extend(found.into_iter().flatten());
 }
 
 /// The solids whose lining would visit more than [`MAX_LINING_POINTS`] lattice points, as the
@@ -223,6 +302,11 @@ fn line_shape(shape: &Shape, s: f32, depth: f32, clip: &Aabb, out: &mut Vec<Vec3
                 }
             }
         }
+        Shape::Mesh(_) => {
+            if let Some(mesh) = shape.trimesh() {
+                line_mesh(mesh, s, depth, clip, out);
+            }
+        }
         Shape::Sphere { .. } | Shape::Capsule { .. } => {
             let Some((anchor, lo, hi)) = round_lattice(shape, s) else {
                 return;
@@ -325,7 +409,7 @@ impl Boundary {
                     .collect();
             }
             pts.extend(mine.into_iter().filter(|&p| {
-                (!walls || dom.contains(p)) && !lined.iter().any(|sh| sh.signed_distance(p) < 0.0)
+                (!walls || dom.contains(p)) && !lined.iter().any(|sh| depth_inside(sh, p) > 0.0)
             }));
             lined.push(&solid.shape);
             if pts.len() > 200_000_000 {
@@ -391,7 +475,7 @@ impl Boundary {
                 let pb = Vec3::from(pb);
                 let mut depth = dom.signed_distance(pb);
                 for sh in &lined {
-                    depth = depth.max(-sh.signed_distance(pb));
+                    depth = depth.max(depth_inside(sh, pb));
                 }
                 depth < keep_depth
             })

@@ -8,15 +8,33 @@
 //! Written up in `docs/solver.md` §7.
 
 use glam::Vec3A;
-use liquidsim_scene::{Aabb, Shape};
+use liquidsim_scene::{Aabb, Shape, Solid};
 
 /// A solid the fluid collides with.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub(crate) struct Collider {
     /// Geometry.
     pub shape: Shape,
     /// Friction μ of the solid.
     pub friction: f32,
+    /// How far from a mesh solid's surface a particle is looked for (metres): a particle found
+    /// farther inside has passed more than [`MESH_REACH_IN_H`]·h through the surface in one
+    /// step, which the time step's limit on speed rules out.
+    pub reach: f32,
+}
+
+/// The reach of a mesh solid's collisions in interaction radii.
+pub(crate) const MESH_REACH_IN_H: f32 = 2.0;
+
+impl Collider {
+    /// The collider of `solid` for a fluid of interaction radius `h`.
+    pub fn new(solid: &Solid, h: f32) -> Self {
+        Collider {
+            shape: solid.shape.clone(),
+            friction: solid.friction,
+            reach: MESH_REACH_IN_H * h,
+        }
+    }
 }
 
 /// Applies one contact: `depth` > 0 metres along outward unit normal `n`.
@@ -76,6 +94,15 @@ pub(crate) fn collide_solid(
     eps: f32,
 ) {
     let p = glam::Vec3::from(*x);
+    if let Some(mesh) = c.shape.trimesh() {
+        // The nearest point gives depth and normal at once (no differences of distances).
+        if let Some((d, n)) = mesh.distance_and_normal(p, c.reach)
+            && d < 0.0
+        {
+            contact(x, v, Vec3A::from(n), -d, mu, dt);
+        }
+        return;
+    }
     let d = c.shape.signed_distance(p);
     if d < 0.0 {
         let n = Vec3A::from(c.shape.normal(p, eps));
@@ -113,6 +140,7 @@ mod tests {
                 radius: 1.0,
             },
             friction: 0.0,
+            reach: 1.0,
         };
         let mut x = Vec3A::new(0.0, 0.9, 0.0);
         let mut v = Vec3A::new(0.0, -1.0, 0.0);

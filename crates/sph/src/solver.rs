@@ -245,14 +245,7 @@ impl Solver {
                 "time step {base_dt} s must be positive"
             )));
         }
-        let colliders = scene
-            .solids
-            .iter()
-            .map(|s| Collider {
-                shape: s.shape,
-                friction: s.friction,
-            })
-            .collect();
+        let colliders = scene.solids.iter().map(|s| Collider::new(s, h)).collect();
         let n = frame.len();
         let nb = boundary.len();
         let mut springs = SpringStore::new();

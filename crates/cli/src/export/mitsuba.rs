@@ -373,7 +373,7 @@ impl Writer {
                 .map(|m| format!("\n        <ref name=\"interior\" id=\"{m}\"/>"))
                 .unwrap_or_default();
             let checker = mat.and_then(|m| m.checker).filter(|c| c.size > 0.0);
-            let shape = match (solid.shape, checker) {
+            let shape = match (solid.shape.clone(), checker) {
                 (Shape::Sphere { center, radius }, None) => format!(
                     "<shape type=\"sphere\" id=\"{id}\">\n        <point name=\"center\" value=\"{}\"/>\n        <float name=\"radius\" value=\"{radius}\"/>",
                     v3(center)
@@ -747,7 +747,32 @@ pub(super) fn shape_mesh(shape: &Shape, scene: &Scene) -> Option<PlyMesh> {
         }
         Shape::Sphere { center, radius } => Some(capsule(center, center, radius)),
         Shape::Capsule { a, b, radius } => Some(capsule(a, b, radius)),
+        Shape::Mesh(ref m) => m.geometry.as_deref().map(|g| solid_mesh(g, m.smooth)),
     }
+}
+
+/// A mesh solid's triangles: shared vertices with the angle-weighted vertex normals when it is
+/// shaded smooth, else three vertices of each triangle with its own normal (flat facets).
+fn solid_mesh(g: &liquidsim_scene::TriMesh, smooth: bool) -> PlyMesh {
+    if smooth {
+        return PlyMesh {
+            positions: g.positions().to_vec(),
+            normals: g.vertex_normals().to_vec(),
+            uvs: Vec::new(),
+            triangles: g.triangles().to_vec(),
+        };
+    }
+    let mut m = PlyMesh::default();
+    for (i, t) in g.triangles().iter().enumerate() {
+        let n = g.face_normal(i as u32);
+        let k = m.positions.len() as u32;
+        for &v in t {
+            m.positions.push(g.positions()[v as usize]);
+            m.normals.push(n);
+        }
+        m.triangles.push([k, k + 1, k + 2]);
+    }
+    m
 }
 
 /// The six faces of the box `c ± x ± y ± z` (a right-handed frame), four vertices each.

@@ -199,6 +199,50 @@ pub fn read_triangles(path: &Path) -> Result<(Vec<glam::Vec3>, Vec<[u32; 3]>), I
     }
 }
 
+/// Number of triangles [`read_triangles`] would return for the file at `path`, found without
+/// reading the geometry into memory: an OBJ file is streamed and its `f` lines counted (a polygon
+/// of n corners as n − 2 triangles); a PLY file's header gives its face count (polygons as one
+/// each). Lets a scene's limits refuse a huge mesh before it is allocated.
+pub fn count_triangles(path: &Path) -> Result<u64, IoError> {
+    use std::io::{BufRead, Read};
+    let os = |source| IoError::Os {
+        path: path.to_path_buf(),
+        source,
+    };
+    let file = std::fs::File::open(path).map_err(os)?;
+    match extension(path).as_str() {
+        "obj" => {
+            let mut reader = std::io::BufReader::with_capacity(1 << 16, file);
+            let mut line = Vec::new();
+            let mut count = 0u64;
+            loop {
+                line.clear();
+                if reader.read_until(b'\n', &mut line).map_err(os)? == 0 {
+                    break;
+                }
+                let text = String::from_utf8_lossy(&line);
+                let text = text.split('#').next().unwrap_or("");
+                let mut words = text.split_whitespace();
+                if words.next() == Some("f") {
+                    count += (words.count() as u64).saturating_sub(2);
+                }
+            }
+            Ok(count)
+        }
+        "ply" => {
+            let mut head = Vec::new();
+            file.take(1 << 20).read_to_end(&mut head).map_err(os)?;
+            let header = ply::parse_header(&head).map_err(|e| e.at(path))?;
+            Ok(header
+                .elements
+                .iter()
+                .find(|e| e.name == "face")
+                .map_or(0, |e| e.count))
+        }
+        _ => Err(unknown(path, TRIANGLE_EXTENSIONS)),
+    }
+}
+
 /// Writes a surface mesh atomically, choosing the format by extension (`ply`, `obj`).
 pub fn write_mesh(path: &Path, mesh: &Mesh) -> Result<(), IoError> {
     match extension(path).as_str() {
