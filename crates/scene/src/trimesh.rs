@@ -681,6 +681,70 @@ pub fn icosphere(center: Vec3, radius: f32, subdivisions: u32) -> (Vec<Vec3>, Ve
     (v.into_iter().map(|p| center + p * radius).collect(), f)
 }
 
+/// The surface swept by revolving `profile` (points `(r, y)`: distance from the y axis and
+/// height, metres) about the y axis in `segments` steps. A profile whose first and last points
+/// lie on the axis (r = 0) closes there in a pole (a cup, a vase); any other is taken as a closed
+/// loop (a torus). The triangles are wound so that [`TriMesh::new`] gets a closed surface (it
+/// turns an inward one round).
+pub fn revolve(profile: &[glam::Vec2], segments: u32) -> (Vec<Vec3>, Vec<[u32; 3]>) {
+    let n = profile.len();
+    let seg = segments.max(3);
+    let poles = n >= 3 && profile[0].x == 0.0 && profile[n - 1].x == 0.0;
+    let ring: Vec<glam::Vec2> = if poles {
+        profile[1..n - 1].to_vec()
+    } else {
+        profile.to_vec()
+    };
+    let m = ring.len() as u32;
+    let mut v = Vec::with_capacity((seg * m + 2) as usize);
+    for k in 0..seg {
+        let a = std::f32::consts::TAU * k as f32 / seg as f32;
+        let (sin, cos) = a.sin_cos();
+        for q in &ring {
+            v.push(Vec3::new(q.x * cos, q.y, q.x * sin));
+        }
+    }
+    let at = |k: u32, j: u32| (k % seg) * m + j;
+    let mut f = Vec::with_capacity((2 * seg * m) as usize);
+    let rows = if poles { m - 1 } else { m };
+    for k in 0..seg {
+        for j in 0..rows {
+            let j1 = (j + 1) % m;
+            let (a, b, c, d) = (at(k, j), at(k + 1, j), at(k + 1, j1), at(k, j1));
+            f.extend([[a, c, b], [a, d, c]]);
+        }
+    }
+    if poles {
+        let (bottom, top) = (v.len() as u32, v.len() as u32 + 1);
+        v.push(Vec3::new(0.0, profile[0].y, 0.0));
+        v.push(Vec3::new(0.0, profile[n - 1].y, 0.0));
+        for k in 0..seg {
+            f.push([bottom, at(k, 0), at(k + 1, 0)]);
+            f.push([top, at(k + 1, m - 1), at(k, m - 1)]);
+        }
+    }
+    (v, f)
+}
+
+/// A torus about the y axis: major radius `big`, minor radius `small`, `segments` × `sides`
+/// quads.
+pub fn torus(
+    center: Vec3,
+    big: f32,
+    small: f32,
+    segments: u32,
+    sides: u32,
+) -> (Vec<Vec3>, Vec<[u32; 3]>) {
+    let profile: Vec<glam::Vec2> = (0..sides.max(3))
+        .map(|j| {
+            let a = std::f32::consts::TAU * j as f32 / sides.max(3) as f32;
+            glam::Vec2::new(big + small * a.cos(), small * a.sin())
+        })
+        .collect();
+    let (v, f) = revolve(&profile, segments);
+    (v.into_iter().map(|p| p + center).collect(), f)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -753,6 +817,30 @@ mod tests {
             // Within the sagitta of the icosphere's edges (≈ r·θ²/8, θ ≈ 0.07).
             assert!((m.signed_distance(p) - e).abs() < 1.5e-3, "{p}");
         }
+    }
+
+    #[test]
+    fn revolved_torus_and_cup_are_closed_with_their_volumes() {
+        let (v, f) = torus(Vec3::ZERO, 0.1, 0.03, 64, 24);
+        let m = TriMesh::new(Path::new("torus"), v, f).unwrap();
+        let exact = 2.0 * std::f64::consts::PI.powi(2) * 0.1 * 0.03f64.powi(2);
+        assert!((m.volume() / exact - 1.0).abs() < 0.02, "{}", m.volume());
+        assert!(m.contains(Vec3::new(0.1, 0.0, 0.0)) && !m.contains(Vec3::ZERO));
+        // A cup: outer wall up, rim, inner wall down, inner floor.
+        let p = [
+            (0.0, 0.0),
+            (0.05, 0.0),
+            (0.05, 0.1),
+            (0.04, 0.1),
+            (0.04, 0.01),
+            (0.0, 0.01),
+        ];
+        let profile: Vec<glam::Vec2> = p.iter().map(|&(r, y)| glam::Vec2::new(r, y)).collect();
+        let (v, f) = revolve(&profile, 48);
+        let m = TriMesh::new(Path::new("cup"), v, f).unwrap();
+        assert!(m.contains(Vec3::new(0.045, 0.05, 0.0)));
+        assert!(!m.contains(Vec3::new(0.0, 0.05, 0.0)));
+        assert!(m.signed_distance(Vec3::new(0.0, 0.05, 0.0)) > 0.035);
     }
 
     #[test]

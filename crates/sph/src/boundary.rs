@@ -136,6 +136,12 @@ fn lining_points(shape: &Shape, s: f32, depth: f32, clip: &Aabb) -> f64 {
     }
 }
 
+/// The lattice points of a mesh's lining that lie closer than this many spacings below the
+/// surface are left out. With none left out, a fluid lattice meeting a tilted face has pairs
+/// closer than a spacing across it and reads 3 % dense there; 0.05 s brings faces, edges and
+/// corners of a cube at any tilt within 2 % of the interior (`docs/solver.md`, mesh solids).
+pub const MESH_LINING_GAP: f32 = 0.05;
+
 /// Lattice points along a block edge of a mesh's lining: the lining depth.
 fn mesh_block(s: f32, depth: f32) -> i32 {
     ((depth / s).ceil() as i32).max(1)
@@ -171,6 +177,7 @@ fn line_mesh(mesh: &TriMesh, s: f32, depth: f32, clip: &Aabb, out: &mut Vec<Vec3
     blocks.par_sort_unstable_by_key(|b| (b.z, b.y, b.x));
     blocks.dedup();
     let depth2 = depth * depth;
+    let gap2 = (MESH_LINING_GAP * s).powi(2);
     let found: Vec<Vec<Vec3>> = blocks
         .par_iter()
         .with_min_len(16)
@@ -185,7 +192,7 @@ fn line_mesh(mesh: &TriMesh, s: f32, depth: f32, clip: &Aabb, out: &mut Vec<Vec3
                         }
                         if let Some(c) = mesh.closest_within(q, depth)
                             && !c.outside
-                            && c.distance2 > 0.0
+                            && c.distance2 > gap2
                             && c.distance2 <= depth2
                         {
                             mine.push(q);
