@@ -9,6 +9,11 @@
 //! `sph/step/dam_break_emitting/100k`: the same step with an emitter running (two particles a
 //! step); `sph/step/four_layers/100k`: four fluids of mass 1–4 stacked upside down, at the
 //! same stability number (the several-fluid terms in the cells where the fluids meet).
+//!
+//! `sph/boundary/mesh_100k`: building the solver (checking nothing: the mesh is given) with a
+//! 100 k-triangle torus as a solid at s = 5 mm, its lining the work; `sph/step/sphere_drop/
+//! {analytic,mesh}`: one step of 2 744 particles of water falling on a sphere, the analytic one or
+//! a 5 120-triangle icosphere (the cost of a mesh solid's collisions).
 use std::path::Path;
 
 use criterion::{Criterion, SamplingMode, criterion_group, criterion_main};
@@ -111,5 +116,84 @@ fn step_features(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, step, step_features);
+fn mesh_shape((v, f): (Vec<glam::Vec3>, Vec<[u32; 3]>)) -> liquidsim_scene::Shape {
+    match liquidsim_scene::TriMesh::new(Path::new("bench"), v, f) {
+        Ok(m) => {
+            liquidsim_scene::Shape::Mesh(liquidsim_scene::MeshSolid::from_geometry("bench", m))
+        }
+        Err(e) => panic!("{e}"),
+    }
+}
+
+/// The lining of a 100 k-triangle mesh solid.
+fn boundary(c: &mut Criterion) {
+    let mut scene = parse(
+        r#"
+[simulation]
+domain = { min = [-0.2, 0, -0.2], max = [0.2, 0.2, 0.2] }
+wall_boundary_particles = false
+[[fluids]]
+name = "water"
+spacing = 0.005
+[[solids]]
+shape = { kind = "sphere", center = [0, 0.1, 0], radius = 0.01 }
+"#,
+    );
+    let centre = glam::Vec3::new(0.0, 0.1, 0.0);
+    scene.solids[0].shape =
+        mesh_shape(liquidsim_scene::trimesh::torus(centre, 0.1, 0.04, 500, 100));
+    let mut g = c.benchmark_group("sph/boundary");
+    g.sample_size(10);
+    g.bench_function("mesh_100k", |b| {
+        b.iter(|| match Solver::new(&scene) {
+            Ok(s) => s.boundary_count(),
+            Err(e) => panic!("{e}"),
+        })
+    });
+    g.finish();
+}
+
+/// A step with the analytic sphere against the same step with an icosphere.
+fn step_mesh_solid(c: &mut Criterion) {
+    let text = r#"
+[simulation]
+time_step = 0.0005
+fps = 50
+domain = { min = [-0.12, 0, -0.12], max = [0.12, 0.3, 0.12] }
+[[fluids]]
+name = "water"
+spacing = 0.01
+speed_of_sound = 20.0
+quadratic_viscosity = 0.5
+[[bodies]]
+fluid = "water"
+shape = { kind = "box", min = [-0.07, 0.14, -0.07], max = [0.07, 0.29, 0.07] }
+[[solids]]
+shape = { kind = "sphere", center = [0, 0.065, 0], radius = 0.065 }
+"#;
+    let mut g = c.benchmark_group("sph/step/sphere_drop");
+    g.sample_size(20);
+    for name in ["analytic", "mesh"] {
+        let mut scene = parse(text);
+        if name == "mesh" {
+            let centre = glam::Vec3::new(0.0, 0.065, 0.0);
+            scene.solids[0].shape =
+                mesh_shape(liquidsim_scene::trimesh::icosphere(centre, 0.065, 4));
+        }
+        let mut solver = match Solver::new(&scene) {
+            Ok(s) => s,
+            Err(e) => panic!("{e}"),
+        };
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                if let Err(e) = solver.step() {
+                    panic!("{e}");
+                }
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, step, step_features, boundary, step_mesh_solid);
 criterion_main!(benches);

@@ -207,6 +207,20 @@ fn summary_solids_and_lights(o: &mut String, scene: &Scene) {
             s.material.as_deref().unwrap_or("(default)"),
             on(s.boundary_particles && sim.boundary_particles)
         );
+        if let liquidsim_scene::Shape::Mesh(m) = &s.shape {
+            let (triangles, volume, area) = m.geometry.as_ref().map_or((0, 0.0, 0.0), |g| {
+                (g.triangles().len(), g.volume(), g.area())
+            });
+            let _ = writeln!(
+                o,
+                "      {}: {triangles} triangles, volume {volume:.3e} m³, area {area:.3e} m², scale {}, rotate {}, translate {}, {} normals",
+                m.path.display(),
+                m.scale,
+                m.rotate,
+                m.translate,
+                if m.smooth { "smooth" } else { "flat" }
+            );
+        }
     }
     let points = scene
         .lights

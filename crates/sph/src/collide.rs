@@ -24,7 +24,7 @@ pub(crate) struct Collider {
 }
 
 /// The reach of a mesh solid's collisions in interaction radii.
-pub(crate) const MESH_REACH_IN_H: f32 = 2.0;
+pub(crate) const MESH_REACH_IN_H: f32 = 1.0;
 
 impl Collider {
     /// The collider of `solid` for a fluid of interaction radius `h`.

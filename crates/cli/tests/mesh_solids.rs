@@ -1,0 +1,138 @@
+//! Mesh solids through the `liquidsim` binary: `check` refuses an open box, a flipped triangle
+//! and a degenerate mesh with exit code 2, naming the file and what is wrong; a closed mesh
+//! passes, and `simulate` copies it into the run directory's `inputs/`.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn liquidsim(cwd: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_liquidsim"))
+        .current_dir(cwd)
+        .args(args)
+        .output()
+        .expect("the liquidsim binary runs")
+}
+
+fn text(out: &[u8]) -> String {
+    String::from_utf8_lossy(out).into_owned()
+}
+
+/// The unit cube's corners (scaled to 4 cm about (0.1, 0.05, 0.05)) and its twelve outward
+/// triangles as OBJ, with `edit` applied to the face list first.
+fn cube_obj(edit: impl FnOnce(&mut Vec<[u32; 3]>)) -> String {
+    let mut s = String::new();
+    for i in 0..8 {
+        let p = [(i & 1) as f32, ((i >> 1) & 1) as f32, ((i >> 2) & 1) as f32];
+        s += &format!(
+            "v {} {} {}\n",
+            0.08 + 0.04 * p[0],
+            0.03 + 0.04 * p[1],
+            0.03 + 0.04 * p[2]
+        );
+    }
+    let mut f = vec![
+        [0, 2, 1],
+        [1, 2, 3],
+        [4, 5, 6],
+        [5, 7, 6],
+        [0, 1, 4],
+        [1, 5, 4],
+        [2, 6, 3],
+        [3, 6, 7],
+        [0, 4, 2],
+        [2, 4, 6],
+        [1, 3, 5],
+        [3, 7, 5],
+    ];
+    edit(&mut f);
+    for t in f {
+        s += &format!("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
+    }
+    s
+}
+
+const SCENE: &str = r#"
+name = "cube"
+[simulation]
+frames = 1
+fps = 50
+time_step = 0.001
+domain = { min = [0, 0, 0], max = [0.2, 0.2, 0.1] }
+
+[[fluids]]
+name = "water"
+spacing = 0.01
+
+[[bodies]]
+fluid = "water"
+shape = { kind = "box", min = [0, 0.12, 0], max = [0.2, 0.16, 0.1] }
+
+[[solids]]
+shape = { kind = "mesh", path = "cube.obj", smooth = true }
+"#;
+
+#[test]
+fn check_refuses_open_flipped_and_degenerate_meshes() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = dir.path().join("cube.toml");
+    std::fs::write(&scene, SCENE).unwrap();
+    let obj = dir.path().join("cube.obj"); // named as the scene names it
+    let cases: [(&str, String); 3] = [
+        (
+            "the mesh is not closed: 4 of its 17 edges are not shared by exactly two triangles",
+            cube_obj(|f| {
+                f.drain(..2);
+            }),
+        ),
+        (
+            "inconsistent winding: 3 edges are run along in the same direction",
+            cube_obj(|f| f[3] = [5, 6, 7]),
+        ),
+        (
+            "degenerate: 1 triangles have zero area (e.g. triangle 12",
+            cube_obj(|f| f.push([0, 1, 1])),
+        ),
+    ];
+    for (reason, body) in cases {
+        std::fs::write(&obj, body).unwrap();
+        let out = liquidsim(dir.path(), &["check", "cube.toml"]);
+        let stderr = text(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{stderr}");
+        assert!(stderr.contains("solids[0].shape.path"), "{stderr}");
+        assert!(
+            stderr.contains(&format!("{}: {reason}", obj.display())),
+            "{stderr}"
+        );
+    }
+    std::fs::write(&obj, cube_obj(|_| {})).unwrap();
+    let out = liquidsim(dir.path(), &["check", "cube.toml"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let stdout = text(&out.stdout);
+    assert!(stdout.contains("mesh"), "{stdout}");
+}
+
+#[test]
+fn simulate_copies_the_mesh_into_the_run_directory() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("cube.toml"), SCENE).unwrap();
+    std::fs::write(dir.path().join("cube.obj"), cube_obj(|_| {})).unwrap();
+    let out = liquidsim(
+        dir.path(),
+        &["--quiet", "simulate", "cube.toml", "-o", "run"],
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let run = dir.path().join("run");
+    assert_eq!(
+        std::fs::read(run.join("inputs/solid0-cube.obj")).unwrap(),
+        std::fs::read(dir.path().join("cube.obj")).unwrap()
+    );
+    let copy = std::fs::read_to_string(run.join("scene.toml")).unwrap();
+    assert_eq!(
+        copy,
+        SCENE.replace("path = \"cube.obj\"", "path = \"inputs/solid0-cube.obj\"")
+    );
+    // The original gone, the run still meshes from its own copy.
+    std::fs::remove_file(dir.path().join("cube.obj")).unwrap();
+    let out = liquidsim(dir.path(), &["--quiet", "mesh", "run"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+}
