@@ -234,6 +234,13 @@ function buildSolids(s) {
       obj = new THREE.Mesh(new THREE.CapsuleGeometry(sh.radius, axis.length(), 8, 24), mat);
       obj.position.copy(a.add(b).multiplyScalar(0.5));
       if (axis.length() > 0) obj.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), axis.normalize());
+    } else if (sh.kind === 'mesh') {
+      const g = new THREE.BufferGeometry();
+      g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(sh.positions), 3));
+      g.setIndex(sh.triangles);
+      if (sh.smooth) g.computeVertexNormals();
+      obj = new THREE.Mesh(sh.smooth ? g : g.toNonIndexed(), mat);
+      if (!sh.smooth) obj.geometry.computeVertexNormals();
     } else if (sh.kind === 'plate') {
       const u = new THREE.Vector3(...sh.u), v = new THREE.Vector3(...sh.v);
       const w = u.clone().cross(v).normalize();
