@@ -153,7 +153,7 @@ fn block_on_the_floor_is_flush_and_keeps_its_volume() {
         normal: Vec3::Y,
     };
     for aniso in [false, true] {
-        let (mesh, v) = floor_block(None, &[floor.clone()], aniso);
+        let (mesh, v) = floor_block(None, std::slice::from_ref(&floor), aniso);
         check_flush(&mesh, v, "half-space floor", volume_tolerance(aniso));
     }
     // Without clipping the surface floats above the floor and the volume is short.

@@ -189,7 +189,7 @@ impl TriMesh {
             })
             .sum();
         let diag = bounds_of(&positions).size().length() as f64;
-        if !(volume.abs() > 1e-9 * diag * diag * diag) {
+        if volume.abs() <= 1e-9 * diag * diag * diag || volume.is_nan() {
             return Err(TriMeshError::NoVolume {
                 path: path.to_path_buf(),
                 volume,
@@ -464,7 +464,7 @@ fn check_areas(path: &Path, p: &[Vec3], triangles: &[[u32; 3]]) -> Result<(), Tr
     for (i, t) in triangles.iter().enumerate() {
         let [a, b, c] = t.map(|v| p[v as usize]);
         let area = 0.5 * (b - a).cross(c - a).length();
-        if !(area > tiny) {
+        if area <= tiny || area.is_nan() {
             count += 1;
             example.get_or_insert((i, area));
         }

@@ -2,13 +2,14 @@
 //! other tests name (a scene removed or renamed fails here, it is never silently skipped).
 use std::path::Path;
 
-const BUNDLED: [&str; 11] = [
+const BUNDLED: [&str; 12] = [
     "dam_break",
     "four_layers",
     "glass_sphere",
     "glass_sphere_absorbing",
     "green_blob",
     "honey",
+    "honey_over_model",
     "red_fountain",
     "splishsplash_dam_break",
     "torus_drop",
@@ -38,6 +39,22 @@ fn bundled_scenes_validate() {
         let scene = liquidsim_scene::load_scene(&path).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(scene.name, name, "{name}: the scene's name is its file's");
     }
+}
+
+/// The knot of `honey_over_model` loads as a closed solid: its triangles, and a volume of tube
+/// (radius 1.8 cm) along the knot's length.
+#[test]
+fn honey_over_model_loads_its_knot() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes");
+    let scene = liquidsim_scene::load_scene(&dir.join("honey_over_model.toml")).expect("scene");
+    let knot = scene.solids[0].shape.trimesh().expect("the knot is loaded");
+    assert_eq!(knot.triangles().len(), 2 * 360 * 20);
+    let tube = std::f64::consts::PI * 0.018f64.powi(2);
+    let length = knot.volume() / tube;
+    assert!((0.9..1.2).contains(&length), "knot length {length} m");
+    // The translation put it 12 cm up.
+    let b = knot.bounds();
+    assert!((b.center().y - 0.12).abs() < 0.01, "{:?}", b);
 }
 
 /// The particle counts `check` prints, derived by hand from the scenes' bodies.
