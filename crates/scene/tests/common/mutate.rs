@@ -4,13 +4,14 @@
 use proptest::prelude::*;
 
 /// The bundled scenes, compiled in (a missing file is a build error, not a skipped test).
-pub const SEEDS: [&str; 11] = [
+pub const SEEDS: [&str; 12] = [
     include_str!("../../../../scenes/dam_break.toml"),
     include_str!("../../../../scenes/four_layers.toml"),
     include_str!("../../../../scenes/glass_sphere.toml"),
     include_str!("../../../../scenes/glass_sphere_absorbing.toml"),
     include_str!("../../../../scenes/green_blob.toml"),
     include_str!("../../../../scenes/honey.toml"),
+    include_str!("../../../../scenes/honey_over_model.toml"),
     include_str!("../../../../scenes/red_fountain.toml"),
     include_str!("../../../../scenes/splishsplash_dam_break.toml"),
     include_str!("../../../../scenes/torus_drop.toml"),
