@@ -76,7 +76,7 @@ fn check_refuses_open_flipped_and_degenerate_meshes() {
     let dir = tempfile::tempdir().unwrap();
     let scene = dir.path().join("cube.toml");
     std::fs::write(&scene, SCENE).unwrap();
-    let obj = dir.path().join("cube.obj"); // named as the scene names it
+    let obj = dir.path().join("cube.obj");
     let cases: [(&str, String); 3] = [
         (
             "the mesh is not closed: 4 of its 17 edges are not shared by exactly two triangles",
@@ -99,10 +99,8 @@ fn check_refuses_open_flipped_and_degenerate_meshes() {
         let stderr = text(&out.stderr);
         assert_eq!(out.status.code(), Some(2), "{stderr}");
         assert!(stderr.contains("solids[0].shape.path"), "{stderr}");
-        assert!(
-            stderr.contains(&format!("{}: {reason}", obj.display())),
-            "{stderr}"
-        );
+        // The file as the scene names it, and what is wrong with it.
+        assert!(stderr.contains(&format!("cube.obj: {reason}")), "{stderr}");
     }
     std::fs::write(&obj, cube_obj(|_| {})).unwrap();
     let out = liquidsim(dir.path(), &["check", "cube.toml"]);
@@ -135,4 +133,33 @@ fn simulate_copies_the_mesh_into_the_run_directory() {
     std::fs::remove_file(dir.path().join("cube.obj")).unwrap();
     let out = liquidsim(dir.path(), &["--quiet", "mesh", "run"]);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    // Mitsuba gets the cube as a PLY of its triangles, the USD stage as a mesh prim.
+    let out = liquidsim(
+        dir.path(),
+        &[
+            "--quiet",
+            "export",
+            "run",
+            "--frame",
+            "1",
+            "--mitsuba",
+            "mi",
+        ],
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let xml = std::fs::read_to_string(dir.path().join("mi/scene.xml")).unwrap();
+    assert!(xml.contains("meshes/solid0.ply"), "{xml}");
+    let ply = liquidsim_scene::io::ply::decode_mesh(
+        &std::fs::read(dir.path().join("mi/meshes/solid0.ply")).unwrap(),
+    );
+    // Smooth: the eight shared corners and the twelve triangles.
+    let ply = ply.expect("a PLY mesh");
+    assert_eq!((ply.positions.len(), ply.triangles.len()), (8, 12));
+    let out = liquidsim(
+        dir.path(),
+        &["--quiet", "export", "run", "--usd", "stage.usda"],
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let stage = std::fs::read_to_string(dir.path().join("stage.usda")).unwrap();
+    assert!(stage.contains("Solid0"), "{stage}");
 }
