@@ -201,9 +201,9 @@ impl Solid {
         if let Some(p) = self.pivot {
             return p;
         }
-        match (self.shape, self.shape.bounds()) {
+        match (&self.shape, self.shape.bounds()) {
             (_, Some(b)) => b.center(),
-            (Shape::HalfSpace { point, .. }, None) => point,
+            (Shape::HalfSpace { point, .. }, None) => *point,
             (_, None) => Vec3::ZERO,
         }
     }
@@ -353,7 +353,7 @@ impl Shape {
     /// kind keeps its kind. The identity pose returns the shape unchanged, bit for bit.
     pub fn posed(&self, pose: &Pose) -> Shape {
         if pose.is_identity() {
-            return *self;
+            return self.clone();
         }
         match *self {
             Shape::HalfSpace { point, normal } => Shape::HalfSpace {
@@ -397,6 +397,8 @@ impl Shape {
                     thickness,
                 }
             }
+            // Validation refuses motion on a mesh solid: its triangles stay where they are.
+            Shape::Mesh(_) => self.clone(),
         }
     }
 }
@@ -542,7 +544,7 @@ mod tests {
         let s = solid(SLIDER);
         let pose = s.pose_at(2.2);
         let shapes = [
-            s.shape,
+            s.shape.clone(),
             Shape::Sphere {
                 center: Vec3::new(0.3, 0.0, 0.1),
                 radius: 0.2,

@@ -99,7 +99,10 @@ pub fn fixed_change(old: &Scene, new: &Scene) -> Option<Fixed> {
             return fixed(format!("solids[{i}].shape"), "the boundary particles");
         }
         if a.motion != b.motion || a.spin != b.spin || a.pivot != b.pivot {
-            return fixed(format!("solids[{i}].motion"), "the boundary particles' path");
+            return fixed(
+                format!("solids[{i}].motion"),
+                "the boundary particles' path",
+            );
         }
     }
     if old.emitters.len() != new.emitters.len() {

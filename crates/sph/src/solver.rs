@@ -238,15 +238,7 @@ impl Solver {
                 "time step {base_dt} s must be positive"
             )));
         }
-        let colliders = scene
-            .solids
-            .iter()
-            .map(|s| Collider {
-                shape: s.shape,
-                friction: s.friction,
-                moving: None,
-            })
-            .collect();
+        let colliders = scene.solids.iter().map(|s| Collider::new(s, h)).collect();
         let n = frame.len();
         let mut springs = SpringStore::new();
         if sim.springs {
