@@ -71,7 +71,9 @@ fn a_short_showcase_renders_a_window_of_one_frame() {
             .count();
         assert!(faces > 10_000, "fluid {fluid} has {faces} faces");
     }
-    let img = image::open(run.join("images/000001.png")).unwrap().to_rgb8();
+    let img = image::open(run.join("images/000001.png"))
+        .unwrap()
+        .to_rgb8();
     // A cropped render writes the window alone.
     assert_eq!(img.dimensions(), (64, 64));
     let mut lit = 0usize;
