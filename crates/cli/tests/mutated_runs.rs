@@ -88,7 +88,12 @@ fn one_mutant(seed: usize, mutations: &[Mutation], tally: &mut Tally) -> Result<
     tally.tried += 1;
     let dir = tempfile::tempdir().expect("tempdir");
     let scenes = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenes");
-    std::fs::copy(scenes.join("torus.obj"), dir.path().join("torus.obj")).expect("copy");
+    // The meshes bundled scenes' bodies and solids name stand beside them.
+    for entry in std::fs::read_dir(&scenes).expect("scenes/").flatten() {
+        if entry.path().extension().is_some_and(|x| x == "obj") {
+            std::fs::copy(entry.path(), dir.path().join(entry.file_name())).expect("copy");
+        }
+    }
     let path = dir.path().join("mutant.toml");
     std::fs::write(&path, &scene_text).expect("write");
     let p = path.to_str().expect("utf-8 path");

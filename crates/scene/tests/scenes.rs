@@ -2,7 +2,7 @@
 //! other tests name (a scene removed or renamed fails here, it is never silently skipped).
 use std::path::Path;
 
-const BUNDLED: [&str; 14] = [
+const BUNDLED: [&str; 15] = [
     "calm_pool",
     "dam_break",
     "four_layers",
@@ -17,6 +17,7 @@ const BUNDLED: [&str; 14] = [
     "torus_drop",
     "water_drops",
     "water_surface",
+    "wave_tank",
 ];
 
 #[test]

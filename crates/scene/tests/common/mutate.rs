@@ -4,7 +4,7 @@
 use proptest::prelude::*;
 
 /// The bundled scenes, compiled in (a missing file is a build error, not a skipped test).
-pub const SEEDS: [&str; 13] = [
+pub const SEEDS: [&str; 15] = [
     include_str!("../../../../scenes/calm_pool.toml"),
     include_str!("../../../../scenes/dam_break.toml"),
     include_str!("../../../../scenes/four_layers.toml"),
@@ -14,10 +14,12 @@ pub const SEEDS: [&str; 13] = [
     include_str!("../../../../scenes/honey.toml"),
     include_str!("../../../../scenes/honey_over_model.toml"),
     include_str!("../../../../scenes/red_fountain.toml"),
+    include_str!("../../../../scenes/showcase.toml"),
     include_str!("../../../../scenes/splishsplash_dam_break.toml"),
     include_str!("../../../../scenes/torus_drop.toml"),
     include_str!("../../../../scenes/water_drops.toml"),
     include_str!("../../../../scenes/water_surface.toml"),
+    include_str!("../../../../scenes/wave_tank.toml"),
 ];
 
 /// Values a mutation writes in place of a value: extremes, wrong types, malformed TOML.
