@@ -127,12 +127,16 @@ test('the live page pauses, steps, retunes, moves the nozzle and saves; other or
     assert.equal((await post(`http://${host}`, 'guess')).status, 403);
     assert.equal((await post('http://evil.example', token, 'evil.example')).status, 403);
     // And a real page of another origin (this server under another name) cannot drive it.
-    const stepNow = await step();
+    // The server's own count (the page shows the last status it polled, which may lag by a step).
+    const status = async () => JSON.parse((await rawRequest(url, `GET /api/live/status HTTP/1.1\r\nHost: ${host}`)).body);
+    const stepNow = (await status()).step;
+    await sleep(300);
+    assert.equal((await status()).step, stepNow, 'a paused solver stepped');
     await browser.page('Page.navigate', { url: url.replace('127.0.0.1', 'localhost') });
     await browser.waitFor('document.readyState === "complete"', 'the other page');
     await browser.evaluate(`fetch('${url}api/live/resume', { method: 'POST', mode: 'no-cors', body: '{}' }).catch(() => {})`);
     await sleep(500);
-    const st = JSON.parse((await rawRequest(url, `GET /api/live/status HTTP/1.1\r\nHost: ${host}`)).body);
+    const st = await status();
     assert.equal(st.paused, true, 'a page of another origin resumed the solver');
     assert.equal(st.step, stepNow);
     assert.deepEqual(browser.logs.filter((l) => l.startsWith('exception')), []);
