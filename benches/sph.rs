@@ -155,22 +155,7 @@ shape = { kind = "sphere", center = [0, 0.1, 0], radius = 0.01 }
 
 /// A step with the analytic sphere against the same step with an icosphere.
 fn step_mesh_solid(c: &mut Criterion) {
-    let text = r#"
-[simulation]
-time_step = 0.0005
-fps = 50
-domain = { min = [-0.12, 0, -0.12], max = [0.12, 0.3, 0.12] }
-[[fluids]]
-name = "water"
-spacing = 0.01
-speed_of_sound = 20.0
-quadratic_viscosity = 0.5
-[[bodies]]
-fluid = "water"
-shape = { kind = "box", min = [-0.07, 0.14, -0.07], max = [0.07, 0.29, 0.07] }
-[[solids]]
-shape = { kind = "sphere", center = [0, 0.065, 0], radius = 0.065 }
-"#;
+    let text = include_str!("../crates/sph/examples/sphere_drop.toml");
     let mut g = c.benchmark_group("sph/step/sphere_drop");
     g.sample_size(20);
     for name in ["analytic", "mesh"] {

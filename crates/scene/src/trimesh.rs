@@ -617,6 +617,32 @@ fn closest_on_triangle(p: Vec3, a: Vec3, b: Vec3, c: Vec3) -> (Vec3, Feature) {
     (a + ab * v + ac * w, Feature::Face)
 }
 
+/// A cube of edge `e` about `c`, rotated by `rot` degrees (x, then y, then z).
+pub fn cube(c: Vec3, e: f32, rot: Vec3) -> (Vec<Vec3>, Vec<[u32; 3]>) {
+    let r = rotation(rot);
+    let v = (0..8)
+        .map(|i| {
+            let u = Vec3::new((i & 1) as f32, ((i >> 1) & 1) as f32, ((i >> 2) & 1) as f32);
+            c + r * ((u - Vec3::splat(0.5)) * e)
+        })
+        .collect();
+    let f = vec![
+        [0, 2, 1],
+        [1, 2, 3],
+        [4, 5, 6],
+        [5, 7, 6],
+        [0, 1, 4],
+        [1, 5, 4],
+        [2, 6, 3],
+        [3, 6, 7],
+        [0, 4, 2],
+        [2, 4, 6],
+        [1, 3, 5],
+        [3, 7, 5],
+    ];
+    (v, f)
+}
+
 /// A sphere of `radius` about `center` as an icosahedron subdivided `subdivisions` times, its
 /// vertices on the sphere (20·4ⁿ triangles, wound outwards): a closed mesh with a known answer,
 /// for tests and benches that compare a mesh solid with the analytic sphere.
@@ -750,24 +776,7 @@ mod tests {
     use super::*;
 
     fn cube() -> (Vec<Vec3>, Vec<[u32; 3]>) {
-        let v = (0..8)
-            .map(|i| Vec3::new((i & 1) as f32, ((i >> 1) & 1) as f32, ((i >> 2) & 1) as f32))
-            .collect();
-        let f = vec![
-            [0, 2, 1],
-            [1, 2, 3],
-            [4, 5, 6],
-            [5, 7, 6],
-            [0, 1, 4],
-            [1, 5, 4],
-            [2, 6, 3],
-            [3, 6, 7],
-            [0, 4, 2],
-            [2, 4, 6],
-            [1, 3, 5],
-            [3, 7, 5],
-        ];
-        (v, f)
+        super::cube(Vec3::splat(0.5), 1.0, Vec3::ZERO)
     }
 
     #[test]

@@ -61,24 +61,7 @@ shape = { kind = "sphere", center = [0, 0.1, 0], radius = 0.01 }
 }
 
 fn step(kind: &str, n: usize) {
-    let mut s = scene(
-        r#"
-[simulation]
-time_step = 0.0005
-fps = 50
-domain = { min = [-0.12, 0, -0.12], max = [0.12, 0.3, 0.12] }
-[[fluids]]
-name = "water"
-spacing = 0.01
-speed_of_sound = 20.0
-quadratic_viscosity = 0.5
-[[bodies]]
-fluid = "water"
-shape = { kind = "box", min = [-0.07, 0.14, -0.07], max = [0.07, 0.29, 0.07] }
-[[solids]]
-shape = { kind = "sphere", center = [0, 0.065, 0], radius = 0.065 }
-"#,
-    );
+    let mut s = scene(include_str!("sphere_drop.toml"));
     if kind == "mesh" {
         s.solids[0].shape = mesh("ico", icosphere(Vec3::new(0.0, 0.065, 0.0), 0.065, 4));
     }

@@ -6,39 +6,13 @@ mod common;
 use std::path::Path;
 
 use glam::{Vec2, Vec3};
-use liquidsim_scene::trimesh::{icosphere, revolve, torus};
+use liquidsim_scene::trimesh::{cube, icosphere, revolve, torus};
 use liquidsim_scene::{MeshSolid, Scene, Shape, TriMesh};
 use liquidsim_sph::Solver;
 
 fn mesh_shape(name: &str, (v, f): (Vec<Vec3>, Vec<[u32; 3]>)) -> (Shape, TriMesh) {
     let m = TriMesh::new(Path::new(name), v, f).expect("closed mesh");
     (Shape::Mesh(MeshSolid::from_geometry(name, m.clone())), m)
-}
-
-/// A cube of edge `e` about `c`, rotated by `rot` degrees (x, then y, then z).
-fn cube(c: Vec3, e: f32, rot: Vec3) -> (Vec<Vec3>, Vec<[u32; 3]>) {
-    let r = liquidsim_scene::trimesh::rotation(rot);
-    let v = (0..8)
-        .map(|i| {
-            let u = Vec3::new((i & 1) as f32, ((i >> 1) & 1) as f32, ((i >> 2) & 1) as f32);
-            c + r * ((u - Vec3::splat(0.5)) * e)
-        })
-        .collect();
-    let f = vec![
-        [0, 2, 1],
-        [1, 2, 3],
-        [4, 5, 6],
-        [5, 7, 6],
-        [0, 1, 4],
-        [1, 5, 4],
-        [2, 6, 3],
-        [3, 6, 7],
-        [0, 4, 2],
-        [2, 4, 6],
-        [1, 3, 5],
-        [3, 7, 5],
-    ];
-    (v, f)
 }
 
 /// The fluid lattice filling a 30 cm box around a solid (the particles inside it removed), one
