@@ -3,12 +3,14 @@
 //! to scene" writing exactly the changed keys, and the server refusing changes that do not come
 //! from its own page. The page itself is tested in Chromium by `web/test/live.test.mjs`.
 
-use std::io::{BufRead, BufReader, Read, Write};
-use std::net::TcpStream;
+use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
+mod common;
+
+use common::http;
 use liquidsim::live::Live;
 use liquidsim::rundir::RunDir;
 use liquidsim::simulate::SimulateJob;
@@ -290,25 +292,6 @@ impl Drop for Served {
     }
 }
 
-fn request(port: u16, head: &str, body: &str) -> (u16, String) {
-    let mut s = TcpStream::connect(("127.0.0.1", port)).unwrap();
-    write!(
-        s,
-        "{head}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{body}",
-        body.len()
-    )
-    .unwrap();
-    let mut out = Vec::new();
-    s.read_to_end(&mut out).unwrap();
-    let text = String::from_utf8_lossy(&out).into_owned();
-    let status = text
-        .split(' ')
-        .nth(1)
-        .and_then(|c| c.parse().ok())
-        .unwrap_or(0);
-    (status, text)
-}
-
 #[test]
 fn the_live_server_takes_changes_only_from_its_own_page() {
     let dir = tempfile::tempdir().unwrap();
@@ -333,7 +316,7 @@ fn the_live_server_takes_changes_only_from_its_own_page() {
         .and_then(|p| p.parse().ok())
         .unwrap_or_else(|| panic!("no URL in {line:?}"));
     let host = format!("127.0.0.1:{port}");
-    let (status, page) = request(port, &format!("GET / HTTP/1.1\r\nHost: {host}"), "");
+    let (status, page) = http(port, &format!("GET / HTTP/1.1\r\nHost: {host}"), "");
     assert_eq!(status, 200);
     let token = page
         .split("name=\"liquidsim-token\" content=\"")
@@ -343,7 +326,7 @@ fn the_live_server_takes_changes_only_from_its_own_page() {
         .to_string();
     assert_eq!(token.len(), 32);
     let post = |origin: &str, token: &str, host: &str| {
-        request(
+        http(
             port,
             &format!(
                 "POST /api/live/step HTTP/1.1\r\nHost: {host}\r\nOrigin: {origin}\r\n\
@@ -362,7 +345,7 @@ fn the_live_server_takes_changes_only_from_its_own_page() {
         post("http://evil.example:80", &token, "evil.example:80"),
         403
     );
-    let (status, _) = request(
+    let (status, _) = http(
         port,
         "GET /api/live/status HTTP/1.1\r\nHost: evil.example",
         "",
@@ -372,7 +355,7 @@ fn the_live_server_takes_changes_only_from_its_own_page() {
     assert_eq!(post(&own, &token, &host), 200);
     let end = Instant::now() + Duration::from_secs(10);
     loop {
-        let (_, text) = request(
+        let (_, text) = http(
             port,
             &format!("GET /api/live/status HTTP/1.1\r\nHost: {host}"),
             "",
@@ -384,7 +367,7 @@ fn the_live_server_takes_changes_only_from_its_own_page() {
         std::thread::sleep(Duration::from_millis(20));
     }
     // Nothing outside the run directory is served.
-    let (status, _) = request(
+    let (status, _) = http(
         port,
         &format!("GET /run/..%2Ftank.toml HTTP/1.1\r\nHost: {host}"),
         "",

@@ -3,11 +3,12 @@
 //! answered with an error, and the binary serving the page over HTTP. The page itself is tested
 //! in Chromium by `crates/cli/web/test/browser.test.mjs` (run by `.ci/run`).
 
-use std::io::{BufRead, BufReader, Read, Write};
-use std::net::TcpStream;
+use std::io::{BufRead, BufReader, Read};
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::sync::OnceLock;
+
+mod common;
 
 use liquidsim::main_with_args;
 use liquidsim::view::Viewer;
@@ -345,21 +346,11 @@ fn serve(extra: &[&str]) -> (Served, u16, String) {
 }
 
 fn http_get(port: u16, target: &str) -> (u16, String) {
-    let mut s = TcpStream::connect(("127.0.0.1", port)).unwrap();
-    write!(
-        s,
-        "GET {target} HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n"
+    common::http(
+        port,
+        &format!("GET {target} HTTP/1.1\r\nHost: 127.0.0.1"),
+        "",
     )
-    .unwrap();
-    let mut out = Vec::new();
-    s.read_to_end(&mut out).unwrap();
-    let text = String::from_utf8_lossy(&out).into_owned();
-    let status = text
-        .split(' ')
-        .nth(1)
-        .and_then(|c| c.parse().ok())
-        .unwrap_or(0);
-    (status, text)
 }
 
 #[test]
