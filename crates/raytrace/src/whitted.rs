@@ -26,11 +26,15 @@ impl<'w> Whitted<'w> {
     /// asks for caustics and has transparent objects, its caustic photon map (traced here, in
     /// parallel, the same for any number of threads).
     pub fn new(world: &'w World) -> Whitted<'w> {
+        // The two maps side by side: each traces its photons in parallel, and one's serial
+        // sorting overlaps the other's tracing.
+        let (caustics, indirect) =
+            rayon::join(|| CausticMap::build(world), || GlobalMap::build(world));
         Whitted {
             world,
             plan: LanePlan::new(world),
-            caustics: CausticMap::build(world),
-            indirect: GlobalMap::build(world),
+            caustics,
+            indirect,
         }
     }
 

@@ -20,7 +20,7 @@
 
 use glam::{Vec3, Vec4};
 
-use super::map::{CausticMap, cell_coord, key};
+use super::map::{CausticMap, cell_coords, key};
 
 /// Lattice cells per gather radius.
 const LATTICE: f32 = 3.0;
@@ -40,12 +40,29 @@ const FREE: u64 = u64::MAX;
 #[derive(Debug, Clone, Default)]
 pub struct GatherMemo {
     slots: Vec<(u64, u32, Vec3)>,
+    /// The bits of the last normal binned and its bin (a surface's hits share one normal).
+    last_bin: Option<([u32; 3], u32)>,
 }
 
 impl GatherMemo {
     /// Forgets every estimate.
     pub fn clear(&mut self) {
         self.slots.clear();
+        self.last_bin = None;
+    }
+
+    /// [`normal_bin`] of `n`, from the last call when `n` has the same bits.
+    #[inline(always)]
+    fn bin(&mut self, n: Vec3) -> u32 {
+        let bits = n.to_array().map(f32::to_bits);
+        match self.last_bin {
+            Some((b, bin)) if b == bits => bin,
+            _ => {
+                let bin = normal_bin(n);
+                self.last_bin = Some((bits, bin));
+                bin
+            }
+        }
     }
 }
 
@@ -122,17 +139,14 @@ impl CausticMap {
             // Beyond the lattice's 21-bit coordinates: the point's own estimate.
             return self.irradiance_near::<false>(p, n);
         }
-        let (i, j, k) = (
-            cell_coord(p.x, inv),
-            cell_coord(p.y, inv),
-            cell_coord(p.z, inv),
-        );
-        let (cell, bin) = (key(i, j, k), normal_bin(n));
+        let [i, j, k] = cell_coords(p, inv);
+        let (cell, bin) = (key(i, j, k), memo.bin(n));
         if memo.slots.len() != MEMO {
             memo.slots = vec![(FREE, 0, Vec3::ZERO); MEMO];
         }
-        let slot = (liquidsim_scene::rng::mix(cell ^ u64::from(bin) << 63 ^ u64::from(bin))
-            as usize)
+        // Fibonacci hashing of the cell and bin (the slot only decides what the memo keeps).
+        let slot = ((cell ^ u64::from(bin) << 56).wrapping_mul(0x9E37_79B9_7F4A_7C15) >> 54)
+            as usize
             & (MEMO - 1);
         let (ck, cb, e) = memo.slots[slot];
         if ck == cell && cb == bin {
@@ -140,90 +154,147 @@ impl CausticMap {
         }
         let h = self.radius / LATTICE;
         let centre = Vec3::new(i as f32 + 0.5, j as f32 + 0.5, k as f32 + 0.5) * h;
-        let e = self.irradiance_near::<true>(centre, bin_normal(bin));
+        let disc = self.disc_cells(centre);
+        // No photon's cell within reach of the centre: zero, as the gather would find.
+        let e = if disc.1 == 0 {
+            Vec3::ZERO
+        } else {
+            self.gather::<true>(centre, bin_normal(bin), disc)
+        };
         memo.slots[slot] = (cell, bin, e);
         e
+    }
+
+    /// The cells a gather disc about `p` meets (one or two along each axis, cells being two
+    /// radii wide; three where rounding adds one) and which of them may hold photons: bit
+    /// `(dk · 3 + dj) · 3 + di` for cell `lowest + (di, dj, dk)`.
+    #[inline(always)]
+    fn disc_cells(&self, p: Vec3) -> ([i64; 3], u32) {
+        let r = Vec3::splat(self.radius);
+        let lo = cell_coords(p - r, self.inv_cell);
+        let hi = cell_coords(p + r, self.inv_cell);
+        let span = |a: usize| (hi[a] - lo[a]).clamp(0, 2) as u64 + 1;
+        let (sx, sy, sz) = (span(0), span(1), span(2));
+        let mut mask = 0u32;
+        let Some(o) = &self.occupied else {
+            for dk in 0..sz {
+                for dj in 0..sy {
+                    for di in 0..sx {
+                        mask |= 1 << ((dk * 3 + dj) * 3 + di);
+                    }
+                }
+            }
+            return (lo, mask);
+        };
+        let ([ax, ay, az], [nx, ny, nz]) = (o.offset(lo), o.dims);
+        for dk in 0..sz {
+            let c = az.wrapping_add(dk);
+            if c >= nz {
+                continue;
+            }
+            for dj in 0..sy {
+                let b = ay.wrapping_add(dj);
+                if b >= ny {
+                    continue;
+                }
+                let row = (c * ny + b) * nx;
+                for di in 0..sx {
+                    let a = ax.wrapping_add(di);
+                    if a < nx && o.get(row + a) {
+                        mask |= 1 << ((dk * 3 + dj) * 3 + di);
+                    }
+                }
+            }
+        }
+        (lo, mask)
     }
 
     /// The disc estimate at `p` for normal `n`; with `SECTION`, each photon weighted by
     /// r² / (r² − δ²), δ the distance of `p` from the photon's plane (at most 0.75 r counts).
     #[inline(never)]
     fn irradiance_near<const SECTION: bool>(&self, p: Vec3, n: Vec3) -> Vec3 {
+        let disc = self.disc_cells(p);
+        if disc.1 == 0 {
+            return Vec3::ZERO;
+        }
+        self.gather::<SECTION>(p, n, disc)
+    }
+
+    /// [`CausticMap::irradiance_near`] over the cells `disc` of [`CausticMap::disc_cells`]
+    /// that may hold photons, in their order (z, then y, then x).
+    #[inline(never)]
+    fn gather<const SECTION: bool>(&self, p: Vec3, n: Vec3, (lo, mask): ([i64; 3], u32)) -> Vec3 {
         let r = self.radius;
         let r2 = r * r;
-        let inv = self.inv_cell;
-        // The cells the disc's bounding box meets: one or two along each axis.
-        let range = |x: f32| (cell_coord(x - r, inv), cell_coord(x + r, inv));
-        let (x, y, z) = (range(p.x), range(p.y), range(p.z));
         let (px, py, pz) = (Vec4::splat(p.x), Vec4::splat(p.y), Vec4::splat(p.z));
         let r2v = Vec4::splat(r2);
         let s = &self.soa;
         // Four partial sums per channel, one per lane, added in a fixed order at the end.
         let (mut sr, mut sg, mut sb) = (Vec4::ZERO, Vec4::ZERO, Vec4::ZERO);
-        for k in z.0..=z.1 {
-            for j in y.0..=y.1 {
-                for i in x.0..=x.1 {
-                    let Some(cell) = self.cell(key(i, j, k)) else {
-                        continue;
-                    };
-                    let (a, b) = (cell.start as usize, cell.end as usize);
-                    let m = match cell.normal {
-                        // One surface (a floor): the normal test once for the cell.
-                        Some(m) if m.dot(n) > 0.5 => m,
-                        Some(_) => continue,
-                        None => {
-                            for q in a..b {
-                                let idx = s.index[q];
-                                if idx == u32::MAX {
-                                    continue;
-                                }
-                                let ph = &self.photons[idx as usize];
-                                let d = ph.position - p;
-                                if d.length_squared() <= r2 && ph.normal.dot(n) > 0.5 {
-                                    let w = if SECTION {
-                                        section(r2, d.dot(ph.normal))
-                                    } else {
-                                        1.0
-                                    };
-                                    let lane = q % 4;
-                                    sr[lane] += w * ph.power.x;
-                                    sg[lane] += w * ph.power.y;
-                                    sb[lane] += w * ph.power.z;
-                                }
-                            }
+        let mut bits = mask;
+        while bits != 0 {
+            let b = i64::from(bits.trailing_zeros());
+            bits &= bits - 1;
+            let (i, j, k) = (lo[0] + b % 3, lo[1] + b / 3 % 3, lo[2] + b / 9);
+            let Some(cell) = self.cell(key(i, j, k)) else {
+                continue;
+            };
+            let (a, b) = (cell.start as usize, cell.end as usize);
+            let m = match cell.normal {
+                // One surface (a floor): the normal test once for the cell.
+                Some(m) if m.dot(n) > 0.5 => m,
+                Some(_) => continue,
+                None => {
+                    for q in a..b {
+                        let idx = s.index[q];
+                        if idx == u32::MAX {
                             continue;
                         }
-                    };
-                    // The cell's photons on one plane: one weight for them all.
-                    let wv = Vec4::splat(if SECTION {
-                        section(r2, p.dot(m) - cell.offset)
-                    } else {
-                        1.0
-                    });
-                    // Whole chunks of four (cells are padded to them): no bounds check inside.
-                    let four = |v: &[f32]| Vec4::from_slice(v);
-                    let pos = s.x[a..b]
-                        .chunks_exact(4)
-                        .zip(s.y[a..b].chunks_exact(4))
-                        .zip(s.z[a..b].chunks_exact(4));
-                    let pow = s.r[a..b]
-                        .chunks_exact(4)
-                        .zip(s.g[a..b].chunks_exact(4))
-                        .zip(s.b[a..b].chunks_exact(4));
-                    for (((x4, y4), z4), ((r4, g4), b4)) in pos.zip(pow) {
-                        let dx = four(x4) - px;
-                        let dy = four(y4) - py;
-                        let dz = four(z4) - pz;
-                        let inside = (dx * dx + dy * dy + dz * dz).cmple(r2v);
-                        let (mut pr, mut pg, mut pb) = (four(r4), four(g4), four(b4));
-                        if SECTION {
-                            (pr, pg, pb) = (pr * wv, pg * wv, pb * wv);
+                        let ph = &self.photons[idx as usize];
+                        let d = ph.position - p;
+                        if d.length_squared() <= r2 && ph.normal.dot(n) > 0.5 {
+                            let w = if SECTION {
+                                section(r2, d.dot(ph.normal))
+                            } else {
+                                1.0
+                            };
+                            let lane = q % 4;
+                            sr[lane] += w * ph.power.x;
+                            sg[lane] += w * ph.power.y;
+                            sb[lane] += w * ph.power.z;
                         }
-                        sr += Vec4::select(inside, pr, Vec4::ZERO);
-                        sg += Vec4::select(inside, pg, Vec4::ZERO);
-                        sb += Vec4::select(inside, pb, Vec4::ZERO);
                     }
+                    continue;
                 }
+            };
+            // The cell's photons on one plane: one weight for them all.
+            let wv = Vec4::splat(if SECTION {
+                section(r2, p.dot(m) - cell.offset)
+            } else {
+                1.0
+            });
+            // Whole chunks of four (cells are padded to them): no bounds check inside.
+            let four = |v: &[f32]| Vec4::from_slice(v);
+            let pos = s.x[a..b]
+                .chunks_exact(4)
+                .zip(s.y[a..b].chunks_exact(4))
+                .zip(s.z[a..b].chunks_exact(4));
+            let pow = s.r[a..b]
+                .chunks_exact(4)
+                .zip(s.g[a..b].chunks_exact(4))
+                .zip(s.b[a..b].chunks_exact(4));
+            for (((x4, y4), z4), ((r4, g4), b4)) in pos.zip(pow) {
+                let dx = four(x4) - px;
+                let dy = four(y4) - py;
+                let dz = four(z4) - pz;
+                let inside = (dx * dx + dy * dy + dz * dz).cmple(r2v);
+                let (mut pr, mut pg, mut pb) = (four(r4), four(g4), four(b4));
+                if SECTION {
+                    (pr, pg, pb) = (pr * wv, pg * wv, pb * wv);
+                }
+                sr += Vec4::select(inside, pr, Vec4::ZERO);
+                sg += Vec4::select(inside, pg, Vec4::ZERO);
+                sb += Vec4::select(inside, pb, Vec4::ZERO);
             }
         }
         let total = |v: Vec4| (v.x + v.y) + (v.z + v.w);
@@ -299,6 +370,82 @@ mod tests {
         // The wrong side finds nothing.
         let below = map.irradiance_lattice(&mut memo, Vec3::new(0.5, 1e-4, 0.5), -Vec3::Y);
         assert_eq!(below, Vec3::ZERO);
+    }
+
+    #[test]
+    fn skipping_empty_cells_gives_the_same_bits() {
+        // Photons in a few clusters on two planes and a slanted one, so most cells are empty;
+        // the map with occupancy bits must answer every point, plain and on the lattice, with
+        // the same bits as the same map probing its table for every cell.
+        let mut rng = liquidsim_scene::rng::Rng::new(11);
+        let mut ph = Vec::new();
+        let slant = Vec3::new(1.0, 1.0, 0.0).normalize();
+        for c in 0..6 {
+            let centre = Vec3::new(c as f32 * 0.3 - 0.8, 0.0, (c % 3) as f32 * 0.2);
+            for _ in 0..400 {
+                let d = Vec3::new(rng.next_f32() - 0.5, 0.0, rng.next_f32() - 0.5) * 0.05;
+                let power = Vec3::new(rng.next_f32(), 0.5, 0.25) * 1e-3;
+                let (p, n) = match c % 3 {
+                    0 => (centre + d, Vec3::Y),
+                    1 => (centre + d + Vec3::Y * 0.5, -Vec3::Y),
+                    _ => (centre + Vec3::new(d.x, -d.x, d.z), slant),
+                };
+                ph.push(Photon::new(p, n, power));
+            }
+        }
+        let map = CausticMap::from_photons(ph, 0.01, 2400);
+        assert!(map.occupied.is_some());
+        let mut plain = map.clone();
+        plain.occupied = None;
+        let (mut memo_a, mut memo_b) = (GatherMemo::default(), GatherMemo::default());
+        let mut lit = 0;
+        for i in 0..20_000 {
+            // Half the points near a photon (within 3 cm), half anywhere.
+            let near = map.photons()[i % map.len()].position;
+            let jitter = Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32()) - 0.5;
+            let p = if i % 2 == 0 {
+                near + jitter * 0.06
+            } else {
+                Vec3::new(jitter.x * 2.0, jitter.y * 0.6 + 0.25, jitter.z * 0.6 + 0.2)
+            };
+            let n = [Vec3::Y, -Vec3::Y, slant][i % 3];
+            let bits = |v: Vec3| v.to_array().map(f32::to_bits);
+            let e = map.irradiance(p, n);
+            assert_eq!(bits(e), bits(plain.irradiance(p, n)), "{p} {n}");
+            let l = map.irradiance_lattice(&mut memo_a, p, n);
+            assert_eq!(
+                bits(l),
+                bits(plain.irradiance_lattice(&mut memo_b, p, n)),
+                "{p} {n}"
+            );
+            lit += usize::from(e != Vec3::ZERO);
+        }
+        assert!(lit > 100, "only {lit} points found photons");
+    }
+
+    #[test]
+    fn four_lane_cell_coordinates_are_the_scalar_ones() {
+        let mut rng = liquidsim_scene::rng::Rng::new(3);
+        let inv = 50.0;
+        for i in 0..100_000 {
+            let scale = [1e-3, 1.0, 100.0, 2e4, 1e6][i % 5];
+            let v = (Vec3::new(rng.next_f32(), rng.next_f32(), rng.next_f32()) - 0.5) * scale;
+            let want = [v.x, v.y, v.z].map(|x| super::super::map::cell_coord(x, inv));
+            assert_eq!(cell_coords(v, inv), want, "{v}");
+        }
+        for x in [
+            f32::NAN,
+            f32::INFINITY,
+            -f32::INFINITY,
+            -0.0,
+            0.02,
+            -0.02,
+            20_971.5,
+        ] {
+            let v = Vec3::new(x, 0.5, -x);
+            let want = [v.x, v.y, v.z].map(|x| super::super::map::cell_coord(x, inv));
+            assert_eq!(cell_coords(v, inv), want, "{v}");
+        }
     }
 
     #[test]

@@ -33,6 +33,7 @@ use std::sync::OnceLock;
 
 use glam::Vec3;
 use liquidsim_scene::rng::{Rng, mix};
+use rayon::slice::ParallelSliceMut;
 
 use crate::geometry::Ray;
 use crate::light::LightSource;
@@ -113,7 +114,7 @@ impl GlobalMap {
             .enumerate()
             .map(|(i, p)| (cell_key(p.position, inv_cell), group(p.normal), i))
             .collect();
-        keyed.sort_unstable();
+        keyed.par_sort_unstable();
         let mut runs = Vec::new();
         let mut i = 0;
         while i < keyed.len() {

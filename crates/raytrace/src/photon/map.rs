@@ -7,6 +7,7 @@
 //! the same map, and a gather sums them in the same order, whatever the number of threads.
 
 use glam::Vec3;
+use rayon::slice::ParallelSliceMut;
 
 use super::Photon;
 use crate::world::World;
@@ -25,6 +26,9 @@ pub struct CausticMap {
     pub(crate) table: Vec<Cell>,
     /// Table size minus one (a power of two minus one).
     pub(crate) mask: u64,
+    /// One bit a cell over the box of the occupied cells, when that box is small enough: a
+    /// gather skips the cells it marks empty without probing the table.
+    pub(crate) occupied: Option<Occupancy>,
     /// Gather radius r in metres.
     pub(crate) radius: f32,
     /// 1 / (2r): cells are two radii wide, so a gather disc meets at most 2 × 2 × 2 of them.
@@ -62,6 +66,90 @@ pub(crate) struct Cell {
     pub(crate) offset: f32,
 }
 
+/// Which cells of a box of cells hold photons, one bit a cell.
+#[derive(Debug, Clone)]
+pub(crate) struct Occupancy {
+    /// The box's lowest cell.
+    origin: [i64; 3],
+    /// Its cells along each axis.
+    pub(crate) dims: [u64; 3],
+    bits: Vec<u64>,
+}
+
+/// The most cells an [`Occupancy`] box may have (2 MiB of bits); a map whose occupied cells
+/// span more has none, and probes its table for every cell.
+const OCCUPANCY_CELLS: u64 = 1 << 24;
+
+impl Occupancy {
+    /// The box of the cells `keys` (sorted or not) and their bits, or `None` when it would
+    /// hold more than [`OCCUPANCY_CELLS`] cells.
+    fn new(keys: impl Iterator<Item = u64> + Clone) -> Option<Occupancy> {
+        let (mut lo, mut hi) = ([i64::MAX; 3], [i64::MIN; 3]);
+        for k in keys.clone() {
+            let c = unkey(k);
+            for a in 0..3 {
+                lo[a] = lo[a].min(c[a]);
+                hi[a] = hi[a].max(c[a]);
+            }
+        }
+        if lo[0] > hi[0] {
+            return None;
+        }
+        let dims: [u64; 3] = std::array::from_fn(|a| (hi[a] - lo[a] + 1) as u64);
+        let cells = dims[0]
+            .checked_mul(dims[1])
+            .and_then(|c| c.checked_mul(dims[2]))
+            .filter(|&c| c <= OCCUPANCY_CELLS)?;
+        let mut o = Occupancy {
+            origin: lo,
+            dims,
+            bits: vec![0; cells.div_ceil(64) as usize],
+        };
+        for k in keys {
+            let c = unkey(k);
+            if let Some(b) = o.bit(c[0], c[1], c[2]) {
+                o.bits[b >> 6] |= 1 << (b & 63);
+            }
+        }
+        Some(o)
+    }
+
+    /// The offset of cell `c` from the box's lowest cell (wrapped: below it is far above any
+    /// size).
+    #[inline(always)]
+    pub(crate) fn offset(&self, c: [i64; 3]) -> [u64; 3] {
+        std::array::from_fn(|a| c[a].wrapping_sub(self.origin[a]) as u64)
+    }
+
+    /// The bit of cell `(i, j, k)`, or `None` outside the box.
+    #[inline(always)]
+    fn bit(&self, i: i64, j: i64, k: i64) -> Option<usize> {
+        let [a, b, c] = self.offset([i, j, k]);
+        let [nx, ny, nz] = self.dims;
+        (a < nx && b < ny && c < nz).then(|| ((c * ny + b) * nx + a) as usize)
+    }
+
+    /// Whether the cell of bit `b` (from offsets inside the box) holds photons.
+    #[inline(always)]
+    pub(crate) fn get(&self, b: u64) -> bool {
+        self.bits
+            .get((b >> 6) as usize)
+            .is_some_and(|w| (w >> (b & 63)) & 1 != 0)
+    }
+
+    /// Bytes the bits hold.
+    fn bytes(&self) -> usize {
+        self.bits.len() * 8
+    }
+}
+
+/// The cell coordinates packed in a key by [`key`].
+#[inline]
+fn unkey(k: u64) -> [i64; 3] {
+    let c = |s: u32| ((k >> s) & ((1 << 21) - 1)) as i64 - (1 << 20);
+    [c(0), c(21), c(42)]
+}
+
 /// A free slot of the cell table.
 pub(crate) const EMPTY: u64 = u64::MAX;
 
@@ -75,14 +163,41 @@ pub(crate) fn cell_coord(x: f32, inv_cell: f32) -> i64 {
     (i - i64::from(t < i as f32)).clamp(-(1 << 20), (1 << 20) - 1)
 }
 
-/// The packed key of the cell (`1 / inv_cell` wide) that holds `p`.
-#[inline]
-pub(crate) fn cell_key(p: Vec3, inv_cell: f32) -> u64 {
-    key(
+/// [`cell_coord`] of the three components of `p`: one four-lane conversion where every
+/// component lies well inside the 21-bit range (the same integers), the scalar path elsewhere.
+#[inline(always)]
+pub(crate) fn cell_coords(p: Vec3, inv_cell: f32) -> [i64; 3] {
+    let t = glam::Vec4::new(p.x, p.y, p.z, 0.0) * inv_cell;
+    // Not NaN and |t| < 2^20 in every lane (a NaN fails the comparison).
+    #[cfg(target_arch = "x86_64")]
+    if t.abs().cmplt(glam::Vec4::splat((1 << 20) as f32)).all() {
+        use std::arch::x86_64::{__m128, _mm_add_epi32, _mm_castps_si128, _mm_cmplt_ps};
+        use std::arch::x86_64::{_mm_cvtepi32_ps, _mm_cvttps_epi32, _mm_storeu_si128};
+        let mut out = [0i32; 4];
+        // SAFETY: SSE2 is part of x86-64; the store writes the four lanes of `out`.
+        unsafe {
+            let t = __m128::from(t);
+            // Truncate, then step down where the truncation rose above t (negative
+            // non-integers): the comparison's all-ones lanes are −1.
+            let i = _mm_cvttps_epi32(t);
+            let below = _mm_castps_si128(_mm_cmplt_ps(t, _mm_cvtepi32_ps(i)));
+            _mm_storeu_si128(out.as_mut_ptr().cast(), _mm_add_epi32(i, below));
+        }
+        return [i64::from(out[0]), i64::from(out[1]), i64::from(out[2])];
+    }
+    let _ = t;
+    [
         cell_coord(p.x, inv_cell),
         cell_coord(p.y, inv_cell),
         cell_coord(p.z, inv_cell),
-    )
+    ]
+}
+
+/// The packed key of the cell (`1 / inv_cell` wide) that holds `p`.
+#[inline]
+pub(crate) fn cell_key(p: Vec3, inv_cell: f32) -> u64 {
+    let [i, j, k] = cell_coords(p, inv_cell);
+    key(i, j, k)
 }
 
 /// The packed key of cell `(i, j, k)`.
@@ -139,7 +254,7 @@ impl CausticMap {
             .enumerate()
             .map(|(i, p)| (cell_key(p.position, inv_cell), i as u32))
             .collect();
-        keyed.sort_unstable();
+        keyed.par_sort_unstable();
         let (mut lo, mut hi) = (Vec3::INFINITY, Vec3::NEG_INFINITY);
         for p in &photons {
             lo = lo.min(p.position);
@@ -192,6 +307,7 @@ impl CausticMap {
             normal: None,
             offset: 0.0,
         };
+        let occupied = Occupancy::new(cells.iter().map(|c| c.key));
         let mut table = vec![free; size];
         for c in cells {
             let mut s = slot(c.key, mask);
@@ -205,6 +321,7 @@ impl CausticMap {
             soa,
             table,
             mask,
+            occupied,
             radius,
             inv_cell,
             lo: lo - Vec3::splat(radius),
@@ -244,6 +361,7 @@ impl CausticMap {
         self.photons.len() * std::mem::size_of::<Photon>()
             + self.soa.x.len() * 28
             + self.table.len() * std::mem::size_of::<Cell>()
+            + self.occupied.as_ref().map_or(0, Occupancy::bytes)
     }
 
     /// Total power of the stored photons per channel in watts.
