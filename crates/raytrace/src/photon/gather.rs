@@ -109,7 +109,7 @@ impl CausticMap {
 
     /// Caustic irradiance at a diffuse hit `p` of normal `n`: the lattice estimate with a
     /// memo, the point's own without.
-    #[inline]
+    #[inline(always)]
     pub fn irradiance_at(&self, memo: Option<&mut GatherMemo>, p: Vec3, n: Vec3) -> Vec3 {
         match memo {
             Some(m) => self.irradiance_lattice(m, p, n),
@@ -128,7 +128,7 @@ impl CausticMap {
 
     /// Caustic irradiance for a diffuse hit at `p` of normal `n`: the lattice estimate of the
     /// cell and normal bin that hold them, from `memo` when it has it.
-    #[inline]
+    #[inline(always)]
     pub fn irradiance_lattice(&self, memo: &mut GatherMemo, p: Vec3, n: Vec3) -> Vec3 {
         if p.cmplt(self.lo).any() || p.cmpgt(self.hi).any() {
             return Vec3::ZERO;
