@@ -20,10 +20,10 @@
 
 use glam::{Vec3, Vec4};
 
-use super::map::{CausticMap, cell_coords, key};
+use super::map::{CausticMap, cell_coords, key, near_coords};
 
 /// Lattice cells per gather radius.
-const LATTICE: f32 = 3.0;
+pub(crate) const LATTICE: f32 = 3.0;
 /// Samples a lattice cell must hold on average, where the camera looks, for the lattice to be
 /// used (at 512², 64 samples a pixel, the glass sphere's floor holds 15 a cell).
 pub const LATTICE_SAMPLES: f32 = 2.0;
@@ -133,13 +133,10 @@ impl CausticMap {
         if p.cmplt(self.lo).any() || p.cmpgt(self.hi).any() {
             return Vec3::ZERO;
         }
-        let inv = LATTICE / self.radius;
-        let reach = p.abs().max_element() * inv;
-        if reach.is_nan() || reach >= (1 << 20) as f32 {
+        let Some([i, j, k]) = near_coords(p, self.inv_lattice) else {
             // Beyond the lattice's 21-bit coordinates: the point's own estimate.
             return self.irradiance_near::<false>(p, n);
-        }
-        let [i, j, k] = cell_coords(p, inv);
+        };
         let (cell, bin) = (key(i, j, k), memo.bin(n));
         if memo.slots.len() != MEMO {
             memo.slots = vec![(FREE, 0, Vec3::ZERO); MEMO];

@@ -33,6 +33,8 @@ pub struct CausticMap {
     pub(crate) radius: f32,
     /// 1 / (2r): cells are two radii wide, so a gather disc meets at most 2 × 2 × 2 of them.
     pub(crate) inv_cell: f32,
+    /// The inverse width of the cells of lattice estimates (`docs/caustics.md`).
+    pub(crate) inv_lattice: f32,
     /// Bounds of the photons, grown by r: a gather outside finds nothing and returns at once.
     pub(crate) lo: Vec3,
     /// Upper bound, likewise.
@@ -167,10 +169,26 @@ pub(crate) fn cell_coord(x: f32, inv_cell: f32) -> i64 {
 /// component lies well inside the 21-bit range (the same integers), the scalar path elsewhere.
 #[inline(always)]
 pub(crate) fn cell_coords(p: Vec3, inv_cell: f32) -> [i64; 3] {
+    near_coords(p, inv_cell).unwrap_or_else(|| {
+        [
+            cell_coord(p.x, inv_cell),
+            cell_coord(p.y, inv_cell),
+            cell_coord(p.z, inv_cell),
+        ]
+    })
+}
+
+/// [`cell_coord`] of the three components of `p` where every one lies within 2^20 cells of the
+/// origin (one four-lane conversion), `None` where one does not or is NaN.
+#[inline(always)]
+pub(crate) fn near_coords(p: Vec3, inv_cell: f32) -> Option<[i64; 3]> {
     let t = glam::Vec4::new(p.x, p.y, p.z, 0.0) * inv_cell;
-    // Not NaN and |t| < 2^20 in every lane (a NaN fails the comparison).
+    // A NaN fails the comparison.
+    if !t.abs().cmplt(glam::Vec4::splat((1 << 20) as f32)).all() {
+        return None;
+    }
     #[cfg(target_arch = "x86_64")]
-    if t.abs().cmplt(glam::Vec4::splat((1 << 20) as f32)).all() {
+    {
         use std::arch::x86_64::{__m128, _mm_add_epi32, _mm_castps_si128, _mm_cmplt_ps};
         use std::arch::x86_64::{_mm_cvtepi32_ps, _mm_cvttps_epi32, _mm_storeu_si128};
         let mut out = [0i32; 4];
@@ -183,14 +201,14 @@ pub(crate) fn cell_coords(p: Vec3, inv_cell: f32) -> [i64; 3] {
             let below = _mm_castps_si128(_mm_cmplt_ps(t, _mm_cvtepi32_ps(i)));
             _mm_storeu_si128(out.as_mut_ptr().cast(), _mm_add_epi32(i, below));
         }
-        return [i64::from(out[0]), i64::from(out[1]), i64::from(out[2])];
+        Some([i64::from(out[0]), i64::from(out[1]), i64::from(out[2])])
     }
-    let _ = t;
-    [
+    #[cfg(not(target_arch = "x86_64"))]
+    Some([
         cell_coord(p.x, inv_cell),
         cell_coord(p.y, inv_cell),
         cell_coord(p.z, inv_cell),
-    ]
+    ])
 }
 
 /// The packed key of the cell (`1 / inv_cell` wide) that holds `p`.
@@ -324,6 +342,7 @@ impl CausticMap {
             occupied,
             radius,
             inv_cell,
+            inv_lattice: super::gather::LATTICE / radius,
             lo: lo - Vec3::splat(radius),
             hi: hi + Vec3::splat(radius),
             emitted,
