@@ -696,6 +696,8 @@ impl Boundary {
         let pos = gathered(&pos, &kept);
         let coords: Vec<IVec3> = pos.iter().map(|&p| cell_of(p, inv_h)).collect();
         grid.build(&coords, None, &mut perm);
+        // Fixed walls never rebuild it; a moving solid's first sort allocates the scratch again.
+        grid.release_scratch();
         let order: Vec<u32> = perm.iter().map(|&i| kept[i as usize]).collect();
         let pos = gathered(&pos, &perm);
         let mut soa = Soa::default();

@@ -341,6 +341,13 @@ impl Grid {
         self.hist = hist;
     }
 
+    /// Frees the buffers only a build uses (each point's bucket, the chunks' histograms): for a
+    /// grid built once. A later build allocates them again.
+    pub fn release_scratch(&mut self) {
+        self.buckets = Vec::new();
+        self.hist = Vec::new();
+    }
+
     /// Approximate heap bytes held.
     pub fn heap_bytes(&self) -> usize {
         self.bucket_cells.capacity() * 4

@@ -6,7 +6,7 @@
 
 use std::sync::Mutex;
 
-use glam::{IVec3, Vec3A};
+use glam::IVec3;
 
 use crate::grid::{Colouring, Grid};
 use crate::kernels::{NbrCell, Scratch};
@@ -39,8 +39,8 @@ pub(crate) struct Workspace {
     pub mass: Vec<f32>,
     /// Per cell, whether it is within reach of a thin plate (kept only with plates).
     pub near_plate: Vec<bool>,
-    /// Scratch of the reorderings, one per element type.
-    pub scratch3: Vec<Vec3A>,
+    /// Scratch of the reorderings, one per element type (the positions and velocities use the
+    /// particles' start-of-step positions, dead at that time).
     pub scratch_u32: Vec<u32>,
     pub scratch_u16: Vec<u16>,
 }
@@ -51,7 +51,6 @@ impl Workspace {
         self.coords.capacity() * 12
             + self.perm.capacity() * 4
             + self.slot_cell.capacity() * 4
-            + self.scratch3.capacity() * 16
             + self.scratch_u32.capacity() * 4
             + self.scratch_u16.capacity() * 2
             + self.nbr.capacity() * std::mem::size_of::<NbrCell>()

@@ -23,8 +23,10 @@ impl Solver {
             .grid
             .build(&self.ws.coords, Some(&self.p.index_of), &mut self.ws.perm);
         let perm = &self.ws.perm;
-        permute(&mut self.p.pos, perm, &mut self.ws.scratch3);
-        permute(&mut self.p.vel, perm, &mut self.ws.scratch3);
+        // The start-of-step positions are dead until the prediction sets them: their array is
+        // the scratch of the reorderings of the positions and velocities.
+        permute(&mut self.p.pos, perm, &mut self.p.prev);
+        permute(&mut self.p.vel, perm, &mut self.p.prev);
         permute(&mut self.p.fluid, perm, &mut self.ws.scratch_u16);
         permute(&mut self.p.id, perm, &mut self.ws.scratch_u32);
         if self.tension.on {
