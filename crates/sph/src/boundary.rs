@@ -19,7 +19,7 @@ use liquidsim_scene::{Aabb, Scene, Shape, TriMesh};
 use rayon::prelude::*;
 
 use crate::grid::{Grid, cell_of};
-use crate::kernels::NbrCell;
+use crate::kernels::NbrLists;
 use crate::lanes::{Soa, SoaPtr};
 use crate::plates::{Plate, Plates};
 
@@ -103,7 +103,7 @@ impl ActiveCells {
     pub fn gather(
         &mut self,
         boundary_cells: usize,
-        nbr: &[NbrCell],
+        nbr: &NbrLists,
         fluid_grid: &Grid,
         cursor: &mut Vec<u32>,
     ) {
@@ -112,8 +112,8 @@ impl ActiveCells {
             self.slot.resize(boundary_cells, u32::MAX);
         }
         self.cells.clear();
-        for nc in nbr {
-            for &b in &nc.b[..nc.nb as usize] {
+        for nc in nbr.iter() {
+            for &b in nc.b {
                 let slot = &mut self.slot[b as usize];
                 if *slot == u32::MAX {
                     *slot = 0;
@@ -127,8 +127,8 @@ impl ActiveCells {
         for (k, &b) in self.cells.iter().enumerate() {
             self.slot[b as usize] = k as u32;
         }
-        for nc in nbr {
-            for &b in &nc.b[..nc.nb as usize] {
+        for nc in nbr.iter() {
+            for &b in nc.b {
                 self.fluid_start[self.slot[b as usize] as usize + 1] += 1;
             }
         }
@@ -140,7 +140,7 @@ impl ActiveCells {
         cursor.clear();
         cursor.extend_from_slice(&self.fluid_start[..self.cells.len()]);
         for (c, nc) in nbr.iter().enumerate() {
-            for &b in &nc.b[..nc.nb as usize] {
+            for &b in nc.b {
                 let at = &mut cursor[self.slot[b as usize] as usize];
                 self.fluid[*at as usize] = c as u32;
                 *at += 1;

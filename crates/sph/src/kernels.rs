@@ -13,14 +13,50 @@ use crate::pairs::{PairCoefficients, PairTable};
 use crate::params::FluidParams;
 use crate::plates::Plates;
 
-/// Up to 27 neighbour ranges of one fluid cell: fluid point ranges (merged where contiguous)
-/// and boundary cells.
-#[derive(Clone, Copy, Default)]
-pub(crate) struct NbrCell {
-    pub nf: u8,
-    pub nb: u8,
-    pub f: [[u32; 2]; 27],
-    pub b: [u32; 27],
+/// One fluid cell's neighbour ranges ([`NbrLists::get`]).
+#[derive(Clone, Copy)]
+pub(crate) struct Nbr<'a> {
+    /// Fluid point ranges, merged where contiguous, in increasing order.
+    pub f: &'a [[u32; 2]],
+    /// Boundary cells.
+    pub b: &'a [u32],
+}
+
+/// Every fluid cell's neighbour ranges (up to 27 fluid point ranges, merged where contiguous,
+/// and up to 27 boundary cells), packed: cell c's are `f[start[c][0]..start[c + 1][0]]`
+/// and `b[start[c][1]..start[c + 1][1]]` (about nine fluid ranges a cell in a dense table).
+#[derive(Default)]
+pub(crate) struct NbrLists {
+    pub start: Vec<[u32; 2]>,
+    pub f: Vec<[u32; 2]>,
+    pub b: Vec<u32>,
+}
+
+impl NbrLists {
+    /// The ranges of cell `cell`.
+    #[inline(always)]
+    pub fn get(&self, cell: u32) -> Nbr<'_> {
+        let (s, e) = (self.start[cell as usize], self.start[cell as usize + 1]);
+        Nbr {
+            f: &self.f[s[0] as usize..e[0] as usize],
+            b: &self.b[s[1] as usize..e[1] as usize],
+        }
+    }
+
+    /// Number of cells.
+    pub fn len(&self) -> usize {
+        self.start.len().saturating_sub(1)
+    }
+
+    /// The cells' ranges in cell order.
+    pub fn iter(&self) -> impl Iterator<Item = Nbr<'_>> {
+        (0..self.len() as u32).map(|c| self.get(c))
+    }
+
+    /// Approximate heap bytes held.
+    pub fn heap_bytes(&self) -> usize {
+        self.start.capacity() * 8 + self.f.capacity() * 8 + self.b.capacity() * 4
+    }
 }
 
 /// One chunk of up to eight consecutive neighbour candidates: the first index, the lanes in
@@ -167,7 +203,7 @@ pub(crate) struct ViscosityCtx<'a> {
     pub inv_h: f32,
     pub half_dt: f32,
     pub grid: &'a Grid,
-    pub nbr: &'a [NbrCell],
+    pub nbr: &'a NbrLists,
     pub fluid: &'a [u16],
     pub fluids: &'a [FluidParams],
     pub pos: SoaPtr,
@@ -265,7 +301,7 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool, const TENSION: u8>(
     let half_dt = W::splat(c.half_dt);
     let zero = W::splat(0.0);
     let one = W::splat(1.0);
-    let nc = &c.nbr[cell as usize];
+    let nc = c.nbr.get(cell);
     let plates = c.plates.filter(|_| c.near_plate[cell as usize]);
     let Scratch {
         fluid_chunks: chunks,
@@ -273,7 +309,7 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool, const TENSION: u8>(
         ..
     } = sc;
     chunks.clear();
-    chunks_of(&nc.f[..nc.nf as usize], u32::MAX, chunks);
+    chunks_of(nc.f, u32::MAX, chunks);
     let (s, e) = c.grid.range(cell);
     // The chunks wholly at or before i are a prefix (chunks start in increasing order) of
     // length `first`, which follows i up or down the cell.
@@ -601,7 +637,7 @@ pub(crate) struct RelaxCtx<'a> {
     pub half: f32,
     pub near: bool,
     pub grid: &'a Grid,
-    pub nbr: &'a [NbrCell],
+    pub nbr: &'a NbrLists,
     pub fluid: &'a [u16],
     pub fluids: &'a [FluidParams],
     pub bd: &'a Boundary,
@@ -792,12 +828,12 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool, const MODE: u8, const NORMAL: bo
     let inv_h = W::splat(c.inv_h);
     let half = W::splat(c.half);
     let zero = W::splat(0.0);
-    let nc = &c.nbr[cell as usize];
+    let nc = c.nbr.get(cell);
     let mut branges = [[0u32; 2]; 27];
-    let nbr_ = merged_ranges(&c.bd.grid, &nc.b[..nc.nb as usize], &mut branges);
+    let nbr_ = merged_ranges(&c.bd.grid, nc.b, &mut branges);
     let (s, e) = c.grid.range(cell);
     sc.fluid_chunks.clear();
-    let own = chunks_of(&nc.f[..nc.nf as usize], s, &mut sc.fluid_chunks);
+    let own = chunks_of(nc.f, s, &mut sc.fluid_chunks);
     sc.boundary_chunks.clear();
     chunks_of(&branges[..nbr_], u32::MAX, &mut sc.boundary_chunks);
     let plates = c.plates.filter(|_| c.near_plate[cell as usize]);

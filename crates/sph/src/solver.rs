@@ -45,8 +45,7 @@ use crate::emit::{self, Arrivals, Arrived};
 use crate::error::{Cause, SimError};
 use crate::grid::{Colouring, SharedMut, cell_of};
 use crate::kernels::{
-    BoundaryCtx, NbrCell, RelaxCtx, Scratch, TensionLanes, TensionRelax, ViscosityCtx,
-    wide_available,
+    BoundaryCtx, RelaxCtx, Scratch, TensionLanes, TensionRelax, ViscosityCtx, wide_available,
 };
 use crate::moving::Movers;
 use crate::pairs::PairTable;

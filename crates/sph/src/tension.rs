@@ -40,7 +40,7 @@ use glam::Vec3A;
 use rayon::prelude::*;
 
 use crate::grid::{Grid, SharedMut};
-use crate::kernels::{Chunk, NbrCell, chunks_of, dispatch, hide, merged_ranges, omega};
+use crate::kernels::{Chunk, NbrLists, chunks_of, dispatch, hide, merged_ranges, omega};
 use crate::lanes::{P8, Soa, SoaPtr, Wide};
 use crate::pairs::PairTable;
 use crate::params::FluidParams;
@@ -195,7 +195,7 @@ pub(crate) struct PrepareCtx<'a> {
     pub h2: f32,
     pub inv_h: f32,
     pub grid: &'a Grid,
-    pub nbr: &'a [NbrCell],
+    pub nbr: &'a NbrLists,
     pub fluid: &'a [u16],
     pub pos: SoaPtr,
     pub bgrid: &'a Grid,
@@ -288,7 +288,7 @@ unsafe fn prepare_cell<W: Wide, const ALIKE: bool>(
     let h2 = W::splat(c.h2);
     let inv_h = W::splat(c.inv_h);
     let zero = W::splat(0.0);
-    let nc = &c.nbr[cell as usize];
+    let nc = c.nbr.get(cell);
     let PrepScratch {
         fch,
         bch,
@@ -296,9 +296,9 @@ unsafe fn prepare_cell<W: Wide, const ALIKE: bool>(
         bseen,
     } = sc;
     fch.clear();
-    chunks_of(&nc.f[..nc.nf as usize], u32::MAX, fch);
+    chunks_of(nc.f, u32::MAX, fch);
     let mut br = [[0u32; 2]; 27];
-    let nb = merged_ranges(c.bgrid, &nc.b[..nc.nb as usize], &mut br);
+    let nb = merged_ranges(c.bgrid, nc.b, &mut br);
     bch.clear();
     chunks_of(&br[..nb], u32::MAX, bch);
     let plates = c.plates.filter(|_| c.near_plate[cell as usize]);

@@ -9,7 +9,7 @@ use std::sync::Mutex;
 use glam::IVec3;
 
 use crate::grid::{Colouring, Grid};
-use crate::kernels::{NbrCell, Scratch};
+use crate::kernels::{NbrLists, Scratch};
 use crate::lanes::Soa;
 
 /// The per-step buffers of the solver (see the module docs).
@@ -28,7 +28,7 @@ pub(crate) struct Workspace {
     /// One kernel scratch per worker thread.
     pub pool: Vec<Mutex<Scratch>>,
     /// Each cell's neighbour ranges (fluid and boundary).
-    pub nbr: Vec<NbrCell>,
+    pub nbr: NbrLists,
     /// Positions and velocities as structures of arrays during the colour sweeps.
     pub sp: Soa,
     pub sv: Soa,
@@ -53,7 +53,7 @@ impl Workspace {
             + self.slot_cell.capacity() * 4
             + self.scratch_u32.capacity() * 4
             + self.scratch_u16.capacity() * 2
-            + self.nbr.capacity() * std::mem::size_of::<NbrCell>()
+            + self.nbr.heap_bytes()
             + self.grid.heap_bytes()
             + self.colours.heap_bytes()
             + self.sp.heap_bytes()

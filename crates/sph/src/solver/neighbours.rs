@@ -4,6 +4,8 @@
 
 use rayon::prelude::*;
 
+use crate::kernels::NbrLists;
+
 use super::*;
 
 impl Solver {
@@ -90,10 +92,10 @@ impl Solver {
         self.ws
             .mixed
             .par_iter_mut()
-            .zip(nbr.par_iter())
+            .enumerate()
             .with_min_len(256)
-            .for_each(|(mixed, nc)| {
-                let mut ranges = nc.f[..nc.nf as usize].iter();
+            .for_each(|(c, mixed)| {
+                let mut ranges = nbr.get(c as u32).f.iter();
                 let first = ranges
                     .clone()
                     .find(|r| r[1] > r[0])
@@ -109,25 +111,34 @@ impl Solver {
     /// Each cell's neighbour ranges: fluid point ranges merged where contiguous, boundary cells.
     pub(super) fn neighbour_cells(&mut self) {
         let cells = self.ws.grid.cells();
-        resize_tight(&mut self.ws.nbr, cells, NbrCell::default());
         let grid = &self.ws.grid;
         let bgrid = &self.boundary.grid;
         let has_boundary = self.boundary.len() > 0;
         // Cells in runs of 64; within a run, a cell that follows its x-neighbour takes two
-        // thirds of its 3×3 rows of cells from it and looks up only the new column.
+        // thirds of its 3×3 rows of cells from it and looks up only the new column. Each run
+        // lists its cells' ranges in a packed list of its own; the runs' lists are then copied
+        // into the shared one.
         const RUN: usize = 64;
-        self.ws
-            .nbr
-            .par_chunks_mut(RUN)
-            .enumerate()
-            .for_each(|(run, ncs)| {
+        let runs: Vec<NbrLists> = (0..cells.div_ceil(RUN))
+            .into_par_iter()
+            .map(|run| {
+                let len = RUN.min(cells - run * RUN);
+                let mut out = NbrLists {
+                    start: Vec::with_capacity(len + 1),
+                    f: Vec::with_capacity(len * 9),
+                    b: Vec::with_capacity(len * 3),
+                };
+                out.start.push([0, 0]);
+                // One cell's fluid ranges and boundary cells, at most 27 of each.
+                let mut lf = [[0u32; 2]; 27];
+                let mut lb = [0u32; 27];
                 // Cell indices of the 3×3 rows, `NONE` where a cell is empty.
                 const NONE: u32 = u32::MAX;
                 let some = |k: u32| (k != NONE).then_some(k);
                 let mut rows_f = [[NONE; 3]; 9];
                 let mut rows_b = [[NONE; 3]; 9];
                 let mut prev: Option<IVec3> = None;
-                for (o, nc) in ncs.iter_mut().enumerate() {
+                for o in 0..len {
                     let c = grid.cell_coord[run * RUN + o];
                     let shift = prev == Some(c - IVec3::X);
                     prev = Some(c);
@@ -166,23 +177,23 @@ impl Solver {
                                 continue;
                             }
                             let (s, e) = grid.range(k);
-                            if nf > 0 && nc.f[nf - 1][1] == s {
-                                nc.f[nf - 1][1] = e;
+                            if nf > 0 && lf[nf - 1][1] == s {
+                                lf[nf - 1][1] = e;
                             } else {
-                                ordered &= nf == 0 || nc.f[nf - 1][1] < s;
-                                nc.f[nf] = [s, e];
+                                ordered &= nf == 0 || lf[nf - 1][1] < s;
+                                lf[nf] = [s, e];
                                 nf += 1;
                             }
                         }
                         for &k in rb {
                             if k != NONE {
-                                nc.b[nb] = k;
+                                lb[nb] = k;
                                 nb += 1;
                             }
                         }
                     }
                     if !ordered {
-                        let f = &mut nc.f[..nf];
+                        let f = &mut lf[..nf];
                         f.sort_unstable_by_key(|r| r[0]);
                         let mut m = 0usize;
                         for k in 1..nf {
@@ -195,10 +206,43 @@ impl Solver {
                         }
                         nf = m + 1;
                     }
-                    nc.nf = nf as u8;
-                    nc.nb = nb as u8;
+                    out.f.extend_from_slice(&lf[..nf]);
+                    out.b.extend_from_slice(&lb[..nb]);
+                    out.start.push([out.f.len() as u32, out.b.len() as u32]);
                 }
-            });
+                out
+            })
+            .collect();
+        // Each run's offsets in the shared list.
+        let mut at = Vec::with_capacity(runs.len() + 1);
+        at.push([0u32, 0u32]);
+        for r in &runs {
+            let a = at[at.len() - 1];
+            at.push([a[0] + r.f.len() as u32, a[1] + r.b.len() as u32]);
+        }
+        let total = at[runs.len()];
+        let nbr = &mut self.ws.nbr;
+        resize_tight(&mut nbr.start, cells + 1, [0, 0]);
+        resize_tight(&mut nbr.f, total[0] as usize, [0, 0]);
+        resize_tight(&mut nbr.b, total[1] as usize, 0);
+        let (start, f, b) = (
+            SharedMut(nbr.start.as_mut_ptr()),
+            SharedMut(nbr.f.as_mut_ptr()),
+            SharedMut(nbr.b.as_mut_ptr()),
+        );
+        runs.par_iter().enumerate().for_each(|(k, r)| {
+            let a = at[k];
+            // SAFETY: the runs' slices of the three arrays are disjoint and in bounds (the
+            // offsets are the prefix sums of their lengths; run k's cells start at k·RUN).
+            unsafe {
+                for (c, s) in r.start[1..].iter().enumerate() {
+                    *start.at(k * RUN + c + 1) = [s[0] + a[0], s[1] + a[1]];
+                }
+                std::ptr::copy_nonoverlapping(r.f.as_ptr(), f.at(a[0] as usize), r.f.len());
+                std::ptr::copy_nonoverlapping(r.b.as_ptr(), b.at(a[1] as usize), r.b.len());
+            }
+        });
+        nbr.start[0] = [0, 0];
     }
 
     /// Runs `work(cell, rev)` over all cells, colour class by colour class, in parallel over

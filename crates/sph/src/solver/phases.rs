@@ -121,14 +121,14 @@ impl Solver {
             .into_par_iter()
             .with_min_len(64)
             .for_each(|c| {
-                let nc = &nbr[c as usize];
+                let nc = nbr.get(c);
                 let (s, e) = grid.range(c);
                 for i in s as usize..e as usize {
                     let fi = &fluids[fluid[i] as usize];
                     let pi = pos[i];
                     // SAFETY: cell ranges are disjoint; each task touches its cell's particles.
                     let mut vi = unsafe { *vel.at(i) };
-                    for &bc in &nc.b[..nc.nb as usize] {
+                    for &bc in nc.b {
                         let (bs, be) = bd.grid.range(bc);
                         for b in bs as usize..be as usize {
                             let d = bd.pos[b] - pi;
@@ -318,8 +318,7 @@ impl Solver {
                     }
                     let cell = slot_cell[i];
                     let pi = pos[i];
-                    let nc = &nbr[cell as usize];
-                    for r in &nc.f[..nc.nf as usize] {
+                    for r in nbr.get(cell).f {
                         for j in r[0] as usize..r[1] as usize {
                             let other = id[j];
                             if other <= owner as u32 {
