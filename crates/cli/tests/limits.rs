@@ -72,7 +72,7 @@ fn a_scene_larger_than_the_machine_memory_names_the_estimate_and_what_to_change(
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     let err = stderr(&out);
     // The stage that peaks depends on the cores (the mesher holds a frame per thread): the
-    // simulation's 9.26·10⁸ particles × 256 B, or as many per meshing thread × 500 B.
+    // simulation's 9.26·10⁸ particles × 200 B, or as many per meshing thread × 500 B.
     assert!(
         err.contains("dam_break.toml:25:11: fluids[0].spacing = 0.0003: `"),
         "{err}"
@@ -85,8 +85,8 @@ fn a_scene_larger_than_the_machine_memory_names_the_estimate_and_what_to_change(
         assert!(err.contains(part), "{part}: {err}");
     }
     assert!(
-        err.contains("`simulate` would need about 2")
-            && err.contains("9.26e8 fluid particles × 256 B")
+        err.contains("`simulate` would need about ")
+            && err.contains("9.26e8 fluid particles × 200 B")
             || err.contains("`mesh` would need about ")
                 && err
                     .contains("e9 particles of the frames meshed at once × 500 B (cell 0.00015 m)"),

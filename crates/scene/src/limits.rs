@@ -50,8 +50,8 @@ pub const MAX_MESH_KERNEL_CELLS: f32 = 256.0;
 /// Margin in cells the mesher keeps around the particles (kernel radius plus two blocks).
 const MESH_MARGIN_BLOCKS: f64 = 2.0 * (32.0 + 4.0);
 
-/// Solver bytes per fluid particle without springs (measured: 247 B at 1 M particles).
-pub const BYTES_PER_PARTICLE: f64 = 256.0;
+/// Solver bytes per fluid particle without springs (measured: 194 B at 1 M particles).
+pub const BYTES_PER_PARTICLE: f64 = 200.0;
 /// Extra solver bytes per fluid particle with springs on (a 1 M-particle honey cube peaks at
 /// 580 MB: its springs to about 20 neighbours).
 pub const BYTES_PER_PARTICLE_SPRINGS: f64 = 340.0;
@@ -335,7 +335,7 @@ pub fn lattice_points(lo: glam::Vec3, hi: glam::Vec3, s: f32) -> f64 {
 /// One part of a stage's memory: what it is, its bytes, and the key that drives it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Part {
-    /// What the memory holds, with its count (`2.5e13 fluid particles × 256 B`).
+    /// What the memory holds, with its count (`2.5e13 fluid particles × 200 B`).
     pub what: String,
     /// Bytes.
     pub bytes: f64,
