@@ -341,6 +341,25 @@ impl Grid {
         self.hist = hist;
     }
 
+    /// Puts the points of each cell in increasing order of `key` (distinct per point, indexed
+    /// by current position): `perm` as [`Grid::build`] returned it, `perm` as a build visiting
+    /// the points in `key` order would have returned it. A build in current order reads and
+    /// writes its arrays nearly in sequence where one in key order jumps about them; the
+    /// cells, a few points each and mostly in order already, are cheap to sort.
+    pub fn sort_cells_by(&self, perm: &mut [u32], key: &[u32]) {
+        let out = SharedMut(perm.as_mut_ptr());
+        let cells = self.cells() as u32;
+        (0..cells).into_par_iter().with_min_len(1024).for_each(|c| {
+            let (s, e) = self.range(c);
+            // SAFETY: the cells' ranges are disjoint and within `perm`.
+            let cell =
+                unsafe { std::slice::from_raw_parts_mut(out.at(s as usize), (e - s) as usize) };
+            if !cell.is_sorted_by_key(|&i| key[i as usize]) {
+                cell.sort_unstable_by_key(|&i| key[i as usize]);
+            }
+        });
+    }
+
     /// Frees the buffers only a build uses (each point's bucket, the chunks' histograms): for a
     /// grid built once. A later build allocates them again.
     pub fn release_scratch(&mut self) {

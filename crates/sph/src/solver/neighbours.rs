@@ -21,9 +21,10 @@ impl Solver {
             .zip(self.p.pos.par_iter().zip(self.p.vel.par_iter()))
             .with_min_len(4096)
             .for_each(|(c, (p, v))| *c = cell_of(*p + *v * dt, inv_h));
-        self.ws
-            .grid
-            .build(&self.ws.coords, Some(&self.p.index_of), &mut self.ws.perm);
+        // Within a cell, particles in id order: the build visits them in their current order,
+        // then each cell is sorted by id (the same permutation as a build in id order).
+        self.ws.grid.build(&self.ws.coords, None, &mut self.ws.perm);
+        self.ws.grid.sort_cells_by(&mut self.ws.perm, &self.p.id);
         let perm = &self.ws.perm;
         // The start-of-step positions are dead until the prediction sets them: their array is
         // the scratch of the reorderings of the positions and velocities.

@@ -155,13 +155,18 @@ impl Solver {
 
     /// Phase 4, prediction: x_prev = x, x += dt·v.
     pub(super) fn advance_positions(&mut self, dt: f32) {
-        self.p.prev.clone_from(&self.p.pos);
+        // One pass for both (a copy, then a pass of its own, read the positions twice).
+        resize_tight(&mut self.p.prev, self.p.pos.len(), Vec3A::ZERO);
         self.p
             .pos
             .par_iter_mut()
+            .zip(self.p.prev.par_iter_mut())
             .zip(self.p.vel.par_iter())
             .with_min_len(4096)
-            .for_each(|(x, v)| *x += *v * dt);
+            .for_each(|((x, xp), v)| {
+                *xp = *x;
+                *x += *v * dt;
+            });
     }
 
     /// Phase 6, double density relaxation: the boundary particles' pressures, then the
