@@ -410,4 +410,37 @@ mod tests {
         assert!(seen.iter().all(|&s| s));
         assert_eq!(g.find(IVec3::new(1000, 0, 0)), None);
     }
+
+    #[test]
+    fn a_build_sorted_by_key_after_equals_the_build_visiting_in_key_order() {
+        // Dense cells of several points, and far cells that share buckets (the hash wraps).
+        let coords: Vec<IVec3> = (0..3000)
+            .map(|i: i32| {
+                let f = i as f32;
+                if i % 5 == 0 {
+                    IVec3::new(i * 37 % 4096, i * 11 % 977, i % 3)
+                } else {
+                    cell_of(
+                        Vec3A::new((f * 0.37).sin(), (f * 0.11).cos(), f * 1e-3),
+                        4.0,
+                    )
+                }
+            })
+            .collect();
+        // A scrambled key per point (ids of points in cell order), and the order it visits.
+        let key: Vec<u32> = (0..3000u32).map(|k| k * 1663 % 3000).collect();
+        let mut visit = vec![0u32; key.len()];
+        for (i, &k) in key.iter().enumerate() {
+            visit[k as usize] = i as u32;
+        }
+        let (mut a, mut b) = (Grid::default(), Grid::default());
+        let (mut pa, mut pb) = (Vec::new(), Vec::new());
+        a.build(&coords, Some(&visit), &mut pa);
+        b.build(&coords, None, &mut pb);
+        assert_ne!(pa, pb, "the visit order matters before the sort");
+        b.sort_cells_by(&mut pb, &key);
+        assert_eq!(pa, pb);
+        assert_eq!(a.cell_start, b.cell_start);
+        assert_eq!(a.cell_coord, b.cell_coord);
+    }
 }
