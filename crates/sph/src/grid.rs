@@ -341,6 +341,32 @@ impl Grid {
         self.hist = hist;
     }
 
+    /// Puts the points of each cell in increasing order of `key` (distinct per point, indexed
+    /// by current position): `perm` as [`Grid::build`] returned it, `perm` as a build visiting
+    /// the points in `key` order would have returned it. A build in current order reads and
+    /// writes its arrays nearly in sequence where one in key order jumps about them; the
+    /// cells, a few points each and mostly in order already, are cheap to sort.
+    pub fn sort_cells_by(&self, perm: &mut [u32], key: &[u32]) {
+        let out = SharedMut(perm.as_mut_ptr());
+        let cells = self.cells() as u32;
+        (0..cells).into_par_iter().with_min_len(1024).for_each(|c| {
+            let (s, e) = self.range(c);
+            // SAFETY: the cells' ranges are disjoint and within `perm`.
+            let cell =
+                unsafe { std::slice::from_raw_parts_mut(out.at(s as usize), (e - s) as usize) };
+            if !cell.is_sorted_by_key(|&i| key[i as usize]) {
+                cell.sort_unstable_by_key(|&i| key[i as usize]);
+            }
+        });
+    }
+
+    /// Frees the buffers only a build uses (each point's bucket, the chunks' histograms): for a
+    /// grid built once. A later build allocates them again.
+    pub fn release_scratch(&mut self) {
+        self.buckets = Vec::new();
+        self.hist = Vec::new();
+    }
+
     /// Approximate heap bytes held.
     pub fn heap_bytes(&self) -> usize {
         self.bucket_cells.capacity() * 4
@@ -383,5 +409,38 @@ mod tests {
         }
         assert!(seen.iter().all(|&s| s));
         assert_eq!(g.find(IVec3::new(1000, 0, 0)), None);
+    }
+
+    #[test]
+    fn a_build_sorted_by_key_after_equals_the_build_visiting_in_key_order() {
+        // Dense cells of several points, and far cells that share buckets (the hash wraps).
+        let coords: Vec<IVec3> = (0..3000)
+            .map(|i: i32| {
+                let f = i as f32;
+                if i % 5 == 0 {
+                    IVec3::new(i * 37 % 4096, i * 11 % 977, i % 3)
+                } else {
+                    cell_of(
+                        Vec3A::new((f * 0.37).sin(), (f * 0.11).cos(), f * 1e-3),
+                        4.0,
+                    )
+                }
+            })
+            .collect();
+        // A scrambled key per point (ids of points in cell order), and the order it visits.
+        let key: Vec<u32> = (0..3000u32).map(|k| k * 1663 % 3000).collect();
+        let mut visit = vec![0u32; key.len()];
+        for (i, &k) in key.iter().enumerate() {
+            visit[k as usize] = i as u32;
+        }
+        let (mut a, mut b) = (Grid::default(), Grid::default());
+        let (mut pa, mut pb) = (Vec::new(), Vec::new());
+        a.build(&coords, Some(&visit), &mut pa);
+        b.build(&coords, None, &mut pb);
+        assert_ne!(pa, pb, "the visit order matters before the sort");
+        b.sort_cells_by(&mut pb, &key);
+        assert_eq!(pa, pb);
+        assert_eq!(a.cell_start, b.cell_start);
+        assert_eq!(a.cell_coord, b.cell_coord);
     }
 }
