@@ -17,7 +17,7 @@ use std::sync::Arc;
 
 use glam::Vec3;
 use liquidsim_scene::{
-    Checker, FaceSides, Material, Medium, Mesh, RenderSettings, Scene, Shape, Solid, TriMesh,
+    Checker, FaceSides, Material, Medium, Mesh, Pose, RenderSettings, Scene, Shape, Solid, TriMesh,
 };
 
 use crate::RenderError;
@@ -304,10 +304,14 @@ pub struct SolidMesh {
     pub mesh: Arc<TriMesh>,
     /// Whether it is shaded with interpolated vertex normals.
     pub smooth: bool,
+    /// Where the triangles are in the world (a moving solid's pose at the frame's time): rays
+    /// are mapped into the triangles' frame, so the hierarchy is built once for the geometry
+    /// as loaded, and the triangles are not copied.
+    pub pose: Pose,
 }
 
 impl SolidMesh {
-    fn new(mesh: Arc<TriMesh>, smooth: bool) -> SolidMesh {
+    fn new(mesh: Arc<TriMesh>, smooth: bool, pose: Pose) -> SolidMesh {
         let (p, tris) = (mesh.positions(), mesh.triangles());
         let bounds: Vec<(Vec3, Vec3)> = tris
             .iter()
@@ -320,20 +324,41 @@ impl SolidMesh {
             let [a, b, c] = tris[id as usize].map(|i| p[i as usize]);
             TriAccel::new(a, b, c)
         });
-        SolidMesh { bvh, mesh, smooth }
+        SolidMesh {
+            bvh,
+            mesh,
+            smooth,
+            pose,
+        }
     }
 
-    /// Nearest hit parameter in `(t_min, t_max)`.
+    /// Nearest hit parameter in `(t_min, t_max)`. A rigid motion keeps lengths, so the hit
+    /// parameter of the ray mapped into the triangles' frame is the world one.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<f32> {
+        let local;
+        let ray = if self.pose.is_identity() {
+            ray
+        } else {
+            local = Ray::new(
+                self.pose.inverse_apply(ray.origin),
+                self.pose.inverse_apply_vector(ray.dir),
+            );
+            &local
+        };
         self.bvh
             .closest_triangle(ray, t_min, t_max)
             .map(|(_, t, _, _)| t)
     }
 
-    /// Geometric and shading normals (unit, outward) at the surface point `p`.
+    /// Geometric and shading normals (unit, outward, world frame) at the surface point `p`.
     pub fn normals_at(&self, p: Vec3) -> (Vec3, Vec3) {
-        let (ng, ns) = self.mesh.normals_at(p);
+        if self.pose.is_identity() {
+            let (ng, ns) = self.mesh.normals_at(p);
+            return (ng, if self.smooth { ns } else { ng });
+        }
+        let (ng, ns) = self.mesh.normals_at(self.pose.inverse_apply(p));
+        let (ng, ns) = (self.pose.apply_vector(ng), self.pose.apply_vector(ns));
         (ng, if self.smooth { ns } else { ng })
     }
 }
@@ -432,8 +457,9 @@ impl Parts {
                         let Some(mesh) = m.geometry.clone() else {
                             return Ok(());
                         };
-                        let b = mesh.bounds();
-                        self.solid_meshes.push(SolidMesh::new(mesh, m.smooth));
+                        let b = m.bounds();
+                        self.solid_meshes
+                            .push(SolidMesh::new(mesh, m.smooth, m.pose));
                         Analytic::Mesh {
                             index: (self.solid_meshes.len() - 1) as u32,
                             min: b.min,

@@ -1,11 +1,12 @@
 //! Solids on scripted paths are drawn at their pose at the frame's time: a moved solid renders as
 //! the same solid written at the moved place, for camera rays, shadows, photons and caustics
-//! alike, and a scene without motion renders the same at every time.
+//! alike (a moving mesh solid as its triangles written at the pose), and a scene without motion
+//! renders the same at every time.
 
 use std::path::Path;
 
 use liquidsim_raytrace::{Film, RenderJob, RenderOutcome, World, render};
-use liquidsim_scene::Scene;
+use liquidsim_scene::{MeshSolid, Scene, Shape, TriMesh};
 
 /// A checker floor (a thin box), a glass sphere that casts a caustic and a shadow, an opaque
 /// `block` solid, one area light; photons on.
@@ -156,4 +157,57 @@ fn a_scene_without_motion_renders_the_same_at_every_time() {
     let w1 = World::at_time(&s, &[], 12.5).expect("world");
     assert_eq!(w0.fingerprint, w1.fingerprint);
     assert!(film(&s, 0.0).pixels == film(&s, 12.5).pixels);
+}
+
+/// The box from `min` to `max` as a triangle mesh solid, its corners first moved by `pose`.
+fn mesh_block(min: glam::Vec3, max: glam::Vec3, pose: &liquidsim_scene::Pose) -> Shape {
+    let (v, f) = liquidsim_scene::trimesh::cube(glam::Vec3::splat(0.5), 1.0, glam::Vec3::ZERO);
+    let v = v
+        .into_iter()
+        .map(|p| pose.apply(min + p * (max - min)))
+        .collect();
+    let mesh = TriMesh::new(Path::new("block"), v, f).expect("closed mesh");
+    Shape::Mesh(MeshSolid::from_geometry("block", mesh))
+}
+
+#[test]
+fn a_moving_mesh_solid_renders_as_its_triangles_written_at_the_pose() {
+    let sphere = r#"shape = { kind = "sphere", center = [0.0, 0.5, 0.0], radius = 0.5 }"#;
+    let (min, max) = (
+        glam::Vec3::new(-1.3, 0.0, -0.4),
+        glam::Vec3::new(-0.7, 0.3, 0.0),
+    );
+    // The block's shape is replaced by its mesh below; its path turns it 40° about the vertical
+    // through its centre (the pivot) and moves it by (0.5, 0, 0.4) over a second.
+    let mut moving = scene(
+        sphere,
+        r#"shape = { kind = "box", min = [-1.3, 0.0, -0.4], max = [-0.7, 0.3, 0.0] }
+motion = [{ t = 0.0 }, { t = 1.0, translate = [0.5, 0.0, 0.4], rotate = [0, 40, 0] }]"#,
+    );
+    moving.solids[2].shape = mesh_block(min, max, &liquidsim_scene::Pose::IDENTITY);
+    let pose = moving.solids[2].pose_at(0.7);
+    let mut written = scene(sphere, STILL_BLOCK);
+    written.solids[2].shape = mesh_block(min, max, &pose);
+    let mut at_rest = scene(sphere, STILL_BLOCK);
+    at_rest.solids[2].shape = mesh_block(min, max, &liquidsim_scene::Pose::IDENTITY);
+    let posed = film(&moving, 0.7);
+    let reference = film(&written, 0.0);
+    let noise = relative_difference(&reference, &posed);
+    let tell = relative_difference(&reference, &film(&at_rest, 0.0));
+    eprintln!(
+        "moving mesh vs its triangles written at the pose: {:.4} %; vs the mesh at rest: {:.2} %",
+        100.0 * noise,
+        100.0 * tell
+    );
+    // Rays mapped into the rest frame and vertices mapped out of it round differently: where
+    // a hit lands near an edge, the nearest triangle (the flat normal) may be the neighbour.
+    let differ = (posed.pixels.iter().zip(&reference.pixels))
+        .filter(|(p, q)| (**p - **q).abs().element_sum() > 1e-4)
+        .count();
+    eprintln!("{differ} of {} pixels differ", posed.pixels.len());
+    assert!(differ * 50 < posed.pixels.len(), "{differ} pixels differ");
+    assert!(noise < 5e-3, "{noise}");
+    assert!(tell > 5.0 * noise, "{tell}");
+    // At t = 0 the moving mesh is the mesh at rest, bit for bit.
+    assert!(film(&moving, 0.0).pixels == film(&at_rest, 0.0).pixels);
 }

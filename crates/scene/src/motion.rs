@@ -21,9 +21,10 @@ use glam::{Quat, Vec3};
 use serde::{Deserialize, Serialize};
 
 use crate::config::Solid;
-use crate::shape::{Aabb, Shape, plate_frame};
+use crate::shape::{Aabb, MeshSolid, Shape, plate_frame};
 
 /// A rigid motion from a solid's rest frame to the world: `p ↦ rotation · p + translation`.
+/// The default is the rest pose.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Pose {
     /// Unit rotation quaternion.
@@ -77,6 +78,12 @@ impl Pose {
     /// Whether this is exactly the rest pose.
     pub fn is_identity(&self) -> bool {
         self.rotation == Quat::IDENTITY && self.translation == Vec3::ZERO
+    }
+}
+
+impl Default for Pose {
+    fn default() -> Pose {
+        Pose::IDENTITY
     }
 }
 
@@ -332,12 +339,7 @@ fn farthest_corner(b: &Aabb, p: Vec3) -> f32 {
 /// Grows `out` by the eight corners of `b` moved by `pose`.
 fn grow_posed_box(out: &mut Aabb, b: &Aabb, pose: &Pose) {
     for i in 0..8 {
-        let corner = Vec3::new(
-            if i & 1 == 0 { b.min.x } else { b.max.x },
-            if i & 2 == 0 { b.min.y } else { b.max.y },
-            if i & 4 == 0 { b.min.z } else { b.max.z },
-        );
-        out.grow(pose.apply(corner));
+        out.grow(pose.apply(b.corner(i)));
     }
 }
 
@@ -397,8 +399,15 @@ impl Shape {
                     thickness,
                 }
             }
-            // Validation refuses motion on a mesh solid: its triangles stay where they are.
-            Shape::Mesh(_) => self.clone(),
+            // The triangles are shared, not copied: the posed mesh carries the pose, composed
+            // after the one it already has, and maps every query into the triangles' frame.
+            Shape::Mesh(ref m) => Shape::Mesh(MeshSolid {
+                pose: Pose {
+                    rotation: pose.rotation * m.pose.rotation,
+                    translation: pose.apply(m.pose.translation),
+                },
+                ..m.clone()
+            }),
         }
     }
 }
@@ -581,6 +590,41 @@ mod tests {
             }
         }
         assert_eq!(s.shape.posed(&Pose::IDENTITY), s.shape);
+    }
+
+    #[test]
+    fn a_posed_mesh_shares_its_triangles_and_keeps_the_distance_of_the_rest_mesh() {
+        let (v, f) = crate::trimesh::cube(Vec3::new(0.2, 0.0, 0.1), 0.3, Vec3::new(10.0, 0.0, 0.0));
+        let mesh = crate::TriMesh::new(std::path::Path::new("cube"), v, f).expect("closed");
+        let rest = Shape::Mesh(MeshSolid::from_geometry("cube", mesh));
+        let s = solid(SLIDER);
+        let (a, b) = (s.pose_at(0.7), s.pose_at(2.2));
+        let posed = rest.posed(&a);
+        let (Shape::Mesh(r), Shape::Mesh(m)) = (&rest, &posed) else {
+            panic!("a posed mesh stays a mesh");
+        };
+        let (Some(rg), Some(mg)) = (&r.geometry, &m.geometry) else {
+            panic!("loaded");
+        };
+        assert!(std::sync::Arc::ptr_eq(rg, mg), "the triangles are shared");
+        let bounds = posed.bounds().expect("bounded");
+        for p in rg.positions() {
+            assert!(bounds.contains(a.apply(*p)));
+        }
+        // Posed twice: the second pose after the first.
+        let twice = posed.posed(&b);
+        for i in 0..64 {
+            let f = i as f32;
+            let p = Vec3::new((f * 0.37).sin(), (f * 0.71).cos(), (f * 1.3).sin()) * 0.6;
+            let want = posed_signed_distance(&rest, &a, p);
+            assert!((posed.signed_distance(p) - want).abs() < 1e-5, "{p}");
+            let n = posed.normal(p, 1e-4);
+            let want_n = a.apply_vector(rest.normal(a.inverse_apply(p), 1e-4));
+            assert!(close(n, want_n, 1e-5), "{p}: {n} vs {want_n}");
+            let q = b.apply(a.apply(p));
+            assert!((twice.signed_distance(q) - rest.signed_distance(p)).abs() < 1e-5);
+        }
+        assert_eq!(rest.posed(&Pose::IDENTITY), rest);
     }
 
     #[test]

@@ -8,6 +8,7 @@ use std::sync::Arc;
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
+use crate::motion::Pose;
 use crate::trimesh::TriMesh;
 
 /// An axis-aligned box given by its corners (metres).
@@ -53,6 +54,15 @@ impl Aabb {
     /// Whether `p` lies inside or on the box.
     pub fn contains(&self, p: Vec3) -> bool {
         p.cmpge(self.min).all() && p.cmple(self.max).all()
+    }
+
+    /// Corner `i` (0..8, bit k set: the max side on axis k).
+    pub fn corner(&self, i: u32) -> Vec3 {
+        Vec3::new(
+            if i & 1 == 0 { self.min.x } else { self.max.x },
+            if i & 2 == 0 { self.min.y } else { self.max.y },
+            if i & 4 == 0 { self.min.z } else { self.max.z },
+        )
     }
 
     /// Whether the box has positive extent on every axis.
@@ -102,6 +112,11 @@ pub struct MeshSolid {
     /// empty).
     #[serde(skip)]
     pub geometry: Option<Arc<TriMesh>>,
+    /// Where the geometry is in the world: the identity for the shape as written, a moving
+    /// solid's pose once [`Shape::posed`] has placed it. The triangles stay in the file's
+    /// (transformed) frame and are shared; every query maps the point into that frame.
+    #[serde(skip)]
+    pub pose: Pose,
 }
 
 fn one() -> f32 {
@@ -118,24 +133,101 @@ impl MeshSolid {
             translate: Vec3::ZERO,
             smooth: false,
             geometry: Some(Arc::new(mesh)),
+            pose: Pose::IDENTITY,
         }
+    }
+
+    /// `p` in the geometry's own frame.
+    #[inline]
+    fn local(&self, p: Vec3) -> Vec3 {
+        if self.pose.is_identity() {
+            p
+        } else {
+            self.pose.inverse_apply(p)
+        }
+    }
+
+    /// A direction of the geometry's own frame in the world.
+    #[inline]
+    fn world_vector(&self, v: Vec3) -> Vec3 {
+        if self.pose.is_identity() {
+            v
+        } else {
+            self.pose.apply_vector(v)
+        }
+    }
+
+    /// Signed distance in metres from the world point `p`, negative inside (infinite while the
+    /// geometry is not loaded).
+    pub fn signed_distance(&self, p: Vec3) -> f32 {
+        self.geometry
+            .as_ref()
+            .map_or(f32::INFINITY, |g| g.signed_distance(self.local(p)))
+    }
+
+    /// Signed distance and outward unit normal (world frame) of the nearest surface point to the
+    /// world point `p`, if the surface lies within `radius` metres
+    /// ([`TriMesh::distance_and_normal`] in the geometry's frame, the normal turned back).
+    pub fn distance_and_normal(&self, p: Vec3, radius: f32) -> Option<(f32, Vec3)> {
+        let (d, n) = self
+            .geometry
+            .as_ref()?
+            .distance_and_normal(self.local(p), radius)?;
+        Some((d, self.world_vector(n)))
+    }
+
+    /// The flat and smooth unit normals (world frame) at the surface point `p`
+    /// ([`TriMesh::normals_at`] in the geometry's frame).
+    pub fn normals_at(&self, p: Vec3) -> Option<(Vec3, Vec3)> {
+        let (ng, ns) = self.geometry.as_ref()?.normals_at(self.local(p));
+        Some((self.world_vector(ng), self.world_vector(ns)))
+    }
+
+    /// A world box holding the posed geometry: the geometry's own bounds, their eight corners
+    /// moved by the pose.
+    pub fn bounds(&self) -> Aabb {
+        let Some(g) = self.geometry.as_ref() else {
+            return Aabb::new(self.translate, self.translate);
+        };
+        let b = g.bounds();
+        if self.pose.is_identity() {
+            return b;
+        }
+        let mut out = Aabb::empty();
+        for i in 0..8 {
+            out.grow(self.pose.apply(b.corner(i)));
+        }
+        out
+    }
+
+    /// The vertex positions in the world (the geometry's own, moved by the pose); empty while
+    /// the geometry is not loaded.
+    pub fn world_positions(&self) -> Vec<Vec3> {
+        self.geometry.as_ref().map_or(Vec::new(), |g| {
+            g.positions().iter().map(|&p| self.pose.apply(p)).collect()
+        })
     }
 }
 
 impl std::fmt::Debug for MeshSolid {
-    /// The file and transform, and the geometry's size (not its triangles).
+    /// The file and transform, the pose when posed, and the geometry's size (not its triangles).
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("MeshSolid")
-            .field("path", &self.path)
+        let mut d = f.debug_struct("MeshSolid");
+        d.field("path", &self.path)
             .field("scale", &self.scale)
             .field("rotate", &self.rotate)
             .field("translate", &self.translate)
-            .field("smooth", &self.smooth)
-            .field(
-                "triangles",
-                &self.geometry.as_ref().map(|g| g.triangles().len()),
-            )
-            .finish()
+            .field("smooth", &self.smooth);
+        // Only a posed mesh shows its pose: a scene's text (which fingerprints render
+        // checkpoints) stays as it was for the shapes as written.
+        if !self.pose.is_identity() {
+            d.field("pose", &self.pose);
+        }
+        d.field(
+            "triangles",
+            &self.geometry.as_ref().map(|g| g.triangles().len()),
+        )
+        .finish()
     }
 }
 
@@ -148,6 +240,7 @@ impl PartialEq for MeshSolid {
             && self.rotate == other.rotate
             && self.translate == other.translate
             && self.smooth == other.smooth
+            && self.pose == other.pose
     }
 }
 
@@ -231,14 +324,13 @@ impl Shape {
                 let q = local.abs() - half;
                 q.max(Vec3::ZERO).length() + q.max_element().min(0.0)
             }
-            Shape::Mesh(ref m) => m
-                .geometry
-                .as_ref()
-                .map_or(f32::INFINITY, |g| g.signed_distance(p)),
+            Shape::Mesh(ref m) => m.signed_distance(p),
         }
     }
 
-    /// The loaded triangles of a mesh solid (`None` for the analytic shapes and an unloaded mesh).
+    /// The loaded triangles of a mesh solid (`None` for the analytic shapes and an unloaded mesh),
+    /// in the geometry's own frame: a posed mesh ([`MeshSolid::pose`]) is queried through
+    /// [`MeshSolid`]'s methods, which map the point.
     pub fn trimesh(&self) -> Option<&TriMesh> {
         match self {
             Shape::Mesh(m) => m.geometry.as_deref(),
@@ -253,9 +345,7 @@ impl Shape {
             Shape::HalfSpace { normal, .. } => return normal.normalize_or_zero(),
             Shape::Mesh(m) => {
                 return m
-                    .geometry
-                    .as_ref()
-                    .and_then(|g| g.distance_and_normal(p, f32::INFINITY))
+                    .distance_and_normal(p, f32::INFINITY)
                     .map_or(Vec3::ZERO, |(_, n)| n);
             }
             _ => {}
@@ -302,11 +392,7 @@ impl Shape {
                     max: center + ext,
                 })
             }
-            Shape::Mesh(ref m) => Some(
-                m.geometry
-                    .as_ref()
-                    .map_or(Aabb::new(m.translate, m.translate), |g| g.bounds()),
-            ),
+            Shape::Mesh(ref m) => Some(m.bounds()),
         }
     }
 

@@ -851,13 +851,6 @@ fn check_motion(c: &mut Checker, path: &str, s: &Solid) {
     if let Some(p) = s.pivot {
         c.vec(&k("pivot"), p);
     }
-    if matches!(s.shape, crate::Shape::Mesh(_)) && s.has_motion() {
-        c.fail(
-            k(if s.spin.is_some() { "spin" } else { "motion" }),
-            "{ .. }",
-            "a mesh solid cannot move yet: only analytic shapes take motion or spin",
-        );
-    }
     if let Some(spin) = &s.spin {
         if !s.motion.is_empty() {
             c.fail(

@@ -333,19 +333,13 @@ fn mesh_anisotropic_defaults_on_and_takes_a_bool() {
 }
 
 #[test]
-fn a_mesh_solid_cannot_move() {
+fn a_mesh_solid_may_move() {
     let text = format!(
         "{BASE}\n[[solids]]\nshape = {{ kind = \"mesh\", path = \"knot.obj\" }}\n\
          spin = {{ axis = [0, 1, 0], degrees_per_second = 10 }}\n"
     );
     let p = problems(&text);
-    assert!(
-        p.iter().any(|m| m.contains(
-            "solids[0].spin = { .. }: a mesh solid cannot move yet: only analytic shapes take \
-             motion or spin"
-        )),
-        "{p:?}"
-    );
+    assert!(!p.iter().any(|m| m.contains("solids[0].spin")), "{p:?}");
 }
 
 #[test]

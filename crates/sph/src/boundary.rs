@@ -208,11 +208,7 @@ impl HalfSpaceLattice {
 
 /// Corner `c` (0..8, bit k set: the max side on axis k) of box `b`.
 pub(crate) fn box_corner(b: &Aabb, c: u32) -> Vec3 {
-    Vec3::new(
-        if c & 1 == 0 { b.min.x } else { b.max.x },
-        if c & 2 == 0 { b.min.y } else { b.max.y },
-        if c & 4 == 0 { b.min.z } else { b.max.z },
-    )
+    b.corner(c)
 }
 
 /// The lattice lining a sphere or capsule: its anchor and index bounds (inclusive).
@@ -231,8 +227,8 @@ fn round_lattice(shape: &Shape, s: f32) -> Option<(Vec3, IVec3, IVec3)> {
 /// How deep `p` lies inside `shape` (negative outside): minus the signed distance, found without
 /// a search of a mesh's triangles when `p` lies outside its bounds.
 fn depth_inside(shape: &Shape, p: Vec3) -> f32 {
-    match shape.trimesh() {
-        Some(m) if !m.bounds().contains(p) => -m.bounds().signed_distance(p),
+    match shape {
+        Shape::Mesh(m) if !m.bounds().contains(p) => -m.bounds().signed_distance(p),
         _ => -shape.signed_distance(p),
     }
 }

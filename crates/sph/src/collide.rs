@@ -91,6 +91,16 @@ pub(crate) fn collide_moving_solid(
     };
     let world = Vec3::from(*x);
     let p = pose.inverse_apply(world);
+    if let Some(mesh) = c.shape.trimesh() {
+        // The rest mesh's nearest point within reach, in the rest frame, turned back.
+        if let Some((d, n)) = mesh.distance_and_normal(p, c.reach)
+            && d < 0.0
+        {
+            let n = Vec3A::from(pose.apply_vector(n));
+            moving_contact(x, v, n, -d, Vec3A::from(wall(world)), mu, dt);
+        }
+        return;
+    }
     let d = c.shape.signed_distance(p);
     if d < 0.0 {
         let n = Vec3A::from(pose.apply_vector(c.shape.normal(p, eps)));

@@ -42,7 +42,7 @@ pub fn problems(scene: &Scene) -> Vec<Problem> {
             key: format!("solids[{i}].{key}"),
             message: format!(
                 "a moving {kind} is not simulated (thin plates and half-spaces stay where the \
-                 scene puts them): use a box, sphere or capsule, or remove the motion"
+                 scene puts them): use a box, sphere, capsule or mesh, or remove the motion"
             ),
         });
     }

@@ -1,10 +1,14 @@
 //! Solids on scripted paths in the solver: a plunger dipping into liquid and back, a paddle's
-//! work against the energy it gives the liquid, a spinning stirrer, and checkpoints taken in
-//! the middle of a motion.
+//! work against the energy it gives the liquid, a spinning stirrer (a box, and the same box as
+//! a triangle mesh), a triangulated sphere dragged through liquid, and checkpoints taken in the
+//! middle of a motion.
 mod common;
 
+use std::path::Path;
+
 use glam::Vec3;
-use liquidsim_scene::{Scene, populate};
+use liquidsim_scene::trimesh::{cube, icosphere};
+use liquidsim_scene::{MeshSolid, Scene, Shape, TriMesh, populate};
 use liquidsim_sph::Solver;
 
 /// Spacing of every scene here, metres.
@@ -159,6 +163,26 @@ spin = {{ axis = [0, 1, 0], center = [0.08, 0, 0.08], degrees_per_second = {degr
     )
 }
 
+/// A closed triangle mesh (from one of `scene::trimesh`'s generators) as a mesh solid.
+fn mesh_solid(name: &str, (v, f): (Vec<Vec3>, Vec<[u32; 3]>)) -> Shape {
+    let m = TriMesh::new(Path::new(name), v, f).expect("closed mesh");
+    Shape::Mesh(MeshSolid::from_geometry(name, m))
+}
+
+/// The box from `min` to `max` as twelve triangles (the unit cube stretched).
+fn mesh_box(min: Vec3, max: Vec3) -> Shape {
+    let (v, f) = cube(Vec3::splat(0.5), 1.0, Vec3::ZERO);
+    let v = v.into_iter().map(|p| min + p * (max - min)).collect();
+    mesh_solid("box", (v, f))
+}
+
+/// [`stirrer_scene`] with the stirrer a triangle mesh of the same box.
+fn mesh_stirrer_scene(degrees_per_second: f64) -> Scene {
+    let mut scene = stirrer_scene(degrees_per_second);
+    scene.solids[0].shape = mesh_box(Vec3::new(0.045, 0.01, 0.07), Vec3::new(0.115, 0.1, 0.09));
+    scene
+}
+
 /// Angular momentum of the liquid about the vertical axis through the pool's centre (kg m²/s).
 fn angular_momentum(s: &Solver) -> f64 {
     let f = s.frame();
@@ -194,10 +218,12 @@ fn around_solids(scene: &Scene) -> Solver {
     Solver::from_frame(scene, &frame).expect("solver")
 }
 
-#[test]
-fn a_spinning_stirrer_spins_the_liquid_up_its_way() {
+/// Spins the stirrer of `stirrer(degrees per second)` one way and the other for half a second:
+/// the liquid's angular momentum per frame (times the sense) for each.
+fn spin_up(stirrer: impl Fn(f64) -> Scene) -> Vec<Vec<f64>> {
+    let mut out = Vec::new();
     for sign in [1.0, -1.0] {
-        let scene = stirrer_scene(360.0 * sign);
+        let scene = stirrer(360.0 * sign);
         let mut s = around_solids(&scene);
         let mut l = Vec::new();
         for _ in 0..10 {
@@ -220,17 +246,40 @@ fn a_spinning_stirrer_spins_the_liquid_up_its_way() {
             l.iter().map(|x| format!("{x:.2e}")).collect::<Vec<_>>(),
             100.0 * l[9] / rigid
         );
-        // The stirrer's sense from the first frame on, and growing (the square pool's corners
-        // make it uneven).
+        // The stirrer's sense from the first frame on, and growing.
         assert!(l.iter().all(|&x| x > 0.0), "{l:?}");
-        assert!(late > 1.4 * early && l[9] > 2.0 * l[0], "{l:?}");
+        assert!(late > early && l[9] > 2.0 * l[0], "{l:?}");
+        out.push(l);
     }
+    out
 }
 
 #[test]
-fn a_run_resumed_in_the_middle_of_a_motion_is_the_same_bytes() {
-    let scene = stirrer_scene(180.0);
-    let mut a = around_solids(&scene);
+fn a_spinning_stirrer_box_or_mesh_spins_the_liquid_up_its_way_alike() {
+    let analytic = spin_up(stirrer_scene);
+    for l in &analytic {
+        // The analytic box keeps accelerating it (the square pool's corners make it uneven).
+        let early = l[..5].iter().sum::<f64>() / 5.0;
+        let late = l[5..].iter().sum::<f64>() / 5.0;
+        assert!(late > 1.4 * early, "{l:?}");
+    }
+    let mesh = spin_up(mesh_stirrer_scene);
+    for (m, a) in mesh.iter().zip(&analytic) {
+        // The mesh's lining is not the box's lattice (it follows the faces in blocks), so the
+        // drag differs somewhat: 22 % and 24 % apart at 0.5 s, the mesh ahead early on.
+        let gap = (m[9] - a[9]).abs() / a[9];
+        eprintln!(
+            "mesh vs analytic stirrer at 0.5 s: {:.3e} vs {:.3e} kg m²/s",
+            m[9], a[9]
+        );
+        assert!(gap < 0.35, "{gap}");
+    }
+}
+
+/// Runs `scene` 237 steps straight, and 100 steps from a checkpoint taken at step 137: the two
+/// end states and boundaries must be the same bytes.
+fn resumes_to_the_same_bytes(scene: &Scene) {
+    let mut a = around_solids(scene);
     for _ in 0..137 {
         a.step().expect("step");
     }
@@ -238,12 +287,81 @@ fn a_run_resumed_in_the_middle_of_a_motion_is_the_same_bytes() {
     for _ in 0..100 {
         a.step().expect("step");
     }
-    let mut b = Solver::from_state_bytes(&scene, &saved).expect("resume");
+    let mut b = Solver::from_state_bytes(scene, &saved).expect("resume");
     for _ in 0..100 {
         b.step().expect("step");
     }
     assert_eq!(a.state_bytes(), b.state_bytes());
     assert_eq!(a.boundary_positions(), b.boundary_positions());
+}
+
+#[test]
+fn a_run_resumed_in_the_middle_of_a_motion_is_the_same_bytes() {
+    resumes_to_the_same_bytes(&stirrer_scene(180.0));
+}
+
+#[test]
+fn a_run_resumed_in_the_middle_of_a_mesh_solid_motion_is_the_same_bytes() {
+    resumes_to_the_same_bytes(&mesh_stirrer_scene(180.0));
+}
+
+/// A pool 0.3 × 0.08 × 0.08 m, water 6 cm deep, and a ball of radius 2.5 cm (`shape`, centred
+/// at (0.07, 0.04, 0.04)) dragged 0.16 m along x through it over 0.4 s.
+fn dragged_ball_scene(shape: Shape) -> Scene {
+    let mut scene = water_scene(
+        "fps = 50\ndomain = { min = [0, 0, 0], max = [0.3, 0.12, 0.08] }",
+        r#"{ kind = "box", min = [0, 0, 0], max = [0.3, 0.06, 0.08] }"#,
+        r#"
+[[solids]]
+shape = { kind = "sphere", center = [0.07, 0.04, 0.04], radius = 0.025 }
+motion = [
+    { t = 0.0 },
+    { t = 0.4, translate = [0.16, 0, 0] },
+]
+"#,
+    );
+    scene.solids[0].shape = shape;
+    scene.solids[0].pivot = Some(Vec3::new(0.07, 0.04, 0.04));
+    scene
+}
+
+/// Drags the ball of `scene` through the pool; the shift of the liquid's centre along x from
+/// the start (metres), and the deepest any particle was inside the ball at its pose (metres).
+fn drag(scene: &Scene) -> (f64, f32) {
+    let mut s = around_solids(scene);
+    let centre = |s: &Solver| {
+        let f = s.frame();
+        f.positions.iter().map(|p| p.x as f64).sum::<f64>() / f.positions.len() as f64
+    };
+    let x0 = centre(&s);
+    let mut deepest = 0f32;
+    while s.time() < 0.4 - 1e-9 {
+        s.advance_frame().expect("step");
+        let shape = scene.solids[0].shape_at(s.time());
+        for p in &s.frame().positions {
+            deepest = deepest.max(-shape.signed_distance(*p));
+        }
+    }
+    (centre(&s) - x0, deepest)
+}
+
+#[test]
+fn no_particle_gets_inside_a_triangulated_ball_dragged_through_the_liquid() {
+    let centre = Vec3::new(0.07, 0.04, 0.04);
+    // 1280 triangles: the faces lie at most 0.4 mm inside the sphere.
+    let (shift, deepest) = drag(&dragged_ball_scene(mesh_solid(
+        "ball",
+        icosphere(centre, 0.025, 3),
+    )));
+    eprintln!(
+        "dragged mesh ball: liquid centre moved {shift:.3e} m; deepest inside {deepest:.2e} m"
+    );
+    // The ball displaces liquid to the left as it goes right.
+    assert!(shift < -1e-3, "{shift}");
+    assert!(
+        deepest <= 1e-4,
+        "a particle {deepest} m inside the moving mesh"
+    );
 }
 
 #[test]

@@ -751,7 +751,17 @@ pub(super) fn shape_mesh(shape: &Shape, scene: &Scene) -> Option<PlyMesh> {
         }
         Shape::Sphere { center, radius } => Some(capsule(center, center, radius)),
         Shape::Capsule { a, b, radius } => Some(capsule(a, b, radius)),
-        Shape::Mesh(ref m) => m.geometry.as_deref().map(|g| solid_mesh(g, m.smooth)),
+        Shape::Mesh(ref m) => m.geometry.as_deref().map(|g| {
+            let mut out = solid_mesh(g, m.smooth);
+            // A moving solid's triangles at its pose (the identity leaves them as they are).
+            if !m.pose.is_identity() {
+                out.positions.iter_mut().for_each(|p| *p = m.pose.apply(*p));
+                out.normals
+                    .iter_mut()
+                    .for_each(|n| *n = m.pose.apply_vector(*n));
+            }
+            out
+        }),
     }
 }
 
