@@ -14,29 +14,38 @@ N_MAJOR, N_MINOR = 48, 20
 TILT = 30.0
 
 
+def torus(big, small, tilt, n_major=N_MAJOR, n_minor=N_MINOR):
+    """The vertices (x, y, z) and triangles (0-based, wound outwards) of the torus above."""
+    c, s = math.cos(math.radians(tilt)), math.sin(math.radians(tilt))
+    verts = []
+    for i in range(n_major):
+        u = 2 * math.pi * i / n_major
+        for j in range(n_minor):
+            v = 2 * math.pi * j / n_minor
+            x = (big + small * math.cos(v)) * math.cos(u)
+            y = small * math.sin(v)
+            z = (big + small * math.cos(v)) * math.sin(u)
+            y, z = c * y - s * z, s * y + c * z
+            verts.append((x, y, z))
+    index = lambda i, j: (i % n_major) * n_minor + (j % n_minor)
+    faces = []
+    for i in range(n_major):
+        for j in range(n_minor):
+            a, b = index(i, j), index(i + 1, j)
+            cc, d = index(i + 1, j + 1), index(i, j + 1)
+            faces += [(a, d, cc), (a, cc, b)]
+    return verts, faces
+
+
 def main() -> None:
     out = sys.argv[1] if len(sys.argv) > 1 else "scenes/torus.obj"
-    c, s = math.cos(math.radians(TILT)), math.sin(math.radians(TILT))
+    verts, faces = torus(R, r, TILT)
     lines = [
         f"# torus R = {R} m, r = {r} m, {N_MAJOR} x {N_MINOR} vertices, tilted {TILT} deg about x",
         "# written by tools/make_torus_obj.py",
     ]
-    for i in range(N_MAJOR):
-        u = 2 * math.pi * i / N_MAJOR
-        for j in range(N_MINOR):
-            v = 2 * math.pi * j / N_MINOR
-            x = (R + r * math.cos(v)) * math.cos(u)
-            y = r * math.sin(v)
-            z = (R + r * math.cos(v)) * math.sin(u)
-            y, z = c * y - s * z, s * y + c * z
-            lines.append(f"v {x:.6f} {y:.6f} {z:.6f}")
-    index = lambda i, j: (i % N_MAJOR) * N_MINOR + (j % N_MINOR) + 1
-    for i in range(N_MAJOR):
-        for j in range(N_MINOR):
-            a, b = index(i, j), index(i + 1, j)
-            cc, d = index(i + 1, j + 1), index(i, j + 1)
-            lines.append(f"f {a} {d} {cc}")
-            lines.append(f"f {a} {cc} {b}")
+    lines += [f"v {x:.6f} {y:.6f} {z:.6f}" for x, y, z in verts]
+    lines += [f"f {a + 1} {b + 1} {c + 1}" for a, b, c in faces]
     with open(out, "w") as f:
         f.write("\n".join(lines) + "\n")
 

@@ -413,7 +413,8 @@ pub struct Solid {
     #[serde(default = "yes")]
     pub visible: bool,
     /// Scripted path: keyframes `{ t, translate, rotate }` of the pose relative to the rest
-    /// pose `shape` (see [`crate::motion`]). Default: none, the solid stays at rest.
+    /// pose `shape` (see [`crate::motion`]), for a box, sphere, capsule or mesh (the solver
+    /// refuses a moving plate or half-space). Default: none, the solid stays at rest.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub motion: Vec<Keyframe>,
     /// Constant rotation `{ axis, center, degrees_per_second }` from the rest pose at t = 0;

@@ -2,8 +2,10 @@
 //!
 //! `cargo run --release -p liquidsim-sph --example mesh_solid_cost -- lining` builds the
 //! boundary of a 100 k-triangle torus (R = 10 cm, r = 4 cm, s = 5 mm) and prints the time;
-//! `... -- step sphere|mesh N` takes N steps of water dropped on a sphere of radius 6.5 cm, as
-//! the analytic sphere or as a 5 120-triangle icosphere, for instruction counts under
+//! `... -- step sphere|mesh|mesh-spin|sphere-spin N` takes N steps of water dropped on a sphere
+//! of radius 6.5 cm, as the analytic sphere or as a 5 120-triangle icosphere, still or spinning
+//! at 90°/s about the vertical through its centre (a moving solid: boundary re-posed and
+//! collisions in the rest frame each step), for instruction counts under
 //! `valgrind --tool=callgrind` (run N = 0 too and subtract: the steps' own cost).
 use std::path::Path;
 use std::time::Instant;
@@ -62,8 +64,15 @@ shape = { kind = "sphere", center = [0, 0.1, 0], radius = 0.01 }
 
 fn step(kind: &str, n: usize) {
     let mut s = scene(include_str!("sphere_drop.toml"));
-    if kind == "mesh" {
+    if kind.starts_with("mesh") {
         s.solids[0].shape = mesh("ico", icosphere(Vec3::new(0.0, 0.065, 0.0), 0.065, 4));
+    }
+    if kind.ends_with("-spin") {
+        s.solids[0].spin = Some(liquidsim_scene::Spin {
+            axis: Vec3::Y,
+            center: Some(Vec3::new(0.0, 0.065, 0.0)),
+            degrees_per_second: 90.0,
+        });
     }
     let mut solver = match Solver::new(&s) {
         Ok(s) => s,
