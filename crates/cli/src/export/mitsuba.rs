@@ -967,4 +967,47 @@ spin = { axis = [0, 1, 0], degrees_per_second = 90 }
         let x_image = Vec3::new(nums[0], nums[4], nums[8]);
         assert!((x_image - Vec3::new(0.0, 0.0, -0.5)).length() < 1e-5, "{m}");
     }
+
+    #[test]
+    fn a_moving_mesh_solid_is_written_with_its_triangles_at_the_pose() {
+        let text = r#"
+[simulation]
+domain = { min = [-1.0, -1.0, -1.0], max = [1.0, 1.0, 1.0] }
+[[fluids]]
+name = "water"
+spacing = 0.05
+[[solids]]
+shape = { kind = "sphere", center = [0.0, 0.25, 0.0], radius = 0.125 }
+boundary_particles = false
+spin = { axis = [0, 1, 0], center = [0.0, 0.0, 0.0], degrees_per_second = 90 }
+"#;
+        let mut scene = liquidsim_scene::parse_scene(text, Path::new("m.toml")).unwrap();
+        let (v, f) = liquidsim_scene::trimesh::cube(Vec3::new(0.5, 0.0, 0.0), 0.2, Vec3::ZERO);
+        let mesh = liquidsim_scene::TriMesh::new(Path::new("cube"), v, f).unwrap();
+        scene.solids[0].shape = Shape::Mesh(liquidsim_scene::MeshSolid::from_geometry(
+            "cube",
+            mesh.clone(),
+        ));
+        // A quarter turn about y through the origin (t = 1 s) takes x to -z.
+        let pose = scene.solids[0].pose_at(1.0);
+        let ply = shape_mesh(&scene.solids[0].shape_at(1.0), &scene).unwrap();
+        assert_eq!(ply.positions.len(), 3 * mesh.triangles().len());
+        for (k, t) in mesh.triangles().iter().enumerate() {
+            for (c, &v) in t.iter().enumerate() {
+                let want = pose.apply(mesh.positions()[v as usize]);
+                assert!((ply.positions[3 * k + c] - want).length() < 1e-6);
+            }
+            let n = pose.apply_vector(mesh.face_normal(k as u32));
+            assert!((ply.normals[3 * k] - n).length() < 1e-6);
+        }
+        let centre = ply.positions.iter().copied().sum::<Vec3>() / ply.positions.len() as f32;
+        assert!(
+            (centre - Vec3::new(0.0, 0.0, -0.5)).length() < 1e-5,
+            "{centre}"
+        );
+        // At rest (t = 0) the triangles are the file's, bit for bit.
+        let rest = shape_mesh(&scene.solids[0].shape_at(0.0), &scene).unwrap();
+        let flat = shape_mesh(&scene.solids[0].shape, &scene).unwrap();
+        assert_eq!(rest.positions, flat.positions);
+    }
 }
