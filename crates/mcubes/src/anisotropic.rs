@@ -18,7 +18,11 @@
 //! half the weighted mean of the neighbours' own steps, `x̄_i = x_i + d_i − ½ ⟨d⟩_i`: a particle that
 //! sticks out of its neighbours moves back among them, while the step every particle of a free
 //! surface takes inwards (its neighbourhood is one-sided) is partly cancelled, so the surface keeps
-//! most of its volume (the iso level's factor [`ISO_FACTOR`] keeps the rest).
+//! most of its volume (the iso level's factor [`ISO_FACTOR`] keeps the rest). On a curved surface
+//! the flattened kernels' rims stand out of it; the centre moves in along the kernel's short axis
+//! by the sag ([`SAG`]), from a curvature estimated from how the neighbours' normals turn. Near
+//! another fluid the covariance and the step turn towards the round kernel and no step
+//! ([`INTERFACE_ROUNDING`]), so two fluids meet in one interface.
 
 use glam::{DMat3, DVec3};
 use rayon::prelude::*;
@@ -37,10 +41,10 @@ const MAX_STRETCH: f64 = 2.0;
 /// Shortest semi-axis in kernel radii.
 const MIN_STRETCH: f64 = 0.1;
 /// Bound on how far (in kernel radii) an ellipsoid reaches from its particle: the centre moves by
-/// at most λ (1 + DEBIAS) R (a weighted mean of offsets shorter than R, less half of such steps),
-/// and the support extends MAX_STRETCH R beyond it.
+/// at most λ (1 + DEBIAS) R (a weighted mean of offsets shorter than R, less half of such steps)
+/// and [`MAX_SAG`] R for its rim's sag, and the support extends MAX_STRETCH R beyond it.
 pub(crate) const MAX_REACH: f32 = 3.5;
-const _: () = assert!(LAMBDA * (1.0 + DEBIAS) + MAX_STRETCH <= MAX_REACH as f64);
+const _: () = assert!(LAMBDA * (1.0 + DEBIAS) + MAX_SAG + MAX_STRETCH <= MAX_REACH as f64);
 /// Weight λ of the neighbourhood mean in the centre's step.
 const LAMBDA: f64 = 0.65;
 /// The exponent P on the ratios of the smoothed covariance's eigenvalues: the half-ball
@@ -49,12 +53,33 @@ const LAMBDA: f64 = 0.65;
 /// to P they flatten to [`K_R`] on the surface and most of the way beneath it (measured on the
 /// settled pool, `docs/surface.md` §8).
 const FLATTENING: f64 = 2.75;
+/// A curvature is estimated only where the neighbours' planar weights give at least this much
+/// tangential spread (Σ w f_j |e_t|² / Σ w, in R²): about 0.2 under a flat surface.
+const CURVATURE_FLOOR: f64 = 0.02;
+/// `|C − I/3|²` of a unit-trace covariance from which its planar weight ramps up, and where it is
+/// whole (the half ball under a flat surface: about 0.06).
+const PLANAR_RAMP: [f64; 2] = [0.004, 0.014];
+/// The centre moves in along the kernel's short axis by `SAG κ (s_max² − s_min²) R²` (κ the
+/// surface's curvature): a flattened kernel lies along its particle's tangent plane, and on a
+/// convex surface its rim stands out of the surface by about κ t² / 2 at a distance t along it,
+/// more the longer the rim reaches beyond the short axis. Measured on jittered spheres of radius
+/// 10 s (`docs/surface.md` §8).
+const SAG: f64 = 0.03;
+/// Largest inward (or outward) move of a centre for its rim's sag, in kernel radii.
+const MAX_SAG: f64 = 0.5;
+/// A particle whose neighbours of other fluids hold a share `m` of its neighbour weights has
+/// its covariance moved towards the round one by `min(INTERFACE_ROUNDING · m, 1)`, and its step
+/// shortened alike: two fluids that repel each other leave a gap of up to 1.5 spacings between
+/// their layers, which the flattened kernels of either side do not bridge (the two would meet in
+/// short dashes of interface with air between them); a particle right at the interface has about
+/// 5 % of its weights in the other fluid, the layer under it none.
+const INTERFACE_ROUNDING: f64 = 20.0;
 /// Fraction of the neighbours' mean step taken back from each centre.
 const DEBIAS: f64 = 0.5;
 /// The anisotropic field is compared against `ISO_FACTOR · iso`: the smoothed centres of a free
 /// surface still sit inside the particles they replace, and this factor (measured on a jittered
 /// sphere of 100 000 particles) puts the surface back where the isotropic field has it.
-pub(crate) const ISO_FACTOR: f32 = 0.6;
+pub(crate) const ISO_FACTOR: f32 = 0.55;
 /// One particle's ellipsoidal kernel in grid units.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Ellipsoid {
@@ -108,6 +133,7 @@ impl Shape {
 #[derive(Clone, Copy)]
 struct Grid<'a> {
     splats: &'a [Splat],
+    fluid: &'a [u16],
     cells: &'a [(u64, u32, u32)],
     index: &'a KeyMap<u32>,
     rc: f32,
@@ -143,7 +169,7 @@ impl Grid<'_> {
 
 /// The covariance of particle `k`'s neighbourhood scaled to unit trace (`None` with too few
 /// neighbours) and its step towards the neighbourhood mean (grid units).
-fn shape_of(grid: Grid, k: usize, near: &[u32]) -> (Option<DMat3>, DVec3) {
+fn shape_of(grid: Grid, k: usize, near: &[u32]) -> (Option<DMat3>, DVec3, (DVec3, f64), f64) {
     let splats = grid.splats;
     let u = splats[k].u;
     // Weighted sums of offsets from the particle itself (small numbers, no cancellation).
@@ -151,7 +177,12 @@ fn shape_of(grid: Grid, k: usize, near: &[u32]) -> (Option<DMat3>, DVec3) {
     let mut sw = 0.0f64;
     let mut s1 = DVec3::ZERO;
     let mut sxx = [0.0f64; 6];
+    let mut other = 0.0f64;
+    let own = grid.fluid[k];
     grid.for_neighbours(k, near, |j, w| {
+        if grid.fluid[j] != own {
+            other += w;
+        }
         let v = splats[j].u;
         let d = DVec3::new(
             (v[0] - u[0]) as f64,
@@ -169,7 +200,7 @@ fn shape_of(grid: Grid, k: usize, near: &[u32]) -> (Option<DMat3>, DVec3) {
         sxx[5] += w * d.y * d.z;
     });
     if count <= MIN_NEIGHBOURS || sw <= 0.0 {
-        return (None, DVec3::ZERO);
+        return (None, DVec3::ZERO, (DVec3::ZERO, 0.0), 0.0);
     }
     let mean = s1 / sw;
     let cov = DMat3::from_cols(
@@ -178,23 +209,73 @@ fn shape_of(grid: Grid, k: usize, near: &[u32]) -> (Option<DMat3>, DVec3) {
         DVec3::new(sxx[4], sxx[5], sxx[2]) / sw,
     ) - DMat3::from_cols(mean * mean.x, mean * mean.y, mean * mean.z);
     let trace = cov.x_axis.x + cov.y_axis.y + cov.z_axis.z;
-    let scaled = (trace > 0.0).then(|| cov * (1.0 / trace));
-    (scaled, LAMBDA * mean)
+    // Near another fluid the kernel turns round (see [`INTERFACE_ROUNDING`]).
+    let beta = (INTERFACE_ROUNDING * other / sw).min(1.0);
+    let scaled = (trace > 0.0).then(|| round_by(cov * (1.0 / trace), beta));
+    let step = LAMBDA * mean * (1.0 - beta);
+    let planar = scaled.map_or((DVec3::ZERO, 0.0), |c| planar_normal(c, mean));
+    (scaled, step, planar, beta)
+}
+
+/// A unit-trace covariance moved towards the isotropic one by `beta` (0: unchanged, 1: round).
+fn round_by(cov: DMat3, beta: f64) -> DMat3 {
+    if beta > 0.0 {
+        cov * (1.0 - beta) + DMat3::IDENTITY * (beta / 3.0)
+    } else {
+        cov
+    }
+}
+
+/// The normal of a neighbourhood's (unit-trace) covariance, its least-variance axis, turned away
+/// from the neighbourhood's mean offset `inward` (so outwards at a free surface), scaled by how
+/// planar the neighbourhood is, and that weight: `(σ2 − σ3) / σ1`, 0 for a ball or a line and
+/// about 0.7 for the half ball under a flat surface, ramped down to 0 as the covariance nears the
+/// round one (`|C − I/3|²` below [`PLANAR_RAMP`]; a jittered bulk particle's is about 0.001), so
+/// that the bulk needs no eigen-solver.
+fn planar_normal(cov: DMat3, inward: DVec3) -> (DVec3, f64) {
+    let third = 1.0 / 3.0;
+    let (c0, c1, c2) = (cov.x_axis, cov.y_axis, cov.z_axis);
+    let off = c0.y * c0.y + c0.z * c0.z + c1.z * c1.z;
+    let dev = (c0.x - third).powi(2) + (c1.y - third).powi(2) + (c2.z - third).powi(2) + 2.0 * off;
+    let ramp = (dev - PLANAR_RAMP[0]) / (PLANAR_RAMP[1] - PLANAR_RAMP[0]);
+    if ramp.is_nan() || ramp <= 0.0 {
+        return (DVec3::ZERO, 0.0);
+    }
+    let (values, vectors) = symmetric_eigen(cov);
+    let mut order = [0usize, 1, 2];
+    order.sort_by(|&a, &b| values[b].total_cmp(&values[a]));
+    let (s1, s2, s3) = (values[order[0]], values[order[1]], values[order[2]]);
+    if s1.is_nan() || s1 <= 0.0 {
+        return (DVec3::ZERO, 0.0);
+    }
+    let n = vectors.col(order[2]);
+    let n = if n.dot(inward) > 0.0 { -n } else { n };
+    let f = ((s2 - s3) / s1).clamp(0.0, 1.0) * ramp.min(1.0);
+    (n * f, f)
 }
 
 /// The axes matrix `A = Q diag(s) Qᵀ` of a neighbourhood's covariance (det A = 1 unless a semi-axis
 /// is clamped to [`MIN_STRETCH`] or [`MAX_STRETCH`]).
+#[cfg(test)]
 fn stretch(cov: DMat3) -> DMat3 {
+    stretch_axes(cov).0
+}
+
+/// [`stretch`]'s `A`, with its shortest axis and `s_max² − s_min²`, how much further the
+/// ellipsoid reaches along its longest axis than along its shortest (squared, in kernel radii).
+fn stretch_axes(cov: DMat3) -> (DMat3, DVec3, f64) {
     let (values, vectors) = symmetric_eigen(cov);
     let top = values.max_element();
     if top.is_nan() || top <= 0.0 {
-        return DMat3::IDENTITY;
+        return (DMat3::IDENTITY, DVec3::ZERO, 0.0);
     }
     let clamped = values.map(|v| (v.max(0.0) / top).powf(FLATTENING).max(1.0 / K_R));
     let mean = (clamped.x * clamped.y * clamped.z).cbrt();
     let s = clamped.map(|v| (v / mean).clamp(MIN_STRETCH, MAX_STRETCH));
     let a = vectors * DMat3::from_diagonal(s) * vectors.transpose();
-    (a + a.transpose()) * 0.5
+    let short = (0..3).fold(0, |m, k| if s[k] < s[m] { k } else { m });
+    let spread = s.max_element().powi(2) - s.min_element().powi(2);
+    ((a + a.transpose()) * 0.5, vectors.col(short), spread)
 }
 
 /// Eigenvalues and eigenvectors (the columns) of a symmetric 3×3 matrix by cyclic Jacobi rotations:
@@ -274,6 +355,7 @@ fn per_cell<T: Send>(grid: Grid, f: &PerParticle<T>) -> Vec<T> {
 /// `x ↦ L x + t` in grid coordinates; `None` for a real particle.
 pub(crate) fn ellipsoids(
     splats: &[Splat],
+    fluid: &[u16],
     cells: &[(u64, u32, u32)],
     index: &KeyMap<u32>,
     rc: f32,
@@ -281,6 +363,7 @@ pub(crate) fn ellipsoids(
 ) -> (Vec<Ellipsoid>, f32, Vec<[f32; 6]>) {
     let grid = Grid {
         splats,
+        fluid,
         cells,
         index,
         rc,
@@ -294,41 +377,88 @@ pub(crate) fn ellipsoids(
             }
         }
     };
-    // Each particle's scaled covariance (`None` where it has too few neighbours) and step.
+    // Each particle's scaled covariance (`None` where it has too few neighbours), step and
+    // planar normal.
     let local = per_cell(grid, &|k, near| match ghost_of(k) {
-        Some(_) => (None, DVec3::ZERO),
+        Some(_) => (None, DVec3::ZERO, (DVec3::ZERO, 0.0), 0.0),
         None => shape_of(grid, k, near),
     });
+    let beta: Vec<f64> = (0..splats.len())
+        .map(|k| local[ghost_of(k).map_or(k, |g| g.0)].3)
+        .collect();
     let round: Vec<bool> = (0..splats.len())
         .map(|k| local[ghost_of(k).map_or(k, |g| g.0)].0.is_none())
         .collect();
     // A round particle counts as an isotropic covariance in its neighbours' means.
-    let mut local: Vec<(DMat3, DVec3)> = local
+    let mut local: Vec<(DMat3, DVec3, (DVec3, f64))> = local
         .into_iter()
-        .map(|(c, d)| (c.unwrap_or(DMat3::IDENTITY * (1.0 / 3.0)), d))
+        .map(|(c, d, g, _)| (c.unwrap_or(DMat3::IDENTITY * (1.0 / 3.0)), d, g))
         .collect();
-    mirror(&mut local);
-    // The axes from the neighbours' mean covariance; the step less part of their mean step.
+    for k in 0..local.len() {
+        if let Some((src, l, _)) = ghost_of(k) {
+            let (a, d, (g, f)) = local[src];
+            local[k] = (l * a * l.transpose(), l * d, (l * g, f));
+        }
+    }
+    // The axes from the neighbours' mean covariance; the step less part of their mean step, and
+    // moved in along the kernel's short axis by the sag of its rim on a curved surface.
     let mut shapes = per_cell(grid, &|k, near| {
         if ghost_of(k).is_some() {
             return (DMat3::IDENTITY, DVec3::ZERO);
         }
+        let u = splats[k].u;
         let (mut sw, mut sc, mut sd) = (0.0f64, DMat3::ZERO, DVec3::ZERO);
+        // Curvature sums: Σ w g_j·e, Σ w f_j e, Σ w f_j e eᵀ (e = x_j − x_k, f_j = |g_j|; the
+        // last as xx, yy, zz, xy, xz, yz).
+        let (mut gn, mut fe, mut fee) = (0.0f64, DVec3::ZERO, [0.0f64; 6]);
         grid.for_neighbours(k, near, |j, w| {
             sw += w;
             sc += local[j].0 * w;
             sd += w * local[j].1;
+            let (g, f) = local[j].2;
+            if f > 0.0 {
+                let v = splats[j].u;
+                let e = DVec3::new(
+                    (v[0] - u[0]) as f64,
+                    (v[1] - u[1]) as f64,
+                    (v[2] - u[2]) as f64,
+                );
+                gn += w * g.dot(e);
+                let we = (w * f) * e;
+                fe += we;
+                fee[0] += we.x * e.x;
+                fee[1] += we.y * e.y;
+                fee[2] += we.z * e.z;
+                fee[3] += we.x * e.y;
+                fee[4] += we.x * e.z;
+                fee[5] += we.y * e.z;
+            }
         });
         let d = local[k].1;
         if sw <= 0.0 {
             return (DMat3::IDENTITY, d);
         }
-        let a = if round[k] {
-            DMat3::IDENTITY
+        let d = d - DEBIAS * (sd / sw);
+        if round[k] {
+            return (DMat3::IDENTITY, d);
+        }
+        let (a, short, spread) = stretch_axes(round_by(sc * (1.0 / sw), beta[k]));
+        // The short axis turned outwards (against the step), and the curvature across it from
+        // how the neighbours' normals turn: κ = Σ w f_j (n_j − n)·e / Σ w f_j |e − (n·e) n|².
+        let n = if short.dot(d) > 0.0 { -short } else { short };
+        let normal = n.x * n.x * fee[0]
+            + n.y * n.y * fee[1]
+            + n.z * n.z * fee[2]
+            + 2.0 * (n.x * n.y * fee[3] + n.x * n.z * fee[4] + n.y * n.z * fee[5]);
+        let tangential = fee[0] + fee[1] + fee[2] - normal;
+        let kappa = if tangential > CURVATURE_FLOOR * sw * (rc as f64).powi(2) {
+            (gn - n.dot(fe)) / tangential
         } else {
-            stretch(sc * (1.0 / sw))
+            0.0
         };
-        (a, d - DEBIAS * (sd / sw))
+        let sag = (SAG * kappa * spread * (rc as f64).powi(2))
+            .clamp(-MAX_SAG * rc as f64, MAX_SAG * rc as f64);
+        (a, d - sag * n)
     });
     mirror(&mut shapes);
     let out: Vec<Ellipsoid> = shapes

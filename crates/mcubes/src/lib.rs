@@ -57,7 +57,9 @@
 //! covariance of its neighbours (averaged over them, so the layers under a surface share its
 //! flattening), on a smoothed centre (Yu & Turk 2013; `docs/surface.md` §8): flat across calm
 //! surfaces and sheets, long along streams, the isotropic kernel inside the liquid. The field is
-//! compared against 0.6 × iso, which keeps a large sphere's volume. `false` gives the
+//! compared against 0.55 × iso, which keeps a large sphere's volume. Centres on a curved surface
+//! move in by the sag of their kernels' rims, and kernels next to another fluid turn round, so two
+//! fluids meet in one interface across the gap their repulsion leaves. `false` gives the
 //! isotropic field above bit for bit.
 //!
 //! # Sparse blocks
@@ -130,7 +132,7 @@ pub struct MeshParams {
     /// Kernel radius R of the field in metres (the kernel's compact support).
     pub kernel_radius: f32,
     /// Iso level as a fraction of the field inside a rest lattice (which is 1). Default 0.6. With
-    /// anisotropic kernels the field is compared against 0.6 times it.
+    /// anisotropic kernels the field is compared against 0.55 times it.
     pub iso_level: f32,
     /// Vertex normals from the field gradient; `false` gives area-weighted face normals.
     pub smooth_normals: bool,

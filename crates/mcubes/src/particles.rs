@@ -381,7 +381,7 @@ impl ParticleSet {
                 let t = (m.l * origin + m.t - origin) * inv_h;
                 Some((sorted_pos[*src as usize] as usize, m.l, t))
             };
-            anisotropic::ellipsoids(&splats, &cells, &cell_index, rc, ghost_of)
+            anisotropic::ellipsoids(&splats, &fluid, &cells, &cell_index, rc, ghost_of)
         } else {
             (Vec::new(), rc, Vec::new())
         };

@@ -114,8 +114,8 @@ fn floor_block(domain: Option<Aabb>, solids: &[Shape], anisotropic: bool) -> (Me
 }
 
 /// The isotropic field keeps a block's volume within 1 %; anisotropic kernels round its free edges
-/// and corners further (their particles' centres move inwards on two or three sides: measured −2.3 %
-/// on the floor, −2.1 % in the corner, where a sphere keeps its volume within 0.3 %).
+/// and corners further (their particles' centres move inwards on two or three sides: measured −2.8 %
+/// on the floor, −2.7 % in the corner, where a sphere keeps its volume within 0.3 %).
 fn volume_tolerance(anisotropic: bool) -> f64 {
     if anisotropic { 0.03 } else { 0.01 }
 }

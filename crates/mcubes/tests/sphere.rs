@@ -37,11 +37,10 @@ fn check(mesh: &Mesh, n: usize, area_tol: f64) {
         100.0 * (v / expected - 1.0),
         100.0 * (a / sphere_area - 1.0)
     );
-    // Measured +1.46 %: the anisotropic kernels lie flat along the surface, and on a sphere of
-    // only 10 spacings their rims stand out of it (0.05 s on the radius); the sphere of 100 000
-    // particles in `tests/anisotropic.rs` keeps its volume within 0.3 %.
+    // Measured +0.56 % (+1.46 % before the anisotropic kernels' centres moved in for the sag of
+    // their rims on a curved surface).
     assert!(
-        (v / expected - 1.0).abs() < 0.02,
+        (v / expected - 1.0).abs() < 0.01,
         "volume {v} vs {expected}"
     );
     assert!(

@@ -631,7 +631,7 @@ pub struct MeshSettings {
     #[serde(default)]
     pub kernel_radius: Option<f32>,
     /// Iso level of the field, as a fraction of the field's value inside a rest lattice (with
-    /// anisotropic kernels the field is compared against 0.6 times it, which keeps a large
+    /// anisotropic kernels the field is compared against 0.55 times it, which keeps a large
     /// sphere's volume). Default 0.6.
     #[serde(default = "default_iso")]
     pub iso_level: f32,

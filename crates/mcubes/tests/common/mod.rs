@@ -105,6 +105,12 @@ pub fn manifold_problems(triangles: &[[u32; 3]]) -> Vec<String> {
 
 /// Number of connected components (by shared vertices) of a triangle set.
 pub fn components(triangles: &[[u32; 3]], vertex_count: usize) -> usize {
+    piece_sizes(triangles, vertex_count).len()
+}
+
+/// The sizes (triangles) of the connected components (by shared vertices) of a triangle set, in
+/// increasing order.
+pub fn piece_sizes(triangles: &[[u32; 3]], vertex_count: usize) -> Vec<usize> {
     let mut parent: Vec<u32> = (0..vertex_count as u32).collect();
     fn find(p: &mut [u32], mut x: u32) -> u32 {
         while p[x as usize] != x {
@@ -120,10 +126,13 @@ pub fn components(triangles: &[[u32; 3]], vertex_count: usize) -> usize {
             parent[b as usize] = a;
         }
     }
-    let mut roots: Vec<u32> = triangles.iter().map(|t| find(&mut parent, t[0])).collect();
-    roots.sort_unstable();
-    roots.dedup();
-    roots.len()
+    let mut sizes: HashMap<u32, usize> = HashMap::new();
+    for t in triangles {
+        *sizes.entry(find(&mut parent, t[0])).or_default() += 1;
+    }
+    let mut sizes: Vec<usize> = sizes.into_values().collect();
+    sizes.sort_unstable();
+    sizes
 }
 
 /// Signed volume of a triangle set (positive when closed and oriented outward).
