@@ -10,7 +10,12 @@
 //! its `reconstruct_surface` entry was ten times slower here) in the same run, once without
 //! post-processing and once with the smoothing its documentation recommends (mesh clean-up, 25
 //! iterations of weighted Laplacian smoothing, normals smoothed 10 times); its best wall time of
-//! three and its triangle count are printed beside ours.
+//! three (of `MCUBES_BENCH_SPLASHSURF_RUNS` runs if set: one is enough for `sphere/1m`, which takes
+//! minutes on a loaded two-core machine) and its triangle count are printed beside ours.
+//!
+//! For one run of ours on the million particles beside splashsurf's:
+//! `MCUBES_BENCH_SPLASHSURF=1 MCUBES_BENCH_SPLASHSURF_RUNS=1 cargo bench --bench mcubes --
+//! --profile-time 1 sphere/1m` (our "first run" line; the profiled run repeats it).
 
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -68,7 +73,7 @@ fn params() -> MeshParams {
     MeshParams::new(0.5 * R, 4.0 * R).with_spacings(vec![S])
 }
 
-/// splashsurf's best time of three on the same particles and its triangle count, raw and smoothed,
+/// splashsurf's best time of three (or `MCUBES_BENCH_SPLASHSURF_RUNS`) on the same particles and its triangle count, raw and smoothed,
 /// if it is installed and asked for.
 fn splashsurf_seconds(name: &str, positions: &[Vec3]) -> Option<String> {
     std::env::var_os("MCUBES_BENCH_SPLASHSURF")?;
@@ -93,13 +98,18 @@ fn splashsurf_seconds(name: &str, positions: &[Vec3]) -> Option<String> {
         }
     }
     std::fs::write(&path, bytes).ok()?;
+    let runs: u32 = std::env::var("MCUBES_BENCH_SPLASHSURF_RUNS")
+        .ok()
+        .and_then(|r| r.parse().ok())
+        .filter(|&r| r > 0)
+        .unwrap_or(3);
     let script = format!(
         "import time, numpy as np, pysplashsurf as ps\n\
          p = np.load('{}')\n\
          smooth = dict(mesh_cleanup=True, mesh_smoothing_iters=25, mesh_smoothing_weights=True, compute_normals=True, normals_smoothing_iters=10)\n\
          for name, extra in (('raw', {{}}), ('smoothed', smooth)):\n\
          \x20   best = 1e9\n\
-         \x20   for _ in range(3):\n\
+         \x20   for _ in range({runs}):\n\
          \x20       t = time.perf_counter()\n\
          \x20       out = ps.reconstruction_pipeline(p, particle_radius={R}, rest_density=1000.0, smoothing_length=2.0, cube_size=0.5, iso_surface_threshold=0.6, **extra)\n\
          \x20       best = min(best, time.perf_counter() - t)\n\
@@ -140,7 +150,7 @@ fn bench_one(
         mesh.triangle_count()
     );
     if let Some(theirs) = splashsurf_seconds(name, &f.positions) {
-        eprintln!("{name}: splashsurf best of 3: {theirs}");
+        eprintln!("{name}: splashsurf: {theirs}");
     }
     let mut g = c.benchmark_group("mcubes");
     g.sample_size(samples);

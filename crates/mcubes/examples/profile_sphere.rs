@@ -1,6 +1,7 @@
 //! Meshes a jittered sphere of N particles (argument, default 100 000) once and prints the timing:
 //! a target for `perf record` and `/usr/bin/time -v`. With `column` as second argument: the
-//! dam-break column of the bench (40 × 62 × 40 particles in the corner of a 2 × 1.5 × 1 m tank).
+//! dam-break column of the bench (40 × 62 × 40 particles in the corner of a 2 × 1.5 × 1 m tank);
+//! with `isotropic` as second argument, the sphere with the isotropic field.
 
 use std::time::Instant;
 
@@ -43,7 +44,8 @@ fn main() {
         positions,
         ..Default::default()
     };
-    let params = MeshParams::new(0.5 * r, 4.0 * r).with_spacings(vec![s]);
+    let mut params = MeshParams::new(0.5 * r, 4.0 * r).with_spacings(vec![s]);
+    params.anisotropic = std::env::args().nth(2).is_none_or(|a| a != "isotropic");
     let t = Instant::now();
     let domain = column.then(|| liquidsim_scene::Aabb::new(Vec3::ZERO, Vec3::new(2.0, 1.5, 1.0)));
     let mesh = mesh_particles(&frame, &params, &[], domain).expect("mesh");
