@@ -727,7 +727,12 @@ fn splat_all_generic<R: Rows>(s: &mut Scratch, set: &ParticleSet, base: [i64; 3]
             for i in a as usize..b as usize {
                 let slot = s.slot_of[set.fluid[i] as usize] as usize;
                 let field = &mut s.fields[slot * len..];
-                anisotropic::splat_ellipsoid::<R>(field, base, N, &set.ellipsoids[i], ffloor);
+                let e = &set.ellipsoids[i];
+                if e.is_round() {
+                    splat::<R>(field, base, e.c, e.w, rc, rc2, &kernel);
+                } else {
+                    anisotropic::splat_ellipsoid::<R>(field, base, N, e, ffloor);
+                }
             }
         }
         return;

@@ -141,7 +141,7 @@ fn repelling_fluids_meet_in_one_interface() {
     }
     // The anisotropic interface is whole where the isotropic one is (the flattened kernels alone
     // left 299 triangles in 4 pieces, against the isotropic 1 106 in one), and flatter (measured
-    // 8.03° isotropic, 4.67° anisotropic).
+    // 8.03° isotropic, 2.95° anisotropic).
     assert!(counts[1].0 > counts[0].0, "{counts:?}");
     assert!(counts[1].1 < counts[0].1, "{counts:?}");
 }
@@ -171,7 +171,7 @@ fn four_layers_meet_in_whole_interfaces() {
         }
         counts.push(layer);
     }
-    // Measured 2 414 / 2 454 / 2 402 triangles isotropic, 2 420 / 2 466 / 2 402 anisotropic;
+    // Measured 2 414 / 2 454 / 2 402 triangles isotropic, 2 422 / 2 470 / 2 398 anisotropic;
     // before the kernels near another fluid turned round, 4 / 1 474 / 2 388 in 1 / 4 / 1 pieces.
     for a in 0..3 {
         assert!(
