@@ -21,8 +21,9 @@
 //! most of its volume (the iso level's factor [`ISO_FACTOR`] keeps the rest). On a curved surface
 //! the flattened kernels' rims stand out of it; the centre moves in along the kernel's short axis
 //! by the sag ([`SAG`]), from a curvature estimated from how the neighbours' normals turn. Near
-//! another fluid the covariance and the step turn towards the round kernel and no step
-//! ([`INTERFACE_ROUNDING`]), so two fluids meet in one interface.
+//! another fluid the covariance turns towards the round one and the step shrinks
+//! ([`INTERFACE_ROUNDING`]), so two fluids meet in one interface. A nearly round mean covariance
+//! gives the round kernel ([`ROUND_SNAP`]).
 
 use glam::{DMat3, DVec3};
 use rayon::prelude::*;
@@ -71,8 +72,9 @@ const MAX_SAG: f64 = 0.5;
 /// its covariance moved towards the round one by `min(INTERFACE_ROUNDING · m, 1)`, and its step
 /// shortened alike: two fluids that repel each other leave a gap of up to 1.5 spacings between
 /// their layers, which the flattened kernels of either side do not bridge (the two would meet in
-/// short dashes of interface with air between them); a particle right at the interface has about
-/// 5 % of its weights in the other fluid, the layer under it none.
+/// short dashes of interface with air between them). From a share of 5 % on the kernel is
+/// round; the layer under the one facing the other fluid has that fluid beyond R, so it keeps
+/// its shape.
 const INTERFACE_ROUNDING: f64 = 20.0;
 /// A kernel whose mean covariance has all its eigenvalues within this ratio of the largest keeps
 /// the round kernel (A = I; the exponent [`FLATTENING`] would otherwise turn the jitter of a bulk
