@@ -164,6 +164,13 @@ fn summary_fluids(o: &mut String, scene: &Scene) -> Result<(), PopulateError> {
                 f.surface_tension, f.adhesion
             );
         }
+        if f.kinematic_viscosity > 0.0 {
+            let _ = writeln!(
+                o,
+                "      kinematic viscosity {} m²/s",
+                f.kinematic_viscosity
+            );
+        }
     }
     let total: usize = initial.iter().sum();
     let _ = writeln!(

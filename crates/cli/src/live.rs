@@ -379,6 +379,7 @@ fn settings(scene: &Scene) -> Vec<Value> {
             ("near_stiffness", fl.near_stiffness),
             ("linear_viscosity", fl.linear_viscosity),
             ("quadratic_viscosity", fl.quadratic_viscosity),
+            ("kinematic_viscosity", fl.kinematic_viscosity),
             ("surface_tension", fl.surface_tension),
             ("adhesion", fl.adhesion),
             ("friction", fl.friction),

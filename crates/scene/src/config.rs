@@ -208,6 +208,11 @@ pub struct Fluid {
     /// Quadratic viscosity β in 1/m (eq. 2.11, multiplies u²): stops interpenetration. Default 0.
     #[serde(default)]
     pub quadratic_viscosity: f32,
+    /// Kinematic viscosity ν in m²/s: a viscosity that also resists particles moving apart
+    /// (`docs/solver.md` §5.1), calibrated so that the particle lattice in a uniform shear
+    /// carries the stress ρ·ν·(shear rate). Water 1e-6. Default 0 (none).
+    #[serde(default)]
+    pub kinematic_viscosity: f32,
     /// Surface tension σ in N/m (water 0.0728): cohesion and curvature forces between fluid
     /// particles (Akinci et al. 2013, `docs/surface_tension.md`). Default 0 (none).
     #[serde(default)]
@@ -868,6 +873,7 @@ impl Fluid {
             yield_ratio: default_yield_ratio(),
             linear_viscosity: 0.0,
             quadratic_viscosity: 0.0,
+            kinematic_viscosity: 0.0,
             surface_tension: 0.0,
             adhesion: 0.0,
             friction: 1.0,

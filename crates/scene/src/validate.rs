@@ -558,8 +558,10 @@ fn check_fluids(c: &mut Checker, scene: &Scene) {
         c.non_negative(&p("yield_ratio"), f.yield_ratio);
         c.non_negative(&p("linear_viscosity"), f.linear_viscosity);
         c.non_negative(&p("quadratic_viscosity"), f.quadratic_viscosity);
+        c.non_negative(&p("kinematic_viscosity"), f.kinematic_viscosity);
         c.non_negative(&p("surface_tension"), f.surface_tension);
         check_capillary_step(c, scene, i, f);
+        check_viscous_step(c, scene, i, f);
         if c.finite(&p("adhesion"), f.adhesion) && !(0.0..=MAX_ADHESION).contains(&f.adhesion) {
             c.fail(
                 p("adhesion"),
@@ -607,6 +609,34 @@ fn check_capillary_step(c: &mut Checker, scene: &Scene, i: usize, f: &crate::con
         }
     }
 }
+
+/// A kinematic viscosity the explicit step can integrate: the impulses of a lattice at h = 2s
+/// damp a particle's velocity relative to its neighbours at the rate 4ν·Σ(1−q)r̂ₓ² / Σ(1−q)r²r̂ₓ²r̂ᵧ²,
+/// which overshoots (the velocity changes sign and grows) past ν·dt/s² = 0.19; half of that is
+/// allowed (`docs/solver.md` §5.1).
+fn check_viscous_step(c: &mut Checker, scene: &Scene, i: usize, f: &crate::config::Fluid) {
+    let nu = f.kinematic_viscosity as f64;
+    if nu > 0.0 && nu.is_finite() && f.spacing > 0.0 {
+        let s2 = (f.spacing as f64).powi(2);
+        let dt = scene.simulation.base_time_step();
+        let limit = MAX_VISCOUS_NUMBER * s2 / nu;
+        if dt > limit {
+            c.fail(
+                format!("fluids[{i}].kinematic_viscosity"),
+                f.kinematic_viscosity,
+                format!(
+                    "needs a time step of at most {limit:.3e} s (ν·dt/s² ≤ {MAX_VISCOUS_NUMBER} \
+                     at spacing {} m), the scene's is {dt} s; lower simulation.time_step or \
+                     the viscosity",
+                    f.spacing
+                ),
+            );
+        }
+    }
+}
+
+/// The largest ν·dt/s² a `fluids[].kinematic_viscosity` may ask for (see [`check_viscous_step`]).
+pub const MAX_VISCOUS_NUMBER: f64 = 0.09;
 
 /// A fluid named by `path` must exist.
 fn fluid_known(c: &mut Checker, scene: &Scene, path: String, name: &str) {
@@ -1181,6 +1211,7 @@ fn ineffective_fluid(
         for (key, value) in [
             ("linear_viscosity", f.linear_viscosity),
             ("quadratic_viscosity", f.quadratic_viscosity),
+            ("kinematic_viscosity", f.kinematic_viscosity),
         ] {
             if value != 0.0 {
                 warn(

@@ -1,43 +1,12 @@
 //! Spray measure: runs a scene file to time T with every fluid's surface tension set to SIGMA
 //! N/m (`spray SCENE T SIGMA`) and prints the share of isolated particles, those with fewer than
 //! 3 neighbours within 2 particle spacings (`docs/performance.md`, "Surface tension").
-use std::collections::HashMap;
 use std::path::Path;
 
-use glam::{IVec3, Vec3};
 use liquidsim_sph::Solver;
 
-/// The share of `pts` with fewer than 3 others within `radius`.
-fn isolated(pts: &[Vec3], radius: f32) -> f64 {
-    let key = |p: Vec3| (p / radius).floor().as_ivec3();
-    let mut cells: HashMap<IVec3, Vec<usize>> = HashMap::new();
-    for (i, &p) in pts.iter().enumerate() {
-        cells.entry(key(p)).or_default().push(i);
-    }
-    let lonely = pts
-        .iter()
-        .enumerate()
-        .filter(|&(i, &p)| {
-            let c = key(p);
-            let mut n = 0;
-            for dz in -1..=1 {
-                for dy in -1..=1 {
-                    for dx in -1..=1 {
-                        for &j in cells
-                            .get(&(c + IVec3::new(dx, dy, dz)))
-                            .into_iter()
-                            .flatten()
-                        {
-                            n += (j != i && (pts[j] - p).length() < radius) as usize;
-                        }
-                    }
-                }
-            }
-            n < 3
-        })
-        .count();
-    lonely as f64 / pts.len().max(1) as f64
-}
+#[path = "../tests/common/mod.rs"]
+mod common;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -79,7 +48,7 @@ fn main() {
         "{path} t = {t} s, surface tension {sigma} N/m: {} particles, isolated {:.2} % \
          (fewer than 3 within 2 spacings), front x {:.3} m, {} steps, {:.1} s wall",
         f.len(),
-        100.0 * isolated(&f.positions, 2.0 * s),
+        100.0 * common::isolated(&f.positions, 2.0 * s),
         st.leading_edge_x,
         solver.step_count(),
         start.elapsed().as_secs_f64()

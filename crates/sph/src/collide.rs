@@ -100,6 +100,21 @@ pub(crate) fn collide_moving_solid(
     }
 }
 
+/// The box the domain walls keep particle centres in (`docs/solver.md` §7.1). With the walls
+/// lined by boundary particles of spacing `s_b` (`lined`), it is the domain shrunk by s_b/2 on
+/// every side: where a fluid lattice resting on the walls has its first layer, one lattice
+/// spacing from the lining's first layer. A particle clamped onto the wall plane itself would
+/// sit half a spacing from a boundary particle (on an edge, from two; in a corner, from
+/// three), read a density far above rest there and be thrown back out. Without a lining the
+/// walls are the domain's faces. The inset never takes more than a quarter of an extent.
+pub(crate) fn wall_box(domain: &Aabb, lined: bool, s_b: f32) -> Aabb {
+    if !(lined && s_b > 0.0 && s_b.is_finite()) {
+        return *domain;
+    }
+    let inset = Vec3::splat(0.5 * s_b).min(0.25 * domain.size());
+    Aabb::new(domain.min + inset, domain.max - inset)
+}
+
 /// Keeps `x` inside `domain`; returns the largest penetration found (metres, 0 if none).
 #[inline]
 pub(crate) fn collide_domain(x: &mut Vec3A, v: &mut Vec3A, domain: &Aabb, mu: f32, dt: f32) -> f32 {
@@ -238,6 +253,28 @@ mod tests {
         collide_domain(&mut x, &mut v, &dom, 1.0, 0.01);
         assert_eq!(v, Vec3A::ZERO);
         assert!((x.x - 0.49).abs() < 1e-6);
+    }
+
+    #[test]
+    fn lined_walls_stop_a_particle_where_the_lattice_has_its_first_layer() {
+        let dom = Aabb::new(Vec3::ZERO, Vec3::ONE);
+        // Lined at spacing 0.1: a particle driven into a corner stops half a spacing from each
+        // of the three walls, as the corner particle of a lattice resting there, and at rest.
+        let walls = wall_box(&dom, true, 0.1);
+        let mut x = Vec3A::new(-0.01, 0.02, 0.5);
+        let mut v = Vec3A::new(-1.0, -1.0, 0.0);
+        collide_domain(&mut x, &mut v, &walls, 0.0, 0.01);
+        assert_eq!((x.x, x.y, x.z), (0.05, 0.05, 0.5));
+        assert_eq!(v, Vec3A::ZERO);
+        let mut x = Vec3A::new(1.2, -0.3, 1.01);
+        let mut v = Vec3A::new(1.0, -1.0, 1.0);
+        collide_domain(&mut x, &mut v, &walls, 0.0, 0.01);
+        assert!((x - Vec3A::new(0.95, 0.05, 0.95)).length() < 1e-6, "{x:?}");
+        // Unlined walls are the domain's faces; a thin domain keeps half its extent.
+        assert_eq!(wall_box(&dom, false, 0.1), dom);
+        let thin = Aabb::new(Vec3::ZERO, Vec3::new(1.0, 0.08, 1.0));
+        let b = wall_box(&thin, true, 0.1);
+        assert_eq!((b.min.y, b.max.y), (0.02, 0.06));
     }
 
     #[test]

@@ -177,6 +177,8 @@ pub(crate) struct ViscosityCtx<'a> {
     /// Every fluid has the same σ and β (one fluid, or fluids alike in viscosity): the pair's
     /// mean is then i's own, exactly.
     pub uniform: bool,
+    /// Some fluid has a kinematic viscosity (`docs/solver.md` §5.1).
+    pub symmetric: bool,
     /// Thin plates and, per cell, whether it lies within reach of one.
     pub plates: Option<&'a Plates>,
     pub near_plate: &'a [bool],
@@ -338,18 +340,24 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool, const TENSION: u8>(
             let rl = r2.sqrt();
             let inv = W::keep(close & r2.gt(zero), one / rl);
             let k = half_dt * (one - rl * inv_h) * inv;
-            let (sigma, beta) =
+            let (sigma, beta, nu) =
                 if TENSION != NO_TENSION && c.tension.as_ref().is_some_and(|t| !t.viscous) {
-                    (zero, zero)
+                    (zero, zero, zero)
                 } else if SINGLE {
-                    (W::splat(fi.sigma), W::splat(fi.beta))
+                    (W::splat(fi.sigma), W::splat(fi.beta), W::splat(fi.nu_rate))
                 } else {
                     pair_viscosity::<W>(c, fi, j, valid)
                 };
             // Approaching pairs only (u > 0); masked lanes add zero. Not branching on it:
             // whether an approaching pair is among the close ones is too random to predict.
-            let u = ((vi - vj).dot(d) * inv).max(zero);
-            let imp = d.scale(k * u * (sigma + beta * u));
+            let ur = (vi - vj).dot(d) * inv;
+            let u = ur.max(zero);
+            let imp = if c.symmetric {
+                // The kinematic viscosity's term acts on receding pairs too (§5.1).
+                d.scale(k * u * (sigma + beta * u) + k * nu * ur)
+            } else {
+                d.scale(k * u * (sigma + beta * u))
+            };
             if let Some((t, rho_i, n_i, uni)) = &ts {
                 // a = dt·K_ij·[m̄·C(q)·r̂ − (n_i − n_j)], K_ij = 2/(ρ_i/ρ0 + ρ_j/ρ0): i takes
                 // own·a, j takes −other·a.
@@ -393,19 +401,20 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool, const TENSION: u8>(
     }
 }
 
-/// Several fluids: the viscosity coefficients σ and β of i (of parameters `fi`) with the
+/// Several fluids: the viscosity coefficients σ, β and σ_ν of i (of parameters `fi`) with the
 /// valid lanes of the chunk at `j`, each the mean of the pair's.
 #[inline(always)]
-fn pair_viscosity<W: Wide>(c: &ViscosityCtx, fi: &FluidParams, j: usize, valid: u32) -> (W, W) {
-    let (mut sg, mut bt) = ([fi.sigma; 8], [fi.beta; 8]);
+fn pair_viscosity<W: Wide>(c: &ViscosityCtx, fi: &FluidParams, j: usize, valid: u32) -> (W, W, W) {
+    let (mut sg, mut bt, mut nu) = ([fi.sigma; 8], [fi.beta; 8], [fi.nu_rate; 8]);
     for k in 0..8 {
         if valid >> k & 1 != 0 {
             let fj = &c.fluids[c.fluid[j + k] as usize];
             sg[k] = 0.5 * (fi.sigma + fj.sigma);
             bt[k] = 0.5 * (fi.beta + fj.beta);
+            nu[k] = 0.5 * (fi.nu_rate + fj.nu_rate);
         }
     }
-    (W::from_array(sg), W::from_array(bt))
+    (W::from_array(sg), W::from_array(bt), W::from_array(nu))
 }
 
 /// Several fluids: the surface-tension coefficients (i's share, j's share, cohesion) of the

@@ -17,6 +17,9 @@ pub struct LatticeSums {
     pub m: f32,
     /// M_n = Σ(1−q)²·r·r̂x² in metres.
     pub m_near: f32,
+    /// M_s = Σ(1−q)·r²·r̂x²·r̂y² in m²: the shear stress the symmetric viscosity carries
+    /// (`docs/solver.md` §5.1).
+    pub m_shear: f32,
     /// Number of lattice neighbours closer than h.
     pub neighbours: u32,
 }
@@ -24,7 +27,7 @@ pub struct LatticeSums {
 /// The kernel sums of a cubic lattice of spacing `s` for interaction radius `h`.
 pub fn lattice_sums(s: f32, h: f32) -> LatticeSums {
     let n = (h / s).ceil() as i32 + 1;
-    let (mut d, mut dn, mut m, mut mn, mut count) = (0f64, 0f64, 0f64, 0f64, 0u32);
+    let (mut d, mut dn, mut m, mut mn, mut ms, mut count) = (0f64, 0f64, 0f64, 0f64, 0f64, 0u32);
     for k in -n..=n {
         for j in -n..=n {
             for i in -n..=n {
@@ -38,6 +41,8 @@ pub fn lattice_sums(s: f32, h: f32) -> LatticeSums {
                 }
                 let om = 1.0 - q;
                 let cx2 = (i * i) as f64 / (i * i + j * j + k * k) as f64;
+                let cy2 = (j * j) as f64 / (i * i + j * j + k * k) as f64;
+                ms += om * r * r * cx2 * cy2;
                 d += om * om;
                 dn += om * om * om;
                 m += om * r * cx2;
@@ -51,6 +56,7 @@ pub fn lattice_sums(s: f32, h: f32) -> LatticeSums {
         near_density: dn as f32,
         m: m as f32,
         m_near: mn as f32,
+        m_shear: ms as f32,
         neighbours: count,
     }
 }
@@ -74,6 +80,9 @@ pub struct FluidParams {
     pub sigma: f32,
     /// Quadratic viscosity β in 1/m (eq. 2.11).
     pub beta: f32,
+    /// The symmetric viscosity's rate σ_ν = 4ν/M_s in 1/s, ν the kinematic viscosity
+    /// (`docs/solver.md` §5.1): (2.11)'s linear term on every pair, approaching or not.
+    pub nu_rate: f32,
     /// Surface tension σ in N/m (`tension`).
     pub surface_tension: f32,
     /// Adhesion to boundary particles, dimensionless (`tension`).
@@ -153,6 +162,11 @@ impl FluidParams {
             clamp_pressure: water,
             sigma: fluid.linear_viscosity,
             beta: fluid.quadratic_viscosity,
+            nu_rate: if fluid.kinematic_viscosity > 0.0 {
+                4.0 * fluid.kinematic_viscosity / sums.m_shear
+            } else {
+                0.0
+            },
             surface_tension: fluid.surface_tension,
             adhesion: fluid.adhesion,
             spring_stiffness: fluid.spring_stiffness,

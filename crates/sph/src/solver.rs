@@ -149,6 +149,7 @@ pub struct Solver {
     h: f32,
     inv_h: f32,
     gravity: Vec3A,
+    /// The box the walls keep particle centres in ([`crate::collide::wall_box`]).
     domain: Aabb,
     wall_friction: f32,
     colliders: Vec<Collider>,
@@ -261,7 +262,11 @@ impl Solver {
             h,
             inv_h: 1.0 / h,
             gravity: Vec3A::from(sim.gravity),
-            domain: sim.domain,
+            domain: crate::collide::wall_box(
+                &sim.domain,
+                sim.boundary_particles && sim.wall_boundary_particles,
+                bs,
+            ),
             wall_friction: sim.wall_friction,
             colliders,
             movers: Movers::new(scene),

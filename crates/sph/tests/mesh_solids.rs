@@ -176,7 +176,8 @@ shape = { kind = "sphere", center = [0, 0.065, 0], radius = 0.065 }
     let c = Vec3::new(0.0, 0.065, 0.0);
     let h = s.interaction_radius();
     let (mut near, mut sum, mut inside) = (0usize, 0f64, 0usize);
-    // Averaged over the last 0.2 s (ten frames), when the water has spread over it.
+    // Averaged over the last 0.4 s (twenty frames), from when the water has spread over it:
+    // it sloshes between the walls and over the solid meanwhile, so the window spans a period.
     for frame in 0..30 {
         s.advance_frame().expect("frame");
         let f = s.frame();
@@ -184,13 +185,13 @@ shape = { kind = "sphere", center = [0, 0.065, 0], radius = 0.065 }
         for (p, r) in f.positions.iter().zip(&rho) {
             let d = (*p - c).length() - 0.065;
             inside += (d < -1e-4) as usize;
-            if frame >= 20 && d < h && p.y > 0.05 {
+            if frame >= 10 && d < h && p.y > 0.05 {
                 near += 1;
                 sum += *r as f64;
             }
         }
     }
-    (near / 10, sum / near.max(1) as f64, inside)
+    (near / 20, sum / near.max(1) as f64, inside)
 }
 
 #[test]

@@ -3,8 +3,9 @@
 //!
 //! "Inside the domain" cannot fail — the collision clamps every position onto the box — so the
 //! walls are tested where they can leak. A particle that crosses a domain wall in a step is
-//! clamped exactly onto the wall's plane, and one that enters a solid is moved exactly onto its
-//! surface: the boundary particles are meant to keep the liquid from ever getting there (about
+//! clamped onto the wall's plane (with lined walls, onto a plane half a boundary spacing inside
+//! it, `docs/solver.md` §7.1, so there the bound below holds by construction), and one that
+//! enters a solid is moved exactly onto its surface: the boundary particles are meant to keep the liquid from ever getting there (about
 //! a quarter of a spacing off, measured). So after every step no particle of a water-regime
 //! scene may be closer than `GAP` spacings to a domain wall or a solid. A cohesive fluid's
 //! unclamped pressure draws it onto the boundary particles, so a sticky fluid does come to rest

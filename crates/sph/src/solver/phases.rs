@@ -88,8 +88,11 @@ impl Solver {
     /// Phase 3, viscosity impulses and surface forces in one sweep over the pairs (the phase
     /// times count both as viscosity); nothing when neither is on.
     pub(super) fn viscosity_impulses(&mut self, dt: f32) {
-        let viscous =
-            self.use_viscosity && self.fluids.iter().any(|f| f.sigma > 0.0 || f.beta > 0.0);
+        let viscous = self.use_viscosity
+            && self
+                .fluids
+                .iter()
+                .any(|f| f.sigma > 0.0 || f.beta > 0.0 || f.nu_rate > 0.0);
         if !(viscous || self.tension.on) {
             return;
         }
@@ -261,10 +264,12 @@ impl Solver {
             vel: self.ws.sv.ptr(),
             rev: self.steps % 2 == 1,
             wide: self.wide,
-            uniform: self
-                .fluids
-                .iter()
-                .all(|f| f.sigma == self.fluids[0].sigma && f.beta == self.fluids[0].beta),
+            uniform: self.fluids.iter().all(|f| {
+                f.sigma == self.fluids[0].sigma
+                    && f.beta == self.fluids[0].beta
+                    && f.nu_rate == self.fluids[0].nu_rate
+            }),
+            symmetric: self.fluids.iter().any(|f| f.nu_rate > 0.0),
             plates: (!self.plates.is_empty()).then_some(&self.plates),
             near_plate: &self.ws.near_plate,
             tension: self.tension.on.then(|| TensionLanes {

@@ -1,8 +1,10 @@
 //! Shared helpers of the solver's integration tests: small scenes written as TOML.
 #![allow(dead_code)]
 
+use std::collections::HashMap;
 use std::path::Path;
 
+use glam::{IVec3, Vec3};
 use liquidsim_scene::{Scene, parse_scene};
 
 /// Parses a scene from TOML text (panics with the diagnostic: test scenes are fixed).
@@ -110,4 +112,36 @@ pub fn on_threads<R: Send>(threads: usize, f: impl FnOnce() -> R + Send) -> R {
         .build()
         .expect("pool")
         .install(f)
+}
+
+/// The share of `pts` with fewer than 3 others within `radius`.
+pub fn isolated(pts: &[Vec3], radius: f32) -> f64 {
+    let key = |p: Vec3| (p / radius).floor().as_ivec3();
+    let mut cells: HashMap<IVec3, Vec<usize>> = HashMap::new();
+    for (i, &p) in pts.iter().enumerate() {
+        cells.entry(key(p)).or_default().push(i);
+    }
+    let lonely = pts
+        .iter()
+        .enumerate()
+        .filter(|&(i, &p)| {
+            let c = key(p);
+            let mut n = 0;
+            for dz in -1..=1 {
+                for dy in -1..=1 {
+                    for dx in -1..=1 {
+                        for &j in cells
+                            .get(&(c + IVec3::new(dx, dy, dz)))
+                            .into_iter()
+                            .flatten()
+                        {
+                            n += (j != i && (pts[j] - p).length() < radius) as usize;
+                        }
+                    }
+                }
+            }
+            n < 3
+        })
+        .count();
+    lonely as f64 / pts.len().max(1) as f64
 }
