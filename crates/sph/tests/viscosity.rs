@@ -84,3 +84,29 @@ fn a_taylor_green_cell_decays_at_the_viscous_rate() {
         "without viscosity the cell decays at {inviscid:.3} 1/s"
     );
 }
+
+/// The small dam break with a kinematic viscosity: the same bytes on 1, 2, 3 and 8 threads and
+/// with the portable kernels as with the wide ones.
+#[test]
+fn a_viscous_dam_break_is_the_same_bytes_on_any_threads_and_kernels() {
+    let mut scene = common::small_dam(false);
+    scene.fluids[0].kinematic_viscosity = 0.01;
+    let run = |threads: usize, wide: bool| {
+        common::on_threads(threads, || {
+            let mut s = Solver::new(&scene).expect("solver");
+            s.set_wide_kernels(wide);
+            for _ in 0..3 {
+                s.advance_frame().expect("step");
+            }
+            s.state_bytes()
+        })
+    };
+    let one = run(1, true);
+    for threads in [2, 3, 8] {
+        assert!(run(threads, true) == one, "1 and {threads} threads differ");
+    }
+    assert!(
+        run(2, false) == one,
+        "the portable kernels differ from the wide ones"
+    );
+}
