@@ -258,23 +258,21 @@ fn spin_up(stirrer: impl Fn(f64) -> Scene) -> Vec<Vec<f64>> {
 
 #[test]
 fn a_spinning_stirrer_box_or_mesh_spins_the_liquid_up_its_way_alike() {
+    // Each spins the liquid up its way (`spin_up` asserts the growth).
     let analytic = spin_up(stirrer_scene);
-    for l in &analytic {
-        // The analytic box keeps accelerating it (the square pool's corners make it uneven).
-        let early = l[..5].iter().sum::<f64>() / 5.0;
-        let late = l[5..].iter().sum::<f64>() / 5.0;
-        assert!(late > 1.4 * early, "{l:?}");
-    }
     let mesh = spin_up(mesh_stirrer_scene);
     for (m, a) in mesh.iter().zip(&analytic) {
         // The mesh's lining is not the box's lattice (it follows the faces in blocks), so the
-        // drag differs somewhat: 22 % and 24 % apart at 0.5 s, the mesh ahead early on.
-        let gap = (m[9] - a[9]).abs() / a[9];
+        // drag differs somewhat, and frame by frame the square pool's corners make both uneven:
+        // compared over the whole half second, measured 6 % and 14 % apart, the mesh ahead.
+        let mean = |l: &[f64]| l.iter().sum::<f64>() / l.len() as f64;
+        let gap = (mean(m) - mean(a)).abs() / mean(a);
         eprintln!(
-            "mesh vs analytic stirrer at 0.5 s: {:.3e} vs {:.3e} kg m²/s",
-            m[9], a[9]
+            "mesh vs analytic stirrer over 0.5 s: {:.3e} vs {:.3e} kg m²/s",
+            mean(m),
+            mean(a)
         );
-        assert!(gap < 0.35, "{gap}");
+        assert!(gap < 0.25, "{gap}");
     }
 }
 
