@@ -635,7 +635,7 @@ fn check_viscous_step(c: &mut Checker, scene: &Scene, i: usize, f: &crate::confi
     }
 }
 
-/// The largest ν·dt/s² a `fluids[].kinematic_viscosity` may ask for (see [`check_viscous_step`]).
+/// The largest ν·dt/s² a `fluids[].kinematic_viscosity` may ask for (checked by `check_viscous_step`).
 pub const MAX_VISCOUS_NUMBER: f64 = 0.09;
 
 /// A fluid named by `path` must exist.
