@@ -17,33 +17,15 @@ fn text(out: &[u8]) -> String {
     String::from_utf8_lossy(out).into_owned()
 }
 
-/// The unit cube's corners (scaled to 4 cm about (0.1, 0.05, 0.05)) and its twelve outward
-/// triangles as OBJ, with `edit` applied to the face list first.
+/// A 4 cm cube about (0.1, 0.05, 0.05) (`scene::trimesh::cube`, twelve outward triangles) as
+/// OBJ, with `edit` applied to the face list first.
 fn cube_obj(edit: impl FnOnce(&mut Vec<[u32; 3]>)) -> String {
+    let (v, mut f) =
+        liquidsim_scene::trimesh::cube(glam::Vec3::new(0.1, 0.05, 0.05), 0.04, glam::Vec3::ZERO);
     let mut s = String::new();
-    for i in 0..8 {
-        let p = [(i & 1) as f32, ((i >> 1) & 1) as f32, ((i >> 2) & 1) as f32];
-        s += &format!(
-            "v {} {} {}\n",
-            0.08 + 0.04 * p[0],
-            0.03 + 0.04 * p[1],
-            0.03 + 0.04 * p[2]
-        );
+    for p in v {
+        s += &format!("v {} {} {}\n", p.x, p.y, p.z);
     }
-    let mut f = vec![
-        [0, 2, 1],
-        [1, 2, 3],
-        [4, 5, 6],
-        [5, 7, 6],
-        [0, 1, 4],
-        [1, 5, 4],
-        [2, 6, 3],
-        [3, 6, 7],
-        [0, 4, 2],
-        [2, 4, 6],
-        [1, 3, 5],
-        [3, 7, 5],
-    ];
     edit(&mut f);
     for t in f {
         s += &format!("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
