@@ -84,6 +84,11 @@ pub struct SubmitArgs {
     /// Print the batch scripts and the sbatch commands; submit nothing.
     #[arg(long)]
     pub dry_run: bool,
+    /// Overrides of scene settings, passed on to the simulate job and recorded in the run
+    /// directory's `scene.toml`, which the render tasks read (e.g. `--set
+    /// render.supersamples=4` for a preview film).
+    #[command(flatten)]
+    pub overrides: crate::SceneOverrides,
 }
 
 /// Arguments of `liquidsim cluster work`.
@@ -318,13 +323,19 @@ pub fn simulate_script(args: &SubmitArgs, bin: &Path, scene: &Path, dir: &Path) 
          #SBATCH --ntasks=1\n\
          {opts}\
          {check}\
-         {bin} --quiet ${{SLURM_CPUS_PER_TASK:+--threads $SLURM_CPUS_PER_TASK}} simulate {scene} -o {d}\n\
+         {bin} --quiet ${{SLURM_CPUS_PER_TASK:+--threads $SLURM_CPUS_PER_TASK}} simulate {scene} -o {d}{sets}\n\
          code=$?\n\
          # The tasks waiting for frames read this to know the simulation will write no more.\n\
          echo $code > {d}/slurm/.simulate.exit && mv {d}/slurm/.simulate.exit {d}/slurm/simulate.exit\n\
          exit $code\n",
         opts = common_options(args),
         check = shared_fs_check(&d),
+        sets = args
+            .overrides
+            .set
+            .iter()
+            .map(|o| format!(" --set {}", sh_quote(o)))
+            .collect::<String>(),
     )
 }
 
@@ -400,11 +411,8 @@ fn submit(args: &SubmitArgs, globals: Globals) -> Result<(), CliError> {
             "--tiles-per-frame must be at least 1"
         )));
     }
-    let text = std::fs::read_to_string(&args.scene)
-        .with_context(|| format!("cannot read scene file {}", args.scene.display()))
-        .map_err(CliError::invalid)?;
-    let scene = liquidsim_scene::parse_scene(&text, &args.scene)
-        .map_err(|e| CliError::invalid(anyhow!("{e}")))?;
+    // The scene as the simulate job will record it: the file's text with the overrides.
+    let crate::LoadedScene { scene, text } = crate::read_scene(&args.scene, &args.overrides)?;
     let scene_path = absolute(&args.scene)?;
     let dir = absolute(&args.output)?;
     let bin = std::env::current_exe()

@@ -40,6 +40,8 @@ fn dry_run_prints_valid_scripts_with_the_options_and_submits_nothing() {
             "--sbatch-arg=--account=fluids",
             "--tiles-per-frame",
             "2",
+            "--set",
+            "render.supersamples=4",
             "--dry-run",
         ],
         None,
@@ -55,7 +57,10 @@ fn dry_run_prints_valid_scripts_with_the_options_and_submits_nothing() {
         "#SBATCH --requeue".into(),
         format!("#SBATCH --output={r}/slurm/render-%A_%a.out"),
         format!("#SBATCH --output={r}/slurm/simulate-%j.out"),
-        format!("simulate {} -o {r}", scene.display()),
+        format!(
+            "simulate {} -o {r} --set render.supersamples=4",
+            scene.display()
+        ),
         format!("cluster work {r} --tiles-per-frame 2"),
         "--dependency=after:<simulate job>".into(),
     ] {
@@ -96,6 +101,22 @@ fn missing_slurm_bad_options_and_other_runs_are_invalid_input() {
     }
     let out = liquidsim(&["cluster", "submit", "/nonexistent.toml", "-o", r], None);
     assert_eq!(out.status.code(), Some(2));
+    // An override is checked as the file's own values are, before anything is written.
+    let out = liquidsim(
+        &[
+            "cluster",
+            "submit",
+            s,
+            "-o",
+            r,
+            "--set",
+            "render.supersamples=0",
+        ],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("render.supersamples"));
+    assert!(!run.exists());
     // A directory with another scene's run is refused before anything is submitted.
     std::fs::create_dir_all(run.join("frames")).unwrap();
     std::fs::write(run.join("scene.toml"), "name = \"other\"\n").unwrap();
