@@ -1,7 +1,8 @@
 //! The showcase scene (`scenes/showcase.toml`, docs/showcase.md): `check` accepts it with the
-//! counts the documentation states, and a short version of it (two steps after frame 0) runs
-//! through all three stages, rendering one small window of the 1280 × 720 frame: the liquid
-//! is meshed, both fluids are in it, and the window shows the lit scene.
+//! counts the documentation states and its mesh solid (the glass trefoil knot), and a short
+//! version of it (two steps after frame 0) runs through all three stages, rendering one small
+//! window of the 1280 × 720 frame: the liquid is meshed, both fluids are in it, and the window
+//! shows the lit scene.
 
 mod common;
 
@@ -23,6 +24,8 @@ fn check_accepts_the_showcase_with_its_counts() {
         "1280x720",
         "300000 photons",
         "100000 global photons",
+        "mesh       friction 0, material glass, boundary particles on",
+        "torus_knot.obj: 14400 triangles",
     ] {
         assert!(text.contains(line), "check does not say {line:?}:\n{text}");
     }
