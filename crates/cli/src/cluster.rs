@@ -21,7 +21,7 @@ use anyhow::{Context, anyhow};
 use clap::{Args, Subcommand};
 
 use crate::farm::{self, Identity, Scheduler, Simulation, WorkOptions};
-use crate::rundir::RunDir;
+use crate::rundir::{RunDir, SceneCopy};
 use crate::{CliError, Globals};
 
 /// The long help of `cluster` and `cluster submit`: where the run directory must live.
@@ -420,8 +420,9 @@ fn submit(args: &SubmitArgs, globals: Globals) -> Result<(), CliError> {
         .map_err(CliError::runtime)?;
     let run = RunDir::new(&dir);
     let frames = scene.simulation.frame_count() as u64 + 1;
-    let simulated = std::fs::read_to_string(run.scene_path()).is_ok_and(|c| c == text)
-        && run.complete_frames().len() as u64 == frames;
+    // A run's copy names its mesh files inside `inputs/`: compare it as `simulate` writes it.
+    let copy = SceneCopy::new(&text, &args.scene, &scene, &run).map_err(CliError::invalid)?;
+    let simulated = run.holds_scene_copy(&copy) && run.complete_frames().len() as u64 == frames;
     if !simulated && (run.scene_path().exists() || run.frames_dir().exists()) {
         return Err(CliError::invalid(anyhow!(
             "{} already holds a run that is not this scene fully simulated; give a new \

@@ -1,6 +1,7 @@
 //! Mesh solids through the `liquidsim` binary: `check` refuses an open box, a flipped triangle
 //! and a degenerate mesh with exit code 2, naming the file and what is wrong; a closed mesh
-//! passes, and `simulate` copies it into the run directory's `inputs/`.
+//! passes, `simulate` copies it into the run directory's `inputs/`, and `cluster submit` knows
+//! that run for the same scene.
 
 use std::path::Path;
 use std::process::{Command, Output};
@@ -110,6 +111,18 @@ fn simulate_copies_the_mesh_into_the_run_directory() {
     assert_eq!(
         copy,
         SCENE.replace("path = \"cube.obj\"", "path = \"inputs/solid0-cube.obj\"")
+    );
+    // `cluster submit` knows the run for this scene fully simulated (its copy names the mesh
+    // inside `inputs/`) and submits only the render tasks.
+    let out = liquidsim(
+        dir.path(),
+        &["cluster", "submit", "cube.toml", "-o", "run", "--dry-run"],
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let plan = text(&out.stdout);
+    assert!(
+        plan.contains("render.sh") && !plan.contains("simulate.sh"),
+        "{plan}"
     );
     // The original gone, the run still meshes from its own copy.
     std::fs::remove_file(dir.path().join("cube.obj")).unwrap();
