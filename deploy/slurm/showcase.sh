@@ -27,7 +27,8 @@ SUBMIT=$!
 declare -A PEAK=()
 while kill -0 $SUBMIT 2>/dev/null; do
   for pid in $(pgrep -f "$BIN" || true); do
-    kind=$(tr '\0' ' ' <"/proc/$pid/cmdline" 2>/dev/null | grep -oE ' (simulate|work) ' | tr -d ' ') || continue
+    # (A process may end between pgrep and the read: its /proc entry is then gone, silently.)
+    kind=$({ tr '\0' ' ' <"/proc/$pid/cmdline"; } 2>/dev/null | grep -oE ' (simulate|work) ' | tr -d ' ') || continue
     hwm=$(awk '/^VmHWM/ { print $2 }' "/proc/$pid/status" 2>/dev/null) || continue
     [ -n "$kind" ] && [ -n "$hwm" ] || continue
     [ "${PEAK[$kind]:-0}" -ge "$hwm" ] || PEAK[$kind]=$hwm
