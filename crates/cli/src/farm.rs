@@ -442,6 +442,17 @@ pub fn work(
                 still.push((n, part));
                 continue;
             }
+            // The first share meshes the frame: a later one waits for that mesh instead of
+            // meshing the frame a second time beside it (unless the first share is done and
+            // the mesh has gone since, when it meshes the frame itself).
+            if let Part::Share(k, m) = part
+                && k > 1
+                && !run.mesh_path(n).exists()
+                && !is_done(&dir, &unit_name(n, Part::Share(1, m)))
+            {
+                still.push((n, part));
+                continue;
+            }
             let attempt = try_claim(&dir, &unit, &me, scheduler, opts.stale)
                 .with_context(|| format!("cannot claim {unit} in {}", dir.display()))?;
             let held = match attempt {

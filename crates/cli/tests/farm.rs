@@ -123,6 +123,16 @@ fn concurrent_workers_render_every_frame_once_and_as_a_local_run() {
         }
         let units = 7 * shares.parse::<usize>().unwrap();
         assert_eq!(by_unit.len(), units, "{by_unit:?}");
+        // Each frame is meshed once, however many workers share its tiles.
+        let meshings: usize = outs
+            .iter()
+            .map(|(o, e)| {
+                (o.lines().chain(e.lines()))
+                    .filter(|l| l.starts_with("meshed 1 frames"))
+                    .count()
+            })
+            .sum();
+        assert_eq!(meshings, 7, "tiles per frame {shares}");
         assert!(by_unit.values().all(|&n| n == 1), "{by_unit:?}");
         assert_eq!(images(&run), want, "tiles per frame {shares}");
         // The claims say who did what.
