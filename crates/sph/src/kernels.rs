@@ -364,13 +364,13 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool, const TENSION: u8>(
                 let v = ch.bits & (FULL << (i + 1 - ch.j));
                 (v, W::mask(v))
             };
-            let d = unsafe { pos.load::<W>(j, m) } - p8;
+            let d = unsafe { pos.load_in::<W>(j, m, valid) } - p8;
             let r2 = d.dot(d);
             let close = r2.lt(h2) & m;
             if !W::any(close) {
                 continue;
             }
-            let vj = unsafe { vel.load::<W>(j, m) };
+            let vj = unsafe { vel.load_in::<W>(j, m, valid) };
             // Everything that does not depend on vi first, off the serial path: 1/r (0 where
             // not within h or coincident) and dt/2·(1 − q)/r.
             let rl = r2.sqrt();
@@ -419,15 +419,15 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool, const TENSION: u8>(
                 if TENSION == TENSION_UNIFORM {
                     // own = other: one combined change, as the viscosity impulse.
                     let imp = imp - a.scale(own);
-                    unsafe { vel.store(j, m, vj + imp) };
+                    unsafe { vel.store_in(j, m, valid, vj + imp) };
                     vi = vi - imp.sum_splat();
                 } else {
-                    unsafe { vel.store(j, m, vj + imp - a.scale(other)) };
+                    unsafe { vel.store_in(j, m, valid, vj + imp - a.scale(other)) };
                     vi = vi - imp.sum_splat() + a.scale(own).sum_splat();
                 }
                 continue;
             }
-            unsafe { vel.store(j, m, vj + imp) };
+            unsafe { vel.store_in(j, m, valid, vj + imp) };
             vi = vi - imp.sum_splat();
         }
         unsafe { vel.set(iu, vi.first()) };
@@ -765,7 +765,7 @@ unsafe fn scan<W: Wide, const NEAR: bool, const WEIGHT: bool>(
 ) -> (P8<W>, W) {
     let m = W::load_mask(&ch.mask);
     // SAFETY: the caller's contract.
-    let d = unsafe { src.load::<W>(ch.j as usize, m) } - p8;
+    let d = unsafe { src.load_in::<W>(ch.j as usize, m, ch.bits) } - p8;
     let (close, _, om) = omega(d, m, h2, inv_h);
     // Several fluids: a neighbour of another fluid counts φ_ij times (the pair table).
     let om2 = if WEIGHT { om * om * weight } else { om * om };
@@ -1056,7 +1056,7 @@ unsafe fn push_fluid<W: Wide, const NEAR: bool, const MODE: u8>(
             let (j, m) = (ch.j as usize, W::load_mask(&ch.mask));
             // i's and j's positions are those of the first pass: each j is in one chunk,
             // and the chunks are updated one after another.
-            let pj = unsafe { pos.load::<W>(j, m) };
+            let pj = unsafe { pos.load_in::<W>(j, m, ch.bits) };
             let d = pj - p8;
             let (_, r, om) = omega(d, m, h2, inv_h);
             let p = if NEAR { pv + pnv * om } else { pv };
@@ -1072,11 +1072,11 @@ unsafe fn push_fluid<W: Wide, const NEAR: bool, const MODE: u8>(
                 );
                 let p = p * w + rep * om;
                 let dd = d.scale(inv_r(om, r)).scale(half * om * p);
-                unsafe { pos.store(j, m, pj + dd.scale(other)) };
+                unsafe { pos.store_in(j, m, ch.bits, pj + dd.scale(other)) };
                 dx += dd.scale(own);
             } else {
                 let dd = d.scale(inv_r(om, r)).scale(half * om * p);
-                unsafe { pos.store(j, m, pj + dd) };
+                unsafe { pos.store_in(j, m, ch.bits, pj + dd) };
                 dx += dd;
             }
         }
@@ -1118,7 +1118,7 @@ unsafe fn push_boundary<W: Wide, const NEAR: bool, const MODE: u8, const NORMAL:
     for &k in boundary.iter() {
         let ch = &bch[k as usize];
         let (j, m) = (ch.j as usize, W::load_mask(&ch.mask));
-        let d = unsafe { c.bpos.load::<W>(j, m) } - p8;
+        let d = unsafe { c.bpos.load_in::<W>(j, m, ch.bits) } - p8;
         let (_, r, om) = omega(d, m, h2, inv_h);
         if NORMAL && adh != 0.0 {
             // A(q) ∝ (−4q² + 6q − 2)^¼ on ½ < q < 1 (0 at both ends; lanes beyond h have

@@ -129,6 +129,46 @@ impl SoaPtr {
         }
     }
 
+    /// [`SoaPtr::load`] for a chunk whose lanes in range are `bits`: all eight (the common
+    /// case in the bulk) read with plain loads, which a masked load only slows down.
+    ///
+    /// # Safety
+    /// [`SoaPtr::load`]'s, `m` being the mask of `bits`.
+    #[inline(always)]
+    pub unsafe fn load_in<W: Wide>(self, j: usize, m: W::Mask, bits: u32) -> P8<W> {
+        // SAFETY: forwarded to the caller; with every lane in range all eight are readable.
+        unsafe {
+            if bits == FULL {
+                P8 {
+                    x: W::load_all(self.x.add(j)),
+                    y: W::load_all(self.y.add(j)),
+                    z: W::load_all(self.z.add(j)),
+                }
+            } else {
+                self.load(j, m)
+            }
+        }
+    }
+
+    /// [`SoaPtr::store`] for a chunk whose lanes in range are `bits`: all eight written with
+    /// plain stores (masked stores cost a dozen cycles each on some CPUs), the same bytes.
+    ///
+    /// # Safety
+    /// [`SoaPtr::store`]'s, `m` being the mask of `bits`.
+    #[inline(always)]
+    pub unsafe fn store_in<W: Wide>(self, j: usize, m: W::Mask, bits: u32, v: P8<W>) {
+        // SAFETY: forwarded to the caller; with every lane in range all eight are writable.
+        unsafe {
+            if bits == FULL {
+                W::store_all(self.x.add(j), v.x);
+                W::store_all(self.y.add(j), v.y);
+                W::store_all(self.z.add(j), v.z);
+            } else {
+                self.store(j, m, v);
+            }
+        }
+    }
+
     /// Stores `v` into the points at `j..j + 8` (lanes of `m` only).
     ///
     /// # Safety
@@ -186,6 +226,22 @@ pub(crate) trait Wide:
     /// # Safety
     /// The lanes of `m` must be writable.
     unsafe fn store(p: *mut f32, m: Self::Mask, v: Self);
+    /// All eight lanes `p[0..8]`.
+    ///
+    /// # Safety
+    /// All eight must be readable.
+    unsafe fn load_all(p: *const f32) -> Self {
+        // SAFETY: forwarded to the caller.
+        unsafe { Self::load(p, Self::mask(FULL)) }
+    }
+    /// Writes all eight lanes to `p[0..8]`.
+    ///
+    /// # Safety
+    /// All eight must be writable.
+    unsafe fn store_all(p: *mut f32, v: Self) {
+        // SAFETY: forwarded to the caller.
+        unsafe { Self::store(p, Self::mask(FULL), v) }
+    }
     /// The lanes as an array.
     fn to_array(self) -> [f32; 8];
     /// Lanes from an array.
@@ -461,6 +517,14 @@ mod avx {
         #[inline(always)]
         unsafe fn store(p: *mut f32, m: AvxMask, v: Avx) {
             unsafe { _mm256_maskstore_ps(p, _mm256_castps_si256(m.0), v.0) }
+        }
+        #[inline(always)]
+        unsafe fn load_all(p: *const f32) -> Avx {
+            Avx(unsafe { _mm256_loadu_ps(p) })
+        }
+        #[inline(always)]
+        unsafe fn store_all(p: *mut f32, v: Avx) {
+            unsafe { _mm256_storeu_ps(p, v.0) }
         }
         #[inline(always)]
         fn to_array(self) -> [f32; 8] {
