@@ -242,12 +242,17 @@ const TENSION_UNIFORM: u8 = 1;
 const TENSION_LANES: u8 = 2;
 
 impl ViscosityCtx<'_> {
-    /// Viscosity impulses of the particles of `cell` with their later neighbours.
+    /// Viscosity impulses of the particles of `cell` with their later neighbours, and beside
+    /// them those of `other` (a cell whose 3×3×3 neighbourhood is disjoint from `cell`'s):
+    /// the two cells' loops run interleaved, chunk by chunk, so that the CPU overlaps the
+    /// serial dependency of one particle's velocity (each chunk's impulse changes it before
+    /// the next chunk reads it) with the other cell's. Each cell's operations and their order
+    /// are those it has alone, so the bytes are the same.
     ///
     /// # Safety
-    /// The cell's 3×3×3 neighbourhood must be exclusive to the caller for velocities, and
-    /// positions unwritten during the sweep.
-    pub unsafe fn cell(&self, cell: u32, sc: &mut Scratch) {
+    /// Each cell's 3×3×3 neighbourhood must be exclusive to the caller for velocities, the two
+    /// disjoint, and positions unwritten during the sweep.
+    pub unsafe fn cells(&self, cell: u32, other: Option<u32>, sc: &mut Scratch, so: &mut Scratch) {
         // One viscosity (the common case) gets its own copy of the loop, free of the per-lane
         // parameter lookups that otherwise spill its registers.
         use crate::lanes::Pair;
@@ -256,8 +261,8 @@ impl ViscosityCtx<'_> {
                 dispatch!(
                     self.wide,
                     viscosity_avx2::<$single, $t>,
-                    viscosity_cell::<Pair, $single, $t>,
-                    (self, cell, sc)
+                    viscosity_cells::<Pair, $single, $t>,
+                    (self, cell, other, sc, so)
                 )
             };
         }
@@ -282,65 +287,99 @@ impl ViscosityCtx<'_> {
 unsafe fn viscosity_avx2<const SINGLE: bool, const TENSION: u8>(
     c: &ViscosityCtx,
     cell: u32,
+    other: Option<u32>,
     sc: &mut Scratch,
+    so: &mut Scratch,
 ) {
     // SAFETY: forwarded.
-    unsafe { viscosity_cell::<crate::lanes::Avx, SINGLE, TENSION>(c, cell, sc) }
+    unsafe { viscosity_cells::<crate::lanes::Avx, SINGLE, TENSION>(c, cell, other, sc, so) }
 }
 
-/// Viscosity impulses (thesis eqs. 2.10–2.11) of the particles of `cell`, each pair once
-/// (partners later in the arrays), Jacobi within a chunk of eight, Gauss–Seidel between; with
-/// `TENSION`, the surface forces' pair terms of the same pairs (`tension`).
-#[inline(always)]
-unsafe fn viscosity_cell<W: Wide, const SINGLE: bool, const TENSION: u8>(
-    c: &ViscosityCtx,
-    cell: u32,
-    sc: &mut Scratch,
-) {
-    let (pos, vel) = (c.pos, c.vel);
-    let h2 = W::splat(c.h2);
-    let inv_h = W::splat(c.inv_h);
-    let half_dt = W::splat(c.half_dt);
-    let zero = W::splat(0.0);
-    let one = W::splat(1.0);
-    let nc = c.nbr.get(cell);
-    let plates = c.plates.filter(|_| c.near_plate[cell as usize]);
-    let Scratch {
-        fluid_chunks: chunks,
-        fluid_seen: seen,
-        ..
-    } = sc;
-    chunks.clear();
-    chunks_of(nc.f, u32::MAX, chunks);
-    let (s, e) = c.grid.range(cell);
-    // The chunks wholly at or before i are a prefix (chunks start in increasing order) of
-    // length `first`, which follows i up or down the cell.
-    let mut first = if c.rev { chunks.len() } else { 0 };
-    for k in 0..e - s {
-        let i = if c.rev { e - 1 - k } else { s + k };
+/// One cell's pass through the viscosity sweep: its chunks, its particles `s..e`, and how
+/// many chunks lie wholly at or before the current particle (`first`).
+struct ViscCell<'s> {
+    chunks: &'s mut Vec<Chunk>,
+    seen: &'s mut Vec<Chunk>,
+    s: u32,
+    e: u32,
+    first: usize,
+    plates: Option<&'s Plates>,
+}
+
+/// The surface forces' terms of one particle: its density ratio and normal in every lane,
+/// and the pair coefficients when they are the same for every pair.
+type TensionI<'c, W> = (&'c TensionLanes<'c>, W, P8<W>, (W, W, W));
+
+/// One particle's state in the viscosity sweep: its index, position and fluid, and its
+/// velocity in every lane, updated chunk by chunk without leaving the registers (that update
+/// is the loop's one serial dependency).
+struct ViscI<'c, W: Wide> {
+    i: u32,
+    /// i's position, splat into the lanes at each chunk (off the serial path) rather than kept
+    /// in registers, which two interleaved particles' velocities need.
+    pi: Vec3A,
+    vi: P8<W>,
+    fi: &'c FluidParams,
+    ts: Option<TensionI<'c, W>>,
+}
+
+impl<'s> ViscCell<'s> {
+    /// The cell's chunks, with the particles after i (in sweep order) as partners.
+    fn new(c: &'s ViscosityCtx, cell: u32, sc: &'s mut Scratch) -> ViscCell<'s> {
+        let Scratch {
+            fluid_chunks: chunks,
+            fluid_seen: seen,
+            ..
+        } = sc;
+        chunks.clear();
+        chunks_of(c.nbr.get(cell).f, u32::MAX, chunks);
+        let (s, e) = c.grid.range(cell);
+        // The chunks wholly at or before i are a prefix (chunks start in increasing order)
+        // of length `first`, which follows i up or down the cell.
+        let first = if c.rev { chunks.len() } else { 0 };
+        ViscCell {
+            chunks,
+            seen,
+            s,
+            e,
+            first,
+            plates: c.plates.filter(|_| c.near_plate[cell as usize]),
+        }
+    }
+
+    fn len(&self) -> u32 {
+        self.e - self.s
+    }
+
+    /// Starts the `k`-th particle in sweep order: its state, with the chunks it takes
+    /// partners from being `chunks[first..]`.
+    ///
+    /// # Safety
+    /// [`viscosity_cells`]'s.
+    #[inline(always)]
+    unsafe fn begin<'c, W: Wide, const TENSION: u8>(
+        &mut self,
+        c: &'c ViscosityCtx,
+        k: u32,
+    ) -> ViscI<'c, W> {
+        let chunks = &mut *self.chunks;
+        let i = if c.rev { self.e - 1 - k } else { self.s + k };
         if c.rev {
-            while first > 0 && chunks[first - 1].j + 7 > i {
-                first -= 1;
+            while self.first > 0 && chunks[self.first - 1].j + 7 > i {
+                self.first -= 1;
             }
         } else {
-            while first < chunks.len() && chunks[first].j + 7 <= i {
-                first += 1;
+            while self.first < chunks.len() && chunks[self.first].j + 7 <= i {
+                self.first += 1;
             }
         }
         let iu = i as usize;
-        // SAFETY (all accesses below): the caller's contract; every lane read or written is
-        // in a range of this cell's neighbourhood.
-        let p8 = P8::<W>::splat(unsafe { pos.get(iu) });
-        // i's velocity in every lane: updated chunk by chunk without leaving the registers,
-        // since that update is the loop's one serial dependency.
-        let mut vi = P8::<W>::splat(unsafe { vel.get(iu) });
-        let fi = &c.fluids[c.fluid[iu] as usize];
-        if let Some(pl) = plates {
+        // SAFETY (all accesses below): the caller's contract; i is in the cell.
+        let pi = unsafe { c.pos.get(iu) };
+        if let Some(pl) = self.plates {
             // SAFETY: the lanes of the cell's chunks are in range.
-            unsafe { hide(chunks, seen, pos, pos.get(iu), pl) };
+            unsafe { hide(chunks, self.seen, c.pos, pi, pl) };
         }
-        // The surface forces: i's density ratio and normal in every lane, and the pair
-        // coefficients when they are the same for every pair.
         let ts = if TENSION != NO_TENSION
             && let Some(t) = &c.tension
         {
@@ -354,87 +393,174 @@ unsafe fn viscosity_cell<W: Wide, const SINGLE: bool, const TENSION: u8>(
         } else {
             None
         };
-        // Partners after i only: the chunks after the prefix, the few that hold i or start
-        // just before it cut.
-        for ch in &chunks[first..] {
-            let j = ch.j as usize;
-            let (valid, m) = if ch.j > i {
-                (ch.bits, W::load_mask(&ch.mask))
-            } else {
-                let v = ch.bits & (FULL << (i + 1 - ch.j));
-                (v, W::mask(v))
-            };
-            let d = unsafe { pos.load_in::<W>(j, m, valid) } - p8;
-            let r2 = d.dot(d);
-            let close = r2.lt(h2) & m;
-            if !W::any(close) {
-                continue;
-            }
-            let vj = unsafe { vel.load_in::<W>(j, m, valid) };
-            // Everything that does not depend on vi first, off the serial path: 1/r (0 where
-            // not within h or coincident) and dt/2·(1 − q)/r.
-            let rl = r2.sqrt();
-            let inv = W::keep(close & r2.gt(zero), one / rl);
-            let k = half_dt * (one - rl * inv_h) * inv;
-            let (sigma, beta, nu) =
-                if TENSION != NO_TENSION && c.tension.as_ref().is_some_and(|t| !t.viscous) {
-                    (zero, zero, zero)
-                } else if SINGLE {
-                    (W::splat(fi.sigma), W::splat(fi.beta), W::splat(fi.nu_rate))
-                } else {
-                    pair_viscosity::<W>(c, fi, j, valid)
-                };
-            // Approaching pairs only (u > 0); masked lanes add zero. Not branching on it:
-            // whether an approaching pair is among the close ones is too random to predict.
-            let ur = (vi - vj).dot(d) * inv;
-            let u = ur.max(zero);
-            let imp = if c.symmetric {
-                // The kinematic viscosity's term acts on receding pairs too (§5.1).
-                d.scale(k * u * (sigma + beta * u) + k * nu * ur)
-            } else {
-                d.scale(k * u * (sigma + beta * u))
-            };
-            if let Some((t, rho_i, n_i, uni)) = &ts {
-                // a = dt·K_ij·[m̄·C(q)·r̂ − (n_i − n_j)], K_ij = 2/(ρ_i/ρ0 + ρ_j/ρ0): i takes
-                // own·a, j takes −other·a.
-                let (own, other, coh) = if TENSION == TENSION_UNIFORM {
-                    *uni
-                } else {
-                    pair_tension::<W>(t.pairs, c.fluid, c.fluid[iu], j, valid)
-                };
-                let rho_j = unsafe { W::load(t.rho.as_ptr().add(j), m) };
-                let n_j = unsafe { t.normal.load::<W>(j, m) };
-                let q = rl * inv_h;
-                let oq = (one - q) * q;
-                let c3 = oq * oq * oq;
-                let spline = W::select(q.gt(W::splat(0.5)), c3, c3 + c3 - W::splat(1.0 / 64.0));
-                // K_ij capped at 2: past it (two particles with less than one particle's rest
-                // density between them, spray) the correction would grow without bound as
-                // the pair's densities vanish at the edge of each other's reach.
-                let kij = W::keep(
-                    close & r2.gt(zero),
-                    W::splat(2.0 * t.dt) / (*rho_i + rho_j).max(one),
-                );
-                let a = (d.scale(inv * coh * spline) - (*n_i - n_j)).scale(kij);
-                if TENSION == TENSION_UNIFORM {
-                    // own = other: one combined change, as the viscosity impulse.
-                    let imp = imp - a.scale(own);
-                    unsafe { vel.store_in(j, m, valid, vj + imp) };
-                    vi = vi - imp.sum_splat();
-                } else {
-                    unsafe { vel.store_in(j, m, valid, vj + imp - a.scale(other)) };
-                    vi = vi - imp.sum_splat() + a.scale(own).sum_splat();
-                }
-                continue;
-            }
-            unsafe { vel.store_in(j, m, valid, vj + imp) };
-            vi = vi - imp.sum_splat();
-        }
-        unsafe { vel.set(iu, vi.first()) };
-        if plates.is_some() {
-            chunks.copy_from_slice(seen);
+        ViscI {
+            i,
+            pi,
+            vi: P8::<W>::splat(unsafe { c.vel.get(iu) }),
+            fi: &c.fluids[c.fluid[iu] as usize],
+            ts,
         }
     }
+
+    /// Ends particle `p`: its velocity stored, the chunks a plate hid restored.
+    ///
+    /// # Safety
+    /// [`viscosity_cells`]'s.
+    #[inline(always)]
+    unsafe fn end<W: Wide>(&mut self, c: &ViscosityCtx, p: &ViscI<W>) {
+        // SAFETY: the caller's contract.
+        unsafe { c.vel.set(p.i as usize, p.vi.first()) };
+        if self.plates.is_some() {
+            self.chunks.copy_from_slice(self.seen);
+        }
+    }
+}
+
+/// Viscosity impulses (thesis eqs. 2.10–2.11) of the particles of `cell` (and of `other`,
+/// interleaved: [`ViscosityCtx::cells`]), each pair once (partners later in the arrays),
+/// Jacobi within a chunk of eight, Gauss–Seidel between; with `TENSION`, the surface forces'
+/// pair terms of the same pairs (`tension`).
+#[inline(always)]
+unsafe fn viscosity_cells<W: Wide, const SINGLE: bool, const TENSION: u8>(
+    c: &ViscosityCtx,
+    cell: u32,
+    other: Option<u32>,
+    sc: &mut Scratch,
+    so: &mut Scratch,
+) {
+    let mut a = ViscCell::new(c, cell, sc);
+    let mut b = other.map(|o| ViscCell::new(c, o, so));
+    let (na, nb) = (a.len(), b.as_ref().map_or(0, ViscCell::len));
+    for k in 0..na.max(nb) {
+        // SAFETY (all calls below): the caller's contract; the two cells' neighbourhoods are
+        // disjoint, so their particles' updates do not meet.
+        unsafe {
+            match b.as_mut().filter(|_| k < nb) {
+                Some(b) if k < na => {
+                    let mut pa = a.begin::<W, TENSION>(c, k);
+                    let mut pb = b.begin::<W, TENSION>(c, k);
+                    let (xa, xb) = (&a.chunks[a.first..], &b.chunks[b.first..]);
+                    let n = xa.len().min(xb.len());
+                    for (ca, cb) in xa[..n].iter().zip(&xb[..n]) {
+                        viscosity_chunk::<W, SINGLE, TENSION>(c, &mut pa, ca);
+                        viscosity_chunk::<W, SINGLE, TENSION>(c, &mut pb, cb);
+                    }
+                    for ch in &xa[n..] {
+                        viscosity_chunk::<W, SINGLE, TENSION>(c, &mut pa, ch);
+                    }
+                    for ch in &xb[n..] {
+                        viscosity_chunk::<W, SINGLE, TENSION>(c, &mut pb, ch);
+                    }
+                    a.end(c, &pa);
+                    b.end(c, &pb);
+                }
+                Some(b) => {
+                    let mut pb = b.begin::<W, TENSION>(c, k);
+                    for ch in &b.chunks[b.first..] {
+                        viscosity_chunk::<W, SINGLE, TENSION>(c, &mut pb, ch);
+                    }
+                    b.end(c, &pb);
+                }
+                None => {
+                    let mut pa = a.begin::<W, TENSION>(c, k);
+                    for ch in &a.chunks[a.first..] {
+                        viscosity_chunk::<W, SINGLE, TENSION>(c, &mut pa, ch);
+                    }
+                    a.end(c, &pa);
+                }
+            }
+        }
+    }
+}
+
+/// The impulses between particle `p` and the partners of chunk `ch` (lanes after `p.i`).
+///
+/// # Safety
+/// [`viscosity_cells`]'s: every lane in range, p's neighbourhood exclusive to the caller.
+#[inline(always)]
+unsafe fn viscosity_chunk<W: Wide, const SINGLE: bool, const TENSION: u8>(
+    c: &ViscosityCtx,
+    p: &mut ViscI<W>,
+    ch: &Chunk,
+) {
+    let (pos, vel) = (c.pos, c.vel);
+    let zero = W::splat(0.0);
+    let one = W::splat(1.0);
+    let i = p.i;
+    let j = ch.j as usize;
+    let (valid, m) = if ch.j > i {
+        (ch.bits, W::load_mask(&ch.mask))
+    } else {
+        let v = ch.bits & (FULL << (i + 1 - ch.j));
+        (v, W::mask(v))
+    };
+    // SAFETY (all accesses below): the caller's contract.
+    let d = unsafe { pos.load_in::<W>(j, m, valid) } - P8::<W>::splat(p.pi);
+    let r2 = d.dot(d);
+    let close = r2.lt(W::splat(c.h2)) & m;
+    if !W::any(close) {
+        return;
+    }
+    let vj = unsafe { vel.load_in::<W>(j, m, valid) };
+    // Everything that does not depend on vi first, off the serial path: 1/r (0 where not
+    // within h or coincident) and dt/2·(1 − q)/r.
+    let rl = r2.sqrt();
+    let inv = W::keep(close & r2.gt(zero), one / rl);
+    let k = W::splat(c.half_dt) * (one - rl * W::splat(c.inv_h)) * inv;
+    let fi = p.fi;
+    let (sigma, beta, nu) =
+        if TENSION != NO_TENSION && c.tension.as_ref().is_some_and(|t| !t.viscous) {
+            (zero, zero, zero)
+        } else if SINGLE {
+            (W::splat(fi.sigma), W::splat(fi.beta), W::splat(fi.nu_rate))
+        } else {
+            pair_viscosity::<W>(c, fi, j, valid)
+        };
+    // Approaching pairs only (u > 0); masked lanes add zero. Not branching on it: whether an
+    // approaching pair is among the close ones is too random to predict.
+    let ur = (p.vi - vj).dot(d) * inv;
+    let u = ur.max(zero);
+    let imp = if c.symmetric {
+        // The kinematic viscosity's term acts on receding pairs too (§5.1).
+        d.scale(k * u * (sigma + beta * u) + k * nu * ur)
+    } else {
+        d.scale(k * u * (sigma + beta * u))
+    };
+    if let Some((t, rho_i, n_i, uni)) = &p.ts {
+        // a = dt·K_ij·[m̄·C(q)·r̂ − (n_i − n_j)], K_ij = 2/(ρ_i/ρ0 + ρ_j/ρ0): i takes own·a,
+        // j takes −other·a.
+        let (own, other, coh) = if TENSION == TENSION_UNIFORM {
+            *uni
+        } else {
+            pair_tension::<W>(t.pairs, c.fluid, c.fluid[i as usize], j, valid)
+        };
+        let rho_j = unsafe { W::load(t.rho.as_ptr().add(j), m) };
+        let n_j = unsafe { t.normal.load::<W>(j, m) };
+        let q = rl * W::splat(c.inv_h);
+        let oq = (one - q) * q;
+        let c3 = oq * oq * oq;
+        let spline = W::select(q.gt(W::splat(0.5)), c3, c3 + c3 - W::splat(1.0 / 64.0));
+        // K_ij capped at 2: past it (two particles with less than one particle's rest density
+        // between them, spray) the correction would grow without bound as the pair's
+        // densities vanish at the edge of each other's reach.
+        let kij = W::keep(
+            close & r2.gt(zero),
+            W::splat(2.0 * t.dt) / (*rho_i + rho_j).max(one),
+        );
+        let a = (d.scale(inv * coh * spline) - (*n_i - n_j)).scale(kij);
+        if TENSION == TENSION_UNIFORM {
+            // own = other: one combined change, as the viscosity impulse.
+            let imp = imp - a.scale(own);
+            unsafe { vel.store_in(j, m, valid, vj + imp) };
+            p.vi = p.vi - imp.sum_splat();
+        } else {
+            unsafe { vel.store_in(j, m, valid, vj + imp - a.scale(other)) };
+            p.vi = p.vi - imp.sum_splat() + a.scale(own).sum_splat();
+        }
+        return;
+    }
+    unsafe { vel.store_in(j, m, valid, vj + imp) };
+    p.vi = p.vi - imp.sum_splat();
 }
 
 /// Several fluids: the viscosity coefficients σ, β and σ_ν of i (of parameters `fi`) with the

@@ -246,6 +246,62 @@ impl Solver {
         nbr.start[0] = [0, 0];
     }
 
+    /// [`Solver::sweep`] with the blocks of a class taken two at a time: `work(a, b, sa, sb)`
+    /// gets a cell of each (the k-th of each block in its order, `b` `None` once the second
+    /// block has no more), which the kernel may run interleaved, their neighbourhoods being
+    /// disjoint; `sa` and `sb` are the two cells' scratch buffers.
+    pub(super) fn sweep_pairs<F>(
+        colours: &Colouring,
+        pool: &mut Vec<Mutex<Scratch>>,
+        rev: bool,
+        work: F,
+    ) where
+        F: Fn(u32, Option<u32>, &mut Scratch, &mut Scratch) + Sync,
+    {
+        let threads = rayon::current_num_threads().max(1);
+        if pool.len() < 2 * threads {
+            pool.resize_with(2 * threads, Default::default);
+        }
+        let pool = &*pool;
+        let slots = pool.len() / 2;
+        for c in 0..8 {
+            let c = if rev { 7 - c } else { c };
+            let (b0, b1) = (colours.class[c] as usize, colours.class[c + 1] as usize);
+            if b0 == b1 {
+                continue;
+            }
+            (0..(b1 - b0).div_ceil(2)).into_par_iter().for_each(|m| {
+                let k = rayon::current_thread_index().unwrap_or(0) % slots;
+                // As in `sweep`: never contended, and reset by the kernels anyway.
+                let mut sa = pool[2 * k].lock().unwrap_or_else(|e| e.into_inner());
+                let mut sb = pool[2 * k + 1].lock().unwrap_or_else(|e| e.into_inner());
+                let block = |b: usize| -> &[u32] {
+                    if b < b1 {
+                        let (s, e) = (colours.blocks[b] as usize, colours.blocks[b + 1] as usize);
+                        &colours.cells[s..e]
+                    } else {
+                        &[]
+                    }
+                };
+                let (x, y) = (block(b0 + 2 * m), block(b0 + 2 * m + 1));
+                let at = |cells: &[u32], t: usize| -> Option<u32> {
+                    if rev {
+                        cells.len().checked_sub(t + 1).map(|i| cells[i])
+                    } else {
+                        cells.get(t).copied()
+                    }
+                };
+                for t in 0..x.len().max(y.len()) {
+                    match (at(x, t), at(y, t)) {
+                        (Some(a), b) => work(a, b, &mut sa, &mut sb),
+                        (None, Some(b)) => work(b, None, &mut sb, &mut sa),
+                        (None, None) => {}
+                    }
+                }
+            });
+        }
+    }
+
     /// Runs `work(cell, rev)` over all cells, colour class by colour class, in parallel over
     /// the blocks of a class, cells of a block in order. `work` may touch only particles of the
     /// cell's 3×3×3 neighbourhood. With `rev` classes, cells and (by `work`) particles go in

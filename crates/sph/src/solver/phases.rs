@@ -286,13 +286,13 @@ impl Solver {
                 viscous,
             }),
         };
-        // SAFETY: the sweep gives each task an exclusive 3×3×3 neighbourhood; positions are
-        // only read.
-        Self::sweep(
+        // SAFETY: the sweep gives each task two exclusive, disjoint 3×3×3 neighbourhoods;
+        // positions are only read.
+        Self::sweep_pairs(
             &self.ws.colours,
             &mut self.ws.pool,
             ctx.rev,
-            |cell, sc| unsafe { ctx.cell(cell, sc) },
+            |a, b, sa, sb| unsafe { ctx.cells(a, b, sa, sb) },
         );
     }
 
