@@ -551,15 +551,15 @@ unsafe fn viscosity_chunk<W: Wide, const SINGLE: bool, const TENSION: u8>(
         if TENSION == TENSION_UNIFORM {
             // own = other: one combined change, as the viscosity impulse.
             let imp = imp - a.scale(own);
-            unsafe { vel.store_in(j, m, valid, vj + imp) };
+            unsafe { vel.store_in(j, valid, vj + imp) };
             p.vi = p.vi - imp.sum_splat();
         } else {
-            unsafe { vel.store_in(j, m, valid, vj + imp - a.scale(other)) };
+            unsafe { vel.store_in(j, valid, vj + imp - a.scale(other)) };
             p.vi = p.vi - imp.sum_splat() + a.scale(own).sum_splat();
         }
         return;
     }
-    unsafe { vel.store_in(j, m, valid, vj + imp) };
+    unsafe { vel.store_in(j, valid, vj + imp) };
     p.vi = p.vi - imp.sum_splat();
 }
 
@@ -1198,11 +1198,11 @@ unsafe fn push_fluid<W: Wide, const NEAR: bool, const MODE: u8>(
                 );
                 let p = p * w + rep * om;
                 let dd = d.scale(inv_r(om, r)).scale(half * om * p);
-                unsafe { pos.store_in(j, m, ch.bits, pj + dd.scale(other)) };
+                unsafe { pos.store_in(j, ch.bits, pj + dd.scale(other)) };
                 dx += dd.scale(own);
             } else {
                 let dd = d.scale(inv_r(om, r)).scale(half * om * p);
-                unsafe { pos.store_in(j, m, ch.bits, pj + dd) };
+                unsafe { pos.store_in(j, ch.bits, pj + dd) };
                 dx += dd;
             }
         }

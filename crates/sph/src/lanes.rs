@@ -150,13 +150,15 @@ impl SoaPtr {
         }
     }
 
-    /// [`SoaPtr::store`] for a chunk whose lanes in range are `bits`: all eight written with
-    /// plain stores (masked stores cost a dozen cycles each on some CPUs), the same bytes.
+    /// Stores `v` into the points of `j..j + 8` whose lanes are set in `bits`: all eight with
+    /// plain vector stores, a partial chunk lane by lane. A masked store (`vmaskmovps`) is a
+    /// microcoded sequence of about a dozen cycles on the AMD EPYC, slower than either; the
+    /// bytes written are the same.
     ///
     /// # Safety
-    /// [`SoaPtr::store`]'s, `m` being the mask of `bits`.
+    /// The lanes of `bits` must be in bounds and touched by no other thread during the call.
     #[inline(always)]
-    pub unsafe fn store_in<W: Wide>(self, j: usize, m: W::Mask, bits: u32, v: P8<W>) {
+    pub unsafe fn store_in<W: Wide>(self, j: usize, bits: u32, v: P8<W>) {
         // SAFETY: forwarded to the caller; with every lane in range all eight are writable.
         unsafe {
             if bits == FULL {
@@ -164,22 +166,16 @@ impl SoaPtr {
                 W::store_all(self.y.add(j), v.y);
                 W::store_all(self.z.add(j), v.z);
             } else {
-                self.store(j, m, v);
+                let (x, y, z) = (v.x.to_array(), v.y.to_array(), v.z.to_array());
+                let mut b = bits;
+                while b != 0 {
+                    let k = b.trailing_zeros() as usize;
+                    *self.x.add(j + k) = x[k];
+                    *self.y.add(j + k) = y[k];
+                    *self.z.add(j + k) = z[k];
+                    b &= b - 1;
+                }
             }
-        }
-    }
-
-    /// Stores `v` into the points at `j..j + 8` (lanes of `m` only).
-    ///
-    /// # Safety
-    /// The lanes of `m` must be in bounds and touched by no other thread during the call.
-    #[inline(always)]
-    pub unsafe fn store<W: Wide>(self, j: usize, m: W::Mask, v: P8<W>) {
-        // SAFETY: forwarded to the caller.
-        unsafe {
-            W::store(self.x.add(j), m, v.x);
-            W::store(self.y.add(j), m, v.y);
-            W::store(self.z.add(j), m, v.z);
         }
     }
 }
