@@ -271,13 +271,35 @@ impl Grid {
                 row[buckets[visit_at(k)] as usize] += 1;
             }
         });
+        // Buckets holding several cells (hash wrap-around, only when the extent exceeds the
+        // table) are sorted by cell after the scatter; otherwise each occupied bucket is one
+        // cell, and the prefix sums give the cells' starts and the buckets' cells at once.
+        let wraps = (0..3).any(|a| (hi[a] as i64 - lo[a] as i64 + 1) as u64 > dims[a]);
         let mut running = 0u32;
-        for b in 0..t {
-            for c in 0..chunks {
-                let v = hist[c * t + b];
-                hist[c * t + b] = running;
-                running += v;
+        if wraps {
+            for b in 0..t {
+                for c in 0..chunks {
+                    let v = hist[c * t + b];
+                    hist[c * t + b] = running;
+                    running += v;
+                }
             }
+        } else {
+            self.bucket_cells.clear();
+            self.bucket_cells.reserve_exact(t + 1);
+            for b in 0..t {
+                self.bucket_cells.push(self.cell_start.len() as u32);
+                let start = running;
+                for c in 0..chunks {
+                    let v = hist[c * t + b];
+                    hist[c * t + b] = running;
+                    running += v;
+                }
+                if running > start {
+                    self.cell_start.push(start);
+                }
+            }
+            self.bucket_cells.push(self.cell_start.len() as u32);
         }
         let out = SharedMut(perm.as_mut_ptr());
         hist.par_chunks_mut(t).enumerate().for_each(|(c, row)| {
@@ -291,9 +313,7 @@ impl Grid {
                 unsafe { *out.at(dst) = i as u32 };
             }
         });
-        // Buckets holding several cells (hash wrap-around, only when the extent exceeds the
-        // table): group each cell, keeping id order.
-        let wraps = (0..3).any(|a| (hi[a] as i64 - lo[a] as i64 + 1) as u64 > dims[a]);
+        // Buckets holding several cells: group each cell, keeping id order.
         let mut s = if wraps { 0 } else { n };
         while s < n {
             let b = buckets[perm[s] as usize];
@@ -313,30 +333,35 @@ impl Grid {
             s = e;
         }
         let sorted = &*perm;
-        self.cell_start.par_extend(
-            (0..n as u32)
-                .into_par_iter()
-                .with_min_len(8192)
-                .filter(|&k| {
-                    k == 0
-                        || coords[sorted[k as usize] as usize]
-                            != coords[sorted[k as usize - 1] as usize]
-                }),
-        );
+        if wraps {
+            self.cell_start
+                .par_extend(
+                    (0..n as u32)
+                        .into_par_iter()
+                        .with_min_len(8192)
+                        .filter(|&k| {
+                            k == 0
+                                || coords[sorted[k as usize] as usize]
+                                    != coords[sorted[k as usize - 1] as usize]
+                        }),
+                );
+        }
         self.cell_coord.par_extend(
             self.cell_start
                 .par_iter()
                 .map(|&k| coords[sorted[k as usize] as usize]),
         );
-        self.bucket_cells.clear();
-        self.bucket_cells.resize(t + 1, 0);
-        for &k in &self.cell_start {
-            self.bucket_cells[buckets[sorted[k as usize] as usize] as usize + 1] += 1;
+        if wraps {
+            self.bucket_cells.clear();
+            self.bucket_cells.resize(t + 1, 0);
+            for &k in &self.cell_start {
+                self.bucket_cells[buckets[sorted[k as usize] as usize] as usize + 1] += 1;
+            }
+            for b in 0..t {
+                self.bucket_cells[b + 1] += self.bucket_cells[b];
+            }
         }
         self.cell_start.push(n as u32);
-        for b in 0..t {
-            self.bucket_cells[b + 1] += self.bucket_cells[b];
-        }
         self.buckets = buckets;
         self.hist = hist;
     }
@@ -409,6 +434,19 @@ mod tests {
         }
         assert!(seen.iter().all(|&s| s));
         assert_eq!(g.find(IVec3::new(1000, 0, 0)), None);
+        // Every coordinate of the extent: found exactly where a point lies (the empty buckets'
+        // cell ranges are empty).
+        let lo = coords.iter().fold(IVec3::MAX, |a, &c| a.min(c));
+        let hi = coords.iter().fold(IVec3::MIN, |a, &c| a.max(c));
+        for z in lo.z..=hi.z {
+            for y in lo.y..=hi.y {
+                for x in lo.x..=hi.x {
+                    let c = IVec3::new(x, y, z);
+                    let found = g.find(c).map(|k| g.cell_coord[k as usize]);
+                    assert_eq!(found, coords.contains(&c).then_some(c));
+                }
+            }
+        }
     }
 
     #[test]
