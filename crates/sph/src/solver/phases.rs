@@ -13,7 +13,10 @@
 //!    friction (thesis eqs. 2.16–2.19);
 //!
 //! then the checks (non-finite values, escape, density). Phases 3 and 6 are Gauss–Seidel sweeps
-//! by colour class (`Solver::sweep`).
+//! by colour class (`Solver::sweep_pairs`, `Solver::sweep`). Without springs, phase 4 reads the
+//! velocities from the viscosity's arrays and writes the predicted positions straight into the
+//! relaxation's (`Solver::advance_into_sweep`): the same values, without copying each array
+//! back and forth.
 
 use rayon::prelude::*;
 
@@ -55,15 +58,25 @@ impl Solver {
         clock.lap(&mut self.times.external);
         self.neighbour_search(dt32);
         clock.lap(&mut self.times.neighbours);
-        self.viscosity_impulses(dt32);
+        // Without springs between them, the viscosity's velocities and the relaxation's
+        // positions stay in the sweeps' arrays through the prediction (phase 7 sets every
+        // velocity anew): the same values, two fewer copies of each array.
+        let fused = self.use_relaxation && !self.use_springs;
+        let in_sv = self.viscosity_sweep(dt32, !fused);
         clock.lap(&mut self.times.viscosity);
-        self.advance_positions(dt32);
+        if fused {
+            self.advance_into_sweep(dt32, in_sv);
+        } else {
+            self.advance_positions(dt32);
+        }
         clock.lap(&mut self.times.external);
         if self.use_springs {
             self.springs_step(dt32);
         }
         clock.lap(&mut self.times.springs);
-        if self.use_relaxation {
+        if fused {
+            self.relax_swept(dt32);
+        } else if self.use_relaxation {
             self.relaxation(dt32);
         }
         clock.lap(&mut self.times.relaxation);
@@ -87,14 +100,21 @@ impl Solver {
 
     /// Phase 3, viscosity impulses and surface forces in one sweep over the pairs (the phase
     /// times count both as viscosity); nothing when neither is on.
+    #[cfg(test)]
     pub(super) fn viscosity_impulses(&mut self, dt: f32) {
+        self.viscosity_sweep(dt, true);
+    }
+
+    /// [`Solver::viscosity_impulses`], leaving the new velocities in `sv` alone (returning
+    /// true) unless `write_back` or moving walls need them in the particles.
+    fn viscosity_sweep(&mut self, dt: f32, write_back: bool) -> bool {
         let viscous = self.use_viscosity
             && self
                 .fluids
                 .iter()
                 .any(|f| f.sigma > 0.0 || f.beta > 0.0 || f.nu_rate > 0.0);
         if !(viscous || self.tension.on) {
-            return;
+            return false;
         }
         self.ws.sp.fill_from(&self.p.pos);
         self.ws.sv.fill_from(&self.p.vel);
@@ -102,10 +122,14 @@ impl Solver {
             self.surface_tension_prepare();
         }
         self.viscosity(dt, viscous);
-        self.ws.sv.write_to(&mut self.p.vel);
-        if viscous && self.boundary.moves() {
+        let moves = viscous && self.boundary.moves();
+        if write_back || moves {
+            self.ws.sv.write_to(&mut self.p.vel);
+        }
+        if moves {
             self.moving_wall_viscosity(dt);
         }
+        !(write_back || moves)
     }
 
     /// Viscosity impulses against the boundary particles of moving solids, which carry their
@@ -172,10 +196,45 @@ impl Solver {
             });
     }
 
+    /// [`Solver::advance_positions`] into the relaxation's arrays: x_prev = x, and x + dt·v
+    /// (v from `sv` when `in_sv`, else the particles') into `sp` only, the particles' own
+    /// positions being set from `sp` when the relaxation ends ([`Solver::relax_swept`]).
+    fn advance_into_sweep(&mut self, dt: f32, in_sv: bool) {
+        let n = self.p.pos.len();
+        resize_tight(&mut self.p.prev, n, Vec3A::ZERO);
+        let sp = &mut self.ws.sp;
+        for a in [&mut sp.x, &mut sp.y, &mut sp.z] {
+            resize_tight(a, n, 0.0);
+        }
+        let (sv, vel) = (&self.ws.sv, &self.p.vel);
+        sp.x.par_iter_mut()
+            .zip(sp.y.par_iter_mut())
+            .zip(sp.z.par_iter_mut())
+            .zip(self.p.prev.par_iter_mut())
+            .zip(self.p.pos.par_iter())
+            .enumerate()
+            .with_min_len(4096)
+            .for_each(|(i, ((((x, y), z), xp), p))| {
+                let v = if in_sv {
+                    Vec3A::new(sv.x[i], sv.y[i], sv.z[i])
+                } else {
+                    vel[i]
+                };
+                *xp = *p;
+                let q = *p + v * dt;
+                (*x, *y, *z) = (q.x, q.y, q.z);
+            });
+    }
+
     /// Phase 6, double density relaxation: the boundary particles' pressures, then the
     /// relaxation sweep over the fluid.
     pub(super) fn relaxation(&mut self, dt: f32) {
         self.ws.sp.fill_from(&self.p.pos);
+        self.relax_swept(dt);
+    }
+
+    /// [`Solver::relaxation`] on positions already in `sp`.
+    fn relax_swept(&mut self, dt: f32) {
         self.boundary_pressures();
         self.relax(dt);
         self.ws.sp.write_to(&mut self.p.pos);
