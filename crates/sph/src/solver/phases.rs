@@ -15,8 +15,8 @@
 //! then the checks (non-finite values, escape, density). Phases 3 and 6 are Gauss–Seidel sweeps
 //! by colour class (`Solver::sweep_pairs`, `Solver::sweep`). Without springs, phase 4 reads the
 //! velocities from the viscosity's arrays and writes the predicted positions straight into the
-//! relaxation's (`Solver::advance_into_sweep`): the same values, without copying each array
-//! back and forth.
+//! relaxation's (`Solver::advance_into_sweep`), and phase 7 takes the relaxed positions from
+//! there: the same values, without copying each array back and forth.
 
 use rayon::prelude::*;
 
@@ -75,12 +75,12 @@ impl Solver {
         }
         clock.lap(&mut self.times.springs);
         if fused {
-            self.relax_swept(dt32);
+            self.relax_swept(dt32, false);
         } else if self.use_relaxation {
             self.relaxation(dt32);
         }
         clock.lap(&mut self.times.relaxation);
-        let escaped = self.velocities_and_collisions(dt32);
+        let escaped = self.velocities_and_collisions_from(dt32, fused);
         self.time += dt;
         self.steps += 1;
         let bad = self.non_finite_count();
@@ -230,14 +230,17 @@ impl Solver {
     /// relaxation sweep over the fluid.
     pub(super) fn relaxation(&mut self, dt: f32) {
         self.ws.sp.fill_from(&self.p.pos);
-        self.relax_swept(dt);
+        self.relax_swept(dt, true);
     }
 
-    /// [`Solver::relaxation`] on positions already in `sp`.
-    fn relax_swept(&mut self, dt: f32) {
+    /// [`Solver::relaxation`] on positions already in `sp`, left there unless `write_back`
+    /// ([`Solver::velocities_and_collisions_from`] then reads them).
+    fn relax_swept(&mut self, dt: f32, write_back: bool) {
         self.boundary_pressures();
         self.relax(dt);
-        self.ws.sp.write_to(&mut self.p.pos);
+        if write_back {
+            self.ws.sp.write_to(&mut self.p.pos);
+        }
         // Its densities and normals serve the next step's surface forces.
         self.tension.fresh = self.tension.on;
     }
@@ -538,8 +541,16 @@ impl Solver {
 
     /// Phase 7, velocity from the position change, v = (x − x_prev)/dt, then collisions with
     /// wet friction (one pass over the particles); returns the number of escaped particles.
+    #[cfg(test)]
     pub(super) fn velocities_and_collisions(&mut self, dt: f32) -> usize {
+        self.velocities_and_collisions_from(dt, false)
+    }
+
+    /// [`Solver::velocities_and_collisions`], the positions taken from the relaxation's
+    /// arrays when `from_sp` (the step without springs), else from the particles.
+    fn velocities_and_collisions_from(&mut self, dt: f32, from_sp: bool) -> usize {
         let inv_dt = 1.0 / dt;
+        let sp = &self.ws.sp;
         let domain = self.domain;
         let wall_mu = self.wall_friction;
         let colliders = &self.colliders;
@@ -561,6 +572,9 @@ impl Solver {
             .enumerate()
             .with_min_len(2048)
             .map(|(i, ((x, v), xp))| {
+                if from_sp {
+                    *x = Vec3A::new(sp.x[i], sp.y[i], sp.z[i]);
+                }
                 *v = (*x - *xp) * inv_dt;
                 let mu_f = fluids[fluid[i] as usize].friction;
                 // A step through a thin plate ends on the face it started from.
