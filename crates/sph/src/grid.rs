@@ -11,7 +11,7 @@
 //! the order of work, hence every result, depends only on the state, not on thread count or on
 //! the order of the previous step (which makes a resumed run equal an uninterrupted one).
 
-use glam::{IVec3, Vec3A};
+use glam::{I64Vec3, IVec3, Vec3A};
 use rayon::prelude::*;
 
 /// A raw pointer that may be shared across threads; users guarantee disjoint access.
@@ -72,54 +72,93 @@ impl Colouring {
         let lo: IVec3 = lo >> 1i32;
         let span = (hi >> 1i32).as_i64vec3() - lo.as_i64vec3();
         self.keys.clear();
-        if span.max_element() < 1 << 19 {
-            // Class and block coordinates packed in one integer (the common case).
-            self.keys
-                .extend(grid.cell_coord.iter().enumerate().map(|(k, &c)| {
-                    let b = ((c >> 1i32) - lo).as_u64vec3();
-                    let key = (colour_of(c) as u64) << 57 | b.z << 38 | b.y << 19 | b.x;
-                    (key, k as u32)
-                }));
-        } else {
-            // A huge extent: rank the blocks by full coordinates first.
-            let mut full: Vec<(u32, i32, i32, i32, u32)> = grid
-                .cell_coord
-                .iter()
-                .enumerate()
-                .map(|(k, &c)| {
-                    let b: IVec3 = c >> 1i32;
-                    (colour_of(c) as u32, b.z, b.y, b.x, k as u32)
-                })
-                .collect();
-            full.sort_unstable();
-            let mut rank = 0u64;
-            let mut prev = None;
-            for &(col, z, y, x, k) in &full {
-                if prev.is_some() && prev != Some((col, z, y, x)) {
-                    rank += 1;
-                }
-                prev = Some((col, z, y, x));
-                self.keys.push(((col as u64) << 57 | rank, k));
-            }
-        }
-        // Keys are unique (the cell index), so the unstable sort is deterministic, and the same
-        // in parallel or not; a few thousand cells sort faster on one thread.
-        if self.keys.len() < 1 << 14 {
-            self.keys.sort_unstable();
-        } else {
-            self.keys.par_sort_unstable();
-        }
         self.cells.clear();
+        // Class and block coordinates packed in one integer (the common case).
+        let packed = |c: IVec3| -> u64 {
+            let b = ((c >> 1i32) - lo).as_u64vec3();
+            (colour_of(c) as u64) << 57 | b.z << 38 | b.y << 19 | b.x
+        };
+        // Where the blocks' extent is not much larger than the cells' count, a counting sort
+        // over the blocks' ranks orders the cells in two passes. The ranks follow the packed
+        // keys' order (within a class the block coordinates all have the class's parities, so
+        // halving them keeps their order), and the cells are visited in index order, which
+        // breaks ties as the keys' cell index does: the same order as the sort below.
+        let e: glam::U64Vec3 = (span.max(I64Vec3::ZERO).as_u64vec3() >> 1u64) + 1;
+        let ranks = 8 * e.x * e.y * e.z;
+        let cells = grid.cells();
+        if span.max_element() < 1 << 19 && ranks <= 4 * cells as u64 + 4096 {
+            let rank = |c: IVec3| -> usize {
+                let b: glam::U64Vec3 = ((c >> 1i32) - lo).as_u64vec3() >> 1u64;
+                ((colour_of(c) as u64 * e.z + b.z) * e.y + b.y) as usize * e.x as usize
+                    + b.x as usize
+            };
+            let mut counts = vec![0u32; ranks as usize + 1];
+            for &c in &grid.cell_coord {
+                counts[rank(c) + 1] += 1;
+            }
+            for r in 0..ranks as usize {
+                counts[r + 1] += counts[r];
+            }
+            self.cells.resize(cells, 0);
+            for (k, &c) in grid.cell_coord.iter().enumerate() {
+                let at = &mut counts[rank(c)];
+                self.cells[*at as usize] = k as u32;
+                *at += 1;
+            }
+        } else {
+            if span.max_element() < 1 << 19 {
+                self.keys.extend(
+                    grid.cell_coord
+                        .iter()
+                        .enumerate()
+                        .map(|(k, &c)| (packed(c), k as u32)),
+                );
+            } else {
+                // A huge extent: rank the blocks by full coordinates first.
+                let mut full: Vec<(u32, i32, i32, i32, u32)> = grid
+                    .cell_coord
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &c)| {
+                        let b: IVec3 = c >> 1i32;
+                        (colour_of(c) as u32, b.z, b.y, b.x, k as u32)
+                    })
+                    .collect();
+                full.sort_unstable();
+                let mut rank = 0u64;
+                let mut prev = None;
+                for &(col, z, y, x, k) in &full {
+                    if prev.is_some() && prev != Some((col, z, y, x)) {
+                        rank += 1;
+                    }
+                    prev = Some((col, z, y, x));
+                    self.keys.push(((col as u64) << 57 | rank, k));
+                }
+            }
+            // Keys are unique (the cell index), so the unstable sort is deterministic, and the
+            // same in parallel or not; a few thousand cells sort faster on one thread.
+            if self.keys.len() < 1 << 14 {
+                self.keys.sort_unstable();
+            } else {
+                self.keys.par_sort_unstable();
+            }
+            self.cells.extend(self.keys.iter().map(|&(_, k)| k));
+        }
+        // The blocks and classes: a new block where the key changes (the packed key, or the
+        // huge extent's rank).
         self.blocks.clear();
         self.class = [0; 9];
         let mut prev = None;
-        for &(key, k) in &self.keys {
+        for (at, &k) in self.cells.iter().enumerate() {
+            let key = match self.keys.get(at) {
+                Some(&(key, _)) => key,
+                None => packed(grid.cell_coord[k as usize]),
+            };
             if prev != Some(key) {
-                self.blocks.push(self.cells.len() as u32);
+                self.blocks.push(at as u32);
                 self.class[(key >> 57) as usize + 1] = self.blocks.len() as u32;
                 prev = Some(key);
             }
-            self.cells.push(k);
         }
         self.blocks.push(self.cells.len() as u32);
         // Classes without blocks start where the previous one ended.
@@ -446,6 +485,56 @@ mod tests {
                     assert_eq!(found, coords.contains(&c).then_some(c));
                 }
             }
+        }
+    }
+
+    #[test]
+    fn colours_order_cells_by_class_then_block_then_index() {
+        // A dense cloud (the counting sort over block ranks) and the same with far outliers
+        // (the comparison sort).
+        let dense: Vec<IVec3> = (0..4000)
+            .map(|i: i32| {
+                let f = i as f32;
+                cell_of(
+                    Vec3A::new((f * 0.37).sin(), (f * 0.11).cos(), (f * 0.07).sin()) * 6.0,
+                    1.0,
+                )
+            })
+            .collect();
+        let mut sparse = dense.clone();
+        sparse.extend((0..50).map(|i| IVec3::new(i * 9973 - 200_000, -i * 7919, i * 31)));
+        // And an extent past the packed keys' 2¹⁹ blocks (ranked by full coordinates).
+        let mut huge = sparse.clone();
+        huge.push(IVec3::new(3_000_000, 0, 0));
+        for coords in [dense, sparse, huge] {
+            let mut g = Grid::default();
+            let mut perm = Vec::new();
+            g.build(&coords, None, &mut perm);
+            let mut col = Colouring::default();
+            col.build(&g);
+            let key = |k: u32| {
+                let c = g.cell_coord[k as usize];
+                let b: IVec3 = c >> 1i32;
+                (colour_of(c), b.z, b.y, b.x)
+            };
+            let mut want: Vec<u32> = (0..g.cells() as u32).collect();
+            want.sort_by_key(|&k| (key(k), k));
+            assert_eq!(col.cells, want);
+            let mut blocks = vec![];
+            for (at, &k) in want.iter().enumerate() {
+                if at == 0 || key(k) != key(want[at - 1]) {
+                    blocks.push(at as u32);
+                }
+            }
+            blocks.push(want.len() as u32);
+            assert_eq!(col.blocks, blocks);
+            for c in 0..8 {
+                let (b0, b1) = (col.class[c] as usize, col.class[c + 1] as usize);
+                for b in b0..b1 {
+                    assert_eq!(key(col.cells[col.blocks[b] as usize]).0, c);
+                }
+            }
+            assert_eq!(col.class[8] as usize, col.blocks.len() - 1);
         }
     }
 

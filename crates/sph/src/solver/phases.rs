@@ -80,10 +80,9 @@ impl Solver {
             self.relaxation(dt32);
         }
         clock.lap(&mut self.times.relaxation);
-        let escaped = self.velocities_and_collisions_from(dt32, fused);
+        let (escaped, bad) = self.velocities_and_collisions_from(dt32, fused);
         self.time += dt;
         self.steps += 1;
-        let bad = self.non_finite_count();
         clock.lap(&mut self.times.collisions);
         self.check_step(dt, bad, escaped)
     }
@@ -243,17 +242,6 @@ impl Solver {
         }
         // Its densities and normals serve the next step's surface forces.
         self.tension.fresh = self.tension.on;
-    }
-
-    /// The particles whose position or velocity is no longer finite.
-    pub(super) fn non_finite_count(&self) -> usize {
-        self.p
-            .pos
-            .par_iter()
-            .zip(self.p.vel.par_iter())
-            .with_min_len(8192)
-            .filter(|(p, v)| !p.is_finite() || !v.is_finite())
-            .count()
     }
 
     /// The step's verdict: non-finite values, escaped particles or an exploded density are
@@ -543,12 +531,14 @@ impl Solver {
     /// wet friction (one pass over the particles); returns the number of escaped particles.
     #[cfg(test)]
     pub(super) fn velocities_and_collisions(&mut self, dt: f32) -> usize {
-        self.velocities_and_collisions_from(dt, false)
+        self.velocities_and_collisions_from(dt, false).0
     }
 
     /// [`Solver::velocities_and_collisions`], the positions taken from the relaxation's
-    /// arrays when `from_sp` (the step without springs), else from the particles.
-    fn velocities_and_collisions_from(&mut self, dt: f32, from_sp: bool) -> usize {
+    /// arrays when `from_sp` (the step without springs), else from the particles; with the
+    /// count of escaped particles, that of particles whose position or velocity is no longer
+    /// finite (counted in the same pass).
+    fn velocities_and_collisions_from(&mut self, dt: f32, from_sp: bool) -> (usize, usize) {
         let inv_dt = 1.0 / dt;
         let sp = &self.ws.sp;
         let domain = self.domain;
@@ -597,9 +587,12 @@ impl Solver {
                     }
                 }
                 let depth = collide_domain(x, v, &domain, mu_f * wall_mu, dt);
-                (depth > escape) as usize
+                (
+                    (depth > escape) as usize,
+                    (!x.is_finite() || !v.is_finite()) as usize,
+                )
             })
-            .sum()
+            .reduce(|| (0, 0), |a, b| (a.0 + b.0, a.1 + b.1))
     }
 
     /// Mean compression and the count of particles compressed beyond the limit.
