@@ -197,7 +197,7 @@ impl Solver {
 
     /// [`Solver::advance_positions`] into the relaxation's arrays: x_prev = x, and x + dt·v
     /// (v from `sv` when `in_sv`, else the particles') into `sp` only, the particles' own
-    /// positions being set from `sp` when the relaxation ends ([`Solver::relax_swept`]).
+    /// positions being set from `sp` by phase 7 ([`Solver::velocities_and_collisions_from`]).
     fn advance_into_sweep(&mut self, dt: f32, in_sv: bool) {
         let n = self.p.pos.len();
         resize_tight(&mut self.p.prev, n, Vec3A::ZERO);
