@@ -314,32 +314,7 @@ impl Grid {
         // table) are sorted by cell after the scatter; otherwise each occupied bucket is one
         // cell, and the prefix sums give the cells' starts and the buckets' cells at once.
         let wraps = (0..3).any(|a| (hi[a] as i64 - lo[a] as i64 + 1) as u64 > dims[a]);
-        let mut running = 0u32;
-        if wraps {
-            for b in 0..t {
-                for c in 0..chunks {
-                    let v = hist[c * t + b];
-                    hist[c * t + b] = running;
-                    running += v;
-                }
-            }
-        } else {
-            self.bucket_cells.clear();
-            self.bucket_cells.reserve_exact(t + 1);
-            for b in 0..t {
-                self.bucket_cells.push(self.cell_start.len() as u32);
-                let start = running;
-                for c in 0..chunks {
-                    let v = hist[c * t + b];
-                    hist[c * t + b] = running;
-                    running += v;
-                }
-                if running > start {
-                    self.cell_start.push(start);
-                }
-            }
-            self.bucket_cells.push(self.cell_start.len() as u32);
-        }
+        self.prefix_sums(&mut hist, t, chunks, wraps);
         let out = SharedMut(perm.as_mut_ptr());
         hist.par_chunks_mut(t).enumerate().for_each(|(c, row)| {
             for k in c * chunk_len..((c + 1) * chunk_len).min(n) {
@@ -352,8 +327,54 @@ impl Grid {
                 unsafe { *out.at(dst) = i as u32 };
             }
         });
-        // Buckets holding several cells: group each cell, keeping id order.
-        let mut s = if wraps { 0 } else { n };
+        if wraps {
+            self.wrapped_cells(coords, perm, &buckets, t);
+        }
+        let sorted = &*perm;
+        self.cell_coord.par_extend(
+            self.cell_start
+                .par_iter()
+                .map(|&k| coords[sorted[k as usize] as usize]),
+        );
+        self.cell_start.push(n as u32);
+        self.buckets = buckets;
+        self.hist = hist;
+    }
+
+    /// The counting sort's prefix sums over `hist` (`chunks` rows of `t` buckets), in place.
+    /// Without hash wrap-around each occupied bucket is one cell, so the same pass lists the
+    /// cells' starts and each bucket's cells; with it, [`Grid::wrapped_cells`] does after the
+    /// scatter.
+    fn prefix_sums(&mut self, hist: &mut [u32], t: usize, chunks: usize, wraps: bool) {
+        let mut running = 0u32;
+        if !wraps {
+            self.bucket_cells.clear();
+            self.bucket_cells.reserve_exact(t + 1);
+        }
+        for b in 0..t {
+            if !wraps {
+                self.bucket_cells.push(self.cell_start.len() as u32);
+            }
+            let start = running;
+            for c in 0..chunks {
+                let v = hist[c * t + b];
+                hist[c * t + b] = running;
+                running += v;
+            }
+            if !wraps && running > start {
+                self.cell_start.push(start);
+            }
+        }
+        if !wraps {
+            self.bucket_cells.push(self.cell_start.len() as u32);
+        }
+    }
+
+    /// With hash wrap-around: groups each cell within its bucket in `perm` (keeping id order),
+    /// then lists the cells' starts and each bucket's cells.
+    fn wrapped_cells(&mut self, coords: &[IVec3], perm: &mut [u32], buckets: &[u32], t: usize) {
+        let n = perm.len();
+        let mut s = 0;
         while s < n {
             let b = buckets[perm[s] as usize];
             let mut e = s + 1;
@@ -372,37 +393,24 @@ impl Grid {
             s = e;
         }
         let sorted = &*perm;
-        if wraps {
-            self.cell_start
-                .par_extend(
-                    (0..n as u32)
-                        .into_par_iter()
-                        .with_min_len(8192)
-                        .filter(|&k| {
-                            k == 0
-                                || coords[sorted[k as usize] as usize]
-                                    != coords[sorted[k as usize - 1] as usize]
-                        }),
-                );
-        }
-        self.cell_coord.par_extend(
-            self.cell_start
-                .par_iter()
-                .map(|&k| coords[sorted[k as usize] as usize]),
+        self.cell_start.par_extend(
+            (0..n as u32)
+                .into_par_iter()
+                .with_min_len(8192)
+                .filter(|&k| {
+                    k == 0
+                        || coords[sorted[k as usize] as usize]
+                            != coords[sorted[k as usize - 1] as usize]
+                }),
         );
-        if wraps {
-            self.bucket_cells.clear();
-            self.bucket_cells.resize(t + 1, 0);
-            for &k in &self.cell_start {
-                self.bucket_cells[buckets[sorted[k as usize] as usize] as usize + 1] += 1;
-            }
-            for b in 0..t {
-                self.bucket_cells[b + 1] += self.bucket_cells[b];
-            }
+        self.bucket_cells.clear();
+        self.bucket_cells.resize(t + 1, 0);
+        for &k in &self.cell_start {
+            self.bucket_cells[buckets[sorted[k as usize] as usize] as usize + 1] += 1;
         }
-        self.cell_start.push(n as u32);
-        self.buckets = buckets;
-        self.hist = hist;
+        for b in 0..t {
+            self.bucket_cells[b + 1] += self.bucket_cells[b];
+        }
     }
 
     /// Puts the points of each cell in increasing order of `key` (distinct per point, indexed
