@@ -217,11 +217,6 @@ pub(crate) trait Wide:
     /// # Safety
     /// The lanes of `m` must be readable; the others are not touched.
     unsafe fn load(p: *const f32, m: Self::Mask) -> Self;
-    /// Writes the lanes of `m` to `p[0..8]`; the others are not touched.
-    ///
-    /// # Safety
-    /// The lanes of `m` must be writable.
-    unsafe fn store(p: *mut f32, m: Self::Mask, v: Self);
     /// All eight lanes `p[0..8]`.
     ///
     /// # Safety
@@ -230,14 +225,12 @@ pub(crate) trait Wide:
         // SAFETY: forwarded to the caller.
         unsafe { Self::load(p, Self::mask(FULL)) }
     }
-    /// Writes all eight lanes to `p[0..8]`.
+    /// Writes all eight lanes to `p[0..8]` (a partial chunk is written lane by lane:
+    /// [`SoaPtr::store_in`]).
     ///
     /// # Safety
     /// All eight must be writable.
-    unsafe fn store_all(p: *mut f32, v: Self) {
-        // SAFETY: forwarded to the caller.
-        unsafe { Self::store(p, Self::mask(FULL), v) }
-    }
+    unsafe fn store_all(p: *mut f32, v: Self);
     /// The lanes as an array.
     fn to_array(self) -> [f32; 8];
     /// Lanes from an array.
@@ -363,21 +356,9 @@ impl Wide for Pair {
         Self::from_array(a)
     }
     #[inline(always)]
-    unsafe fn store(p: *mut f32, m: PairMask, v: Pair) {
-        let bits = Self::bits(m);
-        let a = v.to_array();
-        // SAFETY: only the lanes of `m` are written (the caller's contract).
-        unsafe {
-            if bits == 0xff {
-                (p as *mut [f32; 8]).write_unaligned(a);
-            } else {
-                for (k, &x) in a.iter().enumerate() {
-                    if bits >> k & 1 != 0 {
-                        *p.add(k) = x;
-                    }
-                }
-            }
-        }
+    unsafe fn store_all(p: *mut f32, v: Pair) {
+        // SAFETY: all eight lanes are writable (the caller's contract).
+        unsafe { (p as *mut [f32; 8]).write_unaligned(v.to_array()) }
     }
     #[inline(always)]
     fn to_array(self) -> [f32; 8] {
@@ -458,8 +439,9 @@ mod avx {
         }
     }
 
-    // SAFETY (every block below): AVX2 is enabled where these run (module docs); loads and
-    // stores touch only the lanes of their mask, which the caller vouches for.
+    // SAFETY (every block below): AVX2 is enabled where these run (module docs); masked loads
+    // touch only the lanes of their mask, full loads and stores all eight, as the caller
+    // vouches for.
     impl Wide for Avx {
         type Mask = AvxMask;
         #[inline(always)]
@@ -509,10 +491,6 @@ mod avx {
         #[inline(always)]
         unsafe fn load(p: *const f32, m: AvxMask) -> Avx {
             Avx(unsafe { _mm256_maskload_ps(p, _mm256_castps_si256(m.0)) })
-        }
-        #[inline(always)]
-        unsafe fn store(p: *mut f32, m: AvxMask, v: Avx) {
-            unsafe { _mm256_maskstore_ps(p, _mm256_castps_si256(m.0), v.0) }
         }
         #[inline(always)]
         unsafe fn load_all(p: *const f32) -> Avx {
