@@ -402,6 +402,26 @@ impl<'s> ViscCell<'s> {
         }
     }
 
+    /// The impulses of the `k`-th particle in sweep order, with no other cell beside it.
+    ///
+    /// # Safety
+    /// [`viscosity_cells`]'s.
+    #[inline(always)]
+    unsafe fn particle<W: Wide, const SINGLE: bool, const TENSION: u8>(
+        &mut self,
+        c: &ViscosityCtx,
+        k: u32,
+    ) {
+        // SAFETY: forwarded.
+        unsafe {
+            let mut p = self.begin::<W, TENSION>(c, k);
+            for ch in &self.chunks[self.first..] {
+                viscosity_chunk::<W, SINGLE, TENSION>(c, &mut p, ch);
+            }
+            self.end(c, &p);
+        }
+    }
+
     /// Ends particle `p`: its velocity stored, the chunks a plate hid restored.
     ///
     /// # Safety
@@ -454,20 +474,8 @@ unsafe fn viscosity_cells<W: Wide, const SINGLE: bool, const TENSION: u8>(
                     a.end(c, &pa);
                     b.end(c, &pb);
                 }
-                Some(b) => {
-                    let mut pb = b.begin::<W, TENSION>(c, k);
-                    for ch in &b.chunks[b.first..] {
-                        viscosity_chunk::<W, SINGLE, TENSION>(c, &mut pb, ch);
-                    }
-                    b.end(c, &pb);
-                }
-                None => {
-                    let mut pa = a.begin::<W, TENSION>(c, k);
-                    for ch in &a.chunks[a.first..] {
-                        viscosity_chunk::<W, SINGLE, TENSION>(c, &mut pa, ch);
-                    }
-                    a.end(c, &pa);
-                }
+                Some(b) => b.particle::<W, SINGLE, TENSION>(c, k),
+                None => a.particle::<W, SINGLE, TENSION>(c, k),
             }
         }
     }
