@@ -187,6 +187,10 @@ pub(crate) struct Grid {
     pub cell_start: Vec<u32>,
     buckets: Vec<u32>,
     hist: Vec<u32>,
+    /// Whether far cells share buckets (the extent exceeds the table).
+    wraps: bool,
+    /// The occupied cells' extent, `hi − origin`.
+    extent: IVec3,
 }
 
 impl Grid {
@@ -226,6 +230,35 @@ impl Grid {
         self.find(c)
     }
 
+    /// Whether far cells share buckets (the occupied extent exceeds the table).
+    pub fn wraps(&self) -> bool {
+        self.wraps
+    }
+
+    /// The cells (x − 1 ..= x + 1, y, z) around `c` that are occupied, as a range of cell
+    /// indices, when the hash does not wrap: each bucket then holds at most one cell, and the
+    /// buckets of x-neighbours are adjacent, so these cells are consecutive (and their points
+    /// too). The range is empty where none is occupied; `None` when the hash wraps, where
+    /// [`Grid::find`] must tell the cells apart.
+    #[inline(always)]
+    pub fn row_around(&self, c: IVec3) -> Option<[u32; 2]> {
+        if self.wraps {
+            return None;
+        }
+        if self.bucket_cells.is_empty() {
+            return Some([0, 0]);
+        }
+        let r = c.as_i64vec3() - self.origin.as_i64vec3();
+        let e = self.extent.as_i64vec3();
+        let (x0, x1) = ((r.x - 1).max(0), (r.x + 1).min(e.x));
+        if r.y < 0 || r.z < 0 || r.y > e.y || r.z > e.z || x0 > x1 {
+            return Some([0, 0]);
+        }
+        // Within the extent, the bucket of a cell is its offset from the origin.
+        let at = |x: i64| (x | r.y << self.shift[0] | r.z << self.shift[1]) as usize;
+        Some([self.bucket_cells[at(x0)], self.bucket_cells[at(x1) + 1]])
+    }
+
     /// Range of points of cell `cell` in sorted order.
     #[inline(always)]
     pub fn range(&self, cell: u32) -> (u32, u32) {
@@ -247,6 +280,7 @@ impl Grid {
         self.cell_start.clear();
         if n == 0 {
             self.bucket_cells.clear();
+            self.wraps = false;
             self.cell_start.push(0);
             return;
         }
@@ -314,6 +348,11 @@ impl Grid {
         // table) are sorted by cell after the scatter; otherwise each occupied bucket is one
         // cell, and the prefix sums give the cells' starts and the buckets' cells at once.
         let wraps = (0..3).any(|a| (hi[a] as i64 - lo[a] as i64 + 1) as u64 > dims[a]);
+        self.wraps = wraps;
+        if !wraps {
+            // Without wrap-around the extent fits the table, at most 2³⁰ a side.
+            self.extent = hi - lo;
+        }
         self.prefix_sums(&mut hist, t, chunks, wraps);
         let out = SharedMut(perm.as_mut_ptr());
         hist.par_chunks_mut(t).enumerate().for_each(|(c, row)| {
@@ -494,6 +533,21 @@ mod tests {
                 }
             }
         }
+        // The rows around every coordinate of the extent and one cell beyond: the occupied
+        // cells among x − 1 ..= x + 1, consecutive.
+        assert!(!g.wraps());
+        for z in lo.z - 1..=hi.z + 1 {
+            for y in lo.y - 1..=hi.y + 1 {
+                for x in lo.x - 1..=hi.x + 1 {
+                    let c = IVec3::new(x, y, z);
+                    let want: Vec<u32> = (-1..=1)
+                        .filter_map(|dx| g.find(c + IVec3::new(dx, 0, 0)))
+                        .collect();
+                    let [k0, k1] = g.row_around(c).unwrap();
+                    assert_eq!((k0..k1).collect::<Vec<u32>>(), want, "row around {c}");
+                }
+            }
+        }
     }
 
     #[test]
@@ -572,6 +626,7 @@ mod tests {
         let (mut pa, mut pb) = (Vec::new(), Vec::new());
         a.build(&coords, Some(&visit), &mut pa);
         b.build(&coords, None, &mut pb);
+        assert!(a.wraps() && a.row_around(IVec3::ZERO).is_none());
         assert_ne!(pa, pb, "the visit order matters before the sort");
         b.sort_cells_by(&mut pb, &key);
         assert_eq!(pa, pb);

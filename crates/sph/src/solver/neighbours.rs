@@ -4,9 +4,47 @@
 
 use rayon::prelude::*;
 
+use crate::grid::Grid;
 use crate::kernels::NbrLists;
 
 use super::*;
+
+/// One cell's neighbour ranges when neither grid wraps: for each of its nine rows (dz, then
+/// dy, from −1 to 1) the fluid cells x − 1 ..= x + 1, consecutive, as one point range (merged
+/// with the previous row's where contiguous) and the boundary cells' indices. These are the
+/// lists the lookup of each of the 27 cells gives, found from the buckets alone. Returns the
+/// counts of fluid ranges and boundary cells written to `lf` and `lb`.
+fn dense_cell(
+    grid: &Grid,
+    bgrid: &Grid,
+    has_boundary: bool,
+    c: IVec3,
+    lf: &mut [[u32; 2]; 27],
+    lb: &mut [u32; 27],
+) -> (usize, usize) {
+    let (mut nf, mut nb) = (0usize, 0usize);
+    for r in 0..9 {
+        let cc = c + IVec3::new(0, r % 3 - 1, r / 3 - 1);
+        let [k0, k1] = grid.row_around(cc).unwrap_or([0, 0]);
+        if k0 < k1 {
+            let (s, e) = (grid.cell_start[k0 as usize], grid.cell_start[k1 as usize]);
+            if nf > 0 && lf[nf - 1][1] == s {
+                lf[nf - 1][1] = e;
+            } else {
+                lf[nf] = [s, e];
+                nf += 1;
+            }
+        }
+        if has_boundary {
+            let [b0, b1] = bgrid.row_around(cc).unwrap_or([0, 0]);
+            for k in b0..b1 {
+                lb[nb] = k;
+                nb += 1;
+            }
+        }
+    }
+    (nf, nb)
+}
 
 impl Solver {
     /// Builds the grid on the predicted positions, reorders the particle arrays into cell order
@@ -115,10 +153,13 @@ impl Solver {
         let grid = &self.ws.grid;
         let bgrid = &self.boundary.grid;
         let has_boundary = self.boundary.len() > 0;
-        // Cells in runs of 64; within a run, a cell that follows its x-neighbour takes two
-        // thirds of its 3×3 rows of cells from it and looks up only the new column. Each run
-        // lists its cells' ranges in a packed list of its own; the runs' lists are then copied
-        // into the shared one.
+        let dense = !grid.wraps() && (!has_boundary || !bgrid.wraps());
+        // Without hash wrap-around (in both grids), each 3-cell row of a neighbourhood is a
+        // run of consecutive cells found from its buckets alone (`dense_cell`). Otherwise,
+        // cells in runs of 64; within a run, a cell that follows its x-neighbour takes two
+        // thirds of its 3×3 rows of cells from it and looks up only the new column. Either
+        // way, each run lists its cells' ranges in a packed list of its own; the runs' lists
+        // are then copied into the shared one.
         const RUN: usize = 64;
         let runs: Vec<NbrLists> = (0..cells.div_ceil(RUN))
             .into_par_iter()
@@ -141,6 +182,13 @@ impl Solver {
                 let mut prev: Option<IVec3> = None;
                 for o in 0..len {
                     let c = grid.cell_coord[run * RUN + o];
+                    if dense {
+                        let (nf, nb) = dense_cell(grid, bgrid, has_boundary, c, &mut lf, &mut lb);
+                        out.f.extend_from_slice(&lf[..nf]);
+                        out.b.extend_from_slice(&lb[..nb]);
+                        out.start.push([out.f.len() as u32, out.b.len() as u32]);
+                        continue;
+                    }
                     let shift = prev == Some(c - IVec3::X);
                     prev = Some(c);
                     for (r, (rf, rb)) in rows_f.iter_mut().zip(rows_b.iter_mut()).enumerate() {
