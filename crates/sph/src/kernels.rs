@@ -215,6 +215,13 @@ pub(crate) struct ViscosityCtx<'a> {
     pub uniform: bool,
     /// Some fluid has a kinematic viscosity (`docs/solver.md` §5.1).
     pub symmetric: bool,
+    /// At most eight fluids: their σ, β and σ_ν as tables of eight lanes, from which a chunk's
+    /// lanes pick their fluid's (several fluids; else each lane is looked up alone).
+    pub tables: Option<[[f32; 8]; 3]>,
+    /// Per cell, whether its neighbourhood holds particles of more than one fluid, where that
+    /// is known (several fluids of different mass): a cell of one fluid takes the one-viscosity
+    /// loop, each pair's mean being i's own.
+    pub mixed: Option<&'a [bool]>,
     /// Thin plates and, per cell, whether it lies within reach of one.
     pub plates: Option<&'a Plates>,
     pub near_plate: &'a [bool],
@@ -271,7 +278,11 @@ impl ViscosityCtx<'_> {
             Some(t) if t.uniform => TENSION_UNIFORM,
             Some(_) => TENSION_LANES,
         };
-        match (self.uniform, tension) {
+        let single = self.uniform
+            || self
+                .mixed
+                .is_some_and(|m| !m[cell as usize] && other.is_none_or(|o| !m[o as usize]));
+        match (single, tension) {
             (true, NO_TENSION) => go!(true, NO_TENSION),
             (false, NO_TENSION) => go!(false, NO_TENSION),
             (true, TENSION_UNIFORM) => go!(true, TENSION_UNIFORM),
@@ -575,6 +586,22 @@ unsafe fn viscosity_chunk<W: Wide, const SINGLE: bool, const TENSION: u8>(
 /// valid lanes of the chunk at `j`, each the mean of the pair's.
 #[inline(always)]
 fn pair_viscosity<W: Wide>(c: &ViscosityCtx, fi: &FluidParams, j: usize, valid: u32) -> (W, W, W) {
+    if let Some([ts, tb, tn]) = &c.tables
+        && j + 8 <= c.fluid.len()
+    {
+        // Each lane's coefficients picked from the tables by its fluid; lanes out of range
+        // keep i's, as below.
+        let m = W::mask(valid);
+        let ids = c.fluid[j..j + 8].as_ptr();
+        // SAFETY: lanes j..j + 8 are in the fluids' array (checked above).
+        unsafe {
+            return (
+                pair_mean::<W>(ts, fi.sigma, ids, m),
+                pair_mean::<W>(tb, fi.beta, ids, m),
+                pair_mean::<W>(tn, fi.nu_rate, ids, m),
+            );
+        }
+    }
     let (mut sg, mut bt, mut nu) = ([fi.sigma; 8], [fi.beta; 8], [fi.nu_rate; 8]);
     for k in 0..8 {
         if valid >> k & 1 != 0 {
@@ -585,6 +612,19 @@ fn pair_viscosity<W: Wide>(c: &ViscosityCtx, fi: &FluidParams, j: usize, valid: 
         }
     }
     (W::from_array(sg), W::from_array(bt), W::from_array(nu))
+}
+
+/// The pairs' means ½(own + theirs) of one coefficient, `table` giving each fluid's, in the
+/// lanes of `m` (fluids `ids`); `own` elsewhere.
+///
+/// # Safety
+/// `ids[0..8]` must be readable.
+#[inline(always)]
+unsafe fn pair_mean<W: Wide>(table: &[f32; 8], own: f32, ids: *const u16, m: W::Mask) -> W {
+    let own = W::splat(own);
+    // SAFETY: the caller's contract.
+    let theirs = unsafe { W::pick(W::from_array(*table), ids) };
+    W::select(m, W::splat(0.5) * (own + theirs), own)
 }
 
 /// Several fluids: the surface-tension coefficients (i's share, j's share, cohesion) of the

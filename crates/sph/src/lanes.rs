@@ -231,6 +231,12 @@ pub(crate) trait Wide:
     /// # Safety
     /// All eight must be writable.
     unsafe fn store_all(p: *mut f32, v: Self);
+    /// Lane k is lane `ids[k] % 8` of `table`: eight entries of a table of eight picked by
+    /// eight small indices (several fluids' coefficients by the lanes' fluids).
+    ///
+    /// # Safety
+    /// `ids[0..8]` must be readable.
+    unsafe fn pick(table: Self, ids: *const u16) -> Self;
     /// The lanes as an array.
     fn to_array(self) -> [f32; 8];
     /// Lanes from an array.
@@ -359,6 +365,13 @@ impl Wide for Pair {
     unsafe fn store_all(p: *mut f32, v: Pair) {
         // SAFETY: all eight lanes are writable (the caller's contract).
         unsafe { (p as *mut [f32; 8]).write_unaligned(v.to_array()) }
+    }
+    #[inline(always)]
+    unsafe fn pick(table: Pair, ids: *const u16) -> Pair {
+        // SAFETY: the caller's contract.
+        let ids = unsafe { (ids as *const [u16; 8]).read_unaligned() };
+        let t = table.to_array();
+        Pair::from_array(ids.map(|k| t[k as usize % 8]))
     }
     #[inline(always)]
     fn to_array(self) -> [f32; 8] {
@@ -501,6 +514,13 @@ mod avx {
             unsafe { _mm256_storeu_ps(p, v.0) }
         }
         #[inline(always)]
+        unsafe fn pick(table: Avx, ids: *const u16) -> Avx {
+            unsafe {
+                let k = _mm256_cvtepu16_epi32(_mm_loadu_si128(ids as *const __m128i));
+                Avx(_mm256_permutevar8x32_ps(table.0, k))
+            }
+        }
+        #[inline(always)]
         fn to_array(self) -> [f32; 8] {
             let mut a = [0f32; 8];
             unsafe { _mm256_storeu_ps(a.as_mut_ptr(), self.0) };
@@ -631,3 +651,40 @@ impl<W: Wide> AddAssign for P8<W> {
 
 /// Lanes with every bit of a chunk's `valid`: the chunk lies wholly in its range.
 pub(crate) const FULL: u32 = 0xff;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Eight lanes picked by `ids` with the lanes `W`.
+    fn picked<W: Wide>(table: [f32; 8], ids: &[u16; 8]) -> [f32; 8] {
+        // SAFETY: `ids` holds eight.
+        unsafe { W::pick(W::from_array(table), ids.as_ptr()) }.to_array()
+    }
+
+    #[test]
+    fn pick_takes_each_lane_from_the_table_by_its_index() {
+        let table = [0.5, -1.0, 2.25, f32::MAX, 0.0, -0.0, 7.0, 1e-30];
+        let mut seed = 12345u32;
+        for _ in 0..200 {
+            let ids: [u16; 8] = std::array::from_fn(|_| {
+                seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+                (seed >> 24) as u16 % 8
+            });
+            let want = ids.map(|k| table[k as usize].to_bits());
+            assert_eq!(picked::<Pair>(table, &ids).map(f32::to_bits), want);
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU has AVX2, which the lanes need.
+                let avx = unsafe { picked_avx(table, &ids) };
+                assert_eq!(avx.map(f32::to_bits), want);
+            }
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn picked_avx(table: [f32; 8], ids: &[u16; 8]) -> [f32; 8] {
+        picked::<Avx>(table, ids)
+    }
+}

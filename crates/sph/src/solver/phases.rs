@@ -325,6 +325,14 @@ impl Solver {
                     && f.nu_rate == self.fluids[0].nu_rate
             }),
             symmetric: self.fluids.iter().any(|f| f.nu_rate > 0.0),
+            tables: (self.fluids.len() <= 8).then(|| {
+                let mut t = [[0f32; 8]; 3];
+                for (k, f) in self.fluids.iter().enumerate() {
+                    (t[0][k], t[1][k], t[2][k]) = (f.sigma, f.beta, f.nu_rate);
+                }
+                t
+            }),
+            mixed: (!self.pairs.is_trivial()).then_some(&self.ws.mixed[..]),
             plates: (!self.plates.is_empty()).then_some(&self.plates),
             near_plate: &self.ws.near_plate,
             tension: self.tension.on.then(|| TensionLanes {
