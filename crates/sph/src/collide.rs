@@ -7,9 +7,13 @@
 //!
 //! Written up in `docs/solver.md` §7.
 
+use std::sync::Arc;
+
 use glam::{Vec3, Vec3A};
 use liquidsim_scene::motion::Pose;
+use liquidsim_scene::trimesh::TriMesh;
 use liquidsim_scene::{Aabb, Shape, Solid};
+use rayon::prelude::*;
 
 /// A solid the fluid collides with.
 #[derive(Debug, Clone)]
@@ -25,6 +29,8 @@ pub(crate) struct Collider {
     /// farther inside has passed more than [`MESH_REACH_IN_H`]·h through the surface in one
     /// step, which the time step's limit on speed rules out.
     pub reach: f32,
+    /// A mesh solid's cells where its surface may come within reach ([`NearCells`]).
+    pub near: Option<Arc<NearCells>>,
 }
 
 /// The reach of a mesh solid's collisions in interaction radii.
@@ -33,12 +39,96 @@ pub(crate) const MESH_REACH_IN_H: f32 = 1.0;
 impl Collider {
     /// The collider of `solid` for a fluid of interaction radius `h`.
     pub fn new(solid: &Solid, h: f32) -> Self {
+        let reach = MESH_REACH_IN_H * h;
         Collider {
+            near: solid
+                .shape
+                .trimesh()
+                .and_then(|m| NearCells::new(m, reach))
+                .map(Arc::new),
             shape: solid.shape.clone(),
             friction: solid.friction,
-            reach: MESH_REACH_IN_H * h,
+            reach,
             moving: None,
         }
+    }
+
+    /// Whether a mesh solid's surface may lie within reach of `p` (in its rest frame): false
+    /// only where [`TriMesh::distance_and_normal`] within the reach would find nothing.
+    #[inline]
+    fn may_reach(&self, p: Vec3) -> bool {
+        self.near.as_ref().is_none_or(|n| n.may_reach(p))
+    }
+}
+
+/// The most cells [`NearCells`] divides a mesh solid's box into (a byte each): larger boxes
+/// get larger cells.
+const MAX_NEAR_CELLS: f64 = (1u64 << 20) as f64;
+
+/// The cells of a mesh solid's box, grown by the reach (cells of half the reach, or larger
+/// where the box would need more than [`MAX_NEAR_CELLS`]), each marked where the surface may come
+/// within reach of a point in it (the cell's centre has the surface within the reach plus half
+/// the cell's diagonal). A collision looks for the surface only from a marked cell: from the
+/// others, and from outside the box, the search within reach would find nothing, so the
+/// results are the same; it only spares the search for the particles far from the surface.
+#[derive(Debug)]
+pub(crate) struct NearCells {
+    origin: Vec3,
+    inv_edge: f32,
+    dims: [usize; 3],
+    near: Vec<bool>,
+}
+
+impl NearCells {
+    /// The cells of `mesh` for collisions within `reach` metres; `None` for a box or reach
+    /// that is not finite (every point is then searched).
+    pub fn new(mesh: &TriMesh, reach: f32) -> Option<NearCells> {
+        let b = mesh.bounds();
+        if !(reach > 0.0 && reach.is_finite() && b.min.is_finite() && b.max.is_finite()) {
+            return None;
+        }
+        // Room for the rounding of coordinates of this size: a few of their last places.
+        let ulp = 8.0 * f32::EPSILON * b.min.abs().max(b.max.abs()).max_element();
+        let grow = Vec3::splat(reach * 1.01 + ulp);
+        let (lo, hi) = (b.min - grow, b.max + grow);
+        let size = (hi - lo).as_dvec3().to_array();
+        let count = |edge: f64| size.map(|e| (e / edge).ceil().max(1.0));
+        let mut edge = 0.5 * reach as f64;
+        while count(edge).iter().product::<f64>() > MAX_NEAR_CELLS {
+            edge *= 2.0;
+        }
+        let dims = count(edge).map(|c| c as usize);
+        let edge = edge as f32;
+        let radius = (reach + 0.5 * 3f32.sqrt() * edge) * 1.001 + ulp;
+        let near = (0..dims[0] * dims[1] * dims[2])
+            .into_par_iter()
+            .with_min_len(256)
+            .map(|k| {
+                let at = [k % dims[0], k / dims[0] % dims[1], k / (dims[0] * dims[1])];
+                let centre = lo + (Vec3::from(at.map(|a| a as f32)) + 0.5) * edge;
+                mesh.closest_within(centre, radius).is_some()
+            })
+            .collect();
+        Some(NearCells {
+            origin: lo,
+            inv_edge: 1.0 / edge,
+            dims,
+            near,
+        })
+    }
+
+    /// False only where the surface surely lies farther than the reach from `p`: outside the
+    /// grown box, in an unmarked cell, or at a point that is not finite (which no search finds
+    /// a surface near either).
+    #[inline]
+    pub fn may_reach(&self, p: Vec3) -> bool {
+        let q = (p - self.origin) * self.inv_edge;
+        if !(q.is_finite() && q.cmpge(Vec3::ZERO).all()) {
+            return false;
+        }
+        let [dx, dy, dz] = self.dims;
+        let (x, y, z) = (q.x as usize, q.y as usize, q.z as usize);
+        x < dx && y < dy && z < dz && self.near[x + dx * (y + dy * z)]
     }
 }
 
@@ -93,7 +183,8 @@ pub(crate) fn collide_moving_solid(
     let p = pose.inverse_apply(world);
     if let Some(mesh) = c.shape.trimesh() {
         // The rest mesh's nearest point within reach, in the rest frame, turned back.
-        if let Some((d, n)) = mesh.distance_and_normal(p, c.reach)
+        if c.may_reach(p)
+            && let Some((d, n)) = mesh.distance_and_normal(p, c.reach)
             && d < 0.0
         {
             let n = Vec3A::from(pose.apply_vector(n));
@@ -173,7 +264,8 @@ pub(crate) fn collide_solid(
     let p = glam::Vec3::from(*x);
     if let Some(mesh) = c.shape.trimesh() {
         // The nearest point gives depth and normal at once (no differences of distances).
-        if let Some((d, n)) = mesh.distance_and_normal(p, c.reach)
+        if c.may_reach(p)
+            && let Some((d, n)) = mesh.distance_and_normal(p, c.reach)
             && d < 0.0
         {
             contact(x, v, Vec3A::from(n), -d, mu, dt);
@@ -232,6 +324,7 @@ mod tests {
             },
             friction: 0.0,
             reach: 1.0,
+            near: None,
             moving: Some((
                 0,
                 Pose {
@@ -288,6 +381,31 @@ mod tests {
     }
 
     #[test]
+    fn near_cells_pass_every_point_with_the_surface_within_reach() {
+        // An icosphere mesh and points in and around it: wherever the cells say the surface is
+        // out of reach, the search within reach finds nothing; and they spare most far points.
+        let (pos, tris) = liquidsim_scene::trimesh::icosphere(Vec3::new(0.3, -0.2, 0.1), 0.5, 2);
+        let mesh = TriMesh::new(std::path::Path::new("ball.obj"), pos, tris).unwrap();
+        let reach = 0.04;
+        let cells = NearCells::new(&mesh, reach).unwrap();
+        let (mut spared, mut seed) = (0, 7u32);
+        let mut next = || {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (seed >> 8) as f32 / (1u32 << 24) as f32
+        };
+        for _ in 0..20_000 {
+            let p = Vec3::new(next(), next(), next()) * 1.6 - Vec3::new(0.5, 1.0, 0.7);
+            let found = mesh.closest_within(p, reach).is_some();
+            if !cells.may_reach(p) {
+                assert!(!found, "{p}: the surface is within reach");
+                spared += 1;
+            }
+        }
+        assert!(spared > 15_000, "only {spared} of 20 000 spared");
+        assert!(!cells.may_reach(Vec3::NAN) && !cells.may_reach(Vec3::splat(1e30)));
+    }
+
+    #[test]
     fn sphere_pushes_out_along_normal() {
         let c = Collider {
             shape: Shape::Sphere {
@@ -297,6 +415,7 @@ mod tests {
             friction: 0.0,
             moving: None,
             reach: 1.0,
+            near: None,
         };
         let mut x = Vec3A::new(0.0, 0.9, 0.0);
         let mut v = Vec3A::new(0.0, -1.0, 0.0);
