@@ -1033,7 +1033,7 @@ unsafe fn relax_cell<W: Wide, const NEAR: bool, const MODE: u8, const NORMAL: bo
     if MODE == MIXED
         && let Some(t) = c.pairs
     {
-        cell_lane_coefs(
+        cell_lane_coefs::<W>(
             t,
             c.fluid,
             &c.fluid[s as usize..e as usize],
@@ -1178,8 +1178,11 @@ unsafe fn scan_boundary<W: Wide, const NEAR: bool, const MODE: u8>(
 
 /// The coefficients of every chunk's lanes for each fluid among a cell's particles (`own`),
 /// once for the cell rather than once for each particle: `lane_coefs[slot·n + k]` is chunk k's
-/// for the fluid `cell_fluids[slot]`, n the number of chunks.
-fn cell_lane_coefs(
+/// for the fluid `cell_fluids[slot]`, n the number of chunks. With at most eight fluids the
+/// lanes pick their coefficients from the row's eight-lane tables ([`Wide::pick`]), the same
+/// values [`LaneCoefs::new`] looks up one by one.
+#[inline(always)]
+fn cell_lane_coefs<W: Wide>(
     t: &PairTable,
     fluid: &[u16],
     own: &[u16],
@@ -1196,7 +1199,42 @@ fn cell_lane_coefs(
     lane_coefs.clear();
     for &f in cell_fluids.iter() {
         let row = t.row(f);
-        lane_coefs.extend(fch.iter().map(|ch| LaneCoefs::new(row, ch, fluid)));
+        if row.len() > 8 {
+            lane_coefs.extend(fch.iter().map(|ch| LaneCoefs::new(row, ch, fluid)));
+            continue;
+        }
+        // The row as five tables of eight lanes, in the order of `LaneCoefs`.
+        let mut tables = [[0f32; 8]; 5];
+        for (k, e) in row.iter().enumerate() {
+            let c = [
+                e.weight,
+                e.other_share,
+                e.repulsion,
+                e.density_weight,
+                e.own_share,
+            ];
+            for (q, v) in c.into_iter().enumerate() {
+                tables[q][k] = v;
+            }
+        }
+        // Loops, not closures: a closure is compiled apart from the AVX2 function it is
+        // called from, without its instructions.
+        for ch in fch {
+            let j = ch.j as usize;
+            if j + 8 > fluid.len() {
+                lane_coefs.push(LaneCoefs::new(row, ch, fluid));
+                continue;
+            }
+            let (m, zero) = (W::mask(ch.bits), W::splat(0.0));
+            let ids = fluid[j..j + 8].as_ptr();
+            let mut c = LaneCoefs::default();
+            for (out, q) in c.0.iter_mut().zip(&tables) {
+                // SAFETY: lanes j..j + 8 are in the fluids' array (checked above).
+                let v = unsafe { W::pick(W::from_array(*q), ids) };
+                *out = W::select(m, v, zero).to_array();
+            }
+            lane_coefs.push(c);
+        }
     }
 }
 
