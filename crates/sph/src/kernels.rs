@@ -1363,3 +1363,110 @@ unsafe fn push_boundary<W: Wide, const NEAR: bool, const MODE: u8, const NORMAL:
     }
     dx
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lanes::{Pair, Soa};
+
+    /// Three fluids of different viscosities, masses, diffusibilities and repulsions.
+    fn fluids() -> Vec<FluidParams> {
+        [
+            (0.5, 0.1, 0.0, 1.0),
+            (3.0, 0.7, 0.25, 2.0),
+            (0.0, 2.5, 1.5, 3.0),
+        ]
+        .iter()
+        .enumerate()
+        .map(|(k, &(sigma, beta, nu_rate, mass))| {
+            let mut f = liquidsim_scene::Fluid::new("f", 0.01);
+            f.mass = mass;
+            f.diffusibility = 0.25 * k as f32;
+            f.repulsion = 0.5 * k as f32;
+            FluidParams {
+                sigma,
+                beta,
+                nu_rate,
+                ..FluidParams::from_fluid(&f, k).unwrap()
+            }
+        })
+        .collect()
+    }
+
+    #[test]
+    fn viscosity_tables_give_the_lookups_bits() {
+        let fluids = fluids();
+        let fluid: Vec<u16> = (0..24u16).map(|k| (k * 7 + k / 5) % 3).collect();
+        let (grid, nbr, soa) = (Grid::default(), NbrLists::default(), Soa::default());
+        let ctx = |tables: Option<[[f32; 8]; 3]>| ViscosityCtx {
+            h2: 1.0,
+            inv_h: 1.0,
+            half_dt: 0.5,
+            grid: &grid,
+            nbr: &nbr,
+            fluid: &fluid,
+            fluids: &fluids,
+            pos: soa.ptr_const(),
+            vel: soa.ptr_const(),
+            rev: false,
+            wide: false,
+            uniform: false,
+            symmetric: true,
+            tables,
+            mixed: None,
+            plates: None,
+            near_plate: &[],
+            tension: None,
+        };
+        let mut t = [[0f32; 8]; 3];
+        for (k, f) in fluids.iter().enumerate() {
+            (t[0][k], t[1][k], t[2][k]) = (f.sigma, f.beta, f.nu_rate);
+        }
+        let (with, without) = (ctx(Some(t)), ctx(None));
+        let bits = |v: (Pair, Pair, Pair)| [v.0, v.1, v.2].map(|w| w.to_array().map(f32::to_bits));
+        for fi in &fluids {
+            for j in 0..=16 {
+                for valid in [0xff, 0x0f, 0xa5, 0x80, 0] {
+                    assert_eq!(
+                        bits(pair_viscosity::<Pair>(&with, fi, j, valid)),
+                        bits(pair_viscosity::<Pair>(&without, fi, j, valid)),
+                        "chunk at {j}, lanes {valid:#x}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn pair_coefficient_tables_give_the_lookups_bits() {
+        let fluids = fluids();
+        let table = PairTable::new(&fluids);
+        assert!(!table.is_trivial());
+        let fluid: Vec<u16> = (0..40u16).map(|k| (k * 5 + k / 3) % 3).collect();
+        let mut chunks = Vec::new();
+        // Ranges whose chunks end part-full, and one that runs to the end of the array.
+        chunks_of(&[[0, 11], [13, 29], [30, 40]], u32::MAX, &mut chunks);
+        let (mut cell_fluids, mut picked) = (Vec::new(), Vec::new());
+        cell_lane_coefs::<Pair>(
+            &table,
+            &fluid,
+            &fluid[3..9],
+            &chunks,
+            &mut cell_fluids,
+            &mut picked,
+        );
+        assert_eq!(cell_fluids.len(), 3, "every fluid among the cell's");
+        for (slot, &f) in cell_fluids.iter().enumerate() {
+            for (k, ch) in chunks.iter().enumerate() {
+                let want = LaneCoefs::new(table.row(f), ch, &fluid);
+                let got = &picked[slot * chunks.len() + k];
+                assert_eq!(
+                    got.0.map(|l| l.map(f32::to_bits)),
+                    want.0.map(|l| l.map(f32::to_bits)),
+                    "fluid {f}, chunk at {}",
+                    ch.j
+                );
+            }
+        }
+    }
+}
