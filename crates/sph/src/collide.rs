@@ -29,7 +29,8 @@ pub(crate) struct Collider {
     /// farther inside has passed more than [`MESH_REACH_IN_H`]·h through the surface in one
     /// step, which the time step's limit on speed rules out.
     pub reach: f32,
-    /// A mesh solid's cells where its surface may come within reach ([`NearCells`]).
+    /// A mesh solid's cells where a particle may be inside it within reach of its surface
+    /// ([`NearCells`]).
     pub near: Option<Arc<NearCells>>,
 }
 
@@ -53,11 +54,12 @@ impl Collider {
         }
     }
 
-    /// Whether a mesh solid's surface may lie within reach of `p` (in its rest frame): false
-    /// only where [`TriMesh::distance_and_normal`] within the reach would find nothing.
+    /// Whether `p` (in a mesh solid's rest frame) may be inside the solid within reach of its
+    /// surface: false only where [`TriMesh::distance_and_normal`] within the reach would find
+    /// nothing, or find `p` outside, and the collision would do nothing.
     #[inline]
-    fn may_reach(&self, p: Vec3) -> bool {
-        self.near.as_ref().is_none_or(|n| n.may_reach(p))
+    fn may_collide(&self, p: Vec3) -> bool {
+        self.near.as_ref().is_none_or(|n| n.may_collide(p))
     }
 }
 
@@ -66,11 +68,15 @@ impl Collider {
 const MAX_NEAR_CELLS: f64 = (1u64 << 20) as f64;
 
 /// The cells of a mesh solid's box, grown by the reach (cells of half the reach, or larger
-/// where the box would need more than [`MAX_NEAR_CELLS`]), each marked where the surface may come
-/// within reach of a point in it (the cell's centre has the surface within the reach plus half
-/// the cell's diagonal). A collision looks for the surface only from a marked cell: from the
-/// others, and from outside the box, the search within reach would find nothing, so the
-/// results are the same; it only spares the search for the particles far from the surface.
+/// where the box would need more than [`MAX_NEAR_CELLS`]), each marked where a point in it may
+/// lie inside the solid within reach of the surface. The signed distance changes by at most the
+/// distance moved, so a cell whose centre is at signed distance s, with half-diagonal r, holds
+/// only points between s − r and s + r: it is marked unless the surface is farther than the
+/// reach plus r from its centre, or the centre is outside by more than r (the whole cell is
+/// outside). A collision looks for the surface only from a marked cell: from the others, and
+/// from outside the box, the search within reach would find nothing or find the particle
+/// outside, so the results are the same; it only spares the search for the particles that
+/// cannot be inside.
 #[derive(Debug)]
 pub(crate) struct NearCells {
     origin: Vec3,
@@ -99,14 +105,18 @@ impl NearCells {
         }
         let dims = count(edge).map(|c| c as usize);
         let edge = edge as f32;
-        let radius = (reach + 0.5 * 3f32.sqrt() * edge) * 1.001 + ulp;
+        let half_diagonal = 0.5 * 3f32.sqrt() * edge;
+        let radius = (reach + half_diagonal) * 1.001 + ulp;
+        // Outside by more than this, with room for rounding: the whole cell is outside.
+        let clear = half_diagonal * 1.001 + ulp;
         let near = (0..dims[0] * dims[1] * dims[2])
             .into_par_iter()
             .with_min_len(256)
             .map(|k| {
                 let at = [k % dims[0], k / dims[0] % dims[1], k / (dims[0] * dims[1])];
                 let centre = lo + (Vec3::from(at.map(|a| a as f32)) + 0.5) * edge;
-                mesh.closest_within(centre, radius).is_some()
+                mesh.closest_within(centre, radius)
+                    .is_some_and(|c| !(c.outside && c.distance2 > clear * clear))
             })
             .collect();
         Some(NearCells {
@@ -117,11 +127,11 @@ impl NearCells {
         })
     }
 
-    /// False only where the surface surely lies farther than the reach from `p`: outside the
-    /// grown box, in an unmarked cell, or at a point that is not finite (which no search finds
-    /// a surface near either).
+    /// False only where `p` is surely not inside the solid within reach of its surface:
+    /// outside the grown box, in an unmarked cell, or at a point that is not finite (near which
+    /// no search finds a surface either).
     #[inline]
-    pub fn may_reach(&self, p: Vec3) -> bool {
+    pub fn may_collide(&self, p: Vec3) -> bool {
         let q = (p - self.origin) * self.inv_edge;
         if !(q.is_finite() && q.cmpge(Vec3::ZERO).all()) {
             return false;
@@ -183,7 +193,7 @@ pub(crate) fn collide_moving_solid(
     let p = pose.inverse_apply(world);
     if let Some(mesh) = c.shape.trimesh() {
         // The rest mesh's nearest point within reach, in the rest frame, turned back.
-        if c.may_reach(p)
+        if c.may_collide(p)
             && let Some((d, n)) = mesh.distance_and_normal(p, c.reach)
             && d < 0.0
         {
@@ -264,7 +274,7 @@ pub(crate) fn collide_solid(
     let p = glam::Vec3::from(*x);
     if let Some(mesh) = c.shape.trimesh() {
         // The nearest point gives depth and normal at once (no differences of distances).
-        if c.may_reach(p)
+        if c.may_collide(p)
             && let Some((d, n)) = mesh.distance_and_normal(p, c.reach)
             && d < 0.0
         {
@@ -381,28 +391,37 @@ mod tests {
     }
 
     #[test]
-    fn near_cells_pass_every_point_with_the_surface_within_reach() {
-        // An icosphere mesh and points in and around it: wherever the cells say the surface is
-        // out of reach, the search within reach finds nothing; and they spare most far points.
+    fn near_cells_pass_every_point_inside_within_reach_of_the_surface() {
+        // An icosphere mesh and points in and around it: wherever the cells spare a point, the
+        // search within reach finds nothing or finds the point outside; and they spare most
+        // points, and most of those outside within reach.
         let (pos, tris) = liquidsim_scene::trimesh::icosphere(Vec3::new(0.3, -0.2, 0.1), 0.5, 2);
         let mesh = TriMesh::new(std::path::Path::new("ball.obj"), pos, tris).unwrap();
         let reach = 0.04;
         let cells = NearCells::new(&mesh, reach).unwrap();
-        let (mut spared, mut seed) = (0, 7u32);
+        let (mut spared, mut spared_near, mut seed) = (0, 0, 7u32);
         let mut next = || {
             seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
             (seed >> 8) as f32 / (1u32 << 24) as f32
         };
         for _ in 0..20_000 {
             let p = Vec3::new(next(), next(), next()) * 1.6 - Vec3::new(0.5, 1.0, 0.7);
-            let found = mesh.closest_within(p, reach).is_some();
-            if !cells.may_reach(p) {
-                assert!(!found, "{p}: the surface is within reach");
+            let found = mesh.distance_and_normal(p, reach);
+            if !cells.may_collide(p) {
+                assert!(
+                    found.is_none_or(|(d, _)| d >= 0.0),
+                    "{p}: inside within reach of the surface"
+                );
                 spared += 1;
+                spared_near += usize::from(found.is_some());
             }
         }
         assert!(spared > 15_000, "only {spared} of 20 000 spared");
-        assert!(!cells.may_reach(Vec3::NAN) && !cells.may_reach(Vec3::splat(1e30)));
+        assert!(
+            spared_near > 100,
+            "only {spared_near} outside within reach spared"
+        );
+        assert!(!cells.may_collide(Vec3::NAN) && !cells.may_collide(Vec3::splat(1e30)));
     }
 
     #[test]
